@@ -12,9 +12,9 @@ target_compile_definitions(mfem_test_support INTERFACE
   MFEM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(mfem_test_support INTERFACE GTest::gtest GTest::gtest_main)
 
-# mfem_add_tests(stage libs...): one executable per stage, sources = tests/<stage>/*_test.cpp.
+# mfem_add_tests(stage libs...): one executable per stage, sources = *_test.cpp in the calling folder (not recursive).
 function(mfem_add_tests stage)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   add_executable(mfem_${stage}_tests ${sources})
   target_link_libraries(mfem_${stage}_tests PRIVATE mfem_test_support ${ARGN})
   mfem_target_warnings(mfem_${stage}_tests)
