@@ -1,0 +1,24 @@
+# mfem::sim: settings + scene files (src/sim) and the double-precision CPU reference solver (cpu/).
+# No GL here; the GPU port (gpu/, mfem_sim_gpu) and the FEM baseline (fem/, mfem_fem) build on it.
+add_library(mfem_sim
+  settings.cpp
+  scene.cpp
+  cpu/elasticity.cpp
+  cpu/precompute.cpp
+  cpu/neighbour_grid.cpp
+  cpu/cpu_solver.cpp
+  cpu/thread_pool.cpp)
+add_library(mfem::sim ALIAS mfem_sim)
+target_include_directories(mfem_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(mfem_sim PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+if(TARGET mfem_mesh)
+  target_link_libraries(mfem_sim PUBLIC mfem_mesh)
+endif()
+mfem_target_warnings(mfem_sim)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt)
+  add_subdirectory(gpu)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)
+  add_subdirectory(fem)
+endif()

@@ -1,0 +1,1 @@
+#include "sim/cpu/cpu_solver.h"

@@ -1,0 +1,1 @@
+#include "sim/cpu/neighbour_grid.h"

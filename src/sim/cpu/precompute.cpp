@@ -1,0 +1,1 @@
+#include "sim/cpu/precompute.h"

@@ -1,0 +1,72 @@
+#pragma once
+// initPointData: the rest-state data of Müller et al. 2004 section 4, computed once per mesh,
+// kernel and support: neighbours, lumped masses and volumes, moment-matrix inverses (Eq. 7), the
+// per-pair vectors d_ij = A_i^-1 x_ij w_ij and d_i = -sum_j d_ij, and the reverse (gather) lists.
+// Struct of arrays; every array is indexed by point (#N = mesh vertices) or by pair (CSR).
+#include "mesh/tet_mesh.h"
+#include "sim/cpu/precision.h"
+#include "sim/settings.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mfem::sim::cpu {
+
+// How the per-point volumes V_i are obtained.
+enum class VolumeSource {
+  LumpedTets,     // V_i = sum_{tets t containing i} vol_t / 4; m_i = rho V_i (exact totals)
+  KernelDensity,  // the paper's estimate for point sets: rho_i = sum_j m_j W_ij, V_i = m_i / rho_i
+};
+
+struct PointData {
+  // Per point (#N).
+  std::vector<Vec3> restPosition;  // X_i, m (rest frame)
+  std::vector<Real> mass;          // m_i, kg
+  std::vector<Real> volume;        // V_i, m^3
+  std::vector<Real> support;       // h_i, m (grown above the base radius where conditioning needed it)
+  std::vector<Mat3> momentInverse; // A_i^-1, m^-2 (A_i = sum_j x_ij x_ij^T w_ij, Eq. 7)
+  std::vector<Vec3> di;            // d_i = -sum_j d_ij, 1/m
+
+  // Forward CSR: the neighbours j of point i are neighbours[neighbourOffset[i] .. neighbourOffset[i+1]),
+  // each with its vector dij (1/m). i itself is not in its list. Sorted by j within a point.
+  std::vector<std::uint32_t> neighbourOffset;  // #N + 1
+  std::vector<std::uint32_t> neighbours;       // #pairs
+  std::vector<Vec3> dij;                       // #pairs
+
+  // Reverse CSR for the gather form: for point p, reverseNeighbours[reverseOffset[p] .. [p+1]) are
+  // all k with p in N(k), with dkp = k's vector d_kp (NOT d_pk). Sorted by k within a point.
+  std::vector<std::uint32_t> reverseOffset;      // #N + 1
+  std::vector<std::uint32_t> reverseNeighbours;  // #pairs
+  std::vector<Vec3> dkp;                         // #pairs
+
+  // Diagnostics.
+  Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)
+  Real baseSupport = 0.0;        // support factor * meanEdge, m
+  Real minSpacing = 0.0;         // smallest |X_j - X_i| over all neighbour pairs, m (CFL length a)
+  std::size_t grownSupport = 0;  // points whose h_i had to grow for conditioning
+  std::size_t isolated = 0;      // points still ill-conditioned after growing (A_i pseudo-inverted)
+
+  std::size_t size() const { return restPosition.size(); }
+};
+
+// Smallest / largest eigenvalue ratio below which a moment matrix counts as ill-conditioned;
+// h_i is then grown by kSupportGrowth up to kMaxSupportGrowth times the base radius.
+inline constexpr Real kMinMomentConditioning = 1e-3;
+inline constexpr Real kSupportGrowth = 1.25;
+inline constexpr Real kMaxSupportGrowth = 4.0;
+
+// Builds the rest data. Neighbours are found with a uniform grid of cell size h (O(N) for
+// bounded density). mesh.tets is needed for the mean edge length and lumped volumes; with
+// VolumeSource::KernelDensity the tets only give the spacing. density in kg/m^3 (> 0).
+// Throws std::invalid_argument on an empty mesh, a tet index out of range, supportFactor <= 0 or
+// density <= 0. A point that stays ill-conditioned after growing h gets a pseudo-inverse
+// (eigenvalues below the threshold dropped) and is counted in `isolated`, never a NaN.
+PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double supportFactor,
+                        double density = 1000.0,
+                        VolumeSource volumes = VolumeSource::LumpedTets);
+
+// Mean length of the 6 edges of every tet (edges shared by tets counted once per tet), m.
+double meanTetEdge(const mesh::TetMesh& mesh);
+
+}  // namespace mfem::sim::cpu

@@ -1,0 +1,1 @@
+#include "sim/cpu/thread_pool.h"

@@ -1,0 +1,1 @@
+#include "sim/scene.h"

@@ -1,0 +1,75 @@
+#pragma once
+// Settings: everything the user (scene file, command line, UI) can choose about one simulation.
+// Plain data, no GL, SI units throughout (m, kg, s, Pa). The UI writes this struct; solvers read it.
+// Defaults follow DESIGN.md section 6 (a soft-tissue material, frame step 1/60 s, automatic substeps).
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace mfem::sim {
+
+// MLS weight kernel W(r, h), s = r / h, zero for s >= 1 (see elasticity.h for the formulas).
+enum class Kernel { Normal, Spiky, Blobby };
+
+struct Material {
+  double E = 2.0e4;         // Young's modulus, Pa (> 0)
+  double nu = 0.45;         // Poisson's ratio, in [0, 0.5)
+  double density = 1060.0;  // rho, kg/m^3 (> 0)
+  double damping = 2.0;     // mass-proportional damping c, 1/s (>= 0): a_damp = -c v
+  double kv = 0.0;          // volume-conservation stiffness k_v, Pa (>= 0), Müller et al. 2004 Eq. 11
+};
+
+// Lamé parameters of a material: lambda = E nu / ((1+nu)(1-2nu)), mu = E / (2(1+nu)), Pa.
+double lameLambda(const Material& m);
+double lameMu(const Material& m);
+// P-wave speed c_p = sqrt((lambda + 2 mu) / rho), m/s: the speed the CFL estimate uses.
+double pWaveSpeed(const Material& m);
+
+// Axis-aligned box in the mesh's REST coordinates (m); min <= max componentwise.
+struct Box {
+  glm::dvec3 min{0.0};
+  glm::dvec3 max{0.0};
+};
+
+// Horizontal floor plane y = y (world, m). Tangential friction is Coulomb-like: the tangential
+// velocity is reduced by friction * |normal velocity removed|, never reversed. friction >= 0.
+struct Floor {
+  double y = 0.0;
+  double friction = 0.5;
+};
+
+// Static sphere obstacle (world, m), frictionless; radius > 0.
+struct Sphere {
+  glm::dvec3 center{0.0};
+  double radius = 0.1;
+};
+
+struct Settings {
+  Material material;
+  Kernel kernel = Kernel::Normal;
+  // Support radius h as a multiple of the mean tet edge length of the mesh. 2.0 puts, on the
+  // 5-tets-per-cube lattices we use, every point of the 5x5x5 block around an interior point
+  // except the far corners inside h (~30 neighbours with non-negligible weight, ~8 at a corner):
+  // enough for a well-conditioned moment matrix everywhere without growing h at the boundary,
+  // and twice the 10-20 neighbours Müller et al. suggest, still cheap per point on the GPU.
+  double support = 2.0;
+  double dt = 1.0 / 60.0;  // frame step, s (> 0)
+  int substeps = 0;        // substeps per frame; 0 = automatic: ceil(dt / stable dt)
+  glm::dvec3 gravity{0.0, -9.81, 0.0};  // m/s^2, world frame
+  std::vector<Box> fixed;                  // points whose rest position lies in any box are fixed
+  std::vector<std::uint32_t> fixedIndices; // further fixed points by index (must be < #points)
+  std::optional<Floor> floor;              // absent: no floor
+  std::optional<Sphere> sphere;            // absent: no sphere
+  bool drag = false;                       // mouse dragging enabled
+  // Drag spring, 1/s^2: the dragged neighbourhood feels a = dragStiffness * w * (target - x_p).
+  // 400 1/s^2 is a 20 rad/s (~3 Hz) spring, stiff enough to follow the mouse, stable for any
+  // substep below 0.1 s (explicit spring limit dt < 2 / 20 s).
+  double dragStiffness = 400.0;
+  // CFL safety factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing). 0.3 is the
+  // start value DESIGN.md section 2 gives; the tests measured what the beam tolerates.
+  double cflSafety = 0.3;
+};
+
+}  // namespace mfem::sim
