@@ -1,0 +1,5 @@
+float f() {
+  // a comment
+  float x = 1.0;
+  return x + undefinedSymbol;
+}
