@@ -10,7 +10,7 @@ add_library(mfem_sim
   cpu/thread_pool.cpp)
 add_library(mfem::sim ALIAS mfem_sim)
 target_include_directories(mfem_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(mfem_sim PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(mfem_sim PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads)
 if(TARGET mfem_mesh)
   target_link_libraries(mfem_sim PUBLIC mfem_mesh)
 endif()
