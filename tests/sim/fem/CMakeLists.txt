@@ -1,0 +1,1 @@
+mfem_add_tests(fem mfem::fem mfem::mesh)
