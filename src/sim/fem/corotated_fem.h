@@ -44,7 +44,9 @@ struct SolverOptions {
   double cgTolerance = 1e-8;          // CG relative residual |r| / |b| for time steps
   int cgMaxIterations = 20000;        // per linear solve
   double staticCgTolerance = 1e-10;   // CG relative residual for static iterations
-  double staticTolerance = 1e-8;      // static: stop when |f_int + f_ext| <= tol |f_ext| (free DOFs)
+  // static: stop when |f_int + f_ext| <= tol |f_ext| (free DOFs). Round-off puts a floor of about
+  // 1e-16 |K'| |x| / |f_ext| under the residual (~3e-8 for the bar with E = 1e10), so not much lower.
+  double staticTolerance = 1e-6;
   int staticMaxIterations = 50;       // static: most fixed-point (re-rotation) iterations
 };
 

@@ -1,13 +1,16 @@
 #pragma once
 // Small meshes built in code for the FEM tests: a box of nx x ny x nz hexahedra, each split into the
 // 6 Kuhn tets around its main diagonal, all positively oriented.
+#include "mesh/load_mesh.h"
 #include "mesh/tet_mesh.h"
+#include "sim/fem/beam_files.h"
 
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 namespace mfem::fem::test {
@@ -46,6 +49,21 @@ inline std::vector<std::uint32_t> verticesAtXZero(const mesh::TetMesh& m) {
   for (std::size_t i = 0; i < m.position.size(); ++i)
     if (m.position[i].x == 0.0) fixed.push_back(static_cast<std::uint32_t>(i));
   return fixed;
+}
+
+// A cantilever of shared/data/beam_benchmark: node = the .node file; .fix0 and .tip beside it.
+struct Beam {
+  mesh::TetMesh mesh;
+  std::vector<std::uint32_t> fixed;
+  std::uint32_t tip = 0;
+};
+inline Beam loadBeam(const std::filesystem::path& node) {
+  Beam b;
+  b.mesh = mesh::loadMesh(node);
+  std::filesystem::path side = node;
+  b.fixed = readVertexList(side.replace_extension(".fix0"), b.mesh.position.size());
+  b.tip = readTipVertex(side.replace_extension(".tip"), b.mesh.position.size());
+  return b;
 }
 
 }  // namespace mfem::fem::test
