@@ -1,1 +1,246 @@
 #include "sim/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace mfem::sim {
+namespace {
+
+using nlohmann::json;
+
+// Where in which file a value sits, for "file: key.path: reason" messages.
+struct Where {
+  std::string file, path;
+  Where operator/(const std::string& key) const { return {file, path.empty() ? key : path + "." + key}; }
+  Where operator[](std::size_t i) const { return {file, path + "[" + std::to_string(i) + "]"}; }
+  [[noreturn]] void fail(const std::string& why) const { throw SceneError(file + ": " + path + ": " + why); }
+};
+
+double number(const json& j, const Where& w) {
+  if (!j.is_number()) w.fail("expected a number, got " + j.dump());
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) w.fail("must be finite");
+  return v;
+}
+double positive(const json& j, const Where& w) {
+  const double v = number(j, w);
+  if (!(v > 0.0)) w.fail("must be > 0, got " + j.dump());
+  return v;
+}
+double nonNegative(const json& j, const Where& w) {
+  const double v = number(j, w);
+  if (v < 0.0) w.fail("must be >= 0, got " + j.dump());
+  return v;
+}
+glm::dvec3 vec3(const json& j, const Where& w) {
+  if (!j.is_array() || j.size() != 3) w.fail("expected [x, y, z], got " + j.dump());
+  return {number(j[0], w[0]), number(j[1], w[1]), number(j[2], w[2])};
+}
+void object(const json& j, const Where& w) {
+  if (!j.is_object()) w.fail("expected an object, got " + j.dump());
+}
+
+using Field = std::function<void(Settings&, const json&, const Where&)>;
+using Fields = std::map<std::string, Field>;
+
+// Applies every key of object j through the table; keys not in the table are errors.
+void applyFields(const Fields& fields, Settings& s, const json& j, const Where& w) {
+  object(j, w);
+  for (const auto& [key, value] : j.items()) {
+    const auto it = fields.find(key);
+    if (it == fields.end()) (w / key).fail("unknown key");
+    it->second(s, value, w / key);
+  }
+}
+
+const Fields& materialFields() {
+  static const Fields f{
+      {"E", [](Settings& s, const json& j, const Where& w) { s.material.E = positive(j, w); }},
+      {"nu", [](Settings& s, const json& j, const Where& w) {
+         const double v = number(j, w);
+         if (!(v >= 0.0 && v < 0.5)) w.fail("must be in [0, 0.5), got " + j.dump());
+         s.material.nu = v;
+       }},
+      {"density", [](Settings& s, const json& j, const Where& w) { s.material.density = positive(j, w); }},
+      {"damping", [](Settings& s, const json& j, const Where& w) { s.material.damping = nonNegative(j, w); }},
+      {"kv", [](Settings& s, const json& j, const Where& w) { s.material.kv = nonNegative(j, w); }}};
+  return f;
+}
+const Fields& floorFields() {
+  static const Fields f{
+      {"y", [](Settings& s, const json& j, const Where& w) { s.floor->y = number(j, w); }},
+      {"friction", [](Settings& s, const json& j, const Where& w) { s.floor->friction = nonNegative(j, w); }}};
+  return f;
+}
+const Fields& sphereFields() {
+  static const Fields f{
+      {"center", [](Settings& s, const json& j, const Where& w) { s.sphere->center = vec3(j, w); }},
+      {"radius", [](Settings& s, const json& j, const Where& w) { s.sphere->radius = positive(j, w); }}};
+  return f;
+}
+
+Kernel kernelFrom(const json& j, const Where& w) {
+  if (j == "normal") return Kernel::Normal;
+  if (j == "spiky") return Kernel::Spiky;
+  if (j == "blobby") return Kernel::Blobby;
+  w.fail("expected \"normal\", \"spiky\" or \"blobby\", got " + j.dump());
+}
+int substepsFrom(const json& j, const Where& w) {
+  if (j == "auto") return 0;
+  if (!j.is_number_integer() || j.get<long long>() < 1 || j.get<long long>() > 1000000)
+    w.fail("expected \"auto\" or an integer in [1, 1e6], got " + j.dump());
+  return j.get<int>();
+}
+std::vector<Box> boxesFrom(const json& j, const Where& w) {
+  if (!j.is_array()) w.fail("expected a list of {min, max} boxes, got " + j.dump());
+  std::vector<Box> boxes;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    object(j[i], w[i]);
+    for (const auto& [key, v] : j[i].items())
+      if (key != "min" && key != "max") (w[i] / key).fail("unknown key");
+    if (!j[i].contains("min") || !j[i].contains("max")) w[i].fail("needs both min and max");
+    const Box b{vec3(j[i]["min"], w[i] / "min"), vec3(j[i]["max"], w[i] / "max")};
+    if (!glm::all(glm::lessThanEqual(b.min, b.max))) w[i].fail("min must be <= max componentwise");
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+std::vector<std::uint32_t> indicesFrom(const json& j, const Where& w) {
+  if (!j.is_array()) w.fail("expected a list of point indices, got " + j.dump());
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    if (!j[i].is_number_unsigned() || j[i].get<unsigned long long>() > 0xffffffffull)
+      w[i].fail("expected a point index >= 0, got " + j[i].dump());
+    out.push_back(j[i].get<std::uint32_t>());
+  }
+  return out;
+}
+
+const Fields& settingsFields() {
+  static const Fields f{
+      {"material", [](Settings& s, const json& j, const Where& w) { applyFields(materialFields(), s, j, w); }},
+      {"kernel", [](Settings& s, const json& j, const Where& w) { s.kernel = kernelFrom(j, w); }},
+      {"support", [](Settings& s, const json& j, const Where& w) { s.support = positive(j, w); }},
+      {"dt", [](Settings& s, const json& j, const Where& w) { s.dt = positive(j, w); }},
+      {"substeps", [](Settings& s, const json& j, const Where& w) { s.substeps = substepsFrom(j, w); }},
+      {"gravity", [](Settings& s, const json& j, const Where& w) { s.gravity = vec3(j, w); }},
+      {"fixed", [](Settings& s, const json& j, const Where& w) { s.fixed = boxesFrom(j, w); }},
+      {"fixedIndices", [](Settings& s, const json& j, const Where& w) { s.fixedIndices = indicesFrom(j, w); }},
+      {"floor", [](Settings& s, const json& j, const Where& w) {
+         if (j.is_null()) return s.floor.reset();
+         if (!s.floor) s.floor.emplace();
+         applyFields(floorFields(), s, j, w);
+       }},
+      {"sphere", [](Settings& s, const json& j, const Where& w) {
+         if (j.is_null()) return s.sphere.reset();
+         if (!s.sphere) s.sphere.emplace();
+         applyFields(sphereFields(), s, j, w);
+       }},
+      {"drag", [](Settings& s, const json& j, const Where& w) {
+         if (!j.is_boolean()) w.fail("expected true or false, got " + j.dump());
+         s.drag = j.get<bool>();
+       }},
+      {"dragStiffness", [](Settings& s, const json& j, const Where& w) { s.dragStiffness = positive(j, w); }},
+      {"cfl", [](Settings& s, const json& j, const Where& w) { s.cflSafety = positive(j, w); }}};
+  return f;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& name, const std::filesystem::path& baseDir) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SceneError(name + ": invalid JSON: " + e.what());
+  }
+  const Where top{name, ""};
+  if (!root.is_object()) throw SceneError(name + ": expected a JSON object at the top level");
+  if (!root.contains("mesh") || !root["mesh"].is_string())
+    (top / "mesh").fail("required: the mesh file, relative to the scene file");
+  Scene scene;
+  scene.mesh = baseDir / root["mesh"].get<std::string>();
+  root.erase("mesh");
+  applyFields(settingsFields(), scene.settings, root, top);
+  return scene;
+}
+
+Scene loadScene(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw SceneError(file.string() + ": cannot open scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), file.string(), file.parent_path());
+}
+
+void applyOverride(Settings& settings, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set: " + assignment + ": expected key.path=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;  // a bare word such as spiky or auto
+  }
+  // Nest "a.b.c" into {"a": {"b": {"c": value}}} and apply it through the file's own tables, on a
+  // copy so a rejected override leaves the settings untouched.
+  json patch = value;
+  std::string rest = key;
+  for (auto dot = rest.rfind('.'); dot != std::string::npos; dot = rest.rfind('.')) {
+    patch = json{{rest.substr(dot + 1), patch}};
+    rest.erase(dot);
+  }
+  patch = json{{rest, patch}};
+  Settings copy = settings;
+  applyFields(settingsFields(), copy, patch, Where{"--set", ""});
+  settings = std::move(copy);
+}
+
+namespace {
+
+json toJson(const Settings& s) {
+  static const char* kernels[] = {"normal", "spiky", "blobby"};
+  auto v3 = [](const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); };
+  json j;
+  j["material"] = {{"E", s.material.E}, {"nu", s.material.nu}, {"density", s.material.density},
+                   {"damping", s.material.damping}, {"kv", s.material.kv}};
+  j["kernel"] = kernels[static_cast<int>(s.kernel)];
+  j["support"] = s.support;
+  j["dt"] = s.dt;
+  j["substeps"] = s.substeps == 0 ? json("auto") : json(s.substeps);
+  j["gravity"] = v3(s.gravity);
+  if (!s.fixed.empty()) {
+    j["fixed"] = json::array();
+    for (const Box& b : s.fixed) j["fixed"].push_back({{"min", v3(b.min)}, {"max", v3(b.max)}});
+  }
+  if (!s.fixedIndices.empty()) j["fixedIndices"] = s.fixedIndices;
+  if (s.floor) j["floor"] = {{"y", s.floor->y}, {"friction", s.floor->friction}};
+  if (s.sphere) j["sphere"] = {{"center", v3(s.sphere->center)}, {"radius", s.sphere->radius}};
+  j["drag"] = s.drag;
+  j["dragStiffness"] = s.dragStiffness;
+  j["cfl"] = s.cflSafety;
+  return j;
+}
+
+}  // namespace
+
+void saveScene(const std::filesystem::path& file, const Scene& scene, bool overwrite) {
+  if (!overwrite && std::filesystem::exists(file))
+    throw SceneError(file.string() + ": exists; refusing to overwrite");
+  json j = toJson(scene.settings);
+  const auto dir = std::filesystem::absolute(file).parent_path();
+  j["mesh"] = std::filesystem::absolute(scene.mesh).lexically_proximate(dir).generic_string();
+  std::ofstream out(file);
+  if (!out) throw SceneError(file.string() + ": cannot open for writing");
+  out << j.dump(2) << "\n";
+  if (!out) throw SceneError(file.string() + ": write failed");
+}
+
+}  // namespace mfem::sim

@@ -1,0 +1,188 @@
+#include "sim/cpu/cpu_solver.h"
+
+#include "lattice.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace mfem::sim;
+using namespace mfem::sim::cpu;
+
+namespace {
+
+Settings freeSettings(double E = 1e5, double nu = 0.3) {
+  Settings s;
+  s.material = {E, nu, 1000.0, 0.0, 0.0};
+  s.gravity = Vec3(0.0);
+  return s;
+}
+
+Mat3 rotation(Vec3 axis, Real angle) {
+  axis = glm::normalize(axis);
+  const Real c = std::cos(angle), s = std::sin(angle);
+  const Mat3 K(Vec3(0, axis.z, -axis.y), Vec3(-axis.z, 0, axis.x), Vec3(axis.y, -axis.x, 0));
+  return Mat3(1.0) + s * K + (1 - c) * K * K;
+}
+
+// Rest positions under a smooth non-affine displacement of amplitude `amp` (m) plus random jitter.
+std::vector<Vec3> deformed(const PointData& d, double amp, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec3> x(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Vec3 X = d.restPosition[i];
+    x[i] = X + amp * Vec3(std::sin(7 * X.y), X.x * X.z * 3, std::cos(5 * X.x) - 1) +
+           0.2 * amp * Vec3(u(rng), u(rng), u(rng));
+  }
+  return x;
+}
+
+void momenta(const CpuSolver& s, Vec3& P, Vec3& L) {
+  P = L = Vec3(0.0);
+  for (std::size_t i = 0; i < s.position().size(); ++i) {
+    const double m = s.pointData().mass[i];
+    P += m * s.velocity()[i];
+    L += m * glm::cross(s.position()[i], s.velocity()[i]);
+  }
+}
+
+}  // namespace
+
+TEST(CpuSolver, RigidMotionGivesZeroForce) {
+  CpuSolver solver(mfem::test::beamMesh(), freeSettings());
+  const Mat3 R = rotation({1.0, -2.0, 0.5}, M_PI / 2);
+  std::vector<Vec3> x(solver.pointData().size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = R * solver.pointData().restPosition[i] + Vec3(3, -1, 2);
+  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
+  // Force scale: E * V_i / h ~ 1e5 * 1e-3 / 0.25 = 0.4 N; round-off in R^T R - I is ~1e-15.
+  constexpr double kForce = 1e-9;
+  for (const Vec3& f : solver.internalForces()) EXPECT_LT(glm::length(f), kForce);
+  constexpr double kEnergy = 1e-18;  // quadratic in a ~1e-15 strain
+  EXPECT_LT(solver.elasticEnergy(), kEnergy);
+}
+
+TEST(CpuSolver, InternalForcesSumToZeroWithZeroTorque) {
+  Settings s = freeSettings();
+  s.material.kv = 5e4;  // include the volume term: its cofactor form must also be torque-free
+  CpuSolver solver(mfem::test::beamMesh(), s);
+  const auto x = deformed(solver.pointData(), 0.03, 1);
+  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
+  Vec3 sum(0.0), torque(0.0);
+  double scale = 0.0;
+  const auto f = solver.internalForces();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    sum += f[i];
+    torque += glm::cross(x[i], f[i]);
+    scale += glm::length(f[i]);
+  }
+  ASSERT_GT(scale, 1.0);  // the deformation must actually load the beam
+  constexpr double kCancellation = 1e-12;  // relative to sum |f_i|: round-off of the pair cancellation
+  EXPECT_LT(glm::length(sum), kCancellation * scale);
+  EXPECT_LT(glm::length(torque), kCancellation * scale);
+}
+
+TEST(CpuSolver, MomentumConservedOverTenThousandSteps) {
+  CpuSolver solver(mfem::test::latticeMesh({3, 3, 3}, {0.2, 0.2, 0.2}), freeSettings(2e4, 0.3));
+  const auto& d = solver.pointData();
+  std::vector<Vec3> v(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) v[i] = Vec3(0.1, -0.2, 0.05) + glm::cross(Vec3(0.5, 1.0, -0.3), d.restPosition[i]);
+  solver.setState(deformed(d, 0.01, 2), v);
+  Vec3 P0, L0, P, L;
+  momenta(solver, P0, L0);
+  const double dt = solver.stableDt();
+  for (int k = 0; k < 10000; ++k) solver.substep(dt);
+  momenta(solver, P, L);
+  // Kick-drift conserves both exactly when the forces sum to zero with zero torque; what is left is
+  // 10^4 steps of round-off on momenta of order 1 kg m/s.
+  constexpr double kDrift = 1e-9;
+  EXPECT_LT(glm::length(P - P0), kDrift);
+  EXPECT_LT(glm::length(L - L0), kDrift);
+  for (const Vec3& x : solver.position()) ASSERT_TRUE(std::isfinite(x.x + x.y + x.z));
+}
+
+TEST(CpuSolver, ResultsIdenticalForAnyThreadCount) {
+  Settings s = freeSettings();
+  s.gravity = Vec3(0, -9.81, 0);
+  s.fixed = {{Vec3(-1), Vec3(1, 1, 1e-6)}};
+  CpuSolver one(mfem::test::beamMesh(), s, 1), many(mfem::test::beamMesh(), s, 3);
+  for (int k = 0; k < 3; ++k) {
+    one.step();
+    many.step();
+  }
+  EXPECT_EQ(one.position(), many.position());  // bitwise: each point writes only its own outputs
+  EXPECT_EQ(one.velocity(), many.velocity());
+}
+
+TEST(CpuSolver, IsotropicUnderRotatedStretch) {
+  CpuSolver solver(mfem::test::latticeMesh({4, 4, 4}, {0.3, 0.3, 0.3}), freeSettings(1e5, 0.3));
+  const auto& d = solver.pointData();
+  auto energyFor = [&](const Mat3& B) {
+    std::vector<Vec3> x(d.size());
+    for (std::size_t i = 0; i < d.size(); ++i) x[i] = B * d.restPosition[i];
+    solver.setState(x, std::vector<Vec3>(d.size(), Vec3(0.0)));
+    return solver.elasticEnergy();
+  };
+  const Mat3 Dx(Vec3(1.02, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1));
+  const Mat3 R = rotation({0.4, 1.0, -0.6}, 0.9);
+  const double ex = energyFor(Dx), er = energyFor(R * Dx * glm::transpose(R));
+  // Closed form: psi = (mu + lambda/2) Exx^2 over the total volume 0.027 m^3.
+  const double Exx = 0.5 * (1.02 * 1.02 - 1), mu = 1e5 / 2.6, lambda = 1e5 * 0.3 / (1.3 * 0.4);
+  constexpr double kRelative = 1e-10;  // MLS is exact for affine fields; round-off only
+  EXPECT_NEAR(ex, (mu + 0.5 * lambda) * Exx * Exx * 0.027, kRelative * ex);
+  EXPECT_NEAR(er, ex, kRelative * ex);
+}
+
+TEST(CpuSolver, UndampedBeamEnergyDriftBelowOnePercent) {
+  Settings s = freeSettings(1e5, 0.3);
+  s.fixed = {{Vec3(-1), Vec3(1, 1, 1e-6)}};
+  CpuSolver solver(mfem::test::beamMesh(), s, 0);
+  std::vector<Vec3> x = solver.pointData().restPosition;
+  for (Vec3& p : x) p.y += 0.01 * p.z * p.z;  // small bend of the free end, 1 cm at the tip
+  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
+  const double e0 = solver.elasticEnergy(), dt = solver.stableDt();
+  ASSERT_GT(e0, 0.0);
+  // Leap-frog's velocities live at half steps; the energy it conserves (exactly, for a linear
+  // system) is 1/2 sum m v_{n-1/2} . v_{n+1/2} + U(x_n). With v_{n+1/2}^2 instead the bookkeeping
+  // alone swings by O(omega dt) in the stiff modes (measured +-5% here), which is not drift.
+  double worst = 0.0;
+  for (int k = 0; k < 10000; ++k) {
+    const double U = solver.elasticEnergy();
+    const std::vector<Vec3> before = solver.velocity();
+    solver.substep(dt);
+    double K = 0.0;
+    for (std::size_t i = 0; i < before.size(); ++i)
+      K += 0.5 * solver.pointData().mass[i] * glm::dot(before[i], solver.velocity()[i]);
+    if (k > 0) worst = std::max(worst, std::abs(K + U - e0) / e0);
+  }
+  constexpr double kDrift = 0.01;  // the brief's bound; measured 0.22% at C = 0.3
+  EXPECT_LT(worst, kDrift);
+  RecordProperty("worstRelativeEnergyError", std::to_string(worst));
+}
+
+TEST(CpuSolver, FixedPointsStayAtRest) {
+  Settings s = freeSettings();
+  s.gravity = Vec3(0, -9.81, 0);
+  s.fixedIndices = {0, 5};
+  CpuSolver solver(mfem::test::latticeMesh({3, 3, 3}, {0.2, 0.2, 0.2}), s);
+  for (int k = 0; k < 5; ++k) solver.step();
+  EXPECT_EQ(solver.position()[0], solver.pointData().restPosition[0]);
+  EXPECT_EQ(solver.position()[5], solver.pointData().restPosition[5]);
+  EXPECT_LT(solver.position()[26].y, solver.pointData().restPosition[26].y);  // the rest falls
+  s.fixedIndices = {27};
+  EXPECT_THROW(solver.setSettings(s), std::invalid_argument);
+}
+
+TEST(CpuSolver, InvalidSettingsThrow) {
+  const auto mesh = mfem::test::latticeMesh({2, 2, 2}, {1, 1, 1});
+  Settings s = freeSettings();
+  s.material.nu = 0.5;
+  EXPECT_THROW(CpuSolver(mesh, s), std::invalid_argument);
+  s = freeSettings();
+  s.dt = 0.0;
+  EXPECT_THROW(CpuSolver(mesh, s), std::invalid_argument);
+  s = freeSettings();
+  s.material.E = -1.0;
+  EXPECT_THROW(CpuSolver(mesh, s), std::invalid_argument);
+}

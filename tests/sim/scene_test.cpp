@@ -1,0 +1,134 @@
+#include "sim/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace mfem::sim;
+
+namespace {
+
+std::string errorOf(const std::string& json) {
+  try {
+    parseScene(json, "beam.json");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(Scene, MissingKeysTakeDefaults) {
+  const Scene s = parseScene(R"({"mesh": "../beam.tet"})", "beam.json", "/data/scenes");
+  const Settings d;
+  EXPECT_EQ(s.mesh, std::filesystem::path("/data/scenes/../beam.tet"));
+  EXPECT_EQ(s.settings.material.E, d.material.E);
+  EXPECT_EQ(s.settings.material.nu, 0.45);
+  EXPECT_EQ(s.settings.kernel, Kernel::Normal);
+  EXPECT_EQ(s.settings.substeps, 0);
+  EXPECT_EQ(s.settings.gravity, glm::dvec3(0, -9.81, 0));
+  EXPECT_FALSE(s.settings.floor.has_value());
+  EXPECT_FALSE(s.settings.sphere.has_value());
+  EXPECT_FALSE(s.settings.drag);
+}
+
+TEST(Scene, ParsesEveryKey) {
+  const Scene s = parseScene(R"({"mesh": "m.tet", "material": {"E": 2e6, "nu": 0.3, "density": 900,
+    "damping": 0.5, "kv": 100}, "kernel": "blobby", "support": 1.5, "dt": 0.01, "substeps": 12,
+    "gravity": [0, 0, -1], "fixed": [{"min": [0, 0, 0], "max": [1, 1, 1]}], "fixedIndices": [3, 4],
+    "floor": {"y": -0.5, "friction": 0.2}, "sphere": {"center": [1, 2, 3], "radius": 0.4},
+    "drag": true, "dragStiffness": 100, "cfl": 0.25})", "x.json");
+  const Settings& t = s.settings;
+  EXPECT_EQ(t.material.E, 2e6);
+  EXPECT_EQ(t.material.kv, 100);
+  EXPECT_EQ(t.kernel, Kernel::Blobby);
+  EXPECT_EQ(t.substeps, 12);
+  ASSERT_EQ(t.fixed.size(), 1u);
+  EXPECT_EQ(t.fixed[0].max, glm::dvec3(1));
+  EXPECT_EQ(t.fixedIndices, (std::vector<std::uint32_t>{3, 4}));
+  ASSERT_TRUE(t.floor && t.sphere);
+  EXPECT_EQ(t.floor->friction, 0.2);
+  EXPECT_EQ(t.sphere->center, glm::dvec3(1, 2, 3));
+  EXPECT_TRUE(t.drag);
+  EXPECT_EQ(t.cflSafety, 0.25);
+}
+
+TEST(Scene, ErrorsNameFileAndKeyPath) {
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "material": {"nu": 0.7}})"),
+            "beam.json: material.nu: must be in [0, 0.5), got 0.7");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "materal": {}})"), "beam.json: materal: unknown key");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "material": {"Young": 1}})"), "beam.json: material.Young: unknown key");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "material": {"E": 0}})"), "beam.json: material.E: must be > 0, got 0");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "dt": -1})"), "beam.json: dt: must be > 0, got -1");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "dt": "fast"})"), "beam.json: dt: expected a number, got \"fast\"");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "gravity": [0, 1]})"), "beam.json: gravity: expected [x, y, z], got [0,1]");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "fixed": [{"min": [0,0,0], "max": [1,"a",1]}]})"),
+            "beam.json: fixed[0].max[1]: expected a number, got \"a\"");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "substeps": 0})"),
+            "beam.json: substeps: expected \"auto\" or an integer in [1, 1e6], got 0");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "kernel": "gauss"})"),
+            "beam.json: kernel: expected \"normal\", \"spiky\" or \"blobby\", got \"gauss\"");
+  EXPECT_EQ(errorOf(R"({"material": {}})"), "beam.json: mesh: required: the mesh file, relative to the scene file");
+  EXPECT_NE(errorOf(R"({"mesh": )").find("beam.json: invalid JSON"), std::string::npos);
+}
+
+TEST(Scene, OverridesUseSamePathsAndValidation) {
+  Settings s;
+  applyOverride(s, "material.E=2e6");
+  applyOverride(s, "kernel=spiky");
+  applyOverride(s, "substeps=auto");
+  applyOverride(s, "gravity=[0,0,0]");
+  applyOverride(s, "floor.y=-0.2");
+  EXPECT_EQ(s.material.E, 2e6);
+  EXPECT_EQ(s.kernel, Kernel::Spiky);
+  EXPECT_EQ(s.gravity, glm::dvec3(0));
+  ASSERT_TRUE(s.floor);
+  EXPECT_EQ(s.floor->y, -0.2);
+  EXPECT_EQ(s.floor->friction, Floor{}.friction);
+  try {
+    applyOverride(s, "material.nu=0.7");
+    FAIL() << "nu = 0.7 accepted";
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "--set: material.nu: must be in [0, 0.5), got 0.7");
+  }
+  EXPECT_EQ(s.material.nu, Material{}.nu);  // a rejected override changes nothing
+  EXPECT_THROW(applyOverride(s, "mesh=x.tet"), SceneError);
+  EXPECT_THROW(applyOverride(s, "noequals"), SceneError);
+  applyOverride(s, "floor=null");
+  EXPECT_FALSE(s.floor);
+}
+
+TEST(Scene, SaveRoundTripsAndRefusesOverwrite) {
+  const auto dir = std::filesystem::temp_directory_path() / "mfem_scene_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "saved.json";
+  std::filesystem::remove(file);
+  Scene scene = parseScene(R"({"mesh": "m.tet", "kernel": "spiky", "substeps": 7,
+    "sphere": {"center": [1, 2, 3], "radius": 0.4}, "fixedIndices": [1]})", "in.json", dir);
+  saveScene(file, scene);
+  EXPECT_THROW(saveScene(file, scene), SceneError);
+  EXPECT_NO_THROW(saveScene(file, scene, true));
+  const Scene back = loadScene(file);
+  EXPECT_EQ(std::filesystem::weakly_canonical(back.mesh), std::filesystem::weakly_canonical(dir / "m.tet"));
+  EXPECT_EQ(back.settings.kernel, Kernel::Spiky);
+  EXPECT_EQ(back.settings.substeps, 7);
+  ASSERT_TRUE(back.settings.sphere);
+  EXPECT_EQ(back.settings.sphere->radius, 0.4);
+  EXPECT_EQ(back.settings.fixedIndices, std::vector<std::uint32_t>{1});
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Scene, ShippedScenesParse) {
+  const auto dir = std::filesystem::path(MFEM_DATA_DIR) / "scenes";
+  for (const char* name : {"beam.json", "liver.json", "spx-drop.json"}) {
+    SCOPED_TRACE(name);
+    const Scene s = loadScene(dir / name);
+    EXPECT_GT(s.settings.material.E, 0.0);
+  }
+  EXPECT_TRUE(loadScene(dir / "liver.json").settings.drag);
+  EXPECT_TRUE(loadScene(dir / "spx-drop.json").settings.floor.has_value());
+  EXPECT_EQ(std::filesystem::weakly_canonical(loadScene(dir / "spx-drop.json").mesh),
+            std::filesystem::weakly_canonical(std::filesystem::path(MFEM_DATA_DIR) / "../../shared/data/spx/spx.vtk"));
+}
