@@ -1,0 +1,33 @@
+# mfem::app: everything of the program `meshless-fem` but main(): command line, scene opening,
+# backend adapters, headless runner, export, GLFW window, camera, input, ImGui panels.
+add_library(mfem_app
+  options.cpp
+  paths.cpp
+  open_input.cpp
+  cpu_simulation.cpp
+  make_simulation.cpp
+  point_fields.cpp
+  vtu_writer.cpp
+  export_state.cpp
+  summary.cpp
+  input.cpp
+  headless.cpp)
+add_library(mfem::app ALIAS mfem_app)
+target_include_directories(mfem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(mfem_app PRIVATE MFEM_DATA_DIR="${MFEM_DATA_DIR}")
+target_link_libraries(mfem_app PUBLIC mfem::sim mfem::mesh mfem::gl glm::glm)
+if(TARGET mfem_sim_gpu)
+  target_sources(mfem_app PRIVATE gpu_simulation.cpp)
+  target_link_libraries(mfem_app PUBLIC mfem_sim_gpu)
+  target_compile_definitions(mfem_app PUBLIC MFEM_APP_GPU=1)
+endif()
+if(TARGET mfem_render)
+  target_sources(mfem_app PRIVATE orbit_camera.cpp)
+  target_link_libraries(mfem_app PUBLIC mfem_render)
+  target_compile_definitions(mfem_app PUBLIC MFEM_APP_RENDER=1)
+endif()
+mfem_target_warnings(mfem_app)
+
+add_executable(meshless-fem main.cpp)
+target_link_libraries(meshless-fem PRIVATE mfem::app)
+mfem_target_warnings(meshless-fem)

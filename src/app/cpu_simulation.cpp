@@ -1,0 +1,84 @@
+#include "app/cpu_simulation.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace mfem::app {
+
+CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings)
+    : solver_(mesh, settings, 0) {}
+
+void CpuSimulation::step(const sim::Settings& settings) {
+  solver_.step(settings);
+  uploaded_ = false;
+}
+
+void CpuSimulation::reset() {
+  solver_.reset();
+  grabbed_.reset();
+  uploaded_ = false;
+}
+
+void CpuSimulation::setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) {
+  const glm::dvec3 o(origin), d = glm::normalize(glm::dvec3(dir));
+  const auto& x = solver_.position();
+  if (!down || !solver_.settings().drag) {
+    if (grabbed_) solver_.setDrag(*grabbed_, x[*grabbed_], false);
+    grabbed_.reset();
+    return;
+  }
+  if (!grabbed_) {
+    const double radius = kPickRadius * solver_.pointData().meanEdge;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t i = 0; i < x.size(); ++i) {
+      const double t = glm::dot(x[i] - o, d);
+      const double off = glm::length(x[i] - (o + t * d));
+      if (t > 0.0 && off < radius && t < best) {  // the nearest point to the eye within the radius
+        best = t;
+        grabbed_ = i;
+      }
+    }
+    if (!grabbed_) return;
+    grabDepth_ = best;
+  }
+  solver_.setDrag(*grabbed_, o + grabDepth_ * d, true);
+}
+
+void CpuSimulation::upload() {
+  const auto& x = solver_.position();
+  const auto& e = solver_.strainEnergyDensity();
+  std::vector<glm::vec4> p(x.size());
+  std::transform(x.begin(), x.end(), p.begin(), [](const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 1.0f); });
+  std::vector<float> s(e.begin(), e.end());
+  if (!positions_) {
+    positions_ = gl::Buffer(GLsizeiptr(p.size() * sizeof(glm::vec4)), p.data());
+    scalars_ = gl::Buffer(GLsizeiptr(s.size() * sizeof(float)), s.data());
+    positions_.label("cpu.position");
+    scalars_.label("cpu.strainEnergy");
+  } else {
+    glNamedBufferSubData(positions_.id(), 0, positions_.size(), p.data());
+    glNamedBufferSubData(scalars_.id(), 0, scalars_.size(), s.data());
+  }
+  uploaded_ = true;
+}
+
+const gl::Buffer& CpuSimulation::positionBuffer() {
+  if (!uploaded_) upload();
+  return positions_;
+}
+
+const gl::Buffer* CpuSimulation::scalarBuffer() {
+  if (!uploaded_) upload();
+  return &scalars_;
+}
+
+Summary CpuSimulation::summary() {
+  Summary s;
+  s.kineticEnergy = solver_.kineticEnergy();
+  const auto& x = solver_.position();
+  const auto& X = solver_.pointData().restPosition;
+  for (std::size_t i = 0; i < x.size(); ++i) s.maxDisplacement = std::max(s.maxDisplacement, glm::length(x[i] - X[i]));
+  return s;
+}
+
+}  // namespace mfem::app

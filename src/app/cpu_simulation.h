@@ -1,0 +1,41 @@
+#pragma once
+// CpuSimulation: Simulation over the double-precision CpuSolver. Picking is done on the CPU state
+// (it is in host memory already): the point nearest the ray within kPickRadius mean edges.
+#include "app/simulation.h"
+#include "gl/handles.h"
+#include "sim/cpu/cpu_solver.h"
+
+#include <optional>
+
+namespace mfem::app {
+
+class CpuSimulation final : public Simulation {
+ public:
+  CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings);
+  const char* backendName() const override { return "cpu"; }
+  std::size_t pointCount() const override { return solver_.position().size(); }
+  void step(const sim::Settings& settings) override;
+  void reset() override;
+  int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
+  void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override;
+  const gl::Buffer& positionBuffer() override;
+  const gl::Buffer* scalarBuffer() override;
+  Summary summary() override;
+  std::vector<glm::dvec3> readPositions() override { return solver_.position(); }
+  const sim::cpu::CpuSolver& solver() const { return solver_; }
+  std::optional<std::uint32_t> grabbed() const { return grabbed_; }
+
+ private:
+  void upload();
+
+  sim::cpu::CpuSolver solver_;
+  std::optional<std::uint32_t> grabbed_;
+  double grabDepth_ = 0.0;  // distance along the ray at the grab, m
+  gl::Buffer positions_, scalars_;
+  bool uploaded_ = false;   // GL buffers hold the current state
+};
+
+// Grab radius around the ray in mean tet edges: generous, so a click on the body's silhouette grabs.
+inline constexpr double kPickRadius = 2.0;
+
+}  // namespace mfem::app

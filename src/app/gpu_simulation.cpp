@@ -1,0 +1,19 @@
+#include "app/gpu_simulation.h"
+
+#include <algorithm>
+
+namespace mfem::app {
+
+Summary GpuSimulation::summary() {
+  // Explicit readback (two buffers), once per simulated second of a headless run.
+  const std::vector<glm::dvec3> x = solver_.readPositions(), v = solver_.readVelocities();
+  const sim::cpu::PointData& d = solver_.pointData();
+  Summary s;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    s.kineticEnergy += 0.5 * d.mass[i] * glm::dot(v[i], v[i]);
+    s.maxDisplacement = std::max(s.maxDisplacement, glm::length(x[i] - d.restPosition[i]));
+  }
+  return s;
+}
+
+}  // namespace mfem::app

@@ -1,0 +1,33 @@
+#pragma once
+// GpuSimulation: Simulation over sim::gpu::GpuSolver (needs a current GL 4.5 context for its
+// whole life). step() and setPickRay() only issue GL commands; summary() and readPositions() are
+// the solver's explicit readbacks (summary marks and export only).
+#include "app/simulation.h"
+#include "sim/gpu/gpu_solver.h"
+
+namespace mfem::app {
+
+class GpuSimulation final : public Simulation {
+ public:
+  GpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings) : solver_(mesh, settings) {}
+  const char* backendName() const override { return "gpu"; }
+  std::size_t pointCount() const override { return solver_.size(); }
+  void step(const sim::Settings& settings) override { solver_.step(settings); }
+  void reset() override { solver_.reset(); }
+  int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
+  void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override {
+    solver_.setPickRay(glm::dvec3(origin), glm::dvec3(dir), down);
+  }
+  const gl::Buffer& positionBuffer() override { return solver_.positionBuffer(); }
+  const gl::Buffer* scalarBuffer() override { return nullptr; }
+  std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
+  std::string watchdogCause() const override { return solver_.watchdogCause(); }
+  Summary summary() override;
+  std::vector<glm::dvec3> readPositions() override { return solver_.readPositions(); }
+  const sim::gpu::GpuSolver& solver() const { return solver_; }
+
+ private:
+  sim::gpu::GpuSolver solver_;
+};
+
+}  // namespace mfem::app

@@ -1,0 +1,60 @@
+#pragma once
+// Simulation: the app's one handle on a solver, so the frame loop is the same for both backends.
+// The solvers do the physics (sim::cpu::CpuSolver, sim::gpu::GpuSolver); this layer only adapts
+// them to what the loop needs: a frame step, reset, the mouse ray, and GL buffers to draw from.
+//
+// Readback rule: positionBuffer()/scalarBuffer()/step()/setPickRay() never read GPU memory back.
+// Only summary() (called at the 1-s marks of a headless run) and readPositions() (export, once at
+// exit) read back, and they say so.
+#include "app/options.h"
+#include "gl/handles.h"
+#include "mesh/tet_mesh.h"
+#include "sim/settings.h"
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mfem::app {
+
+struct Summary {
+  double kineticEnergy = 0.0;    // J, sum 1/2 m_i |v_i|^2
+  double maxDisplacement = 0.0;  // m, max_i |x_i - X_i|
+};
+
+class Simulation {
+ public:
+  virtual ~Simulation() = default;
+  virtual const char* backendName() const = 0;
+  virtual std::size_t pointCount() const = 0;
+  // One frame of settings.dt; settings that need a new precompute (kernel, support) redo it.
+  virtual void step(const sim::Settings& settings) = 0;
+  virtual void reset() = 0;  // rest positions, zero velocity, drag released
+  virtual int substepsPerFrame() const = 0;
+  // World-space mouse ray (dir normalised) and left-button state, every frame. Pressing grabs the
+  // point nearest the ray (the GPU solver finds it on the GPU), holding pulls it toward the ray at
+  // the grab depth, releasing lets go. Needs settings.drag.
+  virtual void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) = 0;
+  // GL buffers of the current state: vec4 (x, y, z, 1) and one float (strain energy density,
+  // J/m^3) per point. The CPU backend uploads its state here (needs a current GL context).
+  virtual const gl::Buffer& positionBuffer() = 0;
+  // nullptr when the backend has no #N float buffer of it (the GPU solver keeps its scalars
+  // interleaved in the force-matrix buffer, which the renderer cannot read; see the report).
+  virtual const gl::Buffer* scalarBuffer() = 0;
+  // GPU watchdog: how many times a non-finite or runaway state was restored, and why (last).
+  virtual std::size_t watchdogEvents() const { return 0; }
+  virtual std::string watchdogCause() const { return {}; }
+  // Explicit readback on the GPU backend: call only at summary marks.
+  virtual Summary summary() = 0;
+  // Current positions, world m, #N. Explicit readback on the GPU backend: export only.
+  virtual std::vector<glm::dvec3> readPositions() = 0;
+};
+
+// Throws std::runtime_error (e.g. no GL 4.5 for the GPU backend, shader error with file:line) or
+// std::invalid_argument for invalid settings.
+std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh& mesh,
+                                           const sim::Settings& settings);
+
+}  // namespace mfem::app
