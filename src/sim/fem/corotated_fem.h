@@ -48,6 +48,12 @@ struct SolverOptions {
   // 1e-16 |K'| |x| / |f_ext| under the residual (~3e-8 for the bar with E = 1e10), so not much lower.
   double staticTolerance = 1e-6;
   int staticMaxIterations = 50;       // static: most fixed-point (re-rotation) iterations
+  // Linear solves per time step. 1 (default) = one Newton step about the start-of-step rotations, the
+  // classic stiffness-warping scheme. More re-assemble at the end-of-step iterate (re-rotating) and
+  // solve for a correction until |correction| <= stepTolerance |unknown|; this makes Newmark solve its
+  // nonlinear step, which the lagged rotations of a single solve do not (see README: spinning bodies).
+  int stepIterations = 1;
+  double stepTolerance = 1e-6;
 };
 
 struct StaticResult {
@@ -62,6 +68,7 @@ struct Counters {
   long steps = 0;
   long cgIterations = 0;      // all linear solves, static included
   int lastCgIterations = 0;   // the latest linear solve
+  int lastStepIterations = 0;  // linear solves in the latest step()
   double lastCgError = 0.0;   // its relative residual as Eigen reports it
   double assemblyMs = 0.0;    // rotations, forces, warped stiffness
   double solveMs = 0.0;       // preconditioner setup + CG
@@ -91,8 +98,8 @@ class CorotatedFem {
   glm::dvec3 position(std::size_t vertex) const;
   glm::dvec3 displacement(std::size_t vertex) const;  // x - X, m
 
-  // Replace the state (length 3 #V, else std::invalid_argument). Fixed vertices are not forced back;
-  // the next step keeps whatever they hold, with zero velocity change.
+  // Replace the state (length 3 #V, else std::invalid_argument). Fixed vertices are not forced back to
+  // rest; every step() zeroes their velocity and keeps their position.
   void setPositions(const Eigen::VectorXd& x);
   void setVelocities(const Eigen::VectorXd& v);
 
@@ -113,6 +120,8 @@ class CorotatedFem {
   void addFreePart(const Eigen::VectorXd& freeValues, double scale, Eigen::VectorXd& full) const;
   // Solves (massScale M + stiffnessScale K') y = rhs on the free DOFs, warm-started at 0.
   Eigen::VectorXd solve(double massScale, double stiffnessScale, const Eigen::VectorXd& rhs, double tolerance);
+  // x_ = xStart + dx and v_ = v on the free DOFs (dx, v: free-DOF vectors); fixed vertices keep x, get v = 0.
+  void setFreeState(const Eigen::VectorXd& xStart, const Eigen::VectorXd& dx, const Eigen::VectorXd& v);
   void stepBackwardEuler(double dt);
   void stepNewmark(double dt);
 
