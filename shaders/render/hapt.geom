@@ -1,0 +1,123 @@
+// HAPT geometry stage (Shirley-Tuchman classification). Class 1: one projected vertex inside the
+// triangle of the other three -> 3 triangles around it. Class 2: two projected edges cross ->
+// 4 triangles around the crossing. Degenerate projections (a vertex on an edge, two vertices
+// coinciding, a face edge-on) are class 1 with a zero barycentric; zero-area triangles rasterise
+// nothing. The thick vertex carries the front and back points of the ray through it, found with
+// perspective-correct parameters; every vertex passes (eye xyz, scalar) / w and 1 / w of both
+// points, so the fragment stage recovers exact eye-space points of the front and back faces.
+layout(points) in;
+layout(triangle_strip, max_vertices = 8) out;
+in Tet {
+  vec3 eye[4];
+  float s[4];
+} tet[];
+uniform mat4 projection;
+noperspective out vec4 frontH;  // (eye xyz, scalar) / w of the front point
+noperspective out float frontInvW;
+noperspective out vec4 backH;
+noperspective out float backInvW;
+
+const float kInsideTolerance = 1e-6;  // barycentric slack so on-edge vertices count as class 1
+
+vec4 clip[4];
+vec2 ndc[4];
+
+float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
+
+void emitPoints(vec3 eyeA, float sA, vec3 eyeB, float sB) {
+  if (eyeB.z > eyeA.z) {  // A is the front (nearer the eye, larger z)
+    vec3 e = eyeA; eyeA = eyeB; eyeB = e;
+    float s = sA; sA = sB; sB = s;
+  }
+  const vec4 clipA = projection * vec4(eyeA, 1.0), clipB = projection * vec4(eyeB, 1.0);
+  frontInvW = 1.0 / clipA.w;
+  frontH = vec4(eyeA, sA) * frontInvW;
+  backInvW = 1.0 / clipB.w;
+  backH = vec4(eyeB, sB) * backInvW;
+  gl_Position = clipA;
+  EmitVertex();
+}
+
+void emitVertex(int i) { emitPoints(tet[0].eye[i], tet[0].s[i], tet[0].eye[i], tet[0].s[i]); }
+
+// Barycentrics of ndc[i] in the triangle (j, k, l); min component = how far inside.
+vec3 barycentric(int i, int j, int k, int l) {
+  const float area = cross2(ndc[k] - ndc[j], ndc[l] - ndc[j]);
+  if (abs(area) < 1e-12) return vec3(-1.0);
+  const float u = cross2(ndc[i] - ndc[j], ndc[l] - ndc[j]) / area;
+  const float v = cross2(ndc[k] - ndc[j], ndc[i] - ndc[j]) / area;
+  return vec3(1.0 - u - v, u, v);
+}
+
+void classOne(int i, int j, int k, int l, vec3 b) {
+  const vec3 persp = b / vec3(clip[j].w, clip[k].w, clip[l].w);  // screen -> 3D barycentrics
+  const vec3 lambda = persp / (persp.x + persp.y + persp.z);
+  const vec3 faceEye = lambda.x * tet[0].eye[j] + lambda.y * tet[0].eye[k] + lambda.z * tet[0].eye[l];
+  const float faceS = dot(lambda, vec3(tet[0].s[j], tet[0].s[k], tet[0].s[l]));
+  emitVertex(l);
+  emitVertex(j);
+  emitPoints(tet[0].eye[i], tet[0].s[i], faceEye, faceS);
+  emitVertex(k);
+  emitVertex(l);
+  EndPrimitive();
+}
+
+// Point on edge (a, b) at screen parameter s, perspective-correct.
+void onEdge(int a, int b, float s, out vec3 eye, out float value) {
+  const float u = s * clip[a].w / ((1.0 - s) * clip[b].w + s * clip[a].w);
+  eye = mix(tet[0].eye[a], tet[0].eye[b], u);
+  value = mix(tet[0].s[a], tet[0].s[b], u);
+}
+
+void classTwo() {
+  const ivec4 pairs[3] = ivec4[3](ivec4(0, 1, 2, 3), ivec4(0, 2, 1, 3), ivec4(0, 3, 1, 2));
+  float bestMargin = -1e30;
+  ivec4 e = pairs[0];
+  vec2 st = vec2(0.5);
+  for (int p = 0; p < 3; ++p) {
+    const ivec4 q = pairs[p];
+    const vec2 ab = ndc[q.y] - ndc[q.x], cd = ndc[q.w] - ndc[q.z], ac = ndc[q.z] - ndc[q.x];
+    const float denom = cross2(ab, cd);
+    if (abs(denom) < 1e-12) continue;
+    const vec2 candidate = vec2(cross2(ac, cd), cross2(ac, ab)) / denom;
+    const float margin = min(min(candidate.x, 1.0 - candidate.x), min(candidate.y, 1.0 - candidate.y));
+    if (margin > bestMargin) bestMargin = margin, e = q, st = candidate;
+  }
+  st = clamp(st, 0.0, 1.0);
+  vec3 eyeAB, eyeCD;
+  float sAB, sCD;
+  onEdge(e.x, e.y, st.x, eyeAB, sAB);
+  onEdge(e.z, e.w, st.y, eyeCD, sCD);
+  emitVertex(e.x);
+  emitPoints(eyeAB, sAB, eyeCD, sCD);
+  emitVertex(e.z);
+  emitVertex(e.y);
+  EndPrimitive();
+  emitVertex(e.y);
+  emitPoints(eyeAB, sAB, eyeCD, sCD);
+  emitVertex(e.w);
+  emitVertex(e.x);
+  EndPrimitive();
+}
+
+void main() {
+  for (int i = 0; i < 4; ++i) {
+    clip[i] = projection * vec4(tet[0].eye[i], 1.0);
+    if (clip[i].w <= 0.0) return;  // behind the eye: not drawn (documented in renderer.h)
+    ndc[i] = clip[i].xy / clip[i].w;
+  }
+  const ivec4 others[4] = ivec4[4](ivec4(0, 1, 2, 3), ivec4(1, 0, 2, 3), ivec4(2, 0, 1, 3), ivec4(3, 0, 1, 2));
+  int best = -1;
+  vec3 bestB = vec3(-1.0);
+  for (int c = 0; c < 4; ++c) {
+    const ivec4 o = others[c];
+    const vec3 b = barycentric(o.x, o.y, o.z, o.w);
+    if (min(b.x, min(b.y, b.z)) > min(bestB.x, min(bestB.y, bestB.z))) best = c, bestB = b;
+  }
+  if (best >= 0 && min(bestB.x, min(bestB.y, bestB.z)) >= -kInsideTolerance) {
+    const ivec4 o = others[best];
+    classOne(o.x, o.y, o.z, o.w, bestB);
+  } else {
+    classTwo();
+  }
+}

@@ -1,0 +1,146 @@
+#include "render/renderer.h"
+
+#include "gl/shader.h"
+#include "render/mesh_features.h"
+#include "render/preintegration.h"
+#include "render/renderer_gpu.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mfem::render {
+
+namespace {
+
+std::uint32_t checkedTetCount(const mesh::TetMesh& mesh) {
+  if (mesh.tets.empty()) throw std::invalid_argument("Renderer: mesh has no tets");
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int c = 0; c < 4; ++c)
+      if (mesh.tets[t][c] >= mesh.position.size())
+        throw std::invalid_argument("Renderer: tet " + std::to_string(t) + " has vertex index " +
+                                    std::to_string(mesh.tets[t][c]) + " out of range");
+  return std::uint32_t(mesh.tets.size());
+}
+
+template <class T>
+gl::Buffer upload(const std::vector<T>& data, const char* label) {
+  gl::Buffer b(GLsizeiptr(data.size() * sizeof(T)), data.data(), 0);
+  b.label(label);
+  return b;
+}
+
+const std::vector<float>& psiTableOnce() {  // ~0.3 s of doubles; the same for every renderer
+  static const std::vector<float> table = psiGammaTable(kPsiTableSize);
+  return table;
+}
+
+ProgramWithCamera build(const std::vector<gl::ShaderStage>& stages, const std::vector<gl::Define>& defines = {}) {
+  ProgramWithCamera p{gl::buildProgram(stages, defines)};
+  p.locate();
+  return p;
+}
+
+void buildPrograms(Renderer::Gpu& gpu);
+
+}  // namespace
+
+void ProgramWithCamera::locate() {
+  view = program.uniform("view");
+  projection = program.uniform("projection");
+  scalarRange = program.uniform("scalarRange");
+  opacityScale = program.uniform("opacityScale");
+  colour = program.uniform("colour");
+  pointSize = program.uniform("pointSize");
+  tetCount = program.uniform("tetCount");
+  perspective = program.uniform("perspective");
+}
+
+namespace {
+void buildPrograms(Renderer::Gpu& gpu) {
+  gpu.keys = build({{GL_COMPUTE_SHADER, "render/depth_keys.comp"}});
+  const std::vector<gl::ShaderStage> hapt = {{GL_VERTEX_SHADER, "render/hapt.vert"},
+                                             {GL_GEOMETRY_SHADER, "render/hapt.geom"},
+                                             {GL_FRAGMENT_SHADER, "render/hapt.frag"}};
+  gpu.volume = build(hapt);
+  gpu.fill = build(hapt, {{"MFEM_HAPT_FILL"}});
+  const gl::ShaderStage inspect{GL_VERTEX_SHADER, "render/inspect.vert"};
+  gpu.surface = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SHADE_SURFACE"}});
+  gpu.wireframe = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_FLAT_COLOUR"}});
+  gpu.points = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_POINT_SPRITES"}});
+}
+
+void setupTables(Renderer::Gpu& gpu) {
+  glTextureStorage1D(gpu.transfer.id(), 1, GL_RGBA32F, TransferFunction::kSize);
+  glTextureStorage2D(gpu.psi.id(), 1, GL_R32F, kPsiTableSize, kPsiTableSize);
+  glTextureSubImage2D(gpu.psi.id(), 0, 0, 0, kPsiTableSize, kPsiTableSize, GL_RED, GL_FLOAT,
+                      psiTableOnce().data());
+  for (const gl::Texture* t : {&gpu.transfer, &gpu.psi}) {
+    glTextureParameteri(t->id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t->id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(t->id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t->id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  gpu.transfer.label("render.transfer");
+  gpu.psi.label("render.psiGamma");
+}
+
+void setupGeometry(Renderer::Gpu& gpu, const mesh::TetMesh& mesh) {
+  const std::vector<glm::uvec3> faces = boundaryFaces(mesh);
+  const std::vector<glm::uvec2> edges = uniqueEdges(mesh);
+  gpu.faces = upload(faces, "render.boundaryFaces");
+  gpu.edges = upload(edges, "render.edges");
+  gpu.faceIndexCount = GLsizei(faces.size() * 3);
+  gpu.edgeIndexCount = GLsizei(edges.size() * 2);
+  gpu.facesVao = gl::VertexArray::create();
+  gpu.edgesVao = gl::VertexArray::create();
+  gpu.emptyVao = gl::VertexArray::create();
+  glVertexArrayElementBuffer(gpu.facesVao.id(), gpu.faces.id());
+  glVertexArrayElementBuffer(gpu.edgesVao.id(), gpu.edges.id());
+  gpu.distanceScalar = upload(distanceToSurface(mesh, faces), "render.distanceScalar");
+  gpu.distanceView = gl::Texture::bufferView(gpu.distanceScalar, GL_R32F);
+}
+
+}  // namespace
+
+Renderer::Renderer(const mesh::TetMesh& mesh)
+    : vertexCount_(mesh.position.size()),
+      tetCount_(checkedTetCount(mesh)),
+      hasDatasetScalar_(mesh.scalar.size() == mesh.position.size() && !mesh.scalar.empty()),
+      sorter_(std::uint32_t(tetCount_)),
+      gpu_(std::make_unique<Gpu>()) {
+  Gpu& gpu = *gpu_;
+  gpu.tets = upload(mesh.tets, "render.tets");
+  gpu.tetsView = gl::Texture::bufferView(gpu.tets, GL_RGBA32UI);
+  std::vector<float> dataset(hasDatasetScalar_ ? mesh.scalar.begin() : mesh.scalar.end(), mesh.scalar.end());
+  if (hasDatasetScalar_) {
+    const auto [lo, hi] = std::minmax_element(dataset.begin(), dataset.end());
+    datasetRange_ = {*lo, *hi};
+  } else {
+    dataset.assign(1, 0.0f);
+  }
+  gpu.datasetScalar = upload(dataset, "render.datasetScalar");
+  gpu.datasetView = gl::Texture::bufferView(gpu.datasetScalar, GL_R32F);
+  setupGeometry(gpu, mesh);
+  setupTables(gpu);
+  buildPrograms(gpu);
+  gpu.orderVao = gl::VertexArray::create();
+  glVertexArrayVertexBuffer(gpu.orderVao.id(), 0, sorter_.order().id(), 0, sizeof(GLuint));
+  glEnableVertexArrayAttrib(gpu.orderVao.id(), 0);
+  glVertexArrayAttribIFormat(gpu.orderVao.id(), 0, 1, GL_UNSIGNED_INT, 0);
+  glVertexArrayAttribBinding(gpu.orderVao.id(), 0, 0);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::draw(const Camera& camera, const gl::Buffer& positions, const RenderSettings& settings) {
+  drawFrame(camera, positions, nullptr, settings);
+}
+
+void Renderer::draw(const Camera& camera, const gl::Buffer& positions, const gl::Buffer& simulationScalars,
+                    const RenderSettings& settings) {
+  drawFrame(camera, positions, &simulationScalars, settings);
+}
+
+}  // namespace mfem::render

@@ -1,0 +1,100 @@
+#pragma once
+// Renderer: HAPT volume rendering (Maximo, Marroquim, Farias 2010, after Shirley-Tuchman 1990) of
+// a tet mesh whose current vertex positions live in a GPU buffer, plus inspection modes. Every
+// frame runs on the GPU with no readback (DESIGN.md section 4):
+//   keys   per tet, the eye-space z of its deformed centroid (compute, render/depth_keys.comp);
+//   sort   stable GPU radix sort of (key, tet id) -> draw order, farthest first (RadixSort);
+//   draw   one point per tet in that order; hapt.vert fetches the 4 vertices and scalars through
+//          texture buffers, hapt.geom classifies the projection (class 1 / class 2, degenerate
+//          cases fall into one of them) and emits the Shirley-Tuchman triangles with the thick
+//          vertex's front/back eye-space points, hapt.frag integrates emission-absorption with
+//          partial pre-integration (preintegration.h), blended premultiplied
+//          (GL_ONE, GL_ONE_MINUS_SRC_ALPHA), no culling, no depth test or writes.
+// Inputs:
+//   positions: a gl::Buffer of #V vec4 (xyz world position, w ignored), e.g. the solver's current
+//              set, or restPositions4(mesh) uploaded once for a static mesh;
+//   simulation scalars (optional): a gl::Buffer of #V float, normalised with the caller's range.
+// The target is whatever draw framebuffer is bound (it must be complete, with a depth attachment
+// for Mode::Surface). The view must be rigid (camera.h); every vertex must lie in front of the near
+// plane (tets with a vertex at clip w <= 0 are skipped, tets crossing the near plane are clipped).
+#include "gl/handles.h"
+#include "mesh/tet_mesh.h"
+#include "render/camera.h"
+#include "render/radix_sort.h"
+#include "render/transfer_function.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <memory>
+
+namespace mfem::render {
+
+enum class Mode { Volume, Surface, Wireframe, Points, FillOnly };  // FillOnly: HAPT geometry, constant colour (benchmark)
+enum class ScalarSource { Auto, Dataset, Simulation, Distance };
+// Auto: the dataset's scalar if the mesh has one, else the simulation buffer if one is passed,
+// else the normalised distance to the surface. An unavailable explicit choice falls back likewise.
+
+struct RenderSettings {
+  Mode mode = Mode::Volume;
+  TransferFunction transfer = preset(TransferPreset::Tissue);
+  float opacityScale = 1.0f;  // extinction per world unit of length at transfer alpha 1 (1/m)
+  glm::vec4 background{0, 0, 0, 0};  // premultiplied; the colour buffer is cleared to it
+  bool clear = true;                  // clear colour (and depth) before drawing
+  ScalarSource scalar = ScalarSource::Auto;
+  glm::vec2 simulationRange{0, 1};    // simulation scalar value mapped to 0 and 1 (clamped)
+  glm::vec4 lineColour{0.9f, 0.9f, 0.9f, 1.0f};  // wireframe / points
+  float pointSize = 3.0f;             // pixels
+};
+
+// GPU time of the last frame whose queries had completed (never waits for them), milliseconds.
+struct FrameTimings {
+  double keysMs = 0, sortMs = 0, drawMs = 0;
+  bool valid = false;  // false until a frame's results arrived
+  double totalMs() const { return keysMs + sortMs + drawMs; }
+};
+
+class Renderer {
+ public:
+  // Uploads topology, the dataset scalar (normalised by its min/max), the distance-to-surface
+  // scalar, boundary faces and edges. Throws std::invalid_argument for a mesh without tets or with
+  // an index out of range; gl::ShaderError when a shader fails.
+  explicit Renderer(const mesh::TetMesh& mesh);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // positions.size() must hold #V vec4 (std::invalid_argument otherwise), as must
+  // simulationScalars #V floats. Sets viewport, program, VAO, textures, blend and depth state.
+  void draw(const Camera& camera, const gl::Buffer& positions, const RenderSettings& settings);
+  void draw(const Camera& camera, const gl::Buffer& positions, const gl::Buffer& simulationScalars,
+            const RenderSettings& settings);
+
+  // Timings of the newest completed frame; call collectTimings() (cheap, never waits) to poll,
+  // draw() polls too. Queries of frames not yet finished are left alone.
+  const FrameTimings& timings() const { return timings_; }
+  void collectTimings();
+  const RadixSort& sorter() const { return sorter_; }  // keys/order of the last frame (tests)
+  std::size_t vertexCount() const { return vertexCount_; }
+  std::size_t tetCount() const { return tetCount_; }
+  bool hasDatasetScalar() const { return hasDatasetScalar_; }
+  glm::vec2 datasetRange() const { return datasetRange_; }  // raw min, max of the dataset scalar
+
+  struct Gpu;  // the GL objects (renderer_gpu.h); not part of the contract
+
+ private:
+  void drawFrame(const Camera& camera, const gl::Buffer& positions, const gl::Buffer* simulation,
+                 const RenderSettings& settings);
+  void computeKeys(const Camera& camera);
+  void drawTetrahedra(const Camera& camera, const RenderSettings& settings);
+  void drawInspection(const Camera& camera, const RenderSettings& settings);
+
+  std::size_t vertexCount_, tetCount_;
+  bool hasDatasetScalar_;
+  glm::vec2 datasetRange_{0, 1};
+  RadixSort sorter_;
+  std::unique_ptr<Gpu> gpu_;
+  FrameTimings timings_;
+};
+
+}  // namespace mfem::render

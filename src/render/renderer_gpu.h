@@ -1,0 +1,42 @@
+#pragma once
+// Private to the renderer: the GL objects one Renderer owns (one struct per pass group) and the
+// texture-unit / binding numbers its shaders declare (shaders/render/render_layout.glsl).
+#include "gl/handles.h"
+
+#include <array>
+
+namespace mfem::render {
+
+namespace unit {  // texture units, matching layout(binding = N) in render_layout.glsl
+constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4;
+}
+constexpr GLuint kKeysBinding = 0;  // depth_keys.comp writes the sort keys to this SSBO
+constexpr int kPsiTableSize = 128;
+
+struct TimerSlot {
+  gl::Query keys{GL_TIME_ELAPSED}, sort{GL_TIME_ELAPSED}, draw{GL_TIME_ELAPSED};
+  bool pending = false;
+  bool volume = false;  // keys and sort were measured too
+};
+
+struct ProgramWithCamera {
+  gl::Program program;
+  GLint view = -1, projection = -1, scalarRange = -1, opacityScale = -1, colour = -1, pointSize = -1;
+  GLint tetCount = -1, perspective = -1;
+  void locate();
+};
+
+struct Renderer::Gpu {
+  gl::Buffer tets, datasetScalar, distanceScalar, faces, edges;
+  gl::Texture tetsView, datasetView, distanceView;
+  gl::Texture positionView{GL_TEXTURE_BUFFER}, simulationView{GL_TEXTURE_BUFFER};
+  GLuint positionSource = 0, simulationSource = 0;  // buffer names the views currently show
+  gl::Texture transfer{GL_TEXTURE_1D}, psi{GL_TEXTURE_2D};
+  gl::VertexArray orderVao, facesVao, edgesVao, emptyVao;
+  ProgramWithCamera keys, volume, fill, surface, wireframe, points;
+  GLsizei faceIndexCount = 0, edgeIndexCount = 0;
+  std::array<TimerSlot, 4> timers;
+  std::size_t frame = 0;
+};
+
+}  // namespace mfem::render

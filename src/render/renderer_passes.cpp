@@ -1,0 +1,155 @@
+// The per-frame pass list of Renderer: keys -> sort -> project and integrate (or an inspection
+// mode). Each pass sets all the GL state it relies on.
+#include "render/renderer.h"
+
+#include "render/renderer_gpu.h"
+
+#include <stdexcept>
+
+namespace mfem::render {
+
+namespace {
+
+void rebindView(const gl::Texture& view, GLuint& shown, const gl::Buffer& buffer, GLenum format) {
+  if (shown == buffer.id()) return;
+  glTextureBuffer(view.id(), format, buffer.id());
+  shown = buffer.id();
+}
+
+// The scalar texture to use and its normalisation (min, 1 / (max - min)).
+std::pair<const gl::Texture*, glm::vec2> chooseScalar(Renderer::Gpu& gpu, const Renderer& r,
+                                                      const gl::Buffer* simulation, const RenderSettings& s) {
+  auto normaliser = [](glm::vec2 range) {
+    const float span = range.y - range.x;
+    return glm::vec2(range.x, span != 0.0f ? 1.0f / span : 0.0f);
+  };
+  const bool dataset = r.hasDatasetScalar() &&
+                       (s.scalar == ScalarSource::Auto || s.scalar == ScalarSource::Dataset ||
+                        (s.scalar == ScalarSource::Simulation && !simulation));
+  const bool sim = simulation && !dataset && s.scalar != ScalarSource::Distance;
+  if (dataset) return {&gpu.datasetView, normaliser(r.datasetRange())};
+  if (sim) return {&gpu.simulationView, normaliser(s.simulationRange)};
+  return {&gpu.distanceView, glm::vec2(0.0f, 1.0f)};
+}
+
+}  // namespace
+
+void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, const gl::Buffer* simulation,
+                         const RenderSettings& settings) {
+  if (positions.size() < GLsizeiptr(vertexCount_ * 16))
+    throw std::invalid_argument("Renderer::draw: position buffer smaller than #V vec4");
+  if (simulation && simulation->size() < GLsizeiptr(vertexCount_ * 4))
+    throw std::invalid_argument("Renderer::draw: simulation scalar buffer smaller than #V floats");
+  Gpu& gpu = *gpu_;
+  collectTimings();
+  rebindView(gpu.positionView, gpu.positionSource, positions, GL_RGBA32F);
+  if (simulation) rebindView(gpu.simulationView, gpu.simulationSource, *simulation, GL_R32F);
+  const auto [scalarView, scalarRange] = chooseScalar(gpu, *this, simulation, settings);
+  glBindTextureUnit(unit::kPosition, gpu.positionView.id());
+  glBindTextureUnit(unit::kScalar, scalarView->id());
+  glBindTextureUnit(unit::kTets, gpu.tetsView.id());
+  glTextureSubImage1D(gpu.transfer.id(), 0, 0, TransferFunction::kSize, GL_RGBA, GL_FLOAT,
+                      settings.transfer.table.data());
+  glBindTextureUnit(unit::kTransfer, gpu.transfer.id());
+  glBindTextureUnit(unit::kPsi, gpu.psi.id());
+  for (ProgramWithCamera* p : {&gpu.volume, &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points})
+    glProgramUniform2f(p->program.id(), p->scalarRange, scalarRange.x, scalarRange.y);
+
+  glViewport(0, 0, camera.viewport.x, camera.viewport.y);
+  if (settings.clear) {
+    glDepthMask(GL_TRUE);
+    glClearColor(settings.background.r, settings.background.g, settings.background.b, settings.background.a);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  TimerSlot& slot = gpu.timers[gpu.frame++ % gpu.timers.size()];
+  const bool timed = !slot.pending;
+  const bool volume = settings.mode == Mode::Volume || settings.mode == Mode::FillOnly;
+  if (volume) {
+    if (timed) glBeginQuery(GL_TIME_ELAPSED, slot.keys.id());
+    computeKeys(camera);
+    if (timed) glEndQuery(GL_TIME_ELAPSED), glBeginQuery(GL_TIME_ELAPSED, slot.sort.id());
+    sorter_.sort();
+    if (timed) glEndQuery(GL_TIME_ELAPSED);
+  }
+  if (timed) glBeginQuery(GL_TIME_ELAPSED, slot.draw.id());
+  if (volume) drawTetrahedra(camera, settings);
+  else drawInspection(camera, settings);
+  if (timed) glEndQuery(GL_TIME_ELAPSED);
+  if (timed) slot.pending = true, slot.volume = volume;
+}
+
+void Renderer::computeKeys(const Camera& camera) {
+  Gpu& gpu = *gpu_;
+  glUseProgram(gpu.keys.program.id());
+  glProgramUniformMatrix4fv(gpu.keys.program.id(), gpu.keys.view, 1, GL_FALSE, &camera.view[0][0]);
+  glProgramUniform1ui(gpu.keys.program.id(), gpu.keys.tetCount, GLuint(tetCount_));
+  glProgramUniform1i(gpu.keys.program.id(), gpu.keys.perspective, camera.perspective ? 1 : 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kKeysBinding, sorter_.keys().id());
+  glDispatchCompute(GLuint((tetCount_ + 255) / 256), 1, 1);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+void Renderer::drawTetrahedra(const Camera& camera, const RenderSettings& settings) {
+  Gpu& gpu = *gpu_;
+  const ProgramWithCamera& p = settings.mode == Mode::FillOnly ? gpu.fill : gpu.volume;
+  glUseProgram(p.program.id());
+  glProgramUniformMatrix4fv(p.program.id(), p.view, 1, GL_FALSE, &camera.view[0][0]);
+  glProgramUniformMatrix4fv(p.program.id(), p.projection, 1, GL_FALSE, &camera.projection[0][0]);
+  glProgramUniform1f(p.program.id(), p.opacityScale, settings.opacityScale);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(gpu.orderVao.id());
+  glDrawArrays(GL_POINTS, 0, GLsizei(tetCount_));
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+}
+
+void Renderer::drawInspection(const Camera& camera, const RenderSettings& settings) {
+  Gpu& gpu = *gpu_;
+  const ProgramWithCamera& p = settings.mode == Mode::Surface  ? gpu.surface
+                               : settings.mode == Mode::Points ? gpu.points
+                                                               : gpu.wireframe;
+  glUseProgram(p.program.id());
+  glProgramUniformMatrix4fv(p.program.id(), p.view, 1, GL_FALSE, &camera.view[0][0]);
+  glProgramUniformMatrix4fv(p.program.id(), p.projection, 1, GL_FALSE, &camera.projection[0][0]);
+  glProgramUniform4fv(p.program.id(), p.colour, 1, &settings.lineColour[0]);
+  glProgramUniform1f(p.program.id(), p.pointSize, settings.pointSize);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDepthMask(GL_TRUE);
+  if (settings.mode == Mode::Surface) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glBindVertexArray(gpu.facesVao.id());
+    glDrawElements(GL_TRIANGLES, gpu.faceIndexCount, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_DEPTH_TEST);
+  } else if (settings.mode == Mode::Wireframe) {
+    glDisable(GL_DEPTH_TEST);
+    glBindVertexArray(gpu.edgesVao.id());
+    glDrawElements(GL_LINES, gpu.edgeIndexCount, GL_UNSIGNED_INT, nullptr);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glBindVertexArray(gpu.emptyVao.id());
+    glDrawArrays(GL_POINTS, 0, GLsizei(vertexCount_));
+    glDisable(GL_PROGRAM_POINT_SIZE);
+  }
+}
+
+void Renderer::collectTimings() {
+  for (TimerSlot& slot : gpu_->timers) {
+    if (!slot.pending || !slot.draw.available()) continue;
+    const double toMs = 1e-6;
+    timings_.keysMs = slot.volume ? double(slot.keys.result()) * toMs : 0.0;
+    timings_.sortMs = slot.volume ? double(slot.sort.result()) * toMs : 0.0;
+    timings_.drawMs = double(slot.draw.result()) * toMs;
+    timings_.valid = true;
+    slot.pending = false;
+  }
+}
+
+}  // namespace mfem::render

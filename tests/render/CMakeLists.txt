@@ -1,0 +1,1 @@
+mfem_add_tests(render mfem::render mfem::mesh)

@@ -1,0 +1,132 @@
+// Tests src/render/renderer.cpp on single tetrahedra with a constant scalar: every pixel's alpha
+// must be 1 - exp(-tau l) for the exact chord l of the pixel-centre ray (CPU ray-tet intersection),
+// for class-1, class-2 and degenerate projections, orthographic and perspective.
+#include "gl_fixture.h"
+#include "reference_ray_caster.h"
+#include "render/mesh_features.h"
+#include "render/offscreen.h"
+#include "render/renderer.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace mfem;
+using namespace mfem::render;
+
+namespace {
+
+constexpr int kSize = 128;
+constexpr float kTau = 1.5f;  // extinction per unit length: chords of ~1-2 units give alpha 0.8-0.95
+const glm::vec3 kColour(0.8f, 0.6f, 0.4f);
+
+mesh::TetMesh singleTet(std::array<glm::dvec3, 4> p) {
+  mesh::TetMesh m;
+  m.position.assign(p.begin(), p.end());
+  m.tets = {glm::uvec4(0, 1, 2, 3)};
+  return m;
+}
+
+struct Outcome {
+  double maxError = 0, colourError = 0;
+  int covered = 0;
+};
+
+Outcome renderAndCompare(const mesh::TetMesh& tet, const Camera& camera) {
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  Renderer renderer(tet);
+  const std::vector<glm::vec4> rest = restPositions4(tet);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  RenderSettings settings;
+  settings.transfer = TransferFunction::fromControlPoints({{0.0f, glm::vec4(kColour, 1.0f)}});
+  settings.opacityScale = kTau;
+  target.bind();
+  renderer.draw(camera, positions, settings);
+  const std::vector<glm::vec4> image = target.readFloat();
+  Outcome out;
+  std::array<glm::dvec3, 4> p{tet.position[0], tet.position[1], tet.position[2], tet.position[3]};
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const auto chord = test::intersectTet(test::pixelRay(camera, x, y), p, {0, 0, 0, 0});
+      const double length = chord ? chord->exit - chord->enter : 0.0;
+      const double expected = 1.0 - std::exp(-kTau * length);
+      const glm::vec4 got = image[std::size_t(y * kSize + x)];
+      out.maxError = std::max(out.maxError, std::abs(double(got.a) - expected));
+      out.colourError = std::max(out.colourError, std::abs(double(got.r) - kColour.r * expected));
+      if (expected > 0.05) ++out.covered;
+    }
+  return out;
+}
+
+// Per-pixel alpha error: float eye-space arithmetic in the geometry and fragment stages, plus
+// pixels whose centre lies within float round-off of a silhouette edge (chord ~ 0 there).
+constexpr double kAlphaTolerance = 5e-4;  // measured worst 6e-5 (class 2, perspective)
+constexpr int kMinCoverage = 300;  // the tets are sized to cover thousands of the 128^2 pixels
+
+void expectExact(const mesh::TetMesh& tet, const Camera& camera, const char* what) {
+  const Outcome r = renderAndCompare(tet, camera);
+  EXPECT_LT(r.maxError, kAlphaTolerance) << what;
+  EXPECT_LT(r.colourError, kAlphaTolerance) << what << ": premultiplied colour = colour x alpha";
+  EXPECT_GT(r.covered, kMinCoverage) << what;
+  ::testing::Test::RecordProperty(std::string(what) + "_max_alpha_error", std::to_string(r.maxError));
+  std::printf("%-22s max alpha error %.2e, max colour error %.2e, %d pixels covered\n", what, r.maxError,
+              r.colourError, r.covered);
+}
+
+Camera ortho(const glm::vec3& eye, const glm::vec3& target) {
+  return lookAt(eye, target, {0, 1, 0}, {kSize, kSize}, {false}, 0.5f, 20.0f, 1.6f);
+}
+Camera perspective(const glm::vec3& eye, const glm::vec3& target) {
+  return lookAt(eye, target, {0, 1, 0}, {kSize, kSize}, {true, 0.8f}, 0.5f, 20.0f);
+}
+
+// Apex above the base's interior: class 1 seen from +z.
+const mesh::TetMesh kClassOne = singleTet({{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {0.1, -0.2, 1.2}}});
+// Two edges crossing when seen from +z: class 2.
+const mesh::TetMesh kClassTwo = singleTet({{{-1, 0, 0}, {1, 0, 0}, {0, -1, 1}, {0, 1, 1}}});
+// Edge 0-3 parallel to z: seen from +z, vertices 0 and 3 coincide.
+const mesh::TetMesh kEdgeOn = singleTet({{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {-1, -1, 1.5}}});
+// Face 0-1-2 in the plane y = 0: seen along z it projects to a line.
+const mesh::TetMesh kFaceOn = singleTet({{{-1, 0, 0}, {1, 0, 0}, {0.2, 0, 1.2}, {0, 1.2, 0.5}}});
+
+class SingleTet : public test::GlTest {};
+
+}  // namespace
+
+TEST_F(SingleTet, ClassOneOrthographic) { expectExact(kClassOne, ortho({0, 0, 5}, {0, 0, 0}), "class1_ortho"); }
+TEST_F(SingleTet, ClassOnePerspective) {
+  expectExact(kClassOne, perspective({0.4f, 0.3f, 4}, {0, 0, 0.3f}), "class1_persp");
+}
+TEST_F(SingleTet, ClassTwoOrthographic) { expectExact(kClassTwo, ortho({0, 0, 5}, {0, 0, 0}), "class2_ortho"); }
+TEST_F(SingleTet, ClassTwoPerspective) {
+  expectExact(kClassTwo, perspective({0.2f, -0.3f, 4}, {0, 0, 0.5f}), "class2_persp");
+}
+TEST_F(SingleTet, ObliqueViewsOfBothTets) {
+  expectExact(kClassOne, ortho({3, 2, 2}, {0, 0, 0.3f}), "class1_oblique_ortho");
+  expectExact(kClassTwo, perspective({-2, 3, 2.5f}, {0, 0, 0.5f}), "class2_oblique_persp");
+}
+TEST_F(SingleTet, EdgeOnOrthographic) { expectExact(kEdgeOn, ortho({0, 0, 5}, {0, 0, 0}), "edge_on_ortho"); }
+TEST_F(SingleTet, EdgeOnPerspective) {
+  // The eye on the line of edge 0-3: its two vertices project to the same point.
+  expectExact(kEdgeOn, perspective({-1, -1, 5}, {0, 0, 0.5f}), "edge_on_persp");
+}
+TEST_F(SingleTet, FaceEdgeOnOrthographic) { expectExact(kFaceOn, ortho({0, 0, 5}, {0, 0, 0.5f}), "face_on_ortho"); }
+TEST_F(SingleTet, FaceEdgeOnPerspective) {
+  // The eye in the plane y = 0 of face 0-1-2.
+  expectExact(kFaceOn, perspective({0.3f, 0, 5}, {0, 0, 0.5f}), "face_on_persp");
+}
+
+TEST_F(SingleTet, RejectsShortPositionBuffer) {
+  Renderer renderer(kClassOne);
+  const gl::Buffer tooSmall(16, nullptr, 0);
+  OffscreenTarget target(8, 8);
+  target.bind();
+  EXPECT_THROW(renderer.draw(ortho({0, 0, 5}, {0, 0, 0}), tooSmall, RenderSettings{}), std::invalid_argument);
+}
+
+TEST(RendererConstruction, RejectsMeshWithoutTetsOrWithBadIndex) {
+  mesh::TetMesh empty;
+  EXPECT_THROW(Renderer{empty}, std::invalid_argument);
+  mesh::TetMesh bad = kClassOne;
+  bad.tets[0].w = 7;
+  EXPECT_THROW(Renderer{bad}, std::invalid_argument);
+}
