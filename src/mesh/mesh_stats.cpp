@@ -1,0 +1,43 @@
+#include "mesh_stats.h"
+
+#include <algorithm>
+#include <array>
+#include <map>
+
+namespace mfem::mesh {
+
+double tetDeterminant(const TetMesh& mesh, const glm::uvec4& t) {
+  const glm::dvec3 a = mesh.position[t[0]];
+  return glm::determinant(glm::dmat3(mesh.position[t[1]] - a, mesh.position[t[2]] - a, mesh.position[t[3]] - a));
+}
+
+double meshVolume(const TetMesh& mesh) {
+  double sum = 0.0;
+  for (const auto& t : mesh.tets) sum += tetDeterminant(mesh, t) / 6.0;
+  return sum;
+}
+
+Box boundingBox(const std::vector<glm::dvec3>& position) {
+  Box b;
+  if (position.empty()) return b;
+  b.min = b.max = position.front();
+  for (const auto& p : position) {
+    b.min = glm::min(b.min, p);
+    b.max = glm::max(b.max, p);
+  }
+  return b;
+}
+
+std::size_t boundaryFaceCount(const TetMesh& mesh) {
+  std::map<std::array<unsigned, 3>, int> uses;
+  constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (const auto& t : mesh.tets)
+    for (const auto& f : kFaces) {
+      std::array<unsigned, 3> key{t[f[0]], t[f[1]], t[f[2]]};
+      std::sort(key.begin(), key.end());
+      ++uses[key];
+    }
+  return static_cast<std::size_t>(std::count_if(uses.begin(), uses.end(), [](const auto& kv) { return kv.second == 1; }));
+}
+
+}  // namespace mfem::mesh
