@@ -29,6 +29,7 @@ mesh::TetMesh singleTet(std::array<glm::dvec3, 4> p) {
 struct Outcome {
   double maxError = 0, colourError = 0;
   int covered = 0;
+  GLuint64 triangles = 0;  // emitted by the geometry stage: 3 for class 1, 4 for class 2
 };
 
 Outcome renderAndCompare(const mesh::TetMesh& tet, const Camera& camera) {
@@ -40,9 +41,13 @@ Outcome renderAndCompare(const mesh::TetMesh& tet, const Camera& camera) {
   settings.transfer = TransferFunction::fromControlPoints({{0.0f, glm::vec4(kColour, 1.0f)}});
   settings.opacityScale = kTau;
   target.bind();
+  gl::Query primitives(GL_PRIMITIVES_GENERATED);
+  glBeginQuery(GL_PRIMITIVES_GENERATED, primitives.id());
   renderer.draw(camera, positions, settings);
+  glEndQuery(GL_PRIMITIVES_GENERATED);
   const std::vector<glm::vec4> image = target.readFloat();
   Outcome out;
+  glGetQueryObjectui64v(primitives.id(), GL_QUERY_RESULT, &out.triangles);  // test-only wait
   std::array<glm::dvec3, 4> p{tet.position[0], tet.position[1], tet.position[2], tet.position[3]};
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
@@ -62,8 +67,9 @@ Outcome renderAndCompare(const mesh::TetMesh& tet, const Camera& camera) {
 constexpr double kAlphaTolerance = 5e-4;  // measured worst 6e-5 (class 2, perspective)
 constexpr int kMinCoverage = 300;  // the tets are sized to cover thousands of the 128^2 pixels
 
-void expectExact(const mesh::TetMesh& tet, const Camera& camera, const char* what) {
+void expectExact(const mesh::TetMesh& tet, const Camera& camera, const char* what, GLuint64 triangles) {
   const Outcome r = renderAndCompare(tet, camera);
+  EXPECT_EQ(r.triangles, triangles) << what << ": wrong projection class";
   EXPECT_LT(r.maxError, kAlphaTolerance) << what;
   EXPECT_LT(r.colourError, kAlphaTolerance) << what << ": premultiplied colour = colour x alpha";
   EXPECT_GT(r.covered, kMinCoverage) << what;
@@ -92,27 +98,27 @@ class SingleTet : public test::GlTest {};
 
 }  // namespace
 
-TEST_F(SingleTet, ClassOneOrthographic) { expectExact(kClassOne, ortho({0, 0, 5}, {0, 0, 0}), "class1_ortho"); }
+TEST_F(SingleTet, ClassOneOrthographic) { expectExact(kClassOne, ortho({0, 0, 5}, {0, 0, 0}), "class1_ortho", 3); }
 TEST_F(SingleTet, ClassOnePerspective) {
-  expectExact(kClassOne, perspective({0.4f, 0.3f, 4}, {0, 0, 0.3f}), "class1_persp");
+  expectExact(kClassOne, perspective({0.4f, 0.3f, 4}, {0, 0, 0.3f}), "class1_persp", 3);
 }
-TEST_F(SingleTet, ClassTwoOrthographic) { expectExact(kClassTwo, ortho({0, 0, 5}, {0, 0, 0}), "class2_ortho"); }
+TEST_F(SingleTet, ClassTwoOrthographic) { expectExact(kClassTwo, ortho({0, 0, 5}, {0, 0, 0}), "class2_ortho", 4); }
 TEST_F(SingleTet, ClassTwoPerspective) {
-  expectExact(kClassTwo, perspective({0.2f, -0.3f, 4}, {0, 0, 0.5f}), "class2_persp");
+  expectExact(kClassTwo, perspective({0.2f, -0.3f, 4}, {0, 0, 0.5f}), "class2_persp", 4);
 }
 TEST_F(SingleTet, ObliqueViewsOfBothTets) {
-  expectExact(kClassOne, ortho({3, 2, 2}, {0, 0, 0.3f}), "class1_oblique_ortho");
-  expectExact(kClassTwo, perspective({-2, 3, 2.5f}, {0, 0, 0.5f}), "class2_oblique_persp");
+  expectExact(kClassOne, ortho({3, 2, 2}, {0, 0, 0.3f}), "class1_oblique_ortho", 3);
+  expectExact(kClassTwo, perspective({-2, 3, 2.5f}, {0, 0, 0.5f}), "class2_oblique_persp", 4);
 }
-TEST_F(SingleTet, EdgeOnOrthographic) { expectExact(kEdgeOn, ortho({0, 0, 5}, {0, 0, 0}), "edge_on_ortho"); }
+TEST_F(SingleTet, EdgeOnOrthographic) { expectExact(kEdgeOn, ortho({0, 0, 5}, {0, 0, 0}), "edge_on_ortho", 3); }
 TEST_F(SingleTet, EdgeOnPerspective) {
   // The eye on the line of edge 0-3: its two vertices project to the same point.
-  expectExact(kEdgeOn, perspective({-1, -1, 5}, {0, 0, 0.5f}), "edge_on_persp");
+  expectExact(kEdgeOn, perspective({-1, -1, 5}, {0, 0, 0.5f}), "edge_on_persp", 3);
 }
-TEST_F(SingleTet, FaceEdgeOnOrthographic) { expectExact(kFaceOn, ortho({0, 0, 5}, {0, 0, 0.5f}), "face_on_ortho"); }
+TEST_F(SingleTet, FaceEdgeOnOrthographic) { expectExact(kFaceOn, ortho({0, 0, 5}, {0, 0, 0.5f}), "face_on_ortho", 3); }
 TEST_F(SingleTet, FaceEdgeOnPerspective) {
   // The eye in the plane y = 0 of face 0-1-2.
-  expectExact(kFaceOn, perspective({0.3f, 0, 5}, {0, 0, 0.5f}), "face_on_persp");
+  expectExact(kFaceOn, perspective({0.3f, 0, 5}, {0, 0, 0.5f}), "face_on_persp", 3);
 }
 
 TEST_F(SingleTet, RejectsShortPositionBuffer) {
