@@ -121,6 +121,35 @@ TEST_F(SingleTet, FaceEdgeOnPerspective) {
   expectExact(kFaceOn, perspective({0.3f, 0, 5}, {0, 0, 0.5f}), "face_on_persp", 3);
 }
 
+// Varying scalar and strong extinction: colour depends on psi, so this checks the table, its
+// orientation (front along x) and the perspective-correct front/back scalars against the exact
+// per-segment integral of the reference.
+TEST_F(SingleTet, VaryingScalarMatchesSegmentIntegral) {
+  mesh::TetMesh tet = kClassTwo;
+  tet.scalar = {0.0, 1.0, 0.2, 0.8};
+  RenderSettings settings;
+  settings.transfer = TransferFunction::fromControlPoints({{0.0f, {1, 0, 0, 1}}, {1.0f, {0, 0.2f, 1, 0.1f}}});
+  settings.opacityScale = 4.0f;
+  for (const Camera& camera : {perspective({0.2f, -0.3f, 4}, {0, 0, 0.5f}), ortho({0.5f, 3, 2}, {0, 0, 0.5f})}) {
+    OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+    Renderer renderer(tet);
+    const std::vector<glm::vec4> rest = restPositions4(tet);
+    const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+    target.bind();
+    renderer.draw(camera, positions, settings);
+    const std::vector<glm::vec4> image = target.readFloat();
+    const test::ReferenceScene ref{tet.position, tet.tets, tet.scalar, settings.transfer, settings.opacityScale};
+    const std::vector<glm::dvec4> expected = test::referenceImage(ref, camera);
+    double worst = 0;
+    for (std::size_t i = 0; i < image.size(); ++i)
+      for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(image[i][c]) - expected[i][c]));
+    // Bilinear interpolation of the 128^2 psi(gamma_f, gamma_b) table; measured 1e-3 or less.
+    constexpr double kTolerance = 4e-3;
+    EXPECT_LT(worst, kTolerance);
+    std::printf("varying scalar          max RGBA error %.2e\n", worst);
+  }
+}
+
 TEST_F(SingleTet, RejectsShortPositionBuffer) {
   Renderer renderer(kClassOne);
   const gl::Buffer tooSmall(16, nullptr, 0);
