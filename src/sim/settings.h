@@ -49,11 +49,12 @@ struct Sphere {
 struct Settings {
   Material material;
   Kernel kernel = Kernel::Normal;
-  // Support radius h as a multiple of the mean tet edge length of the mesh. 2.0 puts, on the
-  // 5-tets-per-cube lattices we use, every point of the 5x5x5 block around an interior point
-  // except the far corners inside h (~30 neighbours with non-negligible weight, ~8 at a corner):
-  // enough for a well-conditioned moment matrix everywhere without growing h at the boundary,
-  // and twice the 10-20 neighbours Müller et al. suggest, still cheap per point on the GPU.
+  // Support radius h as a multiple of the mean tet edge length of the mesh (DESIGN.md section 6's
+  // 2.0). On the 5-tets-per-cube beam the mean edge is 1.25 lattice spacings, so h = 2.5 spacings:
+  // 41 neighbours per point on average (80 inside, 19 at a corner), no point needs its h grown,
+  // and the beam tolerated C up to 1.0 (vs 0.7 at support 1.5, which has 17 per point and sags
+  // closer to Euler-Bernoulli: 1.01 vs 1.20). 2.0 buys stability margin; no point of the
+  // generated TetGen liver needs growth at 2.0 either. 1.5 is the faster choice on regular meshes.
   double support = 2.0;
   double dt = 1.0 / 60.0;  // frame step, s (> 0)
   int substeps = 0;        // substeps per frame; 0 = automatic: ceil(dt / stable dt)
@@ -68,7 +69,9 @@ struct Settings {
   // substep below 0.1 s (explicit spring limit dt < 2 / 20 s).
   double dragStiffness = 400.0;
   // CFL safety factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing). 0.3 is the
-  // start value DESIGN.md section 2 gives; the tests measured what the beam tolerates.
+  // start value DESIGN.md section 2 gives. Measured on the beam (E = 1 MPa, nu = 0.3, 3000 undamped
+  // substeps): stable up to C = 1.0 / 0.9 / 1.1 (normal / spiky / blobby) at support 2.0, and
+  // 0.7 / 0.6 / 0.8 at support 1.5, so 0.3 leaves a factor 2 to 3.
   double cflSafety = 0.3;
 };
 

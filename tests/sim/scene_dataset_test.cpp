@@ -1,0 +1,42 @@
+// The shipped scenes on their real meshes: the project's generated liver and the shared spx.
+#include "sim/cpu/cpu_solver.h"
+#include "sim/scene.h"
+
+#include "datasets.h"
+#include "mesh/generate_liver.h"
+#include "mesh/load_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace mfem::sim;
+using namespace mfem::sim::cpu;
+
+TEST(SceneDataset, LiverSceneFixesPartOfTheGeneratedLiver) {
+  const Scene scene = loadScene(mfem::test::projectDataDir() / "scenes" / "liver.json");
+  CpuSolver solver(mfem::mesh::generateLiver(), scene.settings, 0);
+  const auto& fixed = solver.fixed();
+  const std::size_t count = std::count(fixed.begin(), fixed.end(), 1);
+  EXPECT_GT(count, 10u);                  // attached: a patch, not a point
+  EXPECT_LT(count, fixed.size() / 4);     // most of the organ hangs free
+  EXPECT_EQ(solver.pointData().isolated, 0u);
+  RecordProperty("grownSupport", std::to_string(solver.pointData().grownSupport));
+  RecordProperty("substeps", std::to_string(solver.substepsPerFrame()));
+  for (int frame = 0; frame < 10; ++frame) solver.step();
+  for (const Vec3& x : solver.position()) ASSERT_TRUE(std::isfinite(x.x + x.y + x.z));
+}
+
+TEST(SceneDataset, SpxDropFallsOntoFloor) {
+  MFEM_REQUIRE_SHARED("spx/spx.vtk", spx);
+  const Scene scene = loadScene(mfem::test::projectDataDir() / "scenes" / "spx-drop.json");
+  ASSERT_EQ(std::filesystem::weakly_canonical(scene.mesh), std::filesystem::weakly_canonical(spx));
+  CpuSolver solver(mfem::mesh::loadMesh(scene.mesh), scene.settings, 0);
+  EXPECT_EQ(solver.pointData().isolated, 0u);
+  RecordProperty("grownSupport", std::to_string(solver.pointData().grownSupport));
+  RecordProperty("substeps", std::to_string(solver.substepsPerFrame()));
+  const double before = solver.gravityEnergy();
+  for (int frame = 0; frame < 5; ++frame) solver.step();
+  EXPECT_LT(solver.gravityEnergy(), before);  // it falls
+  for (const Vec3& x : solver.position()) ASSERT_GE(x.y, scene.settings.floor->y);
+}
