@@ -1,5 +1,8 @@
 # mfem::app: everything of the program `meshless-fem` but main(): command line, scene opening,
 # backend adapters, headless runner, export, GLFW window, camera, input, ImGui panels.
+# Debian's libimgui.a leaves its stb_truetype / stb_rect_pack to libstb (not in cmake/FindImGui.cmake).
+find_library(MFEM_STB_LIBRARY NAMES stb REQUIRED)
+
 add_library(mfem_app
   options.cpp
   paths.cpp
@@ -11,18 +14,24 @@ add_library(mfem_app
   export_state.cpp
   summary.cpp
   input.cpp
-  headless.cpp)
+  frame_timer.cpp
+  viewer_state.cpp
+  panel_simulation.cpp
+  panel_rendering.cpp
+  panel_scene.cpp
+  imgui_layer.cpp
+  window.cpp)
 add_library(mfem::app ALIAS mfem_app)
 target_include_directories(mfem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(mfem_app PRIVATE MFEM_DATA_DIR="${MFEM_DATA_DIR}")
-target_link_libraries(mfem_app PUBLIC mfem::sim mfem::mesh mfem::gl glm::glm)
+target_link_libraries(mfem_app PUBLIC mfem::sim mfem::mesh mfem::gl glm::glm ImGui::ImGui ${MFEM_STB_LIBRARY} glfw)
 if(TARGET mfem_sim_gpu)
   target_sources(mfem_app PRIVATE gpu_simulation.cpp)
   target_link_libraries(mfem_app PUBLIC mfem_sim_gpu)
   target_compile_definitions(mfem_app PUBLIC MFEM_APP_GPU=1)
 endif()
 if(TARGET mfem_render)
-  target_sources(mfem_app PRIVATE orbit_camera.cpp)
+  target_sources(mfem_app PRIVATE orbit_camera.cpp session.cpp screenshot.cpp viewer.cpp headless.cpp)
   target_link_libraries(mfem_app PUBLIC mfem_render)
   target_compile_definitions(mfem_app PUBLIC MFEM_APP_RENDER=1)
 endif()

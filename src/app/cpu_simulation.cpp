@@ -1,5 +1,7 @@
 #include "app/cpu_simulation.h"
 
+#include "app/point_fields.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -46,7 +48,9 @@ void CpuSimulation::setPickRay(const glm::vec3& origin, const glm::vec3& dir, bo
 
 void CpuSimulation::upload() {
   const auto& x = solver_.position();
-  const auto& e = solver_.strainEnergyDensity();
+  std::vector<double> e = solver_.strainEnergyDensity();
+  if (scalar_ == PointScalar::VonMises)
+    e = computePointFields(solver_.pointData(), x, solver_.settings().material).vonMises;
   std::vector<glm::vec4> p(x.size());
   std::transform(x.begin(), x.end(), p.begin(), [](const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 1.0f); });
   std::vector<float> s(e.begin(), e.end());
@@ -70,6 +74,11 @@ const gl::Buffer& CpuSimulation::positionBuffer() {
 const gl::Buffer* CpuSimulation::scalarBuffer() {
   if (!uploaded_) upload();
   return &scalars_;
+}
+
+void CpuSimulation::setPointScalar(PointScalar which) {
+  uploaded_ = uploaded_ && which == scalar_;
+  scalar_ = which;
 }
 
 Summary CpuSimulation::summary() {

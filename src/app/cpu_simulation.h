@@ -20,6 +20,7 @@ class CpuSimulation final : public Simulation {
   void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override;
   const gl::Buffer& positionBuffer() override;
   const gl::Buffer* scalarBuffer() override;
+  void setPointScalar(PointScalar which) override;
   Summary summary() override;
   std::vector<glm::dvec3> readPositions() override { return solver_.position(); }
   const sim::cpu::CpuSolver& solver() const { return solver_; }
@@ -32,6 +33,7 @@ class CpuSimulation final : public Simulation {
   std::optional<std::uint32_t> grabbed_;
   double grabDepth_ = 0.0;  // distance along the ray at the grab, m
   gl::Buffer positions_, scalars_;
+  PointScalar scalar_ = PointScalar::StrainEnergy;
   bool uploaded_ = false;   // GL buffers hold the current state
 };
 

@@ -19,6 +19,9 @@
 
 namespace mfem::app {
 
+// Which per-point scalar scalarBuffer() holds.
+enum class PointScalar { StrainEnergy, VonMises };
+
 struct Summary {
   double kineticEnergy = 0.0;    // J, sum 1/2 m_i |v_i|^2
   double maxDisplacement = 0.0;  // m, max_i |x_i - X_i|
@@ -38,8 +41,9 @@ class Simulation {
   // the grab depth, releasing lets go. Needs settings.drag.
   virtual void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) = 0;
   // GL buffers of the current state: vec4 (x, y, z, 1) and one float (strain energy density,
-  // J/m^3) per point. The CPU backend uploads its state here (needs a current GL context).
+  // J/m^3, or von Mises, Pa) per point. The CPU backend uploads its state here (needs a current GL context).
   virtual const gl::Buffer& positionBuffer() = 0;
+  virtual void setPointScalar(PointScalar) {}
   // nullptr when the backend has no #N float buffer of it (the GPU solver keeps its scalars
   // interleaved in the force-matrix buffer, which the renderer cannot read; see the report).
   virtual const gl::Buffer* scalarBuffer() = 0;

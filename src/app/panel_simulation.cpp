@@ -1,0 +1,65 @@
+#include "app/panels.h"
+
+#include <imgui.h>
+
+#include <cmath>
+
+namespace mfem::app {
+namespace {
+
+constexpr double kMinE = 1e2, kMaxE = 1e10;  // Pa: from jelly to steel-like stiffness
+
+bool sliderDouble(const char* label, double& v, double lo, double hi, const char* fmt, bool logarithmic = false) {
+  return ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, fmt,
+                             logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+}
+
+// Kernel and support change the neighbour sets and moment matrices: the solver redoes its
+// precompute when they differ, so the support slider only applies on release.
+void precomputeControls(sim::Settings& s) {
+  int kernel = int(s.kernel);
+  if (ImGui::Combo("kernel", &kernel, "normal (poly6)\0spiky\0blobby\0")) s.kernel = sim::Kernel(kernel);
+  static double support = 0.0;
+  if (!ImGui::IsAnyItemActive() || support == 0.0) support = s.support;
+  sliderDouble("support x edge", support, 1.2, 4.0, "%.2f");
+  if (ImGui::IsItemDeactivatedAfterEdit()) s.support = support;
+  ImGui::TextDisabled("kernel and support re-run the precompute");
+}
+
+void substepControls(sim::Settings& s, const ViewerStats& stats) {
+  bool automatic = s.substeps == 0;
+  if (ImGui::Checkbox("auto substeps", &automatic)) s.substeps = automatic ? 0 : std::max(stats.substeps, 1);
+  ImGui::SameLine();
+  if (automatic) {
+    ImGui::Text("= %d per frame", stats.substeps);
+  } else {
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderInt("##substeps", &s.substeps, 1, 400, "%d", ImGuiSliderFlags_Logarithmic);
+  }
+}
+
+}  // namespace
+
+void simulationPanel(ViewerState& state, const ViewerStats& stats) {
+  if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  sim::Settings& s = state.settings;
+  sim::Material& m = s.material;
+  if (ImGui::Button(state.paused ? "Run (space)" : "Pause (space)")) state.paused = !state.paused;
+  ImGui::SameLine();
+  if (ImGui::Button("Step (S)")) state.singleStep = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Reset (R)")) state.reset = true;
+  precomputeControls(s);
+  sliderDouble("E [Pa]", m.E, kMinE, kMaxE, "%.3g", true);
+  sliderDouble("nu", m.nu, 0.0, 0.49, "%.3f");
+  sliderDouble("density [kg/m3]", m.density, 10.0, 2e4, "%.0f", true);
+  sliderDouble("frame dt [s]", s.dt, 1e-4, 0.05, "%.5f", true);
+  substepControls(s, stats);
+  sliderDouble("damping [1/s]", m.damping, 0.0, 50.0, "%.2f");
+  sliderDouble("kv [Pa]", m.kv, 0.0, 1e7, "%.3g");
+  ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
+  ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
+  ImGui::Checkbox("drag mode: plain left drag grabs (D)", &state.dragMode);
+}
+
+}  // namespace mfem::app

@@ -1,0 +1,17 @@
+#pragma once
+// The viewer's Dear ImGui panels. Each reads and writes only ViewerState (plain data) and reads
+// ViewerStats; none touches the solver's or the renderer's GL objects.
+#include "app/viewer_state.h"
+
+namespace mfem::app {
+
+void simulationPanel(ViewerState& state, const ViewerStats& stats);  // material, kernel, dt, substeps...
+void renderingPanel(ViewerState& state, const ViewerStats& stats);   // mode, scalar, transfer function
+void scenePanel(ViewerState& state, const ViewerStats& stats);       // scenes, reload, save, export
+void statsPanel(const ViewerStats& stats);                           // sizes, timings, plot, watchdog
+void helpPanel();                                                    // mouse and keys
+
+// All of the above, laid out down the window's left and right edges.
+void drawPanels(ViewerState& state, const ViewerStats& stats);
+
+}  // namespace mfem::app

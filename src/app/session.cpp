@@ -1,0 +1,38 @@
+#include "app/session.h"
+
+#include "render/mesh_features.h"
+
+namespace mfem::app {
+
+Session openSession(const std::filesystem::path& file, Backend backend, const std::vector<std::string>& overrides) {
+  Session s;
+  s.input = openInput(file, overrides);
+  s.simulation = makeSimulation(backend, s.input.mesh, s.input.scene.settings);
+  s.renderer = std::make_unique<render::Renderer>(s.input.mesh);
+  return s;
+}
+
+void simulateFrame(Simulation& simulation, const sim::Settings& settings, const InputController& input, bool advance) {
+  const Ray ray = input.cursorRay();
+  simulation.setPickRay(ray.origin, ray.dir, input.dragging());
+  if (advance) simulation.step(settings);
+}
+
+void drawFrame(Session& session, const render::Camera& camera, const ViewerState& state) {
+  Simulation& sim = *session.simulation;
+  const bool simulationScalar = state.scalar == ScalarChoice::StrainEnergy || state.scalar == ScalarChoice::VonMises;
+  sim.setPointScalar(state.scalar == ScalarChoice::VonMises ? PointScalar::VonMises : PointScalar::StrainEnergy);
+  const gl::Buffer* scalars = simulationScalar ? sim.scalarBuffer() : nullptr;
+  if (scalars)
+    session.renderer->draw(camera, sim.positionBuffer(), *scalars, state.render);
+  else
+    session.renderer->draw(camera, sim.positionBuffer(), state.render);
+}
+
+std::pair<glm::vec3, glm::vec3> sceneBounds(const Session& session) {
+  auto [lo, hi] = render::restBounds(session.input.mesh);
+  if (const auto& floor = session.input.scene.settings.floor) lo.y = std::min(lo.y, float(floor->y));
+  return {lo, hi};
+}
+
+}  // namespace mfem::app

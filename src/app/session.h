@@ -1,0 +1,34 @@
+#pragma once
+// Session: one opened scene or mesh with its solver and renderer, what the viewer replaces when a
+// file is dropped, chosen or reloaded. Needs a current GL 4.5 context (renderer, GPU solver).
+#include "app/input.h"
+#include "app/open_input.h"
+#include "app/simulation.h"
+#include "app/viewer_state.h"
+#include "render/renderer.h"
+
+#include <memory>
+
+namespace mfem::app {
+
+struct Session {
+  Input input;
+  std::unique_ptr<Simulation> simulation;
+  std::unique_ptr<render::Renderer> renderer;
+};
+
+// openInput + makeSimulation + Renderer; throws what they throw (messages ready to print).
+Session openSession(const std::filesystem::path& file, Backend backend, const std::vector<std::string>& overrides);
+
+// The frame's simulation half, shared by the window loop and the tests: the mouse ray and button
+// state go to the solver (no readback), then one frame of `settings` unless `advance` is false.
+void simulateFrame(Simulation& simulation, const sim::Settings& settings, const InputController& input, bool advance);
+
+// The frame's rendering half: draws the current state with the state's render settings into the
+// bound framebuffer (simulation scalars when the choice and the backend have them).
+void drawFrame(Session& session, const render::Camera& camera, const ViewerState& state);
+
+// Bounds to fit the camera to: the rest bounds, extended down to the floor when there is one.
+std::pair<glm::vec3, glm::vec3> sceneBounds(const Session& session);
+
+}  // namespace mfem::app

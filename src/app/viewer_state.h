@@ -1,0 +1,60 @@
+#pragma once
+// ViewerState: everything the panels edit, as plain data. The frame loop reads it (settings to the
+// solver, render settings to the renderer) and acts on the one-shot requests after the UI ran.
+// ViewerStats: what the panels display, filled by the loop. No GL objects here.
+#include "render/renderer.h"
+#include "sim/settings.h"
+
+#include <deque>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mfem::app {
+
+// Which per-point scalar the volume shows; Simulation* need a backend scalar buffer.
+enum class ScalarChoice { Dataset, StrainEnergy, VonMises, Distance };
+
+struct ViewerState {
+  sim::Settings settings;  // what the solver runs with, applied live every frame
+  render::RenderSettings render;
+  ScalarChoice scalar = ScalarChoice::Dataset;
+  int transferPreset = 0;  // index into render::TransferPreset
+  std::vector<render::ControlPoint> transferPoints;  // the editor's points; render.transfer is built from them
+  bool paused = false;
+  bool dragMode = false;   // mirrors InputController::dragMode
+
+  // One-shot requests from the panels (cleared by the loop once handled).
+  std::optional<std::filesystem::path> open;   // scene or mesh to open
+  bool reload = false, reset = false, singleStep = false, screenshot = false;
+  std::optional<std::filesystem::path> exportFile;  // .tet or .vtu
+  std::optional<std::filesystem::path> saveScene;
+  bool overwriteConfirmed = false;             // saveScene may replace an existing file
+  std::string saveName = "my-scene";           // Scene panel text field
+  std::string exportName = "export";           // Scene panel text field
+  std::string message;                         // last status line (errors included)
+};
+
+struct ViewerStats {
+  std::filesystem::path file, meshFile;
+  std::size_t points = 0, tets = 0;
+  std::string backend;
+  int substeps = 0;
+  std::optional<double> simulationMs, renderMs;  // GPU timer queries (newest arrived), ms
+  std::deque<float> frameMs;                     // history of simulation + rendering, ms
+  std::size_t watchdogEvents = 0;
+  std::string watchdogCause;
+  bool hasDatasetScalar = false;
+  bool hasSimulationScalar = false;
+  bool needsPrecompute = false;  // kernel/support changed this frame: precompute re-ran
+};
+
+inline constexpr std::size_t kHistoryFrames = 300;  // PlotLines length: 5 s at 60 fps
+
+// Control points sampled from a preset (the editor starts from these).
+std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset);
+// render.transfer and render.scalar/simulationRange from the editor state.
+void applyRenderChoices(ViewerState& state, const ViewerStats& stats);
+
+}  // namespace mfem::app
