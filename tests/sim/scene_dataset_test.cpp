@@ -40,3 +40,12 @@ TEST(SceneDataset, SpxDropFallsOntoFloor) {
   EXPECT_LT(solver.gravityEnergy(), before);  // it falls
   for (const Vec3& x : solver.position()) ASSERT_GE(x.y, scene.settings.floor->y);
 }
+
+TEST(SceneDataset, BeamSceneClampsTheZeroEnd) {
+  const Scene scene = loadScene(mfem::test::projectDataDir() / "scenes" / "beam.json");
+  if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
+  CpuSolver solver(mfem::mesh::loadMesh(scene.mesh), scene.settings, 0);
+  ASSERT_EQ(solver.pointData().size(), 176u);
+  EXPECT_EQ(std::count(solver.fixed().begin(), solver.fixed().end(), 1), 16);  // the 4 x 4 end face
+  EXPECT_GT(solver.substepsPerFrame(), 1);
+}
