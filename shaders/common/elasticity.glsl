@@ -1,0 +1,44 @@
+// Point-based elasticity of Müller et al. 2004, the float twins of src/sim/cpu/elasticity.h:
+// same names, same argument order, same formulas, so the two files can be diffed side by side.
+// F maps rest offsets to deformed offsets; E, S in the rest frame; stresses in Pa.
+// mlsGradient itself (the sum of mlsGradientTerm over the neighbours) is the loop in strain.vert,
+// since GLSL functions cannot take the unbounded neighbour arrays.
+#ifndef MFEM_ELASTICITY_GLSL
+#define MFEM_ELASTICITY_GLSL
+
+// One pair's term of the MLS gradient: (x_j - x_i) d_ij^T (Eq. 9 in the d_ij form of DESIGN.md).
+mat3 mlsGradientTerm(vec3 xi, vec3 xj, vec3 dij) { return outerProduct(xj - xi, dij); }
+
+// Green-St Venant strain E = 1/2 (F^T F - I), Eq. 2 with the textbook 1/2.
+mat3 greenStrain(mat3 F) { return 0.5 * (transpose(F) * F - mat3(1.0)); }
+
+// St Venant-Kirchhoff S = lambda tr(E) I + 2 mu E (Eq. 3 with Lamé parameters), Pa.
+mat3 hookeStress(mat3 E, float lambda, float mu) {
+  float trace = E[0][0] + E[1][1] + E[2][2];
+  return lambda * trace * mat3(1.0) + 2.0 * mu * E;
+}
+
+// Cofactor of F, columns (c1 x c2, c2 x c0, c0 x c1); equals det(F) F^-T (Eq. 12's derivative).
+mat3 cofactor(mat3 F) { return mat3(cross(F[1], F[2]), cross(F[2], F[0]), cross(F[0], F[1])); }
+
+// G_i = -V_i F S - kv V_i (det F - 1) cof(F) (Eqs. 10-14); G_i d_ij is the force on neighbour j, N.
+mat3 forceMatrix(mat3 F, mat3 S, float volume, float kv) {
+  return -volume * (F * S) - kv * volume * (determinant(F) - 1.0) * cofactor(F);
+}
+
+// mu E:E + lambda/2 tr(E)^2 + kv/2 (det F - 1)^2, J/m^3 (Eqs. 4, 11).
+float strainEnergyDensity(mat3 F, mat3 E, float lambda, float mu, float kv) {
+  float ee = dot(E[0], E[0]) + dot(E[1], E[1]) + dot(E[2], E[2]);
+  float trace = E[0][0] + E[1][1] + E[2][2];
+  float dv = determinant(F) - 1.0;
+  return mu * ee + 0.5 * lambda * trace * trace + 0.5 * kv * dv * dv;
+}
+
+// Von Mises equivalent sqrt(3/2 s:s) of a symmetric stress, s its deviator, Pa.
+float vonMises(mat3 stress) {
+  float mean = (stress[0][0] + stress[1][1] + stress[2][2]) / 3.0;
+  mat3 dev = stress - mean * mat3(1.0);
+  return sqrt(1.5 * (dot(dev[0], dev[0]) + dot(dev[1], dev[1]) + dot(dev[2], dev[2])));
+}
+
+#endif

@@ -1,0 +1,35 @@
+// Attribute locations, texture units and storage-buffer bindings of the simulation passes,
+// defined once. src/sim/gpu/layout.h holds the same numbers as constexprs; tests/sim/gpu/
+// layout_test.cpp parses this file and checks that the two agree.
+#ifndef MFEM_LAYOUT_GLSL
+#define MFEM_LAYOUT_GLSL
+
+// Vertex attributes of STRAIN and FORCE: the read set's own point, one vertex per sample point.
+#define MFEM_LOC_POSITION 0  // vec4: x (world, m), w unused
+#define MFEM_LOC_VELOCITY 1  // vec4: v (m/s), w unused
+
+// Texture units (texture buffers).
+#define MFEM_UNIT_POSITION 0          // samplerBuffer RGBA32F: read-set positions x_j
+#define MFEM_UNIT_NEIGHBOURS 1        // usamplerBuffer RGBA32UI: (bits of d_ij.xyz, j) per forward pair
+#define MFEM_UNIT_NEIGHBOUR_OFFSET 2  // usamplerBuffer R32UI: forward CSR offsets, #N + 1
+#define MFEM_UNIT_REVERSE 3           // usamplerBuffer RGBA32UI: (bits of d_kp.xyz, k) per reverse pair
+#define MFEM_UNIT_REVERSE_OFFSET 4    // usamplerBuffer R32UI: reverse CSR offsets, #N + 1
+#define MFEM_UNIT_POINT_A 5           // samplerBuffer RGBA32F: (d_i.xyz 1/m, volume m^3)
+#define MFEM_UNIT_POINT_B 6           // samplerBuffer RGBA32F: (rest position X m, mass kg)
+#define MFEM_UNIT_POINT_C 7           // samplerBuffer RGBA32F: (support h m, fixed 0/1, 0, 0)
+#define MFEM_UNIT_FORCE_MATRIX 8      // samplerBuffer RGBA32F: G, 3 texels per point (see strain.vert)
+#define MFEM_UNIT_PICK 9              // usamplerBuffer RGBA32UI: the pick record (see pick.comp)
+#define MFEM_UNIT_VELOCITY 10         // samplerBuffer RGBA32F: read-set velocities (watchdog)
+
+// Shader storage bindings (compute passes).
+#define MFEM_SSBO_PICK 0    // PickRecord {uint distanceBits, index, depthBits, found}
+#define MFEM_SSBO_STATUS 1  // uint status word of the watchdog
+
+// Watchdog status bits.
+#define MFEM_STATUS_NONFINITE 1u
+#define MFEM_STATUS_TOO_FAST 2u
+
+#define MFEM_PICK_NONE 0xFFFFFFFFu
+#define MFEM_COMPUTE_GROUP 64
+
+#endif

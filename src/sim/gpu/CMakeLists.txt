@@ -1,0 +1,11 @@
+# mfem::sim_gpu: the GPU port of the meshless FEM step (transform-feedback passes, picking,
+# watchdog). Shaders are read at run time from MFEM_SHADER_DIR (shaders/sim, shaders/common).
+add_library(mfem_sim_gpu
+  static_data.cpp
+  passes.cpp
+  picker.cpp
+  watchdog.cpp
+  gpu_solver.cpp)
+add_library(mfem::sim_gpu ALIAS mfem_sim_gpu)
+target_link_libraries(mfem_sim_gpu PUBLIC mfem::sim mfem::gl)
+mfem_target_warnings(mfem_sim_gpu)

@@ -1,0 +1,212 @@
+#include "sim/gpu/gpu_solver.h"
+
+#include "sim/cpu/cpu_solver.h"
+#include "sim/gpu/layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace mfem::sim::gpu {
+namespace {
+
+bool anyFixed(const std::vector<std::uint8_t>& fixed) {
+  return std::find(fixed.begin(), fixed.end(), std::uint8_t(1)) != fixed.end();
+}
+
+std::vector<glm::vec4> readVec4(const gl::Buffer& buffer, std::size_t count) {
+  std::vector<glm::vec4> v(count);
+  glGetNamedBufferSubData(buffer.id(), 0, GLsizeiptr(count * sizeof(glm::vec4)), v.data());
+  return v;
+}
+
+std::vector<glm::vec4> toVec4(const std::vector<glm::dvec3>& v) {
+  std::vector<glm::vec4> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = glm::vec4(glm::vec3(v[i]), 0.0f);
+  return out;
+}
+
+void fillNaN(const gl::Buffer& b) {
+  const float nan[4] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(),
+                        std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN()};
+  glClearNamedBufferData(b.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, nan);
+}
+
+}  // namespace
+
+GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings) : mesh_(std::move(mesh)), settings_(std::move(settings)) {
+  cpu::validateSettings(settings_);
+  rebuild();
+}
+
+void GpuSolver::rebuild() {
+  data_ = cpu::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
+  fixed_ = fixedFlags(data_, settings_);
+  static_ = uploadStaticData(data_, fixed_);
+  const std::size_t n = data_.size();
+  if (!ping_.position || ping_.position.size() != GLsizeiptr(n * sizeof(glm::vec4))) {
+    ping_ = makePointState(n, "ping");
+    pong_ = makePointState(n, "pong");
+    G_ = makeForceMatrices(n);
+    strain_ = std::make_unique<StrainPass>();
+    picker_ = std::make_unique<Picker>();
+    watchdog_ = std::make_unique<Watchdog>(n, deriveSpeedLimit());
+    reset();
+  }
+  rebuildForcePass();
+}
+
+void GpuSolver::rebuildForcePass() { force_ = std::make_unique<ForcePass>(settings_, anyFixed(fixed_)); }
+
+float GpuSolver::deriveSpeedLimit() const {
+  // Ten times the fastest physical speed of the scene: the elastic wave speed, free fall across
+  // the body, and the drag spring's swing across it. A blow-up grows exponentially past any such
+  // bound within a few substeps, while no physical motion of the scene comes near it.
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (const glm::dvec3& x : data_.restPosition) lo = glm::min(lo, x), hi = glm::max(hi, x);
+  const double diag = glm::length(hi - lo);
+  const double fall = std::sqrt(2.0 * glm::length(settings_.gravity) * diag);
+  const double drag = std::sqrt(settings_.dragStiffness) * diag;
+  return float(10.0 * (pWaveSpeed(settings_.material) + fall + drag));
+}
+
+void GpuSolver::setSettings(const Settings& settings) {
+  cpu::validateSettings(settings);
+  const bool precompute = settings.kernel != settings_.kernel || settings.support != settings_.support;
+  const std::vector<gl::Define> before = variantDefines(settings_, anyFixed(fixed_));
+  settings_ = settings;
+  if (precompute) {
+    rebuild();
+  } else {
+    for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
+    fixed_ = fixedFlags(data_, settings_);
+    updateMassAndFixed(static_, data_, fixed_);
+    const std::vector<gl::Define> after = variantDefines(settings_, anyFixed(fixed_));
+    const auto same = [](const gl::Define& a, const gl::Define& b) { return a.name == b.name; };
+    if (!std::equal(before.begin(), before.end(), after.begin(), after.end(), same)) rebuildForcePass();
+  }
+  watchdog_->setSpeedLimit(deriveSpeedLimit());
+  if (!settings_.drag) dragActive_ = pickPending_ = false;
+}
+
+void GpuSolver::step() {
+  watchdog_->poll(ping_, static_.rest);
+  if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_);
+  pickPending_ = false;
+  const int n = substepsPerFrame();
+  for (int s = 0; s < n; ++s) substep(settings_.dt / n);
+  watchdog_->check(ping_);
+}
+
+void GpuSolver::step(const Settings& settings) {
+  setSettings(settings);
+  step();
+}
+
+void GpuSolver::substep(double dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("GpuSolver::substep: dt must be > 0");
+  strain_->run(ping_, static_, G_, GLsizei(size()), settings_.material);
+  force_->run(ping_, pong_, static_, G_, dragInput(), GLsizei(size()), dt, settings_);
+  std::swap(ping_, pong_);
+}
+
+void GpuSolver::reset() {
+  glCopyNamedBufferSubData(static_.rest.id(), ping_.position.id(), 0, 0, static_.rest.size());
+  const float zero[4] = {0, 0, 0, 0};
+  glClearNamedBufferData(ping_.velocity.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
+  glClearNamedBufferData(G_.storage.buffer.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
+  dragActive_ = pickPending_ = false;
+  watchdog_->forget();
+}
+
+double GpuSolver::stableDt() const {
+  return settings_.cflSafety * data_.minSpacing / pWaveSpeed(settings_.material);
+}
+
+int GpuSolver::substepsPerFrame() const {
+  if (settings_.substeps > 0) return settings_.substeps;
+  return std::max(1, static_cast<int>(std::ceil(settings_.dt / stableDt())));
+}
+
+void GpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown) {
+  if (!settings_.drag) return;
+  if (!(glm::length(direction) > 0.0)) throw std::invalid_argument("GpuSolver::setPickRay: zero direction");
+  rayOrigin_ = glm::vec3(origin);
+  rayDirection_ = glm::vec3(glm::normalize(direction));
+  if (buttonDown && !buttonDown_) pickPending_ = true;
+  buttonDown_ = dragActive_ = buttonDown;
+}
+
+void GpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool active) {
+  if (point >= size()) throw std::out_of_range("GpuSolver::setDrag: point " + std::to_string(point));
+  dragActive_ = active && settings_.drag;
+  pickPending_ = false;
+  if (!dragActive_) return;
+  picker_->set(point, 0.0f);  // target = origin + direction * 0
+  rayOrigin_ = glm::vec3(target);
+  rayDirection_ = glm::vec3(0.0f, 0.0f, -1.0f);
+}
+
+DragInput GpuSolver::dragInput() const { return {&picker_->view(), dragActive_, rayOrigin_, rayDirection_}; }
+
+std::size_t GpuSolver::gpuBytes() const {
+  std::size_t bytes = static_.bytes + std::size_t(G_.storage.buffer.size()) + std::size_t(picker_->record().size());
+  for (const PointState* s : {&ping_, &pong_}) bytes += std::size_t(s->position.size() + s->velocity.size());
+  return bytes + 4 * std::size_t(ping_.position.size()) + 2 * sizeof(std::uint32_t);  // + watchdog snapshots
+}
+
+std::vector<glm::dvec3> GpuSolver::readPositions() const {
+  const std::vector<glm::vec4> v = readVec4(ping_.position, size());
+  return std::vector<glm::dvec3>(v.begin(), v.end());
+}
+
+std::vector<glm::dvec3> GpuSolver::readVelocities() const {
+  const std::vector<glm::vec4> v = readVec4(ping_.velocity, size());
+  return std::vector<glm::dvec3>(v.begin(), v.end());
+}
+
+std::vector<glm::dmat3> GpuSolver::readForceMatrices() const {
+  const std::vector<glm::vec4> g = readVec4(G_.storage.buffer, 3 * size());
+  std::vector<glm::dmat3> G(size());
+  for (std::size_t i = 0; i < size(); ++i)
+    G[i] = glm::dmat3(glm::dvec3(g[3 * i]), glm::dvec3(g[3 * i + 1]), glm::dvec3(g[3 * i + 2]));
+  return G;
+}
+
+std::vector<double> GpuSolver::readStrainEnergyDensity() const {
+  const std::vector<glm::vec4> g = readVec4(G_.storage.buffer, 3 * size());
+  std::vector<double> e(size());
+  for (std::size_t i = 0; i < size(); ++i) e[i] = g[3 * i].w;
+  return e;
+}
+
+std::vector<double> GpuSolver::readVonMises() const {
+  const std::vector<glm::vec4> g = readVec4(G_.storage.buffer, 3 * size());
+  std::vector<double> s(size());
+  for (std::size_t i = 0; i < size(); ++i) s[i] = g[3 * i + 1].w;
+  return s;
+}
+
+std::uint32_t GpuSolver::readPickedPoint() const {
+  std::uint32_t record[4];
+  glGetNamedBufferSubData(picker_->record().id(), 0, sizeof(record), record);
+  return record[3] ? record[1] : layout::kPickNone;
+}
+
+void GpuSolver::setState(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& velocity) {
+  if (position.size() != size() || velocity.size() != size())
+    throw std::invalid_argument("GpuSolver::setState: expected " + std::to_string(size()) + " points");
+  const std::vector<glm::vec4> x = toVec4(position), v = toVec4(velocity);
+  glNamedBufferSubData(ping_.position.id(), 0, GLsizeiptr(x.size() * sizeof(glm::vec4)), x.data());
+  glNamedBufferSubData(ping_.velocity.id(), 0, GLsizeiptr(v.size() * sizeof(glm::vec4)), v.data());
+}
+
+void GpuSolver::poisonOutputs() const {
+  fillNaN(G_.storage.buffer);
+  fillNaN(pong_.position);
+  fillNaN(pong_.velocity);
+}
+
+}  // namespace mfem::sim::gpu

@@ -1,0 +1,119 @@
+#pragma once
+// GpuSolver: the meshless FEM step of DESIGN.md sections 2-3 on the GPU in float32, as two
+// transform-feedback vertex passes per substep (STRAIN -> FORCE, then swap ping/pong), with GPU
+// picking and a stall-free numerical watchdog. Same precompute (cpu::initPointData), same forces,
+// same order of operations as cpu::CpuSolver, whose method names it shares.
+//
+// Needs a current OpenGL 4.5 core context for its whole life (construction, every call,
+// destruction). step() and substep() issue GL commands only: no readback, no wait. The read*()
+// functions are readbacks (they stall the pipeline): for tests and --export only, never per frame.
+//
+// Buffers for the renderer / app (float32, std140-free tightly packed; bind as texture buffers):
+//   positionBuffer(): #N x vec4 (x, y, z world m, w = 0), the current state (read set). It is a
+//     different buffer object after each substep (ping-pong): fetch it (or positionTexture(), an
+//     RGBA32F view) again after every step().
+//   forceMatrixBuffer(): #N x 3 x vec4, 48 bytes per point, texel 3i+c = (column c of G_i (N m),
+//     scalar_c), with the per-point scalars of the last substep's STRAIN pass (at the positions
+//     before that substep's FORCE): texel 3i+0 .w = strain energy density (J/m^3),
+//     texel 3i+1 .w = von Mises stress of S (Pa), texel 3i+2 .w = det F (1). RGBA32F view:
+//     forceMatrixTexture(). Same buffer object for the solver's life (until setSettings changes
+//     the kernel or support).
+#include "gl/handles.h"
+#include "mesh/tet_mesh.h"
+#include "sim/cpu/precompute.h"
+#include "sim/gpu/passes.h"
+#include "sim/gpu/picker.h"
+#include "sim/gpu/static_data.h"
+#include "sim/gpu/watchdog.h"
+#include "sim/settings.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mfem::sim::gpu {
+
+class GpuSolver {
+ public:
+  // Throws std::invalid_argument for invalid settings (cpu::validateSettings) or a bad fixed index,
+  // gl::ShaderError when a pass does not build.
+  GpuSolver(mesh::TetMesh mesh, Settings settings);
+  GpuSolver(const GpuSolver&) = delete;
+  GpuSolver& operator=(const GpuSolver&) = delete;
+
+  // Kernel or support changes redo the precompute and upload; a changed variant (kernel, floor,
+  // sphere, drag, any fixed points) rebuilds FORCE; density / fixed sets update the static data.
+  // Positions and velocities are kept.
+  void setSettings(const Settings& settings);
+  const Settings& settings() const { return settings_; }
+  const cpu::PointData& pointData() const { return data_; }
+  std::size_t size() const { return data_.size(); }
+
+  // One frame: the watchdog's signalled check (maybe a restore), the pick passes when the button
+  // went down, substepsPerFrame() substeps of dt / n, then the next watchdog check.
+  void step();
+  void step(const Settings& settings);  // setSettings(settings) then step()
+  void substep(double dt);              // STRAIN, FORCE, swap; dt > 0 s (throws otherwise)
+  void reset();                         // rest positions, zero velocity, drag released
+
+  double stableDt() const;      // C * a / c_p, s, as CpuSolver
+  int substepsPerFrame() const; // settings().substeps when > 0, else max(1, ceil(dt / stableDt()))
+
+  // Mouse ray (world frame; direction need not be normalised, must be non-zero) and button state.
+  // On the frame the button goes down the GPU picks the point nearest the ray; while it stays down
+  // FORCE pulls that point and its neighbours towards origin + direction * (pick depth). Ignored
+  // unless settings().drag. Only the ray and the state go to the GPU.
+  void setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown);
+  // CpuSolver's form (tests): drag `point` towards `target`. Throws std::out_of_range.
+  void setDrag(std::uint32_t point, const glm::dvec3& target, bool active);
+
+  // Watchdog events (a flagged state restored from the last good snapshot or rest).
+  std::size_t watchdogEvents() const { return watchdog_->events(); }
+  const std::string& watchdogCause() const { return watchdog_->lastCause(); }
+  float speedLimit() const { return watchdog_->speedLimit(); }  // m/s, derived from the scene
+
+  const gl::Buffer& positionBuffer() const { return ping_.position; }
+  const gl::Texture& positionTexture() const { return ping_.positionView; }
+  const gl::Buffer& velocityBuffer() const { return ping_.velocity; }
+  const gl::Buffer& forceMatrixBuffer() const { return G_.storage.buffer; }
+  const gl::Texture& forceMatrixTexture() const { return G_.storage.view; }
+  const gl::Buffer& pickRecordBuffer() const { return picker_->record(); }  // see picker.h
+  // Bytes of GPU buffer storage the solver owns (state, G, static data, pick, watchdog), total.
+  std::size_t gpuBytes() const;
+
+  // Readbacks (stall; tests and export only). #N each, world frame.
+  std::vector<glm::dvec3> readPositions() const;
+  std::vector<glm::dvec3> readVelocities() const;
+  std::vector<glm::dmat3> readForceMatrices() const;  // G_i of the last STRAIN pass
+  std::vector<double> readStrainEnergyDensity() const;  // J/m^3
+  std::vector<double> readVonMises() const;             // Pa
+  std::uint32_t readPickedPoint() const;  // layout::kPickNone when nothing is picked
+  // Upload a state (tests); throws std::invalid_argument on a size mismatch.
+  void setState(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& velocity);
+  // Test hook: fills G and the write set with NaN, so a test can check that a pass wrote everything.
+  void poisonOutputs() const;
+
+ private:
+  void rebuild();
+  void rebuildForcePass();
+  float deriveSpeedLimit() const;
+  DragInput dragInput() const;
+
+  mesh::TetMesh mesh_;
+  Settings settings_;
+  cpu::PointData data_;
+  std::vector<std::uint8_t> fixed_;
+  StaticData static_;
+  PointState ping_, pong_;  // ping = read set, pong = write set
+  ForceMatrices G_;
+  std::unique_ptr<StrainPass> strain_;
+  std::unique_ptr<ForcePass> force_;
+  std::unique_ptr<Picker> picker_;
+  std::unique_ptr<Watchdog> watchdog_;
+  glm::vec3 rayOrigin_{0.0f}, rayDirection_{0.0f, 0.0f, -1.0f};
+  bool buttonDown_ = false, pickPending_ = false, dragActive_ = false;
+};
+
+}  // namespace mfem::sim::gpu

@@ -1,0 +1,32 @@
+#pragma once
+// The C++ side of shaders/common/layout.glsl: attribute locations, texture units, storage-buffer
+// bindings and status bits of the simulation passes. tests/sim/gpu/layout_test.cpp checks that
+// every constant here equals the #define of the same name in the GLSL file.
+#include <cstdint>
+
+namespace mfem::sim::gpu::layout {
+
+inline constexpr int kLocPosition = 0;  // MFEM_LOC_POSITION
+inline constexpr int kLocVelocity = 1;  // MFEM_LOC_VELOCITY
+
+inline constexpr int kUnitPosition = 0;         // MFEM_UNIT_POSITION
+inline constexpr int kUnitNeighbours = 1;       // MFEM_UNIT_NEIGHBOURS
+inline constexpr int kUnitNeighbourOffset = 2;  // MFEM_UNIT_NEIGHBOUR_OFFSET
+inline constexpr int kUnitReverse = 3;          // MFEM_UNIT_REVERSE
+inline constexpr int kUnitReverseOffset = 4;    // MFEM_UNIT_REVERSE_OFFSET
+inline constexpr int kUnitPointA = 5;           // MFEM_UNIT_POINT_A
+inline constexpr int kUnitPointB = 6;           // MFEM_UNIT_POINT_B
+inline constexpr int kUnitPointC = 7;           // MFEM_UNIT_POINT_C
+inline constexpr int kUnitForceMatrix = 8;      // MFEM_UNIT_FORCE_MATRIX
+inline constexpr int kUnitPick = 9;             // MFEM_UNIT_PICK
+inline constexpr int kUnitVelocity = 10;        // MFEM_UNIT_VELOCITY
+
+inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
+inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS
+
+inline constexpr std::uint32_t kStatusNonFinite = 1u;  // MFEM_STATUS_NONFINITE
+inline constexpr std::uint32_t kStatusTooFast = 2u;    // MFEM_STATUS_TOO_FAST
+inline constexpr std::uint32_t kPickNone = 0xFFFFFFFFu;  // MFEM_PICK_NONE
+inline constexpr int kComputeGroup = 64;                 // MFEM_COMPUTE_GROUP
+
+}  // namespace mfem::sim::gpu::layout

@@ -1,0 +1,149 @@
+#include "sim/gpu/passes.h"
+
+#include "gl/shader.h"
+#include "sim/gpu/layout.h"
+
+#include <string>
+
+namespace mfem::sim::gpu {
+namespace {
+
+void runCapture(const gl::Program& program, const gl::VertexArray& vao, const gl::TransformFeedback& tf,
+                GLsizei count) {
+  glUseProgram(program.id());
+  glBindVertexArray(vao.id());
+  glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, tf.id());
+  glEnable(GL_RASTERIZER_DISCARD);
+  glBeginTransformFeedback(GL_POINTS);
+  glDrawArrays(GL_POINTS, 0, count);
+  glEndTransformFeedback();
+  glDisable(GL_RASTERIZER_DISCARD);
+  glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
+  glBindVertexArray(0);
+}
+
+gl::Buffer vec4Buffer(std::size_t count, const std::string& label) {
+  gl::Buffer b(GLsizeiptr(count * 4 * sizeof(float)), nullptr);
+  b.label(label);
+  return b;
+}
+
+}  // namespace
+
+PointState makePointState(std::size_t count, const char* name) {
+  PointState s;
+  s.position = vec4Buffer(count, std::string(name) + ".position");
+  s.velocity = vec4Buffer(count, std::string(name) + ".velocity");
+  s.positionView = gl::Texture::bufferView(s.position, GL_RGBA32F);
+  s.velocityView = gl::Texture::bufferView(s.velocity, GL_RGBA32F);
+  s.vao = gl::VertexArray::create();
+  const GLuint vao = s.vao.id();
+  const GLuint buffers[] = {s.position.id(), s.velocity.id()};
+  for (int loc : {layout::kLocPosition, layout::kLocVelocity}) {
+    glVertexArrayVertexBuffer(vao, GLuint(loc), buffers[loc], 0, 4 * sizeof(float));
+    glEnableVertexArrayAttrib(vao, GLuint(loc));
+    glVertexArrayAttribFormat(vao, GLuint(loc), 4, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, GLuint(loc), GLuint(loc));
+  }
+  s.capture = gl::TransformFeedback::create();
+  glTransformFeedbackBufferBase(s.capture.id(), 0, s.position.id());
+  glTransformFeedbackBufferBase(s.capture.id(), 1, s.velocity.id());
+  return s;
+}
+
+ForceMatrices makeForceMatrices(std::size_t count) {
+  ForceMatrices g;
+  g.storage.buffer = vec4Buffer(3 * count, "forceMatrices");
+  g.storage.view = gl::Texture::bufferView(g.storage.buffer, GL_RGBA32F);
+  g.capture = gl::TransformFeedback::create();
+  glTransformFeedbackBufferBase(g.capture.id(), 0, g.storage.buffer.id());
+  return g;
+}
+
+std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed) {
+  std::vector<gl::Define> d;
+  switch (settings.kernel) {
+    case Kernel::Normal: d.push_back({"MFEM_KERNEL_NORMAL"}); break;
+    case Kernel::Spiky: d.push_back({"MFEM_KERNEL_SPIKY"}); break;
+    case Kernel::Blobby: d.push_back({"MFEM_KERNEL_BLOBBY"}); break;
+  }
+  if (anyFixed) d.push_back({"MFEM_FIXED"});
+  if (settings.drag) d.push_back({"MFEM_DRAG"});
+  if (settings.floor) d.push_back({"MFEM_FLOOR"});
+  if (settings.sphere) d.push_back({"MFEM_SPHERE"});
+  return d;
+}
+
+StrainPass::StrainPass()
+    : program_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {}, {"g0", "g1", "g2"},
+                                GL_INTERLEAVED_ATTRIBS)),
+      lambda_(program_.uniform("lambda")),
+      mu_(program_.uniform("mu")),
+      kv_(program_.uniform("kv")) {}
+
+void StrainPass::run(const PointState& read, const StaticData& data, const ForceMatrices& out, GLsizei count,
+                     const Material& material) const {
+  glProgramUniform1f(program_.id(), lambda_, float(lameLambda(material)));
+  glProgramUniform1f(program_.id(), mu_, float(lameMu(material)));
+  glProgramUniform1f(program_.id(), kv_, float(material.kv));
+  glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
+  glBindTextureUnit(layout::kUnitNeighbours, data.neighbours.view.id());
+  glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
+  glBindTextureUnit(layout::kUnitPointA, data.pointA.view.id());
+  glBindTextureUnit(layout::kUnitForceMatrix, 0);  // G is being captured: keep it off every unit
+  runCapture(program_, read.vao, out.capture, count);
+}
+
+ForcePass::ForcePass(const Settings& settings, bool anyFixed)
+    : program_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}}, variantDefines(settings, anyFixed),
+                                {"outPosition", "outVelocity"}, GL_SEPARATE_ATTRIBS)),
+      dt_(program_.uniform("dt")),
+      gravity_(program_.uniform("gravity")),
+      damping_(program_.uniform("damping")),
+      dragActive_(program_.uniform("dragActive")),
+      dragOrigin_(program_.uniform("dragOrigin")),
+      dragDirection_(program_.uniform("dragDirection")),
+      dragStiffness_(program_.uniform("dragStiffness")),
+      floorY_(program_.uniform("floorY")),
+      floorFriction_(program_.uniform("floorFriction")),
+      sphereCenter_(program_.uniform("sphereCenter")),
+      sphereRadius_(program_.uniform("sphereRadius")) {}
+
+void ForcePass::setUniforms(const DragInput& drag, double dt, const Settings& s) const {
+  const GLuint p = program_.id();
+  glProgramUniform1f(p, dt_, float(dt));
+  const glm::vec3 g(s.gravity);
+  glProgramUniform3f(p, gravity_, g.x, g.y, g.z);
+  glProgramUniform1f(p, damping_, float(s.material.damping));
+  // Locations of uniforms the variant compiled out are -1, which glProgramUniform ignores.
+  glProgramUniform1i(p, dragActive_, drag.active ? 1 : 0);
+  glProgramUniform3f(p, dragOrigin_, drag.origin.x, drag.origin.y, drag.origin.z);
+  glProgramUniform3f(p, dragDirection_, drag.direction.x, drag.direction.y, drag.direction.z);
+  glProgramUniform1f(p, dragStiffness_, float(s.dragStiffness));
+  if (s.floor) {
+    glProgramUniform1f(p, floorY_, float(s.floor->y));
+    glProgramUniform1f(p, floorFriction_, float(s.floor->friction));
+  }
+  if (s.sphere) {
+    const glm::vec3 c(s.sphere->center);
+    glProgramUniform3f(p, sphereCenter_, c.x, c.y, c.z);
+    glProgramUniform1f(p, sphereRadius_, float(s.sphere->radius));
+  }
+}
+
+void ForcePass::run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
+                    const DragInput& drag, GLsizei count, double dt, const Settings& settings) const {
+  setUniforms(drag, dt, settings);
+  glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
+  glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());
+  glBindTextureUnit(layout::kUnitReverse, data.reverse.view.id());
+  glBindTextureUnit(layout::kUnitReverseOffset, data.reverseOffset.view.id());
+  glBindTextureUnit(layout::kUnitPointA, data.pointA.view.id());
+  glBindTextureUnit(layout::kUnitPointB, data.pointB.view.id());
+  glBindTextureUnit(layout::kUnitPointC, data.pointC.view.id());
+  glBindTextureUnit(layout::kUnitPick, drag.pick ? drag.pick->id() : 0);
+  glBindTextureUnit(layout::kUnitVelocity, 0);
+  runCapture(program_, read.vao, write.capture, count);
+}
+
+}  // namespace mfem::sim::gpu

@@ -1,0 +1,33 @@
+#pragma once
+// Picking without readback (DESIGN.md section 3). The pick record is a 16-byte GPU buffer
+// {uint distanceBits, uint index, float depth (as bits), uint found}: `index` is the point nearest
+// to the mouse ray (perpendicular distance, points in front of the origin only, ties to the lowest
+// index), `depth` its ray parameter t at the moment of the pick (m), found = 1 once a point was
+// found. FORCE reads it through view() (RGBA32UI) and pulls towards origin + direction * depth.
+#include "gl/handles.h"
+#include "sim/gpu/passes.h"
+
+#include <cstdint>
+
+namespace mfem::sim::gpu {
+
+class Picker {
+ public:
+  Picker();  // throws gl::ShaderError
+  // Three compute dispatches over `read` (no readback): fills the record for the ray.
+  // direction must be unit length (world frame).
+  void find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction) const;
+  // Writes the record directly (a 16-byte upload): `index` at ray depth `depth`, found = 1.
+  void set(std::uint32_t index, float depth) const;
+  void clear() const;  // found = 0, index = none
+  const gl::Buffer& record() const { return record_; }
+  const gl::Texture& view() const { return view_; }
+
+ private:
+  gl::Program program_;
+  GLint origin_, direction_, count_, stage_;
+  gl::Buffer record_;
+  gl::Texture view_;
+};
+
+}  // namespace mfem::sim::gpu

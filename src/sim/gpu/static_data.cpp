@@ -1,0 +1,100 @@
+#include "sim/gpu/static_data.h"
+
+#include <bit>
+#include <stdexcept>
+#include <string>
+
+namespace mfem::sim::gpu {
+namespace {
+
+template <class T>
+TextureBuffer makeTextureBuffer(const std::vector<T>& texels, GLenum format, const char* label) {
+  TextureBuffer t;
+  // An empty pair list still needs a valid (non-zero size) buffer to view.
+  const std::vector<T> one(1);
+  const std::vector<T>& src = texels.empty() ? one : texels;
+  t.buffer = gl::Buffer(GLsizeiptr(src.size() * sizeof(T)), src.data());
+  t.buffer.label(label);
+  t.view = gl::Texture::bufferView(t.buffer, format);
+  return t;
+}
+
+std::vector<glm::uvec4> pairTexels(const std::vector<std::uint32_t>& index, const std::vector<cpu::Vec3>& d) {
+  std::vector<glm::uvec4> texels(index.size());
+  for (std::size_t e = 0; e < index.size(); ++e) {
+    const glm::vec3 v(d[e]);
+    texels[e] = {std::bit_cast<std::uint32_t>(v.x), std::bit_cast<std::uint32_t>(v.y),
+                 std::bit_cast<std::uint32_t>(v.z), index[e]};
+  }
+  return texels;
+}
+
+std::vector<glm::vec4> pointBTexels(const cpu::PointData& data) {
+  std::vector<glm::vec4> b(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) b[i] = glm::vec4(glm::vec3(data.restPosition[i]), float(data.mass[i]));
+  return b;
+}
+
+std::vector<glm::vec4> pointCTexels(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
+  std::vector<glm::vec4> c(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) c[i] = glm::vec4(float(data.support[i]), fixed[i] ? 1.0f : 0.0f, 0, 0);
+  return c;
+}
+
+}  // namespace
+
+StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
+  const std::size_t n = data.size();
+  if (fixed.size() != n)
+    throw std::invalid_argument("uploadStaticData: " + std::to_string(fixed.size()) + " fixed flags for " +
+                                std::to_string(n) + " points");
+  GLint maxTexels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  if (data.neighbours.size() > std::size_t(maxTexels) || 3 * n > std::size_t(maxTexels))
+    throw std::invalid_argument("uploadStaticData: " + std::to_string(data.neighbours.size()) +
+                                " pairs exceed GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(maxTexels));
+  StaticData s;
+  s.neighbours = makeTextureBuffer(pairTexels(data.neighbours, data.dij), GL_RGBA32UI, "static.neighbours");
+  s.neighbourOffset = makeTextureBuffer(data.neighbourOffset, GL_R32UI, "static.neighbourOffset");
+  s.reverse = makeTextureBuffer(pairTexels(data.reverseNeighbours, data.dkp), GL_RGBA32UI, "static.reverse");
+  s.reverseOffset = makeTextureBuffer(data.reverseOffset, GL_R32UI, "static.reverseOffset");
+  std::vector<glm::vec4> a(n), rest(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = glm::vec4(glm::vec3(data.di[i]), float(data.volume[i]));
+    rest[i] = glm::vec4(glm::vec3(data.restPosition[i]), 0.0f);
+  }
+  s.pointA = makeTextureBuffer(a, GL_RGBA32F, "static.pointA");
+  s.pointB = makeTextureBuffer(pointBTexels(data), GL_RGBA32F, "static.pointB");
+  s.pointC = makeTextureBuffer(pointCTexels(data, fixed), GL_RGBA32F, "static.pointC");
+  s.rest = gl::Buffer(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data());
+  s.rest.label("static.rest");
+  for (const TextureBuffer* t : {&s.neighbours, &s.neighbourOffset, &s.reverse, &s.reverseOffset, &s.pointA,
+                                 &s.pointB, &s.pointC})
+    s.bytes += std::size_t(t->buffer.size());
+  s.bytes += std::size_t(s.rest.size());
+  return s;
+}
+
+void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
+  const std::vector<glm::vec4> b = pointBTexels(data), c = pointCTexels(data, fixed);
+  glNamedBufferSubData(gpu.pointB.buffer.id(), 0, GLsizeiptr(b.size() * sizeof(glm::vec4)), b.data());
+  glNamedBufferSubData(gpu.pointC.buffer.id(), 0, GLsizeiptr(c.size() * sizeof(glm::vec4)), c.data());
+}
+
+std::vector<std::uint8_t> fixedFlags(const cpu::PointData& data, const Settings& settings) {
+  std::vector<std::uint8_t> fixed(data.size(), 0);
+  for (std::size_t i = 0; i < data.size(); ++i)
+    for (const Box& b : settings.fixed)
+      if (glm::all(glm::greaterThanEqual(data.restPosition[i], b.min)) &&
+          glm::all(glm::lessThanEqual(data.restPosition[i], b.max)))
+        fixed[i] = 1;
+  for (std::uint32_t i : settings.fixedIndices) {
+    if (i >= data.size())
+      throw std::invalid_argument("Settings: fixedIndices: " + std::to_string(i) + " >= #points " +
+                                  std::to_string(data.size()));
+    fixed[i] = 1;
+  }
+  return fixed;
+}
+
+}  // namespace mfem::sim::gpu

@@ -1,0 +1,45 @@
+#pragma once
+// The rest data of cpu::initPointData, uploaded once per precompute as texture buffers for the
+// passes (formats and units in shaders/common/layout.glsl; all float32 / uint32):
+//   neighbours      RGBA32UI, #pairs:  (bits of d_ij.xyz 1/m, j)       forward CSR
+//   neighbourOffset R32UI,    #N + 1
+//   reverse         RGBA32UI, #pairs:  (bits of d_kp.xyz 1/m, k)       reverse CSR (k's vector d_kp)
+//   reverseOffset   R32UI,    #N + 1
+//   pointA          RGBA32F,  #N:      (d_i.xyz 1/m, volume m^3)
+//   pointB          RGBA32F,  #N:      (rest position m, mass kg)
+//   pointC          RGBA32F,  #N:      (support h_i m, fixed 0/1, 0, 0)
+//   rest            RGBA32F,  #N:      (rest position m, 0): the source of reset and of fixed points
+// Needs a current GL 4.5 context.
+#include "gl/handles.h"
+#include "sim/cpu/precompute.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mfem::sim::gpu {
+
+struct TextureBuffer {
+  gl::Buffer buffer;
+  gl::Texture view;
+};
+
+struct StaticData {
+  TextureBuffer neighbours, neighbourOffset, reverse, reverseOffset, pointA, pointB, pointC;
+  gl::Buffer rest;
+  std::size_t bytes = 0;  // total GPU storage of the above
+};
+
+// fixed: #N flags (1 = fixed), as from fixedFlags(). Throws std::invalid_argument on a size mismatch
+// or more pairs than GL_MAX_TEXTURE_BUFFER_SIZE texels.
+StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
+
+// Updates pointB's masses and pointC's fixed flags in place (density or fixed-set change, same mesh).
+void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
+
+// 1 for every point whose rest position lies in any settings.fixed box (inclusive) or whose index
+// is in settings.fixedIndices; the same rule as CpuSolver. Throws std::invalid_argument for an index
+// >= #points.
+std::vector<std::uint8_t> fixedFlags(const cpu::PointData& data, const Settings& settings);
+
+}  // namespace mfem::sim::gpu

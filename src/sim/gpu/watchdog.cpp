@@ -1,0 +1,115 @@
+#include "sim/gpu/watchdog.h"
+
+#include "gl/shader.h"
+#include "sim/gpu/layout.h"
+
+#include <utility>
+
+namespace mfem::sim::gpu {
+namespace {
+
+gl::Buffer snapshotBuffer(std::size_t count, const char* label) {
+  gl::Buffer b(GLsizeiptr(count * 4 * sizeof(float)), nullptr, 0);
+  b.label(label);
+  return b;
+}
+
+void copyBuffer(const gl::Buffer& from, const gl::Buffer& to) {
+  glCopyNamedBufferSubData(from.id(), to.id(), 0, 0, from.size());
+}
+
+}  // namespace
+
+std::string describeStatus(std::uint32_t status, float speedLimit) {
+  std::string cause;
+  if (status & layout::kStatusNonFinite) cause = "non-finite position or velocity";
+  if (status & layout::kStatusTooFast)
+    cause += (cause.empty() ? "" : "; ") + std::string("speed above ") + std::to_string(speedLimit) + " m/s";
+  return cause;
+}
+
+Watchdog::Watchdog(std::size_t count, float speedLimit)
+    : count_(count),
+      speedLimit_(speedLimit),
+      program_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}})),
+      countLocation_(program_.uniform("count")),
+      speedLimitLocation_(program_.uniform("speedLimit")),
+      status_(sizeof(std::uint32_t), nullptr),
+      staging_(sizeof(std::uint32_t), nullptr, GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT),
+      candidatePosition_(snapshotBuffer(count, "snapshot.candidate.position")),
+      candidateVelocity_(snapshotBuffer(count, "snapshot.candidate.velocity")),
+      goodPosition_(snapshotBuffer(count, "snapshot.good.position")),
+      goodVelocity_(snapshotBuffer(count, "snapshot.good.velocity")) {
+  status_.label("watchdog.status");
+  staging_.label("watchdog.staging");
+  mapped_ = static_cast<const std::uint32_t*>(glMapNamedBufferRange(
+      staging_.id(), 0, sizeof(std::uint32_t), GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT));
+}
+
+Watchdog::~Watchdog() {
+  if (fence_) glDeleteSync(fence_);
+  if (staging_) glUnmapNamedBuffer(staging_.id());
+}
+
+void Watchdog::check(const PointState& state) {
+  if (fence_) return;
+  const std::uint32_t zero = 0;
+  glClearNamedBufferData(status_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glProgramUniform1i(program_.id(), countLocation_, GLint(count_));
+  glProgramUniform1f(program_.id(), speedLimitLocation_, speedLimit_);
+  glUseProgram(program_.id());
+  glBindTextureUnit(layout::kUnitPosition, state.positionView.id());
+  glBindTextureUnit(layout::kUnitVelocity, state.velocityView.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, status_.id());
+  glDispatchCompute(GLuint((count_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, 0);
+  glBindTextureUnit(layout::kUnitVelocity, 0);
+  copyBuffer(status_, staging_);
+  candidateInFlight_ = checks_++ % kSnapshotInterval == 0;
+  if (candidateInFlight_) {
+    copyBuffer(state.position, candidatePosition_);
+    copyBuffer(state.velocity, candidateVelocity_);
+  }
+  fence_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();  // so the fence can signal without anyone waiting on it
+}
+
+bool Watchdog::poll(const PointState& state, const gl::Buffer& rest) {
+  if (!fence_) return false;
+  const GLenum r = glClientWaitSync(fence_, 0, 0);
+  if (r != GL_ALREADY_SIGNALED && r != GL_CONDITION_SATISFIED) return false;
+  glDeleteSync(std::exchange(fence_, nullptr));
+  const std::uint32_t status = *mapped_;
+  if (status == 0) {
+    if (candidateInFlight_) {
+      std::swap(candidatePosition_, goodPosition_);
+      std::swap(candidateVelocity_, goodVelocity_);
+      haveGood_ = true;
+    }
+    return false;
+  }
+  ++events_;
+  lastCause_ = describeStatus(status, speedLimit_);
+  restore(state, rest);
+  return true;
+}
+
+void Watchdog::restore(const PointState& state, const gl::Buffer& rest) const {
+  if (haveGood_) {
+    copyBuffer(goodPosition_, state.position);
+    copyBuffer(goodVelocity_, state.velocity);
+    return;
+  }
+  copyBuffer(rest, state.position);
+  const float zero[4] = {0, 0, 0, 0};
+  glClearNamedBufferData(state.velocity.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
+}
+
+void Watchdog::forget() {
+  if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
+  haveGood_ = candidateInFlight_ = false;
+  checks_ = 0;
+}
+
+}  // namespace mfem::sim::gpu

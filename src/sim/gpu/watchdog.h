@@ -1,0 +1,60 @@
+#pragma once
+// Numerical watchdog of the GPU state, with no stalls: once per frame (when the previous check has
+// been read) a compute pass ORs status bits into a GPU word (non-finite x or v; a speed above the
+// limit), the word is copied into a persistently mapped 4-byte staging buffer and a fence is set.
+// poll() reads the word only when glClientWaitSync(fence, 0, 0) says it is already signalled,
+// never waits. Every kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into
+// a candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
+// A flagged check restores the last good snapshot (or the rest state when there is none).
+#include "gl/handles.h"
+#include "sim/gpu/passes.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace mfem::sim::gpu {
+
+class Watchdog {
+ public:
+  static constexpr int kSnapshotInterval = 8;  // checks between candidate snapshots
+
+  // count points; speedLimit in m/s (> 0). Throws gl::ShaderError.
+  Watchdog(std::size_t count, float speedLimit);
+  ~Watchdog();
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+  // Issues a check of `state` unless one is still in flight.
+  void check(const PointState& state);
+  // Reads a signalled check; on a flagged one copies the last good snapshot (or `rest` positions and
+  // zero velocities) into `state` and returns true. Returns false when clean or not yet signalled.
+  bool poll(const PointState& state, const gl::Buffer& rest);
+  void forget();  // drops the in-flight check and the snapshots (after reset or a new mesh)
+
+  void setSpeedLimit(float speedLimit) { speedLimit_ = speedLimit; }
+  float speedLimit() const { return speedLimit_; }
+  std::size_t events() const { return events_; }
+  const std::string& lastCause() const { return lastCause_; }  // "" before the first event
+
+ private:
+  void restore(const PointState& state, const gl::Buffer& rest) const;
+  std::size_t count_;
+  float speedLimit_;
+  gl::Program program_;
+  GLint countLocation_, speedLimitLocation_;
+  gl::Buffer status_, staging_;
+  const std::uint32_t* mapped_ = nullptr;
+  GLsync fence_ = nullptr;
+  bool candidateInFlight_ = false;
+  bool haveGood_ = false;
+  int checks_ = 0;
+  gl::Buffer candidatePosition_, candidateVelocity_, goodPosition_, goodVelocity_;
+  std::size_t events_ = 0;
+  std::string lastCause_;
+};
+
+// Human-readable cause of a status word ("non-finite position or velocity", "speed above 12 m/s").
+std::string describeStatus(std::uint32_t status, float speedLimit);
+
+}  // namespace mfem::sim::gpu

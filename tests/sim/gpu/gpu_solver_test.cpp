@@ -1,0 +1,123 @@
+// GpuSolver over many substeps against the CPU reference (beam, liver), its variants, and
+// automatic substepping of a stiff material.
+#include "sim/gpu/gpu_solver.h"
+
+#include "datasets.h"
+#include "gl_fixture.h"
+#include "gpu_test_support.h"
+#include "sim/cpu/cpu_solver.h"
+#ifdef MFEM_HAVE_MESH_LOADER
+#include "mesh/load_mesh.h"
+#endif
+
+#include <string>
+
+using mfem::sim::Settings;
+using mfem::sim::gpu::GpuSolver;
+namespace cpu = mfem::sim::cpu;
+
+namespace {
+
+// Runs both solvers `substeps` substeps of the CPU's stable dt; returns max |x_gpu - x_cpu| / diag.
+double relativeDivergence(const mfem::mesh::TetMesh& mesh, const Settings& settings, int substeps) {
+  cpu::CpuSolver reference(mesh, settings);
+  GpuSolver gpu(mesh, settings);
+  const double dt = reference.stableDt();
+  for (int s = 0; s < substeps; ++s) {
+    reference.substep(dt);
+    gpu.substep(dt);
+  }
+  const std::vector<glm::dvec3> x = gpu.readPositions();
+  EXPECT_TRUE(mfem::test::allFinite(x));
+  EXPECT_GT(mfem::test::maxDisplacement(reference.position(), reference.pointData().restPosition),
+            1e-3 * mfem::test::bboxDiagonal(reference.position()))
+      << "the scene should move, or the comparison proves nothing";
+  return mfem::test::maxDifference(x, reference.position()) / mfem::test::bboxDiagonal(reference.pointData().restPosition);
+}
+
+// float32 state against double over 500 substeps: rounding of ~1e-7 per step, accumulated in a
+// damped, non-chaotic motion, stays orders of magnitude below this.
+constexpr double kTrajectoryTolerance = 1e-4;  // of the bounding-box diagonal
+
+}  // namespace
+
+class GpuSolverTest : public mfem::test::GlTest {};
+
+TEST_F(GpuSolverTest, BeamFollowsCpuFor500Substeps) {
+  const double d = relativeDivergence(mfem::test::beamMesh(), mfem::test::cantileverSettings(), 500);
+  EXPECT_LT(d, kTrajectoryTolerance);
+  RecordProperty("beam_relative_difference", std::to_string(d));
+}
+
+TEST_F(GpuSolverTest, LiverFollowsCpuFor500Substeps) {
+  MFEM_REQUIRE_SHARED("liver/liver.msh", path);
+#ifndef MFEM_HAVE_MESH_LOADER
+  GTEST_SKIP() << "mfem::mesh (loadMesh) is not built yet";
+#else
+  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(path);
+  Settings settings;  // soft tissue defaults, falling onto a floor just below the liver
+  double lowest = mesh.position[0].y;
+  for (const glm::dvec3& p : mesh.position) lowest = std::min(lowest, p.y);
+  settings.floor = mfem::sim::Floor{lowest - 0.002 * mfem::test::bboxDiagonal(mesh.position), 0.5};
+  const double d = relativeDivergence(mesh, settings, 500);
+  EXPECT_LT(d, kTrajectoryTolerance);
+  RecordProperty("liver_relative_difference", std::to_string(d));
+#endif
+}
+
+TEST_F(GpuSolverTest, FloorVariantMatchesCpu) {
+  for (bool floor : {false, true}) {
+    Settings settings;
+    settings.material.E = 1.0e6;
+    if (floor) settings.floor = mfem::sim::Floor{-0.02, 0.5};
+    const double d = relativeDivergence(mfem::test::beamMesh(), settings, 300);
+    EXPECT_LT(d, kTrajectoryTolerance) << "floor " << floor;
+  }
+}
+
+TEST_F(GpuSolverTest, SphereVariantMatchesCpu) {
+  Settings settings;
+  settings.material.E = 1.0e6;
+  settings.sphere = mfem::sim::Sphere{{0.15, -0.12, 0.5}, 0.13};
+  EXPECT_LT(relativeDivergence(mfem::test::beamMesh(), settings, 300), kTrajectoryTolerance);
+}
+
+TEST_F(GpuSolverTest, KernelVariantsMatchCpu) {
+  for (mfem::sim::Kernel k : {mfem::sim::Kernel::Normal, mfem::sim::Kernel::Spiky, mfem::sim::Kernel::Blobby}) {
+    Settings settings = mfem::test::cantileverSettings();
+    settings.kernel = k;
+    EXPECT_LT(relativeDivergence(mfem::test::beamMesh(), settings, 200), kTrajectoryTolerance)
+        << "kernel " << int(k);
+  }
+}
+
+TEST_F(GpuSolverTest, StiffMaterialStaysFiniteWithAutomaticSubsteps) {
+  Settings settings = mfem::test::cantileverSettings();
+  settings.material.E = 1.0e9;
+  settings.material.nu = 0.49;
+  settings.dt = 1.0 / 60.0;
+  settings.substeps = 0;
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  EXPECT_GT(gpu.substepsPerFrame(), 100) << "E = 1 GPa needs many substeps per 1/60 s frame";
+  double simulated = 0.0;
+  while (simulated < 0.02) {
+    gpu.step();
+    simulated += settings.dt;
+  }
+  const std::vector<glm::dvec3> x = gpu.readPositions();
+  ASSERT_TRUE(mfem::test::allFinite(x));
+  // Static sag of this beam is 3 rho g L^4 / (2 E t^2) = 0.17 mm; the dynamic swing at most twice.
+  constexpr double kMaxSag = 1e-3;  // m, 3x margin over the dynamic overshoot
+  EXPECT_LT(mfem::test::maxDisplacement(x, gpu.pointData().restPosition), kMaxSag);
+  EXPECT_EQ(gpu.watchdogEvents(), 0u) << gpu.watchdogCause();
+}
+
+TEST_F(GpuSolverTest, ResetRestoresRestState) {
+  GpuSolver gpu(mfem::test::beamMesh(), mfem::test::cantileverSettings());
+  for (int f = 0; f < 3; ++f) gpu.step();
+  EXPECT_GT(mfem::test::maxDisplacement(gpu.readPositions(), gpu.pointData().restPosition), 1e-4);
+  gpu.reset();
+  constexpr double kFloatRounding = 1e-7;  // m: float32 spacing near 1 m is 6e-8
+  EXPECT_LT(mfem::test::maxDisplacement(gpu.readPositions(), gpu.pointData().restPosition), kFloatRounding);
+  EXPECT_EQ(mfem::test::maxDisplacement(gpu.readVelocities(), std::vector<glm::dvec3>(gpu.size())), 0.0);
+}

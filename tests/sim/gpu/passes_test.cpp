@@ -1,0 +1,135 @@
+// Each pass of one substep against the double-precision CPU reference, and the variant prologue.
+#include "sim/gpu/passes.h"
+
+#include "gl_fixture.h"
+#include "gpu_test_support.h"
+#include "sim/cpu/cpu_solver.h"
+#include "sim/cpu/elasticity.h"
+#include "sim/gpu/gpu_solver.h"
+
+#include <cmath>
+#include <random>
+
+using mfem::sim::gpu::GpuSolver;
+namespace cpu = mfem::sim::cpu;
+
+namespace {
+
+// A smooth, large deformation of the rest state: rotation about x by 0.3 rad, 10% stretch along z,
+// a bend, plus a little noise (so no two points see the same F).
+std::vector<glm::dvec3> deformed(const std::vector<glm::dvec3>& rest) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> noise(-0.003, 0.003);
+  std::vector<glm::dvec3> x(rest.size());
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const glm::dvec3 p = rest[i];
+    const glm::dvec3 bent(p.x + 0.1 * p.z * p.z, p.y, 1.1 * p.z);
+    x[i] = glm::dvec3(bent.x, c * bent.y - s * bent.z, s * bent.y + c * bent.z) +
+           glm::dvec3(noise(rng), noise(rng), noise(rng));
+  }
+  return x;
+}
+
+std::vector<glm::dmat3> cpuForceMatrices(const cpu::PointData& d, const std::vector<glm::dvec3>& x,
+                                         const mfem::sim::Material& m) {
+  std::vector<glm::dmat3> G(d.size());
+  for (std::uint32_t i = 0; i < d.size(); ++i) {
+    glm::dmat3 F(0.0);
+    for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e)
+      F += cpu::mlsGradientTerm(x[i], x[d.neighbours[e]], d.dij[e]);
+    G[i] = cpu::forceMatrix(F, cpu::hookeStress(cpu::greenStrain(F), lameLambda(m), lameMu(m)), d.volume[i], m.kv);
+  }
+  return G;
+}
+
+double maxEntry(const glm::dmat3& m) {
+  double r = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k) r = std::max(r, std::abs(m[c][k]));
+  return r;
+}
+
+std::vector<float> readRaw(const mfem::gl::Buffer& b) {
+  std::vector<float> v(std::size_t(b.size()) / sizeof(float));
+  glGetNamedBufferSubData(b.id(), 0, b.size(), v.data());
+  return v;
+}
+
+}  // namespace
+
+class Passes : public mfem::test::GlTest {};
+
+TEST_F(Passes, StrainMatchesCpuForceMatrices) {
+  mfem::sim::Settings settings = mfem::test::cantileverSettings();
+  settings.material.kv = 1.0e5;  // exercise the volume term too
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  const std::vector<glm::dvec3> x = deformed(gpu.pointData().restPosition);
+  gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  gpu.substep(1e-5);
+  const std::vector<glm::dmat3> G = gpu.readForceMatrices(), expected = cpuForceMatrices(gpu.pointData(), x, settings.material);
+  double scale = 0.0, worst = 0.0;
+  for (const glm::dmat3& g : expected) scale = std::max(scale, maxEntry(g));
+  for (std::size_t i = 0; i < G.size(); ++i) worst = std::max(worst, maxEntry(G[i] - expected[i]));
+  // float32 F from ~30 terms (rel. error ~1e-6) through F^T F - I at ~10% strain: ~1e-5 of max |G|.
+  constexpr double kRelativeTolerance = 1e-4;
+  EXPECT_LT(worst, kRelativeTolerance * scale) << "max |G_gpu - G_cpu| = " << worst << " of max |G| " << scale;
+  RecordProperty("strain_max_relative_difference", std::to_string(worst / scale));
+}
+
+TEST_F(Passes, ForceMatchesOneCpuSubstep) {
+  mfem::sim::Settings settings = mfem::test::cantileverSettings();
+  cpu::CpuSolver cpuSolver(mfem::test::beamMesh(), settings);
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  const std::vector<glm::dvec3> x = deformed(gpu.pointData().restPosition);
+  std::vector<glm::dvec3> v(x.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = glm::dvec3(0.1 * std::sin(double(i)), 0.05, -0.02 * double(i % 5));
+  cpuSolver.setState(x, v);
+  gpu.setState(x, v);
+  const double dt = cpuSolver.stableDt();
+  cpuSolver.substep(dt);
+  gpu.substep(dt);
+  const double dv = mfem::test::maxDifference(gpu.readVelocities(), cpuSolver.velocity());
+  double vScale = 0.0;
+  for (const glm::dvec3& w : cpuSolver.velocity()) vScale = std::max(vScale, glm::length(w));
+  // float32 forces relative ~1e-5 (see StrainMatchesCpuForceMatrices) on velocities of ~1 m/s.
+  constexpr double kVelocityTolerance = 1e-4;
+  EXPECT_LT(dv, kVelocityTolerance * vScale) << "max |v_gpu - v_cpu| = " << dv;
+  // Positions: float32 rounding of ~1 m coordinates (6e-8) plus dt times the velocity error.
+  constexpr double kPositionTolerance = 1e-6;
+  EXPECT_LT(mfem::test::maxDifference(gpu.readPositions(), cpuSolver.position()), kPositionTolerance);
+}
+
+TEST_F(Passes, EveryOutputElementIsWritten) {
+  mfem::sim::Settings settings = mfem::test::cantileverSettings();
+  settings.floor = mfem::sim::Floor{-0.5, 0.5};
+  settings.drag = true;
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  gpu.poisonOutputs();
+  gpu.substep(1e-4);
+  // After the swap the freshly written set is the read set.
+  for (const mfem::gl::Buffer* b : {&gpu.forceMatrixBuffer(), &gpu.positionBuffer(), &gpu.velocityBuffer()}) {
+    const std::vector<float> values = readRaw(*b);
+    std::size_t nonFinite = 0;
+    for (float f : values) nonFinite += std::isfinite(f) ? 0 : 1;
+    EXPECT_EQ(values.size() % gpu.size(), 0u);
+    EXPECT_EQ(nonFinite, 0u) << "elements left unwritten (NaN) of " << values.size();
+  }
+}
+
+TEST_F(Passes, VariantWithoutFloorCompilesNoFloorCode) {
+  mfem::sim::Settings settings;
+  const std::vector<mfem::gl::Define> none = mfem::sim::gpu::variantDefines(settings, false);
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none[0].name, "MFEM_KERNEL_NORMAL");
+  settings.floor = mfem::sim::Floor{};
+  settings.kernel = mfem::sim::Kernel::Blobby;
+  const std::vector<mfem::gl::Define> floor = mfem::sim::gpu::variantDefines(settings, true);
+  EXPECT_EQ(floor.size(), 3u);
+  const mfem::gl::Program without = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}}, none,
+                                                           {"outPosition", "outVelocity"});
+  const mfem::gl::Program with = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}}, floor,
+                                                        {"outPosition", "outVelocity"});
+  EXPECT_EQ(without.uniform("floorY"), -1);
+  EXPECT_NE(with.uniform("floorY"), -1);
+}

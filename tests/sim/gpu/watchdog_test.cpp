@@ -1,0 +1,74 @@
+// The watchdog notices a poisoned or exploding GPU state without waiting and restores a finite one.
+#include "sim/gpu/watchdog.h"
+
+#include "gl_fixture.h"
+#include "gpu_test_support.h"
+#include "sim/gpu/gpu_solver.h"
+#include "sim/gpu/layout.h"
+
+#include <limits>
+
+using mfem::sim::gpu::GpuSolver;
+
+namespace {
+
+// Frames until the watchdog reports (glFinish between frames stands in for the frame time that
+// lets the fence signal); the watchdog itself never waits.
+bool runUntilEvent(GpuSolver& gpu, int maxFrames) {
+  for (int f = 0; f < maxFrames && gpu.watchdogEvents() == 0; ++f) {
+    gpu.step();
+    glFinish();
+  }
+  return gpu.watchdogEvents() > 0;
+}
+
+void injectVelocity(GpuSolver& gpu, std::uint32_t point, float value) {
+  const float v[4] = {value, value, value, 0.0f};
+  glNamedBufferSubData(gpu.velocityBuffer().id(), GLintptr(point * sizeof(v)), sizeof(v), v);
+}
+
+}  // namespace
+
+class WatchdogTest : public mfem::test::GlTest {};
+
+TEST_F(WatchdogTest, NanVelocityIsDetectedAndStateRestored) {
+  GpuSolver gpu(mfem::test::beamMesh(), mfem::test::cantileverSettings());
+  for (int f = 0; f < 20; ++f) {  // long enough for a clean snapshot to be confirmed
+    gpu.step();
+    glFinish();
+  }
+  ASSERT_EQ(gpu.watchdogEvents(), 0u) << gpu.watchdogCause();
+  injectVelocity(gpu, 100, std::numeric_limits<float>::quiet_NaN());
+  ASSERT_TRUE(runUntilEvent(gpu, 10));
+  EXPECT_NE(gpu.watchdogCause().find("non-finite"), std::string::npos) << gpu.watchdogCause();
+  for (int f = 0; f < 3; ++f) gpu.step();
+  const std::vector<glm::dvec3> x = gpu.readPositions();
+  EXPECT_TRUE(mfem::test::allFinite(x));
+  EXPECT_TRUE(mfem::test::allFinite(gpu.readVelocities()));
+  EXPECT_LT(mfem::test::maxDisplacement(x, gpu.pointData().restPosition), 0.5)
+      << "restored from a snapshot of the sagging beam, not somewhere far off";
+  EXPECT_EQ(gpu.watchdogEvents(), 1u) << "one poisoning, one event";
+}
+
+TEST_F(WatchdogTest, ExcessiveSpeedIsDetected) {
+  // A free beam translating rigidly above the speed limit: no strain, so it stays finite and fast,
+  // and only the speed bound can flag it.
+  mfem::sim::Settings settings;
+  settings.gravity = glm::dvec3(0.0);
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  const glm::dvec3 fast(0.0, 0.0, 1.5 * gpu.speedLimit());
+  gpu.setState(gpu.pointData().restPosition, std::vector<glm::dvec3>(gpu.size(), fast));
+  ASSERT_TRUE(runUntilEvent(gpu, 10));
+  EXPECT_NE(gpu.watchdogCause().find("speed above"), std::string::npos) << gpu.watchdogCause();
+  EXPECT_EQ(gpu.watchdogCause().find("non-finite"), std::string::npos) << gpu.watchdogCause();
+  gpu.step();
+  for (const glm::dvec3& v : gpu.readVelocities()) ASSERT_LT(glm::length(v), gpu.speedLimit());
+}
+
+TEST(WatchdogStatus, DescribesEveryCause) {
+  namespace layout = mfem::sim::gpu::layout;
+  EXPECT_EQ(mfem::sim::gpu::describeStatus(0, 1.0f), "");
+  EXPECT_NE(mfem::sim::gpu::describeStatus(layout::kStatusNonFinite, 1.0f).find("non-finite"), std::string::npos);
+  const std::string both = mfem::sim::gpu::describeStatus(layout::kStatusNonFinite | layout::kStatusTooFast, 3.0f);
+  EXPECT_NE(both.find("speed above 3"), std::string::npos) << both;
+}
