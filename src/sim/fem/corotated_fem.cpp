@@ -39,10 +39,22 @@ CorotatedFem::CorotatedFem(const mesh::TetMesh& mesh, const Material& material,
                            const SolverOptions& options)
     : material_(material), options_(options), gravity_(gravity.x, gravity.y, gravity.z), tets_(mesh.tets) {
   checkMaterial(material);
-  const Lame lame = lameFromYoung(material.youngModulus, material.poissonRatio);
   const std::size_t nv = mesh.position.size();
   rest_.resize(3 * nv);
   for (std::size_t i = 0; i < nv; ++i) rest_.segment<3>(3 * i) = Vec3(mesh.position[i].x, mesh.position[i].y, mesh.position[i].z);
+  initElements(lameFromYoung(material.youngModulus, material.poissonRatio));
+  initFreeDofs(fixed);
+  pattern_ = buildAssemblyPattern(tets_, freeDof_, freeMass_.size(), stiffness_);
+  system_ = stiffness_;
+  rotation_.assign(tets_.size(), Mat3::Identity());
+  x_ = rest_;
+  v_ = Eigen::VectorXd::Zero(3 * nv);
+  acceleration_ = Eigen::VectorXd::Zero(3 * nv);
+  force_ = Eigen::VectorXd::Zero(3 * nv);
+}
+
+void CorotatedFem::initElements(const Lame& lame) {
+  const std::size_t nv = vertexCount();
   mass_ = Eigen::VectorXd::Zero(nv);
   elements_.reserve(tets_.size());
   for (std::size_t t = 0; t < tets_.size(); ++t) {
@@ -54,8 +66,12 @@ CorotatedFem::CorotatedFem(const mesh::TetMesh& mesh, const Material& material,
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("tet " + std::to_string(t) + ": " + e.what());
     }
-    for (int k = 0; k < 4; ++k) mass_[tets_[t][k]] += material.density * elements_.back().volume / 4.0;
+    for (int k = 0; k < 4; ++k) mass_[tets_[t][k]] += material_.density * elements_.back().volume / 4.0;
   }
+}
+
+void CorotatedFem::initFreeDofs(const std::vector<std::uint32_t>& fixed) {
+  const std::size_t nv = vertexCount();
   freeDof_.assign(nv, 0);
   for (std::uint32_t f : fixed) {
     if (f >= nv) throw std::invalid_argument("fixed vertex " + std::to_string(f) + " >= vertex count " + std::to_string(nv));
@@ -73,13 +89,6 @@ CorotatedFem::CorotatedFem(const mesh::TetMesh& mesh, const Material& material,
   for (std::size_t i = 0; i < nv; ++i) {
     if (freeDof_[i] >= 0) freeMass_.segment<3>(freeDof_[i]).setConstant(mass_[i]);
   }
-  pattern_ = buildAssemblyPattern(tets_, freeDof_, next, stiffness_);
-  system_ = stiffness_;
-  rotation_.assign(tets_.size(), Mat3::Identity());
-  x_ = rest_;
-  v_ = Eigen::VectorXd::Zero(3 * nv);
-  acceleration_ = Eigen::VectorXd::Zero(3 * nv);
-  force_ = Eigen::VectorXd::Zero(3 * nv);
 }
 
 std::array<Vec3, 4> CorotatedFem::gather(const Eigen::VectorXd& x, std::size_t tet) const {

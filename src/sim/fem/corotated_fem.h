@@ -112,6 +112,8 @@ class CorotatedFem {
   void resetCounters() { counters_ = {}; }
 
  private:
+  void initElements(const Lame& lame);                        // elements_, mass_ (needs rest_)
+  void initFreeDofs(const std::vector<std::uint32_t>& fixed);  // freeDof_, freeMass_ (needs mass_)
   std::array<Vec3, 4> gather(const Eigen::VectorXd& x, std::size_t tet) const;
   Eigen::VectorXd externalForces() const;
   // R_e from x_, f_int(x_) (3 #V) into force_, K' on the free DOFs into stiffness_.

@@ -6,6 +6,7 @@
 #include "sim/fem/tool/baseline_options.h"
 
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -43,6 +44,7 @@ void runDynamic(const Problem& p, const fem::tool::BaselineOptions& o, const glm
   const long steps = std::lround(o.duration / o.dt);
   csv << "step,t,tip_ux,tip_uy,tip_uz,step_ms\n";
   double totalMs = 0.0;
+  const std::clock_t cpuStart = std::clock();
   for (long s = 1; s <= steps; ++s) {
     fem.step(o.dt, o.integrator);
     totalMs += fem.counters().lastStepMs;
@@ -53,13 +55,14 @@ void runDynamic(const Problem& p, const fem::tool::BaselineOptions& o, const glm
                   fem.counters().lastStepMs);
     csv << line;
   }
+  const double cpuMs = 1e3 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC;  // includes CSV output
   const fem::Counters& c = fem.counters();
   std::fprintf(stderr,
                "dynamic: %s dt %g, %ld steps, %.3f ms/step (assembly %.3f, solve %.3f), %.1f CG iterations/step, "
-               "%.2f wall s per simulated s\n",
+               "%.2f wall s per simulated s; process CPU %.3f ms/step\n",
                o.integrator == fem::Integrator::Newmark ? "newmark" : "euler", o.dt, steps,
                steps ? totalMs / steps : 0.0, steps ? c.assemblyMs / steps : 0.0, steps ? c.solveMs / steps : 0.0,
-               steps ? double(c.cgIterations) / steps : 0.0, o.duration > 0 ? totalMs / 1e3 / o.duration : 0.0);
+               steps ? double(c.cgIterations) / steps : 0.0, o.duration > 0 ? totalMs / 1e3 / o.duration : 0.0, steps ? cpuMs / steps : 0.0);
 }
 }  // namespace
 
