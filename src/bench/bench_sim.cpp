@@ -1,0 +1,166 @@
+// meshless-bench sim [--quick] [--cpu-max N] [--sizes a,b,...]: ms per substep and points per second of
+// the CPU reference (1 thread, all threads) and the GPU transform-feedback path on lattice beams
+// (n x n x 4n points, 1 cm spacing, clamped at z = 0, E = 1 MPa, nu = 0.3), plus GPU bytes per point.
+// GPU time is GL_TIME_ELAPSED around a batch of substeps (this benchmark may wait for results).
+#if defined(HAVE_MFEM_SIM_GPU)
+#include "bench/registry.h"
+#include "gl/debug.h"
+#include "gl/handles.h"
+#include "gl/headless_context.h"
+#include "sim/cpu/cpu_solver.h"
+#include "sim/gpu/gpu_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace mfem::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+mesh::TetMesh latticeBeam(int n) {
+  const glm::ivec3 count(n, n, 4 * n);
+  constexpr double kSpacing = 0.01;  // m
+  mesh::TetMesh m;
+  auto id = [&](int i, int j, int k) { return unsigned((k * count.y + j) * count.x + i); };
+  for (int k = 0; k < count.z; ++k)
+    for (int j = 0; j < count.y; ++j)
+      for (int i = 0; i < count.x; ++i) m.position.push_back(kSpacing * glm::dvec3(i, j, k));
+  // 5 tets per cube, mirrored in alternate cubes so the faces conform (as tests/sim/lattice.h).
+  static const int even[5][4] = {{1, 2, 4, 7}, {0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}};
+  static const int odd[5][4] = {{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 3, 6}, {4, 0, 5, 6}, {7, 3, 5, 6}};
+  for (int k = 0; k + 1 < count.z; ++k)
+    for (int j = 0; j + 1 < count.y; ++j)
+      for (int i = 0; i + 1 < count.x; ++i)
+        for (const auto& t : ((i + j + k) % 2 ? odd : even)) {
+          glm::uvec4 tet;
+          for (int c = 0; c < 4; ++c) tet[c] = id(i + (t[c] & 1), j + (t[c] >> 1 & 1), k + (t[c] >> 2 & 1));
+          const glm::dvec3 a = m.position[tet[0]];
+          if (glm::determinant(glm::dmat3(m.position[tet[1]] - a, m.position[tet[2]] - a, m.position[tet[3]] - a)) < 0)
+            std::swap(tet[2], tet[3]);
+          m.tets.push_back(tet);
+        }
+  return m;
+}
+
+sim::Settings benchSettings() {
+  sim::Settings s;
+  s.material.E = 1.0e6;
+  s.material.nu = 0.3;
+  s.fixed.push_back({{-1.0, -1.0, -1.0}, {1.0, 1.0, 0.001}});
+  return s;
+}
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+// Substeps in one timed batch: enough for ~0.3 s of work given a first estimate, at least 2.
+int batchSize(double estimateSeconds) { return std::clamp(int(0.3 / std::max(estimateSeconds, 1e-6)), 2, 200); }
+
+double cpuMsPerSubstep(const mesh::TetMesh& mesh, unsigned threads) {
+  sim::cpu::CpuSolver solver(mesh, benchSettings(), threads);
+  const double dt = solver.stableDt();
+  auto t0 = Clock::now();
+  solver.substep(dt);
+  const int n = batchSize(seconds(t0));
+  t0 = Clock::now();
+  for (int s = 0; s < n; ++s) solver.substep(dt);
+  return 1e3 * seconds(t0) / n;
+}
+
+struct GpuResult {
+  double wallMsPerSubstep = 0.0;  // batch + glFinish, wall clock
+  double msPerSubstep = 0.0, bytesPerPoint = 0.0, precomputeSeconds = 0.0;
+  std::size_t pairs = 0;
+};
+
+GpuResult gpuTiming(const mesh::TetMesh& mesh) {
+  auto t0 = Clock::now();
+  sim::gpu::GpuSolver solver(mesh, benchSettings());
+  GpuResult r;
+  r.precomputeSeconds = seconds(t0);
+  r.bytesPerPoint = double(solver.gpuBytes()) / double(solver.size());
+  r.pairs = solver.pointData().neighbours.size();
+  const double dt = solver.stableDt();
+  t0 = Clock::now();
+  solver.substep(dt);  // warm-up: first use of the programs and buffers
+  glFinish();
+  const int n = batchSize(seconds(t0));
+  gl::Query query(GL_TIME_ELAPSED);
+  t0 = Clock::now();
+  glBeginQuery(GL_TIME_ELAPSED, query.id());
+  for (int s = 0; s < n; ++s) solver.substep(dt);
+  glEndQuery(GL_TIME_ELAPSED);
+  glFinish();
+  r.wallMsPerSubstep = 1e3 * seconds(t0) / n;
+  GLuint64 ns = 0;
+  glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &ns);  // waits: fine in a benchmark
+  r.msPerSubstep = 1e-6 * double(ns) / n;
+  return r;
+}
+
+std::vector<int> parseSizes(const std::string& list) {
+  std::vector<int> sizes;
+  std::size_t start = 0;
+  while (start < list.size()) {
+    const std::size_t comma = list.find(',', start);
+    sizes.push_back(std::stoi(list.substr(start, comma - start)));
+    start = comma == std::string::npos ? list.size() : comma + 1;
+  }
+  return sizes;
+}
+
+std::string rate(double ms, std::size_t points) {
+  char s[32];
+  std::snprintf(s, sizeof(s), "%.3g", double(points) / (1e-3 * ms));
+  return s;
+}
+
+int benchSim(const std::vector<std::string>& args) {
+  // Lattice edge n: n x n x 4n points = 256, 864, 10976, 97556, 1000188.
+  std::vector<int> edges = {4, 6, 14, 29, 63};
+  std::size_t cpuMax = 200000;  // CPU columns skipped above this many points (minutes at 1M here)
+  for (std::size_t a = 0; a < args.size(); ++a) {
+    if (args[a] == "--quick") edges = {4, 6, 14};
+    else if (args[a] == "--cpu-max" && a + 1 < args.size()) cpuMax = std::stoul(args[++a]);
+    else if (args[a] == "--sizes" && a + 1 < args.size()) edges = parseSizes(args[++a]);
+    else {
+      std::fprintf(stderr, "usage: meshless-bench sim [--quick] [--cpu-max POINTS] [--sizes n1,n2,...]\n");
+      return 2;
+    }
+  }
+  gl::HeadlessContext context;
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::printf("GL: %s\nCPU: %u hardware threads\n\n", gl::describeContext().c_str(), threads);
+  std::printf("| points | pairs | CPU 1 thread ms | CPU %u threads ms | GPU ms (wall) | GPU ms (GL timer) | "
+              "GPU points/s (wall) | CPU %u thr points/s | GPU bytes/point | precompute s |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n", threads, threads);
+  for (int n : edges) {
+    const mesh::TetMesh mesh = latticeBeam(n);
+    const std::size_t points = mesh.position.size();
+    const GpuResult gpu = gpuTiming(mesh);
+    std::string cpu1 = "skipped", cpuN = "skipped", cpuRate = "-";
+    if (points <= cpuMax) {
+      const double ms1 = cpuMsPerSubstep(mesh, 1), msN = cpuMsPerSubstep(mesh, threads);
+      cpu1 = std::to_string(ms1).substr(0, 7);
+      cpuN = std::to_string(msN).substr(0, 7);
+      cpuRate = rate(msN, points);
+    }
+    std::printf("| %zu | %zu | %s | %s | %.4g | %.4g | %s | %s | %.0f | %.2f |\n", points, gpu.pairs,
+                cpu1.c_str(), cpuN.c_str(), gpu.wallMsPerSubstep, gpu.msPerSubstep,
+                rate(gpu.wallMsPerSubstep, points).c_str(),
+                cpuRate.c_str(), gpu.bytesPerPoint, gpu.precomputeSeconds);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+const bool registered = add("sim", "ms per substep, CPU reference vs GPU passes, lattice beams", &benchSim);
+
+}  // namespace
+}  // namespace mfem::bench
+#endif
