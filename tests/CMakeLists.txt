@@ -21,7 +21,8 @@ function(mfem_add_tests stage)
   gtest_discover_tests(mfem_${stage}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${stage})
 endfunction()
 
-foreach(stage mesh gl sim render app bench)
+# fuzz: the regression replay always; the libFuzzer targets only with MFEM_FUZZ=ON (inside).
+foreach(stage mesh gl sim render app bench fuzz robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
