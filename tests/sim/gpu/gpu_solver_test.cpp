@@ -46,7 +46,7 @@ class GpuSolverTest : public mfem::test::GlTest {};
 TEST_F(GpuSolverTest, BeamFollowsCpuFor500Substeps) {
   const double d = relativeDivergence(mfem::test::beamMesh(), mfem::test::cantileverSettings(), 500);
   EXPECT_LT(d, kTrajectoryTolerance);
-  RecordProperty("beam_relative_difference", std::to_string(d));
+  RecordProperty("beam_relative_difference", mfem::test::scientific(d));
 }
 
 TEST_F(GpuSolverTest, LiverFollowsCpuFor500Substeps) {
@@ -61,7 +61,7 @@ TEST_F(GpuSolverTest, LiverFollowsCpuFor500Substeps) {
   settings.floor = mfem::sim::Floor{lowest - 0.002 * mfem::test::bboxDiagonal(mesh.position), 0.5};
   const double d = relativeDivergence(mesh, settings, 500);
   EXPECT_LT(d, kTrajectoryTolerance);
-  RecordProperty("liver_relative_difference", std::to_string(d));
+  RecordProperty("liver_relative_difference", mfem::test::scientific(d));
 #endif
 }
 
@@ -110,6 +110,37 @@ TEST_F(GpuSolverTest, StiffMaterialStaysFiniteWithAutomaticSubsteps) {
   constexpr double kMaxSag = 1e-3;  // m, 3x margin over the dynamic overshoot
   EXPECT_LT(mfem::test::maxDisplacement(x, gpu.pointData().restPosition), kMaxSag);
   EXPECT_EQ(gpu.watchdogEvents(), 0u) << gpu.watchdogCause();
+}
+
+TEST_F(GpuSolverTest, SetSettingsMatchesCpu) {
+  Settings settings = mfem::test::cantileverSettings();
+  cpu::CpuSolver reference(mfem::test::beamMesh(), settings);
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  const double dt = reference.stableDt();
+  auto run = [&](int substeps) {
+    for (int s = 0; s < substeps; ++s) {
+      reference.substep(dt);
+      gpu.substep(dt);
+    }
+  };
+  run(100);
+  settings.material.density = 2000.0;        // masses only
+  settings.floor = mfem::sim::Floor{-0.05, 0.3};  // a new FORCE variant
+  settings.fixed.clear();                    // the clamp lets go: the beam falls onto the floor
+  reference.setSettings(settings);
+  gpu.setSettings(settings);
+  run(150);
+  settings.kernel = mfem::sim::Kernel::Spiky;  // a new precompute, state kept
+  reference.setSettings(settings);
+  gpu.setSettings(settings);
+  run(150);
+  const double d = mfem::test::maxDifference(gpu.readPositions(), reference.position()) /
+                   mfem::test::bboxDiagonal(reference.pointData().restPosition);
+  EXPECT_LT(d, kTrajectoryTolerance);
+  double lowest = 1e9;
+  for (const glm::dvec3& x : gpu.readPositions()) lowest = std::min(lowest, x.y);
+  EXPECT_LT(lowest, -0.04) << "the released beam should have reached the floor";
+  EXPECT_GE(lowest, -0.05 - 1e-6) << "and not gone through it";
 }
 
 TEST_F(GpuSolverTest, ResetRestoresRestState) {

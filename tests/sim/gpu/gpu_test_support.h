@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 #include <vector>
 
@@ -37,6 +39,13 @@ inline double maxDifference(const std::vector<glm::dvec3>& a, const std::vector<
 
 inline double maxDisplacement(const std::vector<glm::dvec3>& x, const std::vector<glm::dvec3>& rest) {
   return maxDifference(x, rest);
+}
+
+// "1.234e-06": measured differences for RecordProperty (the XML report), 4 significant digits.
+inline std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3e", value);
+  return text;
 }
 
 inline bool allFinite(const std::vector<glm::dvec3>& x) {

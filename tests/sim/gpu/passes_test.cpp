@@ -74,7 +74,7 @@ TEST_F(Passes, StrainMatchesCpuForceMatrices) {
   // float32 F from ~30 terms (rel. error ~1e-6) through F^T F - I at ~10% strain: ~1e-5 of max |G|.
   constexpr double kRelativeTolerance = 1e-4;
   EXPECT_LT(worst, kRelativeTolerance * scale) << "max |G_gpu - G_cpu| = " << worst << " of max |G| " << scale;
-  RecordProperty("strain_max_relative_difference", std::to_string(worst / scale));
+  RecordProperty("strain_max_relative_difference", mfem::test::scientific(worst / scale));
 }
 
 TEST_F(Passes, ForceMatchesOneCpuSubstep) {
