@@ -29,19 +29,19 @@ void CpuSimulation::setPickRay(const glm::vec3& origin, const glm::vec3& dir, bo
     grabbed_.reset();
     return;
   }
-  if (!grabbed_) {
+  if (!grabbed_) {  // the point nearest the ray, as the GPU solver's pick pass chooses
     const double radius = kPickRadius * solver_.pointData().meanEdge;
-    double best = std::numeric_limits<double>::infinity();
+    double best = radius;
     for (std::uint32_t i = 0; i < x.size(); ++i) {
       const double t = glm::dot(x[i] - o, d);
       const double off = glm::length(x[i] - (o + t * d));
-      if (t > 0.0 && off < radius && t < best) {  // the nearest point to the eye within the radius
-        best = t;
+      if (t > 0.0 && off < best) {
+        best = off;
         grabbed_ = i;
+        grabDepth_ = t;
       }
     }
     if (!grabbed_) return;
-    grabDepth_ = best;
   }
   solver_.setDrag(*grabbed_, o + grabDepth_ * d, true);
 }

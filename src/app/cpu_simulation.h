@@ -1,6 +1,7 @@
 #pragma once
 // CpuSimulation: Simulation over the double-precision CpuSolver. Picking is done on the CPU state
-// (it is in host memory already): the point nearest the ray within kPickRadius mean edges.
+// (it is in host memory already): the point nearest the ray (like the GPU pick pass), if it lies
+// within kPickRadius mean edges of the ray; a press farther from the body grabs nothing.
 #include "app/simulation.h"
 #include "gl/handles.h"
 #include "sim/cpu/cpu_solver.h"
@@ -37,7 +38,7 @@ class CpuSimulation final : public Simulation {
   bool uploaded_ = false;   // GL buffers hold the current state
 };
 
-// Grab radius around the ray in mean tet edges: generous, so a click on the body's silhouette grabs.
+// Grab radius around the ray in mean tet edges: generous, so a click on the silhouette grabs.
 inline constexpr double kPickRadius = 2.0;
 
 }  // namespace mfem::app

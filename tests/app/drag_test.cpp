@@ -1,6 +1,8 @@
 // The scripted drag: mouse events go into the same InputController the window feeds, the frames
 // run through the same simulateFrame / drawFrame the window loop calls, and no GL call during
 // those frames reads GPU memory back.
+#include "app/cpu_simulation.h"
+#include "app/gpu_simulation.h"
 #include "app/input.h"
 #include "app/paths.h"
 #include "app/session.h"
@@ -13,6 +15,7 @@ using namespace mfem;
 namespace {
 
 constexpr glm::ivec2 kViewport{256, 256};
+constexpr int kFrames = 60;  // 1 s of simulated time
 
 glm::vec2 toPixel(const render::Camera& c, const glm::dvec3& p) {
   const glm::vec4 clip = c.projection * c.view * glm::vec4(glm::vec3(p), 1.0f);
@@ -24,6 +27,12 @@ glm::vec2 toPixel(const render::Camera& c, const glm::dvec3& p) {
 double offRay(const app::Ray& ray, const glm::dvec3& p) {
   const glm::dvec3 d = p - glm::dvec3(ray.origin), dir(ray.dir);
   return glm::length(d - glm::dot(d, dir) * dir);
+}
+
+// The point the solver grabbed (read back after the frames, outside the watched span).
+std::uint32_t grabbedPoint(app::Simulation& simulation) {
+  if (auto* cpu = dynamic_cast<app::CpuSimulation*>(&simulation)) return cpu->grabbed().value_or(~0u);
+  return dynamic_cast<app::GpuSimulation&>(simulation).solver().readPickedPoint();
 }
 
 class ScriptedDrag : public test::GlTest, public ::testing::WithParamInterface<app::Backend> {};
@@ -43,8 +52,11 @@ TEST_F(ReadbackCounter, SeesEveryReadbackWhileArmed) {  // positive control for 
 }
 
 TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
-  // The beam, clamped at z = 0, without gravity: only the drag can move it.
-  app::Session session = app::openSession(app::dataDir() / "scenes" / "beam.json", GetParam(), {"gravity=[0,0,0]"});
+  // The beam (0.3 x 0.3 x 1 m, clamped at z = 0) without gravity, so only the drag moves it; soft
+  // enough that the drag spring wins over bending, damped near critically for the 20 rad/s drag
+  // spring so it settles within the frames instead of swinging past the cursor.
+  app::Session session = app::openSession(app::dataDir() / "scenes" / "beam.json", GetParam(),
+                                          {"gravity=[0,0,0]", "material.E=5e4", "material.damping=30"});
   app::ViewerState state = app::initialState(session, app::Options{});
   app::OrbitCamera camera;
   app::InputController input(camera);
@@ -52,7 +64,7 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
   camera.fit(lo, hi);
   input.setViewport(kViewport);
 
-  // The free end's centre point (largest z, nearest the axis), and where it appears on screen.
+  // A point of the free end (largest z, nearest the axis), and where it appears on screen.
   const auto& rest = session.input.mesh.position;
   std::size_t tip = 0;
   const glm::dvec3 axis(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y), hi.z);
@@ -66,7 +78,7 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
   ASSERT_TRUE(input.dragging());
   {
     test::ReadbackWatch watch;
-    for (int frame = 0; frame < 40; ++frame) {
+    for (int frame = 0; frame < kFrames; ++frame) {
       if (frame == 1) input.cursor(end);
       app::simulateFrame(*session.simulation, state.settings, input, true);
       context().bindFramebuffer();
@@ -75,10 +87,13 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
     for (const auto& [name, count] : test::ReadbackCounter::get().calls) ADD_FAILURE() << name << " x" << count;
   }
   const std::vector<glm::dvec3> x = session.simulation->readPositions();
+  const std::uint32_t grabbed = grabbedPoint(*session.simulation);
+  ASSERT_LT(grabbed, x.size()) << "nothing was grabbed";
+  EXPECT_LT(glm::length(rest[grabbed] - rest[tip]), 0.25 * glm::length(hi - lo)) << "grabbed far from the cursor";
   const app::Ray target = input.cursorRay();
-  // Closer to the cursor ray than it started, by at least half the way (the drag spring pulls hard).
-  EXPECT_LT(offRay(target, x[tip]), 0.5 * offRay(target, rest[tip]));
-  EXPECT_GT(x[tip].y - rest[tip].y, 0.0);  // moved up, as the cursor did
+  // At least half way from where it was to the cursor's ray, and upwards, as the cursor moved.
+  EXPECT_LT(offRay(target, x[grabbed]), 0.5 * offRay(target, rest[grabbed]));
+  EXPECT_GT(x[grabbed].y - rest[grabbed].y, 0.0);
   input.mouseButton(app::MouseButton::Left, false, {});
   app::simulateFrame(*session.simulation, state.settings, input, true);  // releases without error
 }
