@@ -48,11 +48,13 @@ Ply readHeader(TextScanner& sc) {
       p.elements.back().count = static_cast<std::size_t>(n);
     }
   }
-  for (const auto& e : p.elements)
+  for (const auto& e : p.elements) {
+    if (e.count > 0 && e.props.empty()) sc.fail("PLY element '" + e.name.substr(0, 40) + "' has no properties");
     for (const auto& pr : e.props) {
       plyTypeSize(sc, pr.type);  // validates the type names before the body is read
       if (!pr.countType.empty()) plyTypeSize(sc, pr.countType);
     }
+  }
   if (p.format != "ascii" && p.format != "binary_little_endian" && p.format != "binary_big_endian")
     sc.fail("unknown PLY format '" + p.format.substr(0, 40) + "'");
   p.bodyStart = sc.pos();

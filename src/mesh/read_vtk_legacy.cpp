@@ -43,6 +43,11 @@ double readBinaryValue(ByteReader& br, std::string_view t, std::size_t size) {
   }
 }
 
+std::uint64_t product(const Vtk& v, std::uint64_t a, std::uint64_t b) {
+  if (a != 0 && b > v.sc.remaining() / a) v.sc.fail("array size " + std::to_string(a) + " x " + std::to_string(b) + " cannot fit in the file");
+  return a * b;
+}
+
 // n values of type t; ascii reals are checked for finiteness by the scanner, binary ones by finishMesh.
 std::vector<double> readValues(Vtk& v, std::uint64_t n, std::string_view t, std::vector<std::size_t>* lines = nullptr) {
   const std::size_t size = typeSize(v, t);
@@ -76,7 +81,7 @@ std::vector<std::int64_t> readIntegers(Vtk& v, std::uint64_t n, std::string_view
 }
 
 void readPoints(Vtk& v) {
-  const std::size_t n = v.sc.count("point count", 0);
+  const std::size_t n = v.sc.count("point count", v.binary ? 12 : 6);
   const std::string type(v.sc.token("point data type"));
   std::vector<std::size_t> lines;
   const std::vector<double> xyz = readValues(v, std::uint64_t{n} * 3, type, &lines);
@@ -142,7 +147,7 @@ void readField(Vtk& v) {
     const std::size_t comps = v.sc.count("component count", 0);
     const std::size_t tuples = v.sc.count("tuple count", 0);
     const std::string type(v.sc.token("array type"));
-    std::vector<double> values = readValues(v, std::uint64_t{comps} * tuples, type);
+    std::vector<double> values = readValues(v, product(v, comps, tuples), type);
     if (v.pointData && comps == 1 && tuples == v.m.position.size() && v.m.scalar.empty()) v.m.scalar = std::move(values);
   }
 }
@@ -161,7 +166,7 @@ void readAttribute(Vtk& v, std::string_view kw) {
     }
     if (!tok || *tok != "LOOKUP_TABLE") v.sc.fail("expected LOOKUP_TABLE after SCALARS");
     v.sc.token("lookup table name");
-    std::vector<double> values = readValues(v, std::uint64_t{comps} * v.dataCount, type);
+    std::vector<double> values = readValues(v, product(v, comps, v.dataCount), type);
     if (v.pointData && comps == 1 && v.m.scalar.empty()) v.m.scalar = std::move(values);
     return;
   }
@@ -174,7 +179,7 @@ void readAttribute(Vtk& v, std::string_view kw) {
   else if (kw == "LOOKUP_TABLE") { per = 4; v.dataCount = v.sc.count("table size", 0); type = v.binary ? "unsigned_char" : "float"; }
   else v.sc.fail("unsupported VTK keyword '" + std::string(kw.substr(0, 40)) + "'");
   if (type.empty()) type = v.sc.token("data type");
-  readValues(v, per * v.dataCount, type);
+  readValues(v, product(v, per, v.dataCount), type);
 }
 
 void readDataHeader(Vtk& v, std::string_view kw) {

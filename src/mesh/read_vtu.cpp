@@ -89,9 +89,9 @@ void readPoints(const Vtu& v, const XMLElement* piece, RawMesh& m) {
   if (a->IntAttribute("NumberOfComponents", 1) != 3) throwAt(v.file, lineOf(a), "Points must have 3 components");
   std::vector<std::size_t> lines;
   const std::vector<double> xyz = arrayValues(v, a, &lines);
-  if (xyz.size() != 3 * n)
+  if (xyz.size() % 3 != 0 || xyz.size() / 3 != n)
     throwAt(v.file, lineOf(a), "Points holds " + std::to_string(xyz.size()) + " values, NumberOfPoints=" +
-                                   std::to_string(n) + " needs " + std::to_string(3 * n));
+                                   std::to_string(n) + " needs 3 per point");
   for (std::size_t i = 0; i < n; ++i) addVertex(m, {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, lines[3 * i]);
 }
 

@@ -90,6 +90,7 @@ TetgenOutput parse(const std::string& bytes, const std::string& file) {
   std::size_t at = 0;
   const auto take = [&](void* dst, std::size_t n) {
     if (n > bytes.size() - at) throwAt(file, 0, "TetGen child sent a truncated result");
+    if (n == 0) return;
     std::memcpy(dst, bytes.data() + at, n);
     at += n;
   };

@@ -121,7 +121,7 @@ TEST(ReadVtu, InvalidBase64IsAnError) {
 TEST(ReadVtu, PointCountMismatchIsAnError) {
   test::TempDir d;
   const std::string s = vtu("", array("Float32", "Points", 3, "ascii", "0 0 0 1 0 0 0 1 0"), "", "");
-  EXPECT_THAT(test::loadError(d.write("n.vtu", s)), HasSubstr("n.vtu:8: Points holds 9 values, NumberOfPoints=4 needs 12"));
+  EXPECT_THAT(test::loadError(d.write("n.vtu", s)), HasSubstr("n.vtu:8: Points holds 9 values, NumberOfPoints=4 needs 3 per point"));
 }
 
 TEST(ReadVtu, MalformedXmlNamesTheLine) {
