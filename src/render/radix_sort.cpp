@@ -26,6 +26,7 @@ RadixSort::RadixSort(std::uint32_t count) : count_(count), blocks_((count + kBlo
   scatterShift_ = scatterPass_.uniform("shift");
   scatterCount_ = scatterPass_.uniform("count");
   scatterFirst_ = scatterPass_.uniform("firstPass");
+  glProgramUniform1ui(scatterPass_.id(), scatterPass_.uniform("fusedScan"), fusedScan() ? 1u : 0u);
 }
 
 void RadixSort::sort() {
@@ -44,16 +45,18 @@ void RadixSort::sort() {
     glProgramUniform1ui(histogramPass_.id(), histogramShift_, shift);
     glDispatchCompute(blocks_, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    glUseProgram(scanPass_.id());
-    glDispatchCompute(1, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    if (!fusedScan()) {
+      glUseProgram(scanPass_.id());
+      glDispatchCompute(1, 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    }
     glUseProgram(scatterPass_.id());
     glProgramUniform1ui(scatterPass_.id(), scatterShift_, shift);
     glProgramUniform1ui(scatterPass_.id(), scatterFirst_, shift == 0 ? 1u : 0u);
     glDispatchCompute(blocks_, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT |
-                    GL_BUFFER_UPDATE_BARRIER_BIT);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   }
+  glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   // 32 / 4 = 8 passes, an even number: the result is back in keys_[0] / values_[0].
   static_assert((32 / kDigitBits) % 2 == 0);
 }

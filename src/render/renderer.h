@@ -48,10 +48,15 @@ struct RenderSettings {
 };
 
 // GPU time of the last frame whose queries had completed (never waits for them), milliseconds.
+// On llvmpipe the GL_TIME_ELAPSED intervals misattribute work (the geometry stage runs on the CPU
+// inside glDrawArrays and shows up in the sort interval), so benchmarks also take `wall*Ms`.
 struct FrameTimings {
   double keysMs = 0, sortMs = 0, drawMs = 0;
   bool valid = false;  // false until a frame's results arrived
   double totalMs() const { return keysMs + sortMs + drawMs; }
+  // Only with Renderer::setStageSync(true): CPU wall time of each stage of the LAST frame, with
+  // glFinish before and after each stage (a stall: benchmarks only).
+  double wallKeysMs = 0, wallSortMs = 0, wallDrawMs = 0;
 };
 
 class Renderer {
@@ -74,6 +79,7 @@ class Renderer {
   // draw() polls too. Queries of frames not yet finished are left alone.
   const FrameTimings& timings() const { return timings_; }
   void collectTimings();
+  void setStageSync(bool on) { stageSync_ = on; }  // benchmarks only: see FrameTimings
   const RadixSort& sorter() const { return sorter_; }  // keys/order of the last frame (tests)
   std::size_t vertexCount() const { return vertexCount_; }
   std::size_t tetCount() const { return tetCount_; }
@@ -95,6 +101,7 @@ class Renderer {
   RadixSort sorter_;
   std::unique_ptr<Gpu> gpu_;
   FrameTimings timings_;
+  bool stageSync_ = false;
 };
 
 }  // namespace mfem::render

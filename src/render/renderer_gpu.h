@@ -16,7 +16,8 @@ constexpr int kPsiTableSize = 128;
 struct TimerSlot {
   gl::Query keys{GL_TIME_ELAPSED}, sort{GL_TIME_ELAPSED}, draw{GL_TIME_ELAPSED};
   bool pending = false;
-  bool volume = false;  // keys and sort were measured too
+  bool volume = false;     // keys and sort were measured too
+  std::size_t frame = 0;   // which draw() issued the queries
 };
 
 struct ProgramWithCamera {

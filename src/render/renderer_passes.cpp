@@ -4,11 +4,22 @@
 
 #include "render/renderer_gpu.h"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace mfem::render {
 
 namespace {
+
+// With stage sync on, waits for the GPU and returns the milliseconds since `since` (then resets it).
+double syncedLap(bool on, std::chrono::steady_clock::time_point& since) {
+  if (!on) return 0.0;
+  glFinish();
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - since).count();
+  since = now;
+  return ms;
+}
 
 void rebindView(const gl::Texture& view, GLuint& shown, const gl::Buffer& buffer, GLenum format) {
   if (shown == buffer.id()) return;
@@ -64,18 +75,24 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
   TimerSlot& slot = gpu.timers[gpu.frame++ % gpu.timers.size()];
   const bool timed = !slot.pending;
   const bool volume = settings.mode == Mode::Volume || settings.mode == Mode::FillOnly;
+  auto lap = std::chrono::steady_clock::now();
+  syncedLap(stageSync_, lap);
   if (volume) {
     if (timed) glBeginQuery(GL_TIME_ELAPSED, slot.keys.id());
     computeKeys(camera);
-    if (timed) glEndQuery(GL_TIME_ELAPSED), glBeginQuery(GL_TIME_ELAPSED, slot.sort.id());
+    if (timed) glEndQuery(GL_TIME_ELAPSED);
+    timings_.wallKeysMs = syncedLap(stageSync_, lap);
+    if (timed) glBeginQuery(GL_TIME_ELAPSED, slot.sort.id());
     sorter_.sort();
     if (timed) glEndQuery(GL_TIME_ELAPSED);
+    timings_.wallSortMs = syncedLap(stageSync_, lap);
   }
   if (timed) glBeginQuery(GL_TIME_ELAPSED, slot.draw.id());
   if (volume) drawTetrahedra(camera, settings);
   else drawInspection(camera, settings);
   if (timed) glEndQuery(GL_TIME_ELAPSED);
-  if (timed) slot.pending = true, slot.volume = volume;
+  timings_.wallDrawMs = syncedLap(stageSync_, lap);
+  if (timed) slot.pending = true, slot.volume = volume, slot.frame = gpu.frame;
 }
 
 void Renderer::computeKeys(const Camera& camera) {
@@ -104,6 +121,7 @@ void Renderer::drawTetrahedra(const Camera& camera, const RenderSettings& settin
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glBindVertexArray(gpu.orderVao.id());
   glDrawArrays(GL_POINTS, 0, GLsizei(tetCount_));
+  glBindVertexArray(0);  // the order buffer stays out of vertex state while the next sort writes it
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
 }
@@ -141,14 +159,17 @@ void Renderer::drawInspection(const Camera& camera, const RenderSettings& settin
 }
 
 void Renderer::collectTimings() {
+  std::size_t newest = 0;
   for (TimerSlot& slot : gpu_->timers) {
     if (!slot.pending || !slot.draw.available()) continue;
+    slot.pending = false;
+    if (slot.frame < newest) continue;
+    newest = slot.frame;
     const double toMs = 1e-6;
     timings_.keysMs = slot.volume ? double(slot.keys.result()) * toMs : 0.0;
     timings_.sortMs = slot.volume ? double(slot.sort.result()) * toMs : 0.0;
     timings_.drawMs = double(slot.draw.result()) * toMs;
     timings_.valid = true;
-    slot.pending = false;
   }
 }
 

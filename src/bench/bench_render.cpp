@@ -1,0 +1,112 @@
+// meshless-bench render: GPU milliseconds per frame of the HAPT renderer at 1024 x 1024 (keys,
+// sort, draw, total from GL_TIME_ELAPSED queries; this benchmark waits for them), the same scene
+// drawn with a trivial constant-colour fragment shader, and the wall time per frame.
+#include "bench/registry.h"
+
+#ifdef HAVE_MFEM_RENDER
+#include "gl/debug.h"
+#include "gl/headless_context.h"
+#include "mesh/load_mesh.h"
+#include "render/mesh_features.h"
+#include "render/offscreen.h"
+#include "render/renderer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+using namespace mfem;
+namespace fs = std::filesystem;
+
+struct Averages {
+  double keys = 0, sort = 0, draw = 0;              // GL_TIME_ELAPSED
+  double wallKeys = 0, wallSort = 0, wallDraw = 0;  // glFinish around each stage
+  double wall = 0;                                  // whole frame, no stage sync
+};
+
+Averages timeFrames(render::Renderer& renderer, const render::Camera& camera, const gl::Buffer& positions,
+                    const render::RenderSettings& settings, int frames) {
+  Averages sum;
+  for (int f = -3; f < frames; ++f) {  // 3 warm-up frames
+    renderer.setStageSync(false);
+    const auto start = std::chrono::steady_clock::now();
+    renderer.draw(camera, positions, settings);
+    glFinish();  // benchmark only: wait so the queries of this frame are ready
+    const auto stop = std::chrono::steady_clock::now();
+    renderer.collectTimings();
+    const render::FrameTimings gpu = renderer.timings();
+    renderer.setStageSync(true);
+    renderer.draw(camera, positions, settings);
+    const render::FrameTimings synced = renderer.timings();
+    if (f < 0) continue;
+    sum.keys += gpu.keysMs / frames;
+    sum.sort += gpu.sortMs / frames;
+    sum.draw += gpu.drawMs / frames;
+    sum.wallKeys += synced.wallKeysMs / frames;
+    sum.wallSort += synced.wallSortMs / frames;
+    sum.wallDraw += synced.wallDrawMs / frames;
+    sum.wall += std::chrono::duration<double, std::milli>(stop - start).count() / frames;
+  }
+  renderer.setStageSync(false);
+  return sum;
+}
+
+fs::path sharedData() {
+  const char* env = std::getenv("MFEM_SHARED_DATA");
+  return env ? fs::path(env) : fs::path(MFEM_SHARED_DATA_DIR);
+}
+
+int benchRender(const std::vector<std::string>& args) {
+  int size = 1024, frames = 20;
+  for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
+    if (args[i] == "--size") size = std::stoi(args[i + 1]);
+    else if (args[i] == "--frames") frames = std::stoi(args[i + 1]);
+    else return std::fprintf(stderr, "render: unknown option %s (use --size N --frames N)\n", args[i].c_str()), 2;
+  }
+  gl::HeadlessContext context(16, 16);
+  render::OffscreenTarget target(size, size);
+  std::printf("GL: %s\n\n", gl::describeContext().c_str());
+  std::printf("| mesh | points | tets | keys ms | sort ms | draw ms | total ms | fill-shader draw ms | "
+              "wall: keys / sort / draw ms | wall: fill draw ms | wall ms/frame |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  const std::pair<const char*, fs::path> datasets[] = {
+      {"liver", fs::path(MFEM_DATA_DIR) / "liver.tet"},
+      {"spx", sharedData() / "spx/spx.vtk"},
+      {"raptor", sharedData() / "raptor/raptorTetra_19409.vtu"}};
+  for (const auto& [name, file] : datasets) {
+    if (!fs::exists(file)) {
+      std::printf("| %s | skipped: %s not found | | | | | | | | | |\n", name, file.string().c_str());
+      continue;
+    }
+    const mesh::TetMesh m = mesh::loadMesh(file);
+    render::Renderer renderer(m);
+    const std::vector<glm::vec4> rest = render::restPositions4(m);
+    const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+    const auto [lo, hi] = render::restBounds(m);
+    const render::Camera camera = render::fitToBounds(lo, hi, {0.4f, -0.3f, -1}, {size, size});
+    render::RenderSettings settings;
+    settings.opacityScale = 6.0f / glm::length(hi - lo);
+    target.bind();
+    const Averages volume = timeFrames(renderer, camera, positions, settings, frames);
+    settings.mode = render::Mode::FillOnly;
+    const Averages fill = timeFrames(renderer, camera, positions, settings, frames);
+    std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f / %.2f / %.2f | %.2f | %.2f |\n", name,
+                m.position.size(), m.tets.size(), volume.keys, volume.sort, volume.draw,
+                volume.keys + volume.sort + volume.draw, fill.draw, volume.wallKeys, volume.wallSort,
+                volume.wallDraw, fill.wallDraw, volume.wall);
+  }
+  std::printf("\n%d x %d, mean of %d frames after 3 warm-up frames. Columns 4-8: GL_TIME_ELAPSED; wall: CPU "
+              "time with glFinish around each stage (on llvmpipe the queries misattribute the geometry stage, "
+              "which runs inside glDrawArrays). fill-shader: same keys, sort and geometry, constant-colour "
+              "fragment.\n", size, size, frames);
+  return 0;
+}
+
+const bool registered = mfem::bench::add("render", "HAPT ms/frame (keys, sort, draw) at 1024^2 for liver, spx, raptor", &benchRender);
+
+}  // namespace
+#endif
