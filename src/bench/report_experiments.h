@@ -1,0 +1,17 @@
+#pragma once
+// The experiments of `meshless-bench report`. Each writes its CSV files and PNG plots into
+// ctx.outdir, prints progress on stderr and returns its REPORT.md section (Markdown, starting with
+// a "## " heading). They throw on a missing dataset or an unwritable file.
+#include "bench/report_common.h"
+
+#include <string>
+
+namespace mfem::bench::report {
+
+std::string staticAccuracy(const Context& ctx);   // 1. static cantilever sag vs CalculiX
+std::string errorVsCost(const Context& ctx);      // 2. tip trajectory error against wall time
+std::string stabilityMap(const Context& ctx);     // 3. largest stable dt over E x nu, auto substeps
+std::string extremeCases(const Context& ctx);     // 4. drag, drop, compression, inversion, stiff
+std::string framesAndScaling(const Context& ctx); // 5. seed Table 1 / Figure 7 counterparts
+
+}  // namespace mfem::bench::report

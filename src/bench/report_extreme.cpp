@@ -1,0 +1,194 @@
+// Experiment 4: extreme cases for the meshless CPU solver, each run frame by frame (1/60 s, automatic
+// substeps): finite or not, the largest |det F - 1| over all points and frames, and the time after
+// the disturbance until every point's |det F - 1| is back below kRecovered.
+#include "bench/report_experiments.h"
+#include "bench/report_runs.h"
+#include "mesh/generate_beam.h"
+#include "sim/cpu/elasticity.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+namespace mfem::bench::report {
+namespace {
+
+// Recovered: every neighbourhood within 10% of its rest volume (and not inverted).
+constexpr double kRecovered = 0.1;
+constexpr double kBlockSide = 0.25, kBlockE = 1e5;  // m, Pa: a soft 25 cm block, 6^3 points
+
+struct Outcome {
+  std::string name, setup;
+  bool finite = true;
+  double maxDev = 0, finalDev = 0, recoveryS = std::numeric_limits<double>::quiet_NaN();
+  bool timed = true;  // false: no disturbance to recover from (recovery not applicable)
+  int substeps = 0;
+  double simS = 0, wallS = 0;
+  std::string note;
+};
+
+// max_i |det F_i - 1| at the current positions (infinity when any F is not finite).
+double maxDetDeviation(const sim::cpu::CpuSolver& s) {
+  const auto& d = s.pointData();
+  const auto& x = s.position();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    sim::cpu::Mat3 F(0.0);
+    for (std::uint32_t k = d.neighbourOffset[i]; k < d.neighbourOffset[i + 1]; ++k)
+      F += sim::cpu::mlsGradientTerm(x[i], x[d.neighbours[k]], d.dij[k]);
+    const double dev = std::abs(glm::determinant(F) - 1.0);
+    if (!std::isfinite(dev)) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, dev);
+  }
+  return worst;
+}
+
+// Runs `frames` frames; beforeFrame(f) may disturb the solver; recovery is timed from releaseFrame
+// (< 0: not timed).
+Outcome simulate(sim::cpu::CpuSolver& solver, int frames, int releaseFrame,
+                 const std::function<void(int)>& beforeFrame) {
+  Outcome o;
+  o.timed = releaseFrame >= 0;
+  o.substeps = solver.substepsPerFrame();
+  const auto t0 = std::chrono::steady_clock::now();
+  o.maxDev = maxDetDeviation(solver);
+  for (int f = 0; f < frames; ++f) {
+    if (beforeFrame) beforeFrame(f);
+    solver.step();
+    o.simS = (f + 1) * solver.settings().dt;
+    o.finalDev = maxDetDeviation(solver);
+    o.maxDev = std::max(o.maxDev, o.finalDev);
+    if (!std::isfinite(o.finalDev)) {
+      o.finite = false;
+      break;
+    }
+    if (o.timed && f >= releaseFrame && std::isnan(o.recoveryS) && o.finalDev < kRecovered)
+      o.recoveryS = o.simS - releaseFrame * solver.settings().dt;
+  }
+  o.wallS = secondsSince(t0);
+  return o;
+}
+
+sim::Settings blockSettings() {
+  sim::Settings s;
+  s.material = {kBlockE, 0.3, 1000.0, 2.0, 0.0};
+  s.gravity = {0.0, 0.0, 0.0};
+  return s;
+}
+
+mesh::TetMesh block() { return mesh::generateBeam(6, 6, 6, kBlockSide, kBlockSide, kBlockSide); }
+
+Outcome dropCase(int frames) {
+  mesh::TetMesh m = block();
+  for (auto& p : m.position) p.y += 1e-3;  // resting just above the floor
+  sim::Settings s = blockSettings();
+  s.gravity = {0.0, -9.81, 0.0};
+  s.floor = sim::Floor{0.0, 0.5};
+  sim::cpu::CpuSolver solver(m, s, 0);
+  solver.setState(solver.position(), std::vector<sim::cpu::Vec3>(m.position.size(), {0.0, -10.0, 0.0}));
+  Outcome o = simulate(solver, frames, 0, nullptr);
+  o.name = "drop onto the floor at 10 m/s";
+  o.setup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, floor friction 0.5";
+  return o;
+}
+
+// Start from a deformed state x0 = deform(X) at rest and release it.
+Outcome releaseCase(const std::string& name, const std::string& setup, double kv, int frames,
+                    const std::function<sim::cpu::Vec3(sim::cpu::Vec3)>& deform) {
+  const mesh::TetMesh m = block();
+  sim::Settings s = blockSettings();
+  s.material.kv = kv;
+  sim::cpu::CpuSolver solver(m, s, 0);
+  std::vector<sim::cpu::Vec3> x = solver.position();
+  for (auto& p : x) p = deform(p);
+  solver.setState(x, std::vector<sim::cpu::Vec3>(x.size(), sim::cpu::Vec3(0.0)));
+  Outcome o = simulate(solver, frames, 0, nullptr);
+  o.name = name;
+  o.setup = setup;
+  return o;
+}
+
+Outcome dragCase(const Beam& beam, int frames, int holdFrames) {
+  sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
+  s.drag = true;
+  sim::cpu::CpuSolver solver(beam.mesh, s, 0);
+  const sim::cpu::Vec3 target = beam.mesh.position[beam.tip] + sim::cpu::Vec3(0.0, 0.0, 2.0 * kBeamLength);
+  Outcome o = simulate(solver, frames, holdFrames,
+                       [&](int f) { solver.setDrag(beam.tip, target, f < holdFrames); });
+  o.name = "tip dragged 2 body lengths in one frame";
+  o.setup = "b20, E = 1e8, nu = 0.3, damping 2/s; drag target jumps 2 m up, held " + num(holdFrames / 60.0) +
+            " s, released (recovery timed from the release)";
+  const sim::cpu::Vec3 u = solver.position()[beam.tip] - beam.mesh.position[beam.tip];
+  o.note = "tip u_z at the end " + fixed(1e3 * u.z, 2) + " mm";
+  return o;
+}
+
+Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu, int frames) {
+  sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
+  s.material.E = E;
+  s.material.nu = nu;
+  sim::cpu::CpuSolver solver(beam.mesh, s, 0);
+  Outcome o = simulate(solver, frames, -1, nullptr);
+  o.name = name;
+  o.setup = "b20 cantilever under gravity, E = " + num(E, 2) + ", nu = " + num(nu) + ", damping 2/s";
+  const sim::cpu::Vec3 u = solver.position()[beam.tip] - beam.mesh.position[beam.tip];
+  o.note = "tip u_z at the end " + num(1e3 * u.z, 3) + " mm";
+  return o;
+}
+
+std::string table(const std::vector<Outcome>& cases) {
+  std::ostringstream md;
+  md << "| case | setup | finite | max abs(det F - 1) | final abs(det F - 1) | recovery (s) | substeps / frame | "
+        "simulated (s) | wall (s) | note |\n|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const auto& o : cases)
+    md << "| " << o.name << " | " << o.setup << " | " << (o.finite ? "yes" : "**no**") << " | " << num(o.maxDev, 3)
+       << " | " << num(o.finalDev, 3) << " | "
+       << (!o.timed ? std::string("n/a") : std::isnan(o.recoveryS) ? std::string("not within the run") : fixed(o.recoveryS, 3)) << " | " << o.substeps
+       << " | " << fixed(o.simS, 2) << " | " << fixed(o.wallS, 1) << " | " << o.note << " |\n";
+  return md.str();
+}
+
+}  // namespace
+
+std::string extremeCases(const Context& ctx) {
+  const int frames = ctx.quick ? 30 : 180, stiffFrames = ctx.quick ? 6 : 30;
+  const Beam beam = loadBeam("b20");
+  const double c = 0.5 * kBlockSide;
+  std::vector<Outcome> cases;
+  auto add = [&](Outcome o) {
+    progress(ctx, "exp4 " + o.name + ": " + (o.finite ? "finite" : "NOT finite") + ", max |det F - 1| " + num(o.maxDev, 3));
+    cases.push_back(std::move(o));
+  };
+  add(dragCase(beam, frames, ctx.quick ? 10 : 30));
+  add(dropCase(frames));
+  const std::string blockSetup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, no gravity, ";
+  add(releaseCase("block compressed to 10% of its volume", blockSetup + "y squeezed x0.1 about the centre, released",
+                  0.0, frames, [c](sim::cpu::Vec3 p) { return sim::cpu::Vec3(p.x, c + 0.1 * (p.y - c), p.z); }));
+  const auto fold = [c](sim::cpu::Vec3 p) { return p.x > c ? sim::cpu::Vec3(2 * c - p.x, p.y, p.z) : p; };
+  add(releaseCase("region initially inverted (kv = 0)", blockSetup + "half x > 0.125 folded onto the other (det F = -1)",
+                  0.0, frames, fold));
+  add(releaseCase("region initially inverted (kv = E)", blockSetup + "same fold, volume term kv = 1e5 Pa", kBlockE,
+                  frames, fold));
+  add(stiffCase(beam, "nu = 0.499", kBeamE, 0.499, stiffFrames));
+  add(stiffCase(beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& o : cases)
+    rows.push_back({o.name, o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev), num(o.recoveryS),
+                    std::to_string(o.substeps), num(o.simS), num(o.wallS)});
+  writeCsv(ctx.outdir / "extreme_cases.csv",
+           {"case", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "recovery_s", "substeps_per_frame",
+            "simulated_s", "wall_s"},
+           rows);
+  std::ostringstream md;
+  md << "## 4. Extreme cases\n\n"
+     << "Meshless CPU solver (normal kernel, h = 2 x mean edge, frame 1/60 s, automatic substeps, kv = 0 unless "
+        "said). det F is the MLS deformation gradient of every point, evaluated after every frame; 'recovery' is the "
+        "time from the release (t = 0 unless said) until every point has |det F - 1| < " << num(kRecovered)
+     << ". The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
+     << " s because their substep counts are in the thousands per frame.\n\n"
+     << table(cases) << "\nData: `extreme_cases.csv`.\n\n";
+  return md.str();
+}
+
+}  // namespace mfem::bench::report

@@ -1,0 +1,146 @@
+#include "bench/report_runs.h"
+
+#include "bench/report_common.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace mfem::bench::report {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Shared stepping loop: advance(dt) takes one step, tipU() reads the tip displacement.
+Run runLoop(const std::function<void()>& advance, const std::function<glm::dvec3()>& tipU, double dt,
+            double duration, double sampleEvery) {
+  Run run;
+  run.samples.push_back({0, 0.0, tipU(), 0.0});
+  const long steps = std::max(1L, std::lround(duration / dt));
+  const long every = std::max(1L, std::lround(sampleEvery / dt));
+  double sinceSampleS = 0.0;
+  long sinceSample = 0;
+  for (long s = 1; s <= steps; ++s) {
+    const auto t0 = Clock::now();
+    advance();
+    const double wall = secondsSince(t0);
+    run.wallS += wall;
+    sinceSampleS += wall;
+    ++sinceSample;
+    run.steps = s;
+    run.simulatedS = double(s) * dt;
+    if (s % every != 0 && s != steps) continue;
+    const glm::dvec3 u = tipU();
+    run.samples.push_back({s, run.simulatedS, u, 1e3 * sinceSampleS / double(sinceSample)});
+    sinceSampleS = 0.0;
+    sinceSample = 0;
+    if (!finite(u)) {
+      run.finite = false;
+      break;
+    }
+  }
+  return run;
+}
+
+}  // namespace
+
+Run runMeshless(sim::cpu::CpuSolver& solver, std::uint32_t tip, double dt, double duration, double sampleEvery) {
+  const glm::dvec3 rest = solver.pointData().restPosition[tip];
+  return runLoop([&] { solver.substep(dt); }, [&] { return solver.position()[tip] - rest; }, dt, duration,
+                 sampleEvery);
+}
+
+Run runFem(fem::CorotatedFem& fem, std::uint32_t tip, fem::Integrator integrator, double dt, double duration,
+           double sampleEvery) {
+  return runLoop([&] { fem.step(dt, integrator); }, [&] { return fem.displacement(tip); }, dt, duration,
+                 sampleEvery);
+}
+
+void writeTrajectory(const std::filesystem::path& file, const Run& run) {
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(run.samples.size());
+  for (const auto& s : run.samples)
+    rows.push_back({std::to_string(s.step), num(s.t, 8), num(s.u.x, 8), num(s.u.y, 8), num(s.u.z, 8),
+                    num(s.stepMs, 4)});
+  writeCsv(file, {"step", "t", "tip_ux", "tip_uy", "tip_uz", "step_ms"}, rows);
+}
+
+double tipUzAt(const Run& run, double t) {
+  const auto& s = run.samples;
+  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (t <= s.front().t) return s.front().u.z;
+  if (t >= s.back().t) return s.back().u.z;
+  const auto hi = std::lower_bound(s.begin(), s.end(), t, [](const TipSample& a, double v) { return a.t < v; });
+  const auto lo = hi - 1;
+  const double w = (t - lo->t) / (hi->t - lo->t);
+  return (1.0 - w) * lo->u.z + w * hi->u.z;
+}
+
+double relativeRmsError(const Run& run, const std::function<double(double)>& reference, double tEnd) {
+  // Half a step of slack so a run whose last step lands just short of tEnd by round-off counts.
+  constexpr double kEndSlack = 1e-9;
+  if (!run.finite || run.simulatedS < tEnd - kEndSlack) return std::numeric_limits<double>::infinity();
+  double err = 0.0, ref = 0.0;
+  for (const auto& s : run.samples) {
+    if (s.t <= 0.0 || s.t > tEnd + kEndSlack) continue;
+    const double r = reference(s.t);
+    err += (s.u.z - r) * (s.u.z - r);
+    ref += r * r;
+  }
+  return ref > 0.0 ? std::sqrt(err / ref) : std::numeric_limits<double>::infinity();
+}
+
+double eulerBernoulliTipUz(double t, double sagM, double f1Hz) {
+  constexpr std::array<double, 4> kBetaL = {1.87510407, 4.69409113, 7.85475744, 10.99554073};
+  constexpr double kPi = 3.14159265358979323846;
+  std::array<double, 4> weight{};
+  double total = 0.0;
+  for (std::size_t n = 0; n < kBetaL.size(); ++n) {
+    const double b = kBetaL[n];
+    const double sigma = (std::sinh(b) - std::sin(b)) / (std::cosh(b) + std::cos(b));
+    weight[n] = 4.0 * sigma * (n % 2 == 0 ? 1.0 : -1.0) / std::pow(b, 5);
+    total += weight[n];
+  }
+  double uz = 0.0;
+  for (std::size_t n = 0; n < kBetaL.size(); ++n) {
+    const double omega = 2.0 * kPi * f1Hz * (kBetaL[n] / kBetaL[0]) * (kBetaL[n] / kBetaL[0]);
+    uz -= sagM * weight[n] / total * (1.0 - std::cos(omega * t));
+  }
+  return uz;
+}
+
+Settled settleMeshless(sim::cpu::CpuSolver& solver, std::uint32_t tip, double relTolerance, double maxTime) {
+  const glm::dvec3 rest = solver.pointData().restPosition[tip];
+  Settled out;
+  out.substepsPerFrame = solver.substepsPerFrame();
+  double previous = 0.0;
+  int quiet = 0;
+  const auto t0 = Clock::now();
+  while (out.time < maxTime) {
+    solver.step();
+    out.time += solver.settings().dt;
+    out.u = solver.position()[tip] - rest;
+    if (!finite(out.u)) {
+      out.finite = false;
+      break;
+    }
+    // Several quiet frames in a row, so a turning point of an oscillation does not count as rest.
+    constexpr int kQuietFrames = 5;
+    quiet = std::abs(out.u.z - previous) <= relTolerance * std::abs(out.u.z) ? quiet + 1 : 0;
+    if (quiet >= kQuietFrames) {
+      out.converged = true;
+      break;
+    }
+    previous = out.u.z;
+  }
+  out.wallS = secondsSince(t0);
+  return out;
+}
+
+}  // namespace mfem::bench::report

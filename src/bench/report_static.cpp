@@ -1,0 +1,167 @@
+// Experiment 1: static cantilever tip sag against CalculiX (REFERENCE.md) for the meshless method
+// (each kernel, several support radii; damped dynamics run to rest) and the corotated FEM.
+#include "bench/report_experiments.h"
+#include "bench/report_plot.h"
+#include "bench/report_runs.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace mfem::bench::report {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Rest criterion: tip u_z changes by < 1e-5 relative in each of 5 frames (1/60 s); the residual
+// motion is then ~1e-5 of the sag, far below the percent-level differences being measured.
+constexpr double kRestTolerance = 1e-5;
+constexpr double kMaxSettleTime = 3.0;  // s simulated; a run that has not settled by then is flagged
+
+struct Row {
+  std::string method, kernel, mesh;
+  double support = 0, points = 0, sagMm = 0, errorPct = 0, simS = 0, wallS = 0;
+  int substeps = 0;
+  bool converged = false;
+};
+
+Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support) {
+  // Mass-proportional damping c = 2 omega_1: the first bending mode is critically damped and every
+  // higher mode decays at c/2, so the beam comes to rest in ~0.5 s; the equilibrium is unchanged.
+  const double damping = 2.0 * 2.0 * kPi * beam.calculixF1Hz;
+  sim::cpu::CpuSolver solver(beam.mesh, beamSettings(beam, kernel, support, damping), 0);
+  const Settled s = settleMeshless(solver, beam.tip, kRestTolerance, kMaxSettleTime);
+  Row r{"meshless CPU", kernelName(kernel), beam.name, support, double(beam.mesh.position.size()),
+        -1e3 * s.u.z, 0, s.time, s.wallS, s.substepsPerFrame, s.converged && s.finite};
+  r.errorPct = 100.0 * (r.sagMm - beam.calculixSagMm) / beam.calculixSagMm;
+  return r;
+}
+
+Row femRow(const Beam& beam) {
+  fem::Material m;
+  m.youngModulus = kBeamE;
+  m.poissonRatio = kBeamNu;
+  m.density = kBeamDensity;
+  fem::CorotatedFem fem(beam.mesh, m, beam.fixed, {0.0, 0.0, -kBeamGravity});
+  const fem::StaticResult res = fem.solveStatic();
+  Row r{"corotated FEM", "-", beam.name, 0, double(beam.mesh.position.size()),
+        -1e3 * fem.displacement(beam.tip).z, 0, 0, 1e-3 * fem.counters().lastStepMs, 0, res.converged};
+  r.errorPct = 100.0 * (r.sagMm - beam.calculixSagMm) / beam.calculixSagMm;
+  return r;
+}
+
+void writeRows(const Context& ctx, const std::vector<Row>& rows) {
+  std::vector<std::vector<std::string>> out;
+  for (const auto& r : rows)
+    out.push_back({r.method, r.kernel, num(r.support), r.mesh, num(r.points), num(r.sagMm, 6), num(r.errorPct, 4),
+                   num(r.simS), num(r.wallS), std::to_string(r.substeps), r.converged ? "1" : "0"});
+  writeCsv(ctx.outdir / "static_sag.csv",
+           {"method", "kernel", "support", "mesh", "points", "sag_mm", "error_vs_calculix_pct", "settle_sim_s",
+            "wall_s", "substeps_per_frame", "converged"},
+           out);
+}
+
+void plotConvergence(const Context& ctx, const std::vector<Row>& rows, double plotSupport) {
+  Plot p;
+  p.title = "Exp. 1: static tip sag error vs CalculiX C3D20R (b20/b40/b80 beams)";
+  p.xLabel = "points (mesh vertices)";
+  p.yLabel = "|sag error| vs CalculiX (%)";
+  std::map<std::string, Series> series;
+  for (const auto& r : rows) {
+    if (r.method != "corotated FEM" && std::abs(r.support - plotSupport) > 1e-9) continue;
+    const std::string label = r.method == "corotated FEM" ? "corotated linear-tet FEM (static)"
+                                                          : "meshless CPU, " + r.kernel + " kernel, h = " +
+                                                                num(plotSupport) + " x mean edge";
+    series[label].label = label;
+    series[label].x.push_back(r.points);
+    series[label].y.push_back(std::abs(r.errorPct));
+  }
+  for (auto& [label, s] : series) p.series.push_back(s);
+  p.footer = footer(ctx, "E = 1e8 Pa, nu = 0.3, rho = 1000, g = 9.81 -z; meshless: damped (c = 2 omega_1) to rest, "
+                         "auto substeps (C = 0.3)");
+  writePlot(ctx.outdir / "static_convergence.png", p);
+}
+
+void plotSupports(const Context& ctx, const std::vector<Row>& rows) {
+  Plot p;
+  p.title = "Exp. 1: meshless static sag error vs support radius";
+  p.xLabel = "support radius h / mean tet edge";
+  p.yLabel = "sag error vs CalculiX (%)";
+  p.logX = p.logY = false;
+  std::map<std::string, Series> series;
+  for (const auto& r : rows) {
+    if (r.method == "corotated FEM") continue;
+    const std::string label = r.mesh + ", " + r.kernel + " kernel";
+    series[label].label = label;
+    series[label].x.push_back(r.support);
+    series[label].y.push_back(r.errorPct);
+  }
+  for (auto& [label, s] : series)
+    if (s.x.size() > 1) p.series.push_back(s);
+  if (p.series.empty()) return;  // --quick runs one support only
+  p.footer = footer(ctx, "E = 1e8 Pa, nu = 0.3; positive = softer than CalculiX; damped to rest as in the table");
+  writePlot(ctx.outdir / "static_support.png", p);
+}
+
+std::string markdown(const std::vector<Row>& rows) {
+  std::ostringstream md;
+  md << "| method | kernel | h / mean edge | mesh | points | tip sag (mm) | vs CalculiX | substeps/frame | "
+        "settled after (s sim) | wall (s) |\n|---|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : rows)
+    md << "| " << r.method << " | " << r.kernel << " | " << (r.support > 0 ? num(r.support) : "-") << " | " << r.mesh
+       << " | " << num(r.points) << " | " << fixed(r.sagMm, 3) << (r.converged ? "" : " (not settled)") << " | "
+       << (r.errorPct >= 0 ? "+" : "") << fixed(r.errorPct, 1) << " % | " << (r.substeps ? std::to_string(r.substeps) : "-")
+       << " | " << (r.simS > 0 ? fixed(r.simS, 2) : "-") << " | " << fixed(r.wallS, 1) << " |\n";
+  return md.str();
+}
+
+// Which (mesh, kernel, support) runs fit the time budget. Cost per simulated second grows ~13x per
+// mesh refinement (8x points, 2x substeps) and ~linearly with the neighbour count (h^3).
+bool included(const Context& ctx, const std::string& mesh, sim::Kernel kernel, double support) {
+  const bool isDefault = std::abs(support - 2.0) < 1e-9;
+  if (ctx.quick) return mesh == "b20" ? isDefault : isDefault && kernel == sim::Kernel::Normal;
+  if (mesh == "b80") return isDefault && kernel == sim::Kernel::Normal;
+  if (mesh == "b40") return support <= 2.5;
+  return true;
+}
+
+}  // namespace
+
+std::string staticAccuracy(const Context& ctx) {
+  const std::vector<std::string> meshes = ctx.quick ? std::vector<std::string>{"b20", "b40"}
+                                                    : std::vector<std::string>{"b20", "b40", "b80"};
+  const std::vector<double> supports = ctx.quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 2.5, 3.0};
+  const sim::Kernel kernels[] = {sim::Kernel::Normal, sim::Kernel::Spiky, sim::Kernel::Blobby};
+  constexpr double kPlotSupport = 2.0;  // the default support; the convergence plot follows it
+  std::vector<Row> rows;
+  for (const auto& name : meshes) {
+    const Beam beam = loadBeam(name);
+    rows.push_back(femRow(beam));
+    progress(ctx, "exp1 " + name + " corotated FEM static: sag " + fixed(rows.back().sagMm, 3) + " mm");
+    for (sim::Kernel k : kernels)
+      for (double h : supports) {
+        if (!included(ctx, name, k, h)) continue;
+        rows.push_back(meshlessRow(beam, k, h));
+        progress(ctx, "exp1 " + name + " meshless " + kernelName(k) + " h=" + num(h) + ": sag " +
+                          fixed(rows.back().sagMm, 3) + " mm, " + fixed(rows.back().wallS, 1) + " s");
+      }
+  }
+  writeRows(ctx, rows);
+  plotConvergence(ctx, rows, kPlotSupport);
+  plotSupports(ctx, rows);
+  std::ostringstream md;
+  md << "## 1. Static cantilever accuracy\n\n"
+     << "Tip sag of the REFERENCE.md cantilever (1 x 0.1 x 0.1 m, E = 1e8 Pa, nu = 0.3, rho = 1000 kg/m^3, "
+        "self-weight along -z) against CalculiX's converged 20-node-brick answer for the same hex grid "
+        "(b20 14.680, b40 14.716, b80 14.729 mm; Euler-Bernoulli 14.715 mm). The meshless solver has no static "
+        "solve: it runs the dynamic CPU solver (double precision, automatic substeps at C = 0.3) with "
+        "mass-proportional damping c = 2 omega_1 (critical for the first bending mode, which leaves the "
+        "equilibrium unchanged) frame by frame (1/60 s) until the tip u_z changes by less than "
+        << num(kRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kMaxSettleTime)
+        << " s simulated). The FEM baseline is the corotated linear-tet static solve (re-rotation until the "
+        "force residual is 1e-6 of the load).\n\n"
+     << markdown(rows) << "\n![static convergence](static_convergence.png)\n\n"
+     << (ctx.quick ? "" : "![static support](static_support.png)\n\n") << "Data: `static_sag.csv`.\n\n";
+  return md.str();
+}
+
+}  // namespace mfem::bench::report
