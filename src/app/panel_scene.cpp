@@ -82,17 +82,21 @@ void helpPanel() {
 void drawPanels(ViewerState& state, const ViewerStats& stats) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
-  ImGui::SetNextWindowSize(ImVec2(400, display.y - 16), ImGuiCond_Once);
+  ImGui::SetNextWindowSize(ImVec2(360, display.y - 16), ImGuiCond_Once);
   ImGui::Begin("meshless-fem");
+  ImGui::PushItemWidth(-150);  // room for the labels
   simulationPanel(state, stats);
   renderingPanel(state, stats);
+  ImGui::PopItemWidth();
   ImGui::End();
-  ImGui::SetNextWindowPos(ImVec2(display.x - 368, 8), ImGuiCond_Once);
-  ImGui::SetNextWindowSize(ImVec2(360, display.y * 0.75f), ImGuiCond_Once);
+  ImGui::SetNextWindowPos(ImVec2(display.x - 328, 8), ImGuiCond_Once);
+  ImGui::SetNextWindowSize(ImVec2(320, display.y * 0.75f), ImGuiCond_Once);
   ImGui::Begin("Scene and stats");
+  ImGui::PushItemWidth(-110);
   scenePanel(state, stats);
   statsPanel(stats);
   helpPanel();
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 

@@ -59,6 +59,7 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   sliderDouble("kv [Pa]", m.kv, 0.0, 1e7, "%.3g");
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
   ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
+  sliderDouble("drag stiffness [1/s2]", s.dragStiffness, 10.0, 1e6, "%.3g", true);
   ImGui::Checkbox("drag mode: plain left drag grabs (D)", &state.dragMode);
 }
 

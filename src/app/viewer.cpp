@@ -3,6 +3,8 @@
 #include "app/export_state.h"
 #include "app/screenshot.h"
 
+#include <algorithm>
+
 namespace mfem::app {
 
 render::Mode toRenderMode(RenderMode mode) {
@@ -22,6 +24,10 @@ ViewerState initialState(const Session& session, const Options& options) {
   state.render.background = {0.12f, 0.13f, 0.16f, 1.0f};
   state.render.simulationRange = {0.0f, float(1e-3 * state.settings.material.E)};  // SED at ~3 % strain
   state.transferPoints = presetPoints(render::TransferPreset::Tissue);
+  // About kOpticalDepth units of optical depth across the body, whatever its size.
+  constexpr float kOpticalDepth = 6.0f;
+  const auto [lo, hi] = sceneBounds(session);
+  state.render.opacityScale = kOpticalDepth / std::max(glm::length(hi - lo), 1e-6f);
   state.scalar = session.renderer->hasDatasetScalar() ? ScalarChoice::Dataset : ScalarChoice::Distance;
   return state;
 }
