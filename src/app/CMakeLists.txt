@@ -14,6 +14,12 @@ add_library(mfem_app
   export_state.cpp
   summary.cpp
   input.cpp
+  orbit_camera.cpp
+  gpu_simulation.cpp
+  session.cpp
+  screenshot.cpp
+  viewer.cpp
+  headless.cpp
   frame_timer.cpp
   viewer_state.cpp
   panel_simulation.cpp
@@ -24,17 +30,8 @@ add_library(mfem_app
 add_library(mfem::app ALIAS mfem_app)
 target_include_directories(mfem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(mfem_app PRIVATE MFEM_DATA_DIR="${MFEM_DATA_DIR}")
-target_link_libraries(mfem_app PUBLIC mfem::sim mfem::mesh mfem::gl glm::glm ImGui::ImGui ${MFEM_STB_LIBRARY} glfw)
-if(TARGET mfem_sim_gpu)
-  target_sources(mfem_app PRIVATE gpu_simulation.cpp)
-  target_link_libraries(mfem_app PUBLIC mfem_sim_gpu)
-  target_compile_definitions(mfem_app PUBLIC MFEM_APP_GPU=1)
-endif()
-if(TARGET mfem_render)
-  target_sources(mfem_app PRIVATE orbit_camera.cpp session.cpp screenshot.cpp viewer.cpp headless.cpp)
-  target_link_libraries(mfem_app PUBLIC mfem_render)
-  target_compile_definitions(mfem_app PUBLIC MFEM_APP_RENDER=1)
-endif()
+target_link_libraries(mfem_app PUBLIC mfem::sim mfem::sim_gpu mfem::render mfem::mesh mfem::gl glm::glm
+                                       ImGui::ImGui ${MFEM_STB_LIBRARY} glfw)
 mfem_target_warnings(mfem_app)
 
 add_executable(meshless-fem main.cpp)
