@@ -8,7 +8,7 @@
 // destruction). step() and substep() issue GL commands only: no readback, no wait. The read*()
 // functions are readbacks (they stall the pipeline): for tests and --export only, never per frame.
 //
-// Buffers for the renderer / app (float32, std140-free tightly packed; bind as texture buffers):
+// Buffers for the renderer / app (float32, tightly packed; read them through texture buffers):
 //   positionBuffer(): #N x vec4 (x, y, z world m, w = 0), the current state (read set). It is a
 //     different buffer object after each substep (ping-pong): fetch it (or positionTexture(), an
 //     RGBA32F view) again after every step().
@@ -16,8 +16,8 @@
 //     scalar_c), with the per-point scalars of the last substep's STRAIN pass (at the positions
 //     before that substep's FORCE): texel 3i+0 .w = strain energy density (J/m^3),
 //     texel 3i+1 .w = von Mises stress of S (Pa), texel 3i+2 .w = det F (1). RGBA32F view:
-//     forceMatrixTexture(). Same buffer object for the solver's life (until setSettings changes
-//     the kernel or support).
+//     forceMatrixTexture(). The same buffer object for the solver's whole life. After reset() it
+//     holds zeros until the next substep.
 #include "gl/handles.h"
 #include "mesh/tet_mesh.h"
 #include "sim/cpu/precompute.h"
