@@ -91,6 +91,7 @@ class Renderer {
  private:
   void drawFrame(const Camera& camera, const gl::Buffer& positions, const gl::Buffer* simulation,
                  const RenderSettings& settings);
+  void bindInputs(const gl::Buffer& positions, const gl::Buffer* simulation, const RenderSettings& settings);
   void computeKeys(const Camera& camera);
   void drawTetrahedra(const Camera& camera, const RenderSettings& settings);
   void drawInspection(const Camera& camera, const RenderSettings& settings);

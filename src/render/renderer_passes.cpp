@@ -45,14 +45,8 @@ std::pair<const gl::Texture*, glm::vec2> chooseScalar(Renderer::Gpu& gpu, const 
 
 }  // namespace
 
-void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, const gl::Buffer* simulation,
-                         const RenderSettings& settings) {
-  if (positions.size() < GLsizeiptr(vertexCount_ * 16))
-    throw std::invalid_argument("Renderer::draw: position buffer smaller than #V vec4");
-  if (simulation && simulation->size() < GLsizeiptr(vertexCount_ * 4))
-    throw std::invalid_argument("Renderer::draw: simulation scalar buffer smaller than #V floats");
+void Renderer::bindInputs(const gl::Buffer& positions, const gl::Buffer* simulation, const RenderSettings& settings) {
   Gpu& gpu = *gpu_;
-  collectTimings();
   rebindView(gpu.positionView, gpu.positionSource, positions, GL_RGBA32F);
   if (simulation) rebindView(gpu.simulationView, gpu.simulationSource, *simulation, GL_R32F);
   const auto [scalarView, scalarRange] = chooseScalar(gpu, *this, simulation, settings);
@@ -65,7 +59,17 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
   glBindTextureUnit(unit::kPsi, gpu.psi.id());
   for (ProgramWithCamera* p : {&gpu.volume, &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points})
     glProgramUniform2f(p->program.id(), p->scalarRange, scalarRange.x, scalarRange.y);
+}
 
+void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, const gl::Buffer* simulation,
+                         const RenderSettings& settings) {
+  if (positions.size() < GLsizeiptr(vertexCount_ * 16))
+    throw std::invalid_argument("Renderer::draw: position buffer smaller than #V vec4");
+  if (simulation && simulation->size() < GLsizeiptr(vertexCount_ * 4))
+    throw std::invalid_argument("Renderer::draw: simulation scalar buffer smaller than #V floats");
+  collectTimings();
+  bindInputs(positions, simulation, settings);
+  Gpu& gpu = *gpu_;
   glViewport(0, 0, camera.viewport.x, camera.viewport.y);
   if (settings.clear) {
     glDepthMask(GL_TRUE);

@@ -150,6 +150,33 @@ TEST_F(SingleTet, VaryingScalarMatchesSegmentIntegral) {
   }
 }
 
+// Without a dataset scalar, a simulation scalar buffer is used, normalised by the caller's range.
+TEST_F(SingleTet, SimulationScalarBufferWithCallerRange) {
+  const mesh::TetMesh tet = kClassTwo;  // no dataset scalar
+  const std::vector<float> raw = {10.0f, 30.0f, 14.0f, 26.0f};
+  const glm::vec2 range(10.0f, 30.0f);  // -> 0, 1, 0.2, 0.8
+  RenderSettings settings;
+  settings.transfer = TransferFunction::fromControlPoints({{0.0f, {1, 0, 0, 1}}, {1.0f, {0, 0.2f, 1, 0.1f}}});
+  settings.opacityScale = 4.0f;
+  settings.simulationRange = range;
+  const Camera camera = ortho({0.5f, 3, 2}, {0, 0, 0.5f});
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  Renderer renderer(tet);
+  const std::vector<glm::vec4> rest = restPositions4(tet);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  const gl::Buffer simulation(GLsizeiptr(raw.size() * sizeof(float)), raw.data(), 0);
+  target.bind();
+  renderer.draw(camera, positions, simulation, settings);
+  const std::vector<glm::vec4> image = target.readFloat();
+  const test::ReferenceScene ref{tet.position, tet.tets, {0.0, 1.0, 0.2, 0.8}, settings.transfer, settings.opacityScale};
+  const std::vector<glm::dvec4> expected = test::referenceImage(ref, camera);
+  double worst = 0;
+  for (std::size_t i = 0; i < image.size(); ++i)
+    for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(image[i][c]) - expected[i][c]));
+  constexpr double kTolerance = 4e-3;  // as in VaryingScalarMatchesSegmentIntegral
+  EXPECT_LT(worst, kTolerance);
+}
+
 TEST_F(SingleTet, RejectsShortPositionBuffer) {
   Renderer renderer(kClassOne);
   const gl::Buffer tooSmall(16, nullptr, 0);
