@@ -43,7 +43,7 @@ struct RenderSettings {
   bool clear = true;                  // clear colour (and depth) before drawing
   ScalarSource scalar = ScalarSource::Auto;
   glm::vec2 simulationRange{0, 1};    // simulation scalar value mapped to 0 and 1 (clamped)
-  glm::vec4 lineColour{0.9f, 0.9f, 0.9f, 1.0f};  // wireframe / points
+  glm::vec4 lineColour{0.9f, 0.9f, 0.9f, 1.0f};  // wireframe (alpha-blended with its alpha)
   float pointSize = 3.0f;             // pixels
 };
 

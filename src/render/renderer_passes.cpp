@@ -151,15 +151,19 @@ void Renderer::drawInspection(const Camera& camera, const RenderSettings& settin
     glDisable(GL_DEPTH_TEST);
   } else if (settings.mode == Mode::Wireframe) {
     glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);  // translucent lines show the edge density of dense meshes
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glBindVertexArray(gpu.edgesVao.id());
     glDrawElements(GL_LINES, gpu.edgeIndexCount, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_BLEND);
   } else {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_PROGRAM_POINT_SIZE);
     glBindVertexArray(gpu.emptyVao.id());
     glDrawArrays(GL_POINTS, 0, GLsizei(vertexCount_));
-    glDisable(GL_PROGRAM_POINT_SIZE);
+      glDisable(GL_PROGRAM_POINT_SIZE);
   }
+  glBindVertexArray(0);
 }
 
 void Renderer::collectTimings() {

@@ -178,7 +178,7 @@ TEST_F(RendererDatasets, WritesDocumentationImages) {
     for (const auto& [mode, suffix] : {std::pair{Mode::Volume, "volume"}, std::pair{Mode::Surface, "surface"},
                                        std::pair{Mode::Wireframe, "wireframe"}, std::pair{Mode::Points, "points"}}) {
       scene.settings.mode = mode;
-      scene.settings.lineColour = {0.85f, 0.9f, 1.0f, 1.0f};
+      scene.settings.lineColour = {0.85f, 0.9f, 1.0f, name == std::string("spx") ? 0.2f : 0.6f};
       target.bind();
       renderer.draw(camera, positions, scene.settings);
       const std::vector<unsigned char> rgba = target.readRgba8TopDown();
