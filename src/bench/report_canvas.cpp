@@ -31,17 +31,18 @@ void Canvas::fillRect(double x0, double y0, double x1, double y1, Rgb colour) {
     for (int x = std::max(xa, 0); x <= std::min(xb, width_ - 1); ++x) set(x, y, colour);
 }
 
-void Canvas::line(double x0, double y0, double x1, double y1, Rgb colour, double thickness,
-                  double dashLength) {
+double Canvas::line(double x0, double y0, double x1, double y1, Rgb colour, double thickness,
+                    double dashLength, double dashPhase) {
   const double length = std::hypot(x1 - x0, y1 - y0);
   const int steps = std::max(1, int(std::ceil(length * 2.0)));
   const double half = 0.5 * (thickness - 1.0);
   for (int k = 0; k <= steps; ++k) {
     const double s = double(k) / steps;
-    if (dashLength > 0.0 && std::fmod(s * length, 2.0 * dashLength) > dashLength) continue;
+    if (dashLength > 0.0 && std::fmod(dashPhase + s * length, 2.0 * dashLength) > dashLength) continue;
     const double x = x0 + s * (x1 - x0), y = y0 + s * (y1 - y0);
     fillRect(x - half, y - half, x + half, y + half, colour);
   }
+  return length;
 }
 
 void Canvas::marker(double x, double y, double r, int shape, Rgb colour) {

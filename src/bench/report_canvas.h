@@ -18,9 +18,11 @@ class Canvas {
 
   void set(int x, int y, Rgb colour);
   void fillRect(double x0, double y0, double x1, double y1, Rgb colour);
-  // Line of `thickness` pixels; dashLength > 0 draws dashes of that many pixels with equal gaps.
-  void line(double x0, double y0, double x1, double y1, Rgb colour, double thickness = 1.0,
-            double dashLength = 0.0);
+  // Line of `thickness` pixels; dashLength > 0 draws dashes of that many pixels with equal gaps,
+  // the pattern starting `dashPhase` pixels in (pass the running length to dash a polyline).
+  // Returns the line's length in pixels.
+  double line(double x0, double y0, double x1, double y1, Rgb colour, double thickness = 1.0,
+              double dashLength = 0.0, double dashPhase = 0.0);
   // Marker of radius r centred at (x, y): shape 0 square, 1 circle, 2 triangle, 3 diamond (mod 4).
   void marker(double x, double y, double r, int shape, Rgb colour);
   // Text in stb_easy_font strokes, `scale` pixels per font unit (a line is ~7 units high); (x, y) is

@@ -24,12 +24,15 @@ struct Outcome {
   double maxDev = 0, finalDev = 0, recoveryS = std::numeric_limits<double>::quiet_NaN();
   bool timed = true;  // false: no disturbance to recover from (recovery not applicable)
   int substeps = 0;
+  std::size_t unrecovered = 0, inverted = 0, points = 0;  // at the end of the run
   double simS = 0, wallS = 0;
   std::string note;
 };
 
-// max_i |det F_i - 1| at the current positions (infinity when any F is not finite).
-double maxDetDeviation(const sim::cpu::CpuSolver& s) {
+// max_i |det F_i - 1| at the current positions (infinity when any F is not finite); `unrecovered`
+// and `inverted` (optional) get the number of points with |det F_i - 1| >= kRecovered and det F_i < 0.
+double maxDetDeviation(const sim::cpu::CpuSolver& s, std::size_t* unrecovered = nullptr,
+                       std::size_t* inverted = nullptr) {
   const auto& d = s.pointData();
   const auto& x = s.position();
   double worst = 0.0;
@@ -37,9 +40,11 @@ double maxDetDeviation(const sim::cpu::CpuSolver& s) {
     sim::cpu::Mat3 F(0.0);
     for (std::uint32_t k = d.neighbourOffset[i]; k < d.neighbourOffset[i + 1]; ++k)
       F += sim::cpu::mlsGradientTerm(x[i], x[d.neighbours[k]], d.dij[k]);
-    const double dev = std::abs(glm::determinant(F) - 1.0);
+    const double det = glm::determinant(F), dev = std::abs(det - 1.0);
     if (!std::isfinite(dev)) return std::numeric_limits<double>::infinity();
     worst = std::max(worst, dev);
+    if (unrecovered && dev >= kRecovered) ++*unrecovered;
+    if (inverted && det < 0.0) ++*inverted;
   }
   return worst;
 }
@@ -51,19 +56,23 @@ Outcome simulate(sim::cpu::CpuSolver& solver, int frames, int releaseFrame,
   Outcome o;
   o.timed = releaseFrame >= 0;
   o.substeps = solver.substepsPerFrame();
+  o.points = solver.pointData().size();
   const auto t0 = std::chrono::steady_clock::now();
   o.maxDev = maxDetDeviation(solver);
   for (int f = 0; f < frames; ++f) {
     if (beforeFrame) beforeFrame(f);
     solver.step();
     o.simS = (f + 1) * solver.settings().dt;
-    o.finalDev = maxDetDeviation(solver);
+    o.unrecovered = o.inverted = 0;
+    o.finalDev = maxDetDeviation(solver, &o.unrecovered, &o.inverted);
     o.maxDev = std::max(o.maxDev, o.finalDev);
     if (!std::isfinite(o.finalDev)) {
       o.finite = false;
       break;
     }
-    if (o.timed && f >= releaseFrame && std::isnan(o.recoveryS) && o.finalDev < kRecovered)
+    // Recovery: the start of the final stretch of frames with every point recovered.
+    if (o.timed && f >= releaseFrame && o.finalDev >= kRecovered) o.recoveryS = std::nan("");
+    if (o.timed && f >= releaseFrame && o.finalDev < kRecovered && std::isnan(o.recoveryS))
       o.recoveryS = o.simS - releaseFrame * solver.settings().dt;
   }
   o.wallS = secondsSince(t0);
@@ -79,16 +88,17 @@ sim::Settings blockSettings() {
 
 mesh::TetMesh block() { return mesh::generateBeam(6, 6, 6, kBlockSide, kBlockSide, kBlockSide); }
 
-Outcome dropCase(int frames) {
+Outcome dropCase(int frames, double kv) {
   mesh::TetMesh m = block();
   for (auto& p : m.position) p.y += 1e-3;  // resting just above the floor
   sim::Settings s = blockSettings();
   s.gravity = {0.0, -9.81, 0.0};
   s.floor = sim::Floor{0.0, 0.5};
+  s.material.kv = kv;
   sim::cpu::CpuSolver solver(m, s, 0);
   solver.setState(solver.position(), std::vector<sim::cpu::Vec3>(m.position.size(), {0.0, -10.0, 0.0}));
   Outcome o = simulate(solver, frames, 0, nullptr);
-  o.name = "drop onto the floor at 10 m/s";
+  o.name = std::string("drop onto the floor at 10 m/s (kv = ") + (kv > 0 ? "E)" : "0)");
   o.setup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, floor friction 0.5";
   return o;
 }
@@ -139,11 +149,11 @@ Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu
 
 std::string table(const std::vector<Outcome>& cases) {
   std::ostringstream md;
-  md << "| case | setup | finite | max abs(det F - 1) | final abs(det F - 1) | recovery (s) | substeps / frame | "
-        "simulated (s) | wall (s) | note |\n|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+  md << "| case | setup | finite | max abs(det F - 1) | final abs(det F - 1) | points not recovered at the end | of them inverted | recovery (s) | substeps / frame | "
+        "simulated (s) | wall (s) | note |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& o : cases)
     md << "| " << o.name << " | " << o.setup << " | " << (o.finite ? "yes" : "**no**") << " | " << num(o.maxDev, 3)
-       << " | " << num(o.finalDev, 3) << " | "
+       << " | " << num(o.finalDev, 3) << " | " << o.unrecovered << " / " << o.points << " | " << o.inverted << " | "
        << (!o.timed ? std::string("n/a") : std::isnan(o.recoveryS) ? std::string("not within the run") : fixed(o.recoveryS, 3)) << " | " << o.substeps
        << " | " << fixed(o.simS, 2) << " | " << fixed(o.wallS, 1) << " | " << o.note << " |\n";
   return md.str();
@@ -152,7 +162,7 @@ std::string table(const std::vector<Outcome>& cases) {
 }  // namespace
 
 std::string extremeCases(const Context& ctx) {
-  const int frames = ctx.quick ? 30 : 180, stiffFrames = ctx.quick ? 6 : 30;
+  const int frames = ctx.quick ? 60 : 300, dragFrames = ctx.quick ? 30 : 180, stiffFrames = ctx.quick ? 6 : 30;
   const Beam beam = loadBeam("b20");
   const double c = 0.5 * kBlockSide;
   std::vector<Outcome> cases;
@@ -160,11 +170,15 @@ std::string extremeCases(const Context& ctx) {
     progress(ctx, "exp4 " + o.name + ": " + (o.finite ? "finite" : "NOT finite") + ", max |det F - 1| " + num(o.maxDev, 3));
     cases.push_back(std::move(o));
   };
-  add(dragCase(beam, frames, ctx.quick ? 10 : 30));
-  add(dropCase(frames));
+  add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30));
+  add(dropCase(frames, 0.0));
+  add(dropCase(frames, kBlockE));
   const std::string blockSetup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, no gravity, ";
-  add(releaseCase("block compressed to 10% of its volume", blockSetup + "y squeezed x0.1 about the centre, released",
-                  0.0, frames, [c](sim::cpu::Vec3 p) { return sim::cpu::Vec3(p.x, c + 0.1 * (p.y - c), p.z); }));
+  const auto squeeze = [c](sim::cpu::Vec3 p) { return sim::cpu::Vec3(p.x, c + 0.1 * (p.y - c), p.z); };
+  add(releaseCase("block compressed to 10% of its volume (kv = 0)",
+                  blockSetup + "y squeezed x0.1 about the centre, released", 0.0, frames, squeeze));
+  add(releaseCase("block compressed to 10% of its volume (kv = E)", blockSetup + "same squeeze, kv = 1e5 Pa", kBlockE,
+                  frames, squeeze));
   const auto fold = [c](sim::cpu::Vec3 p) { return p.x > c ? sim::cpu::Vec3(2 * c - p.x, p.y, p.z) : p; };
   add(releaseCase("region initially inverted (kv = 0)", blockSetup + "half x > 0.125 folded onto the other (det F = -1)",
                   0.0, frames, fold));
@@ -174,18 +188,18 @@ std::string extremeCases(const Context& ctx) {
   add(stiffCase(beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames));
   std::vector<std::vector<std::string>> rows;
   for (const auto& o : cases)
-    rows.push_back({o.name, o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev), num(o.recoveryS),
+    rows.push_back({o.name, o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev), std::to_string(o.unrecovered), std::to_string(o.inverted), num(o.recoveryS),
                     std::to_string(o.substeps), num(o.simS), num(o.wallS)});
   writeCsv(ctx.outdir / "extreme_cases.csv",
-           {"case", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "recovery_s", "substeps_per_frame",
+           {"case", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "unrecovered_points", "inverted_points", "recovery_s", "substeps_per_frame",
             "simulated_s", "wall_s"},
            rows);
   std::ostringstream md;
   md << "## 4. Extreme cases\n\n"
      << "Meshless CPU solver (normal kernel, h = 2 x mean edge, frame 1/60 s, automatic substeps, kv = 0 unless "
         "said). det F is the MLS deformation gradient of every point, evaluated after every frame; 'recovery' is the "
-        "time from the release (t = 0 unless said) until every point has |det F - 1| < " << num(kRecovered)
-     << ". The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
+        "time from the release (t = 0 unless said) after which every point keeps |det F - 1| < " << num(kRecovered)
+     << " to the end of the run ('not within the run' when the last frame still has points outside). The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
      << " s because their substep counts are in the thousands per frame.\n\n"
      << table(cases) << "\nData: `extreme_cases.csv`.\n\n";
   return md.str();

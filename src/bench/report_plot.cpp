@@ -12,7 +12,7 @@ namespace mfem::bench::report {
 namespace {
 
 constexpr int kWidth = 1000, kHeight = 700;
-constexpr double kLeft = 95, kRight = 30, kTop = 50, kBottomGap = 70, kFooterLine = 15;
+constexpr double kLeft = 115, kRight = 30, kTop = 50, kBottomGap = 70, kFooterLine = 15;
 constexpr double kTextScale = 2.0, kSmallScale = 1.4;
 const Rgb kBlack{0, 0, 0}, kGrid{225, 225, 225}, kWhite{255, 255, 255}, kGrey{90, 90, 90};
 const Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {255, 127, 14},
@@ -120,19 +120,19 @@ void drawAxes(Canvas& c, const Frame& f, const Plot& plot) {
   const double xw = Canvas::textWidth(plot.xLabel, kTextScale);
   c.text((f.left + f.right - xw) / 2, f.bottom + 32, plot.xLabel, kTextScale, kBlack);
   const double yw = Canvas::textWidth(plot.yLabel, kTextScale);
-  c.text(14, (f.top + f.bottom + yw) / 2, plot.yLabel, kTextScale, kBlack, true);
-  c.text(f.left, 16, plot.title, kTextScale * 1.1, kBlack);
+  c.text(8, (f.top + f.bottom + yw) / 2, plot.yLabel, kTextScale, kBlack, true);
+  c.text(f.left, 16, plot.title, kTextScale, kBlack);
 }
 
 void drawSeries(Canvas& c, const Frame& f, const Plot& plot, std::size_t index) {
   const Series& s = plot.series[index];
   const Rgb colour = kPalette[index % std::size(kPalette)];
   bool havePrevious = false;
-  double qx = 0, qy = 0;
+  double qx = 0, qy = 0, travelled = 0;
   for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
     if (!drawable(s.x[i], plot.logX) || !drawable(s.y[i], plot.logY)) continue;
     const double px = f.px(s.x[i]), py = f.py(s.y[i]);
-    if (s.line && havePrevious) c.line(qx, qy, px, py, colour, 2.5, s.dashed ? 8.0 : 0.0);
+    if (s.line && havePrevious) travelled += c.line(qx, qy, px, py, colour, 2.5, s.dashed ? 8.0 : 0.0, travelled);
     if (s.markers) c.marker(px, py, 5.0, int(index), colour);
     havePrevious = true;
     qx = px;

@@ -96,6 +96,13 @@ double relativeRmsError(const Run& run, const std::function<double(double)>& ref
   return ref > 0.0 ? std::sqrt(err / ref) : std::numeric_limits<double>::infinity();
 }
 
+double firstSwingFrequency(const Run& run) {
+  const auto& s = run.samples;
+  for (std::size_t i = 1; i + 1 < s.size(); ++i)
+    if (s[i].u.z < s[i - 1].u.z && s[i].u.z <= s[i + 1].u.z) return 1.0 / (2.0 * s[i].t);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 double eulerBernoulliTipUz(double t, double sagM, double f1Hz) {
   constexpr std::array<double, 4> kBetaL = {1.87510407, 4.69409113, 7.85475744, 10.99554073};
   constexpr double kPi = 3.14159265358979323846;

@@ -45,6 +45,10 @@ double tipUzAt(const Run& run, double t);
 // infinity for a run that is not finite or did not reach tEnd.
 double relativeRmsError(const Run& run, const std::function<double(double)>& reference, double tEnd);
 
+// Apparent first frequency, Hz: 1 / (2 t_min) with t_min the time of the first local minimum of tip
+// u_z (the first bottom of the swing from rest); NaN when the run has none.
+double firstSwingFrequency(const Run& run);
+
 // Continuum reference for the tip u_z (m) of the beam released from rest under gravity at t = 0:
 // the undamped Euler-Bernoulli modal series of a cantilever under a suddenly applied uniform load
 // (first 4 modes, tip weights 4 sigma_n (-1)^(n+1) / (beta_n L)^5 normalised to sum 1), scaled to

@@ -131,7 +131,7 @@ void plotScaling(const Context& ctx, const Table& t) {
   const int pts = column(t, "points");
   for (std::size_t c = 1; c < (t.empty() ? 0 : t[0].size()); ++c) {
     const std::string& h = t[0][c];
-    if (h.find("ms") == std::string::npos) continue;
+    if (h.find("ms") == std::string::npos || h.find("GL timer") != std::string::npos) continue;  // llvmpipe: meaningless
     Series s{h + (h.rfind("GPU", 0) == 0 ? " (llvmpipe, software)" : ""), {}, {}, true, true, false};
     for (std::size_t r = 1; r < t.size(); ++r) s.x.push_back(cellNumber(t, r, pts)), s.y.push_back(cellNumber(t, r, int(c)));
     p.series.push_back(s);

@@ -24,7 +24,7 @@ struct Case {
   std::string method, mesh, label;  // label: the file stem
   double dt = 0, cfl = 0;           // cfl: meshless safety factor C (dt = C a / c_p), 0 for FEM
   Run run;
-  double errContinuum = 0, errSameMesh = 0;
+  double errContinuum = 0, errSameMesh = 0, f1Hz = 0;
 };
 
 fem::Material femMaterial() {
@@ -106,6 +106,7 @@ void evaluate(const Context& ctx, std::vector<Case>& cases, const std::map<std::
   for (auto& c : cases) {
     writeTrajectory(ctx.outdir / (c.label + ".csv"), c.run);
     c.errContinuum = relativeRmsError(c.run, continuum, kDuration);
+    c.f1Hz = firstSwingFrequency(c.run);
     const auto ref = references.find(c.mesh);
     c.errSameMesh = ref == references.end() ? std::nan("")
                                             : relativeRmsError(c.run, [&](double t) { return tipUzAt(ref->second, t); },
@@ -134,10 +135,10 @@ Series paretoFront(const std::vector<Case>& cases, const std::string& method, co
 
 void plots(const Context& ctx, const std::vector<Case>& cases, const std::map<std::string, Run>& references) {
   Plot p;
-  p.title = "Exp. 2: tip u_z error vs cost, cantilever released under gravity, 1 s (Pareto fronts)";
+  p.title = "Exp. 2: tip u_z error vs cost over 1 s (Pareto front per method)";
   p.xLabel = "wall seconds per simulated second";
   p.yLabel = "relative RMS error of tip u_z vs continuum";
-  p.series = {paretoFront(cases, "meshless CPU", "meshless CPU (normal, h = 2, threads = 2), C = 0.075..0.6"),
+  p.series = {paretoFront(cases, "meshless CPU", "meshless CPU (normal kernel, h = 2, 2 threads)"),
               paretoFront(cases, "FEM Newmark", "corotated FEM, Newmark (1 thread)"),
               paretoFront(cases, "FEM backward Euler", "corotated FEM, backward Euler (1 thread)")};
   p.footer = footer(ctx, "b20/b40/b80, E = 1e8, nu = 0.3, undamped; reference: Euler-Bernoulli modes scaled to CalculiX "
@@ -171,12 +172,12 @@ void plots(const Context& ctx, const std::vector<Case>& cases, const std::map<st
 
 std::string table(const std::vector<Case>& cases) {
   std::ostringstream md;
-  md << "| method | mesh | dt (s) | steps | ms/step | wall s per sim s | ms per 1/60 s frame | RMS err vs continuum | "
-        "RMS err vs same-mesh FEM Newmark 1e-4 |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "| method | mesh | dt (s) | steps | ms/step | wall s per sim s | ms per 1/60 s frame | first swing f (Hz) | "
+        "RMS err vs continuum | RMS err vs same-mesh FEM Newmark 1e-4 |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& c : cases)
     md << "| " << c.method << (c.cfl > 0 ? " (C = " + num(c.cfl) + ")" : "") << " | " << c.mesh << " | " << dtName(c.dt)
        << " | " << c.run.steps << " | " << num(c.run.msPerStep(), 3) << " | " << num(c.run.wallPerSimulatedS(), 3)
-       << " | " << num(1e3 * c.run.wallPerSimulatedS() / 60.0, 3) << " | "
+       << " | " << num(1e3 * c.run.wallPerSimulatedS() / 60.0, 3) << " | " << num(c.f1Hz, 3) << " | "
        << (c.run.finite ? num(c.errContinuum, 3) : "unstable") << " | "
        << (std::isnan(c.errSameMesh) ? "-" : c.run.finite ? num(c.errSameMesh, 3) : "unstable") << " |\n";
   return md.str();
@@ -232,10 +233,10 @@ std::string errorVsCost(const Context& ctx) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : cases)
     rows.push_back({c.method, c.mesh, num(c.dt, 6), num(c.cfl), std::to_string(c.run.steps), num(c.run.msPerStep()),
-                    num(c.run.wallPerSimulatedS()), c.run.finite ? "1" : "0", num(c.errContinuum), num(c.errSameMesh),
+                    num(c.run.wallPerSimulatedS()), c.run.finite ? "1" : "0", num(c.f1Hz), num(c.errContinuum), num(c.errSameMesh),
                     c.label + ".csv"});
   writeCsv(ctx.outdir / "error_vs_cost.csv",
-           {"method", "mesh", "dt", "cfl_C", "steps", "ms_per_step", "wall_s_per_sim_s", "finite",
+           {"method", "mesh", "dt", "cfl_C", "steps", "ms_per_step", "wall_s_per_sim_s", "finite", "first_swing_hz",
             "rel_rms_err_continuum", "rel_rms_err_same_mesh_fem", "trajectory"},
            rows);
   plots(ctx, cases, references);
@@ -251,6 +252,9 @@ std::string errorVsCost(const Context& ctx) {
         "stepping error for the FEM, but for the meshless runs it mixes in the difference between the two spatial "
         "discretisations. Cost = wall seconds per simulated second; the meshless solver uses both threads, the FEM "
         "one (it is single-threaded). Meshless: normal kernel, h = 2 x mean edge, dt = C a / c_p.\n\n"
+     << "'first swing f' = 1 / (2 t) with t the first bottom of the tip's swing (continuum: 5.09 Hz); a "
+        "frequency error of a few percent dephases the trajectory within the 5 periods of the window, so the RMS "
+        "error of a run with the right amplitude and a wrong period approaches 1 or more.\n\n"
      << table(cases) << "\n" << findings(cases) << "![error vs cost](error_vs_cost.png)\n\n![tip trajectories](tip_trajectories.png)\n\n"
      << "Data: `error_vs_cost.csv`, one `traj_*.csv` per run (columns step,t,tip_ux,tip_uy,tip_uz,step_ms).\n\n";
   return md.str();
