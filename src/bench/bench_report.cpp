@@ -70,7 +70,7 @@ int benchReport(const std::vector<std::string>& args) {
   }
   if (ctx.outdir.empty()) return usage();
   std::filesystem::create_directories(ctx.outdir);
-  ctx.command = "meshless-bench report " + ctx.outdir.filename().string() + (ctx.quick ? " --quick" : "");
+  ctx.command = "meshless-bench report " + ctx.outdir.string() + (ctx.quick ? " --quick" : "");
   ctx.machine = describeMachine();
   const Experiment experiments[] = {{1, &staticAccuracy}, {2, &errorVsCost}, {3, &stabilityMap},
                                     {4, &extremeCases}, {5, &framesAndScaling}};

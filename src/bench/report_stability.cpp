@@ -31,7 +31,7 @@ struct Limits {
 };
 
 Limits limits(const Context& ctx) {
-  return ctx.quick ? Limits{0.25, 5000, 2000, 3} : Limits{1.0, 100000, 10000, 4};
+  return ctx.quick ? Limits{0.25, 5000, 2000, 3} : Limits{1.0, 100000, 10000, 3};
 }
 
 double totalMass(const sim::cpu::CpuSolver& s) {

@@ -120,7 +120,7 @@ bool included(const Context& ctx, const std::string& mesh, sim::Kernel kernel, d
   const bool isDefault = std::abs(support - 2.0) < 1e-9;
   if (ctx.quick) return mesh == "b20" ? isDefault : isDefault && kernel == sim::Kernel::Normal;
   if (mesh == "b80") return isDefault && kernel == sim::Kernel::Normal;
-  if (mesh == "b40") return support <= 2.5;
+  if (mesh == "b40") return kernel == sim::Kernel::Normal ? support <= 2.5 : isDefault;
   return true;
 }
 
