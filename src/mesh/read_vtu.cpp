@@ -7,6 +7,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -34,12 +35,16 @@ const XMLElement* child(const Vtu& v, const XMLElement* parent, const char* name
 }
 
 // The values of one DataArray, with the file line of each (ascii) or of the element (binary).
-std::vector<double> arrayValues(const Vtu& v, const XMLElement* a, std::vector<std::size_t>* lines = nullptr) {
+// maxValues: the most values the Piece's counts allow; a compressed array claiming more bytes than
+// that many 8-byte values is refused before it is inflated.
+std::vector<double> arrayValues(const Vtu& v, const XMLElement* a, std::uint64_t maxValues,
+                                std::vector<std::size_t>* lines = nullptr) {
   const std::string format = attr(a, "format"), type = attr(a, "type");
   const char* text = a->GetText();
   const std::string_view body = text ? text : "";
   XmlArrayCodec codec = v.codec;
   codec.line = lineOf(a);
+  codec.maxBytes = std::min<std::uint64_t>(kMaxInflatedBytes, std::min<std::uint64_t>(maxValues, kMaxInflatedBytes) * 8);
   if (format == "ascii") {
     TextScanner sc(body, v.file, 0, codec.line);
     std::vector<double> out;
@@ -58,9 +63,10 @@ std::vector<double> arrayValues(const Vtu& v, const XMLElement* a, std::vector<s
   throwAt(v.file, codec.line, "unknown DataArray format '" + format.substr(0, 40) + "'");
 }
 
-std::vector<std::int64_t> arrayIntegers(const Vtu& v, const XMLElement* a, std::vector<std::size_t>* lines = nullptr) {
+std::vector<std::int64_t> arrayIntegers(const Vtu& v, const XMLElement* a, std::uint64_t maxValues,
+                                        std::vector<std::size_t>* lines = nullptr) {
   constexpr double kMaxIndex = 9.0e15;  // exactly representable in a double
-  const std::vector<double> d = arrayValues(v, a, lines);
+  const std::vector<double> d = arrayValues(v, a, maxValues, lines);
   std::vector<std::int64_t> out(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (!(std::abs(d[i]) < kMaxIndex) || d[i] != std::floor(d[i]))
@@ -88,7 +94,7 @@ void readPoints(const Vtu& v, const XMLElement* piece, RawMesh& m) {
   const XMLElement* a = child(v, child(v, piece, "Points"), "DataArray");
   if (a->IntAttribute("NumberOfComponents", 1) != 3) throwAt(v.file, lineOf(a), "Points must have 3 components");
   std::vector<std::size_t> lines;
-  const std::vector<double> xyz = arrayValues(v, a, &lines);
+  const std::vector<double> xyz = arrayValues(v, a, 3 * std::uint64_t{n}, &lines);
   if (xyz.size() % 3 != 0 || xyz.size() / 3 != n)
     throwAt(v.file, lineOf(a), "Points holds " + std::to_string(xyz.size()) + " values, NumberOfPoints=" +
                                    std::to_string(n) + " needs 3 per point");
@@ -99,9 +105,10 @@ void readCells(const Vtu& v, const XMLElement* piece, RawMesh& m) {
   const auto n = static_cast<std::size_t>(pieceCount(v, piece, "NumberOfCells"));
   const XMLElement* cells = child(v, piece, "Cells");
   std::vector<std::size_t> lines;
-  const auto conn = arrayIntegers(v, namedArray(v, cells, "connectivity"), &lines);
-  const auto ends = arrayIntegers(v, namedArray(v, cells, "offsets"));
-  const auto types = arrayIntegers(v, namedArray(v, cells, "types"));
+  const auto ends = arrayIntegers(v, namedArray(v, cells, "offsets"), n);
+  const auto types = arrayIntegers(v, namedArray(v, cells, "types"), n);
+  const std::int64_t last = ends.empty() ? 0 : std::max<std::int64_t>(0, *std::max_element(ends.begin(), ends.end()));
+  const auto conn = arrayIntegers(v, namedArray(v, cells, "connectivity"), static_cast<std::uint64_t>(last), &lines);
   if (ends.size() != n || types.size() != n)
     throwAt(v.file, lineOf(cells), "NumberOfCells=" + std::to_string(n) + " but offsets has " + std::to_string(ends.size()) +
                                        " and types " + std::to_string(types.size()) + " entries");
@@ -118,7 +125,7 @@ void readScalar(const Vtu& v, const XMLElement* piece, RawMesh& m) {
   for (const XMLElement* a = pd->FirstChildElement("DataArray"); a; a = a->NextSiblingElement("DataArray"))
     if (a->IntAttribute("NumberOfComponents", 1) == 1 && (!pick || attr(a, "Name") == preferred)) pick = a;
   if (!pick) return;
-  m.scalar = arrayValues(v, pick);
+  m.scalar = arrayValues(v, pick, m.position.size());
   if (m.scalar.size() != m.position.size())
     throwAt(v.file, lineOf(pick), "point scalar has " + std::to_string(m.scalar.size()) + " values for " +
                                       std::to_string(m.position.size()) + " points");

@@ -70,6 +70,9 @@ std::string decodeCompressed(const std::string& s, const XmlArrayCodec& c) {
   if (blockSize > kMaxInflatedBytes || total > kMaxInflatedBytes || total > kZlibMaxRatio * data.size() + 1024)
     throwAt(c.file, c.line, "compressed array claims " + std::to_string(total) + " inflated bytes from " +
                                 std::to_string(data.size()) + " compressed ones (zlib bomb or corrupt header; refused)");
+  if (total > c.maxBytes)
+    throwAt(c.file, c.line, "compressed array claims " + std::to_string(total) + " inflated bytes, more than the " +
+                                std::to_string(c.maxBytes) + " its element counts allow (zlib bomb or corrupt header; refused)");
   std::string out(static_cast<std::size_t>(total), '\0');
   std::uint64_t in = 0, at = 0;
   for (std::uint64_t b = 0; b < blocks; ++b) {

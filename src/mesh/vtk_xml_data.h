@@ -18,6 +18,7 @@ struct XmlArrayCodec {
   bool bigEndian = false; // VTKFile byte_order
   bool header64 = false;  // VTKFile header_type="UInt64"
   bool zlib = false;      // VTKFile compressor="vtkZLibDataCompressor"
+  std::uint64_t maxBytes = kMaxInflatedBytes;  // most decoded bytes the caller's counts allow
 };
 
 // Standard base64 (whitespace ignored, '=' padding); throws MeshError on any other character.
