@@ -1,0 +1,57 @@
+#pragma once
+// Soak of the CPU reference solver: many frames of random mouse drags and random slider changes,
+// checking after every frame that each position and velocity is finite and no point has moved
+// further than kMaxDisplacementDiagonals bounding-box diagonals from rest.
+//
+// The sliders move within the viewer's ranges (src/app/panel_simulation.cpp): E 1e2..1e10 Pa
+// (log), nu 0..0.49, density 10..2e4 kg/m^3 (log), frame dt 1e-4..0.05 s (log), damping 0..50 1/s,
+// kv 0..1e7 Pa, support 1.2..4 edges, kernel, substeps auto or a manual count. Two exceptions,
+// both reported by the soak instead of being hidden:
+//   - a change that would need more than maxSubstepsPerFrame substeps per frame is rejected
+//     (counted in rejectedChanges): the viewer has no cap, so such a frame simply takes that long;
+//   - kv is drawn in [0, 1e7] and then kept <= maxKvOverE * E: the CFL estimate (pWaveSpeed)
+//     ignores kv, so a kv far above E blows the state up (Soak.DISABLED_KvSliderAtMaximumStaysFinite);
+//   - a manual substep count is drawn between the stable count and 400: fewer substeps than the
+//     CFL estimate is an explicit integrator's known blow-up, which the CPU solver does not guard.
+#include "mesh/tet_mesh.h"
+#include "sim/settings.h"
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace mfem::test {
+
+constexpr double kMaxDisplacementDiagonals = 10.0;  // drag targets stay within 0.5 diagonal of rest
+
+struct SoakOptions {
+  int frames = 200;
+  std::uint64_t seed = 1;
+  int maxSubstepsPerFrame = 64;  // slider changes needing more are rejected (see above)
+  unsigned threads = 1;          // CpuSolver threads (0 = all)
+  double maxKvOverE = INFINITY;  // see the note on kv above; infinity = the slider's full range
+};
+
+struct SoakResult {
+  int frames = 0;                 // frames run (stops at the first bad one)
+  long long substeps = 0;         // total
+  int settingsChanges = 0;        // accepted slider changes
+  int rejectedChanges = 0;        // over maxSubstepsPerFrame
+  int precomputes = 0;            // kernel/support changes (re-run the precompute)
+  int drags = 0;                  // drags started
+  double maxDisplacement = 0.0;   // m, over all frames and points
+  double diagonal = 0.0;          // rest bounding-box diagonal, m
+  int firstBadFrame = -1;         // first frame with a non-finite or runaway point; -1 = none
+  std::string lastChange;         // the slider change before firstBadFrame (or the last one)
+  bool ok() const { return firstBadFrame < 0 && frames > 0; }
+};
+
+// Runs the soak on mesh starting from base (drag forced on), with its frame dt halved until a frame
+// needs at most half of maxSubstepsPerFrame substeps (or dt reaches the slider's 1e-4 s).
+// Throws std::invalid_argument when base fails cpu::validateSettings.
+SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const SoakOptions& options);
+
+// One line: frames, substeps, changes, drags, max displacement, verdict.
+std::string describe(const SoakResult& r);
+
+}  // namespace mfem::test

@@ -1,0 +1,44 @@
+// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--threads T] [SCENE.json]
+// Runs the CPU solver soak (soak.h) on a scene (default: data/scenes/liver.json) and prints one
+// line; exit 0 when every frame stayed finite and bounded, 1 when not, 2 on bad arguments.
+#include "mesh/load_mesh.h"
+#include "sim/scene.h"
+#include "soak.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <string>
+
+int main(int argc, char** argv) {
+  mfem::test::SoakOptions o;
+  std::string scene = std::string(MFEM_DATA_DIR) + "/scenes/liver.json";
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      const bool hasValue = i + 1 < argc;
+      if (a == "--frames" && hasValue) o.frames = std::stoi(argv[++i]);
+      else if (a == "--seed" && hasValue) o.seed = std::stoull(argv[++i]);
+      else if (a == "--max-substeps" && hasValue) o.maxSubstepsPerFrame = std::stoi(argv[++i]);
+      else if (a == "--max-kv-over-e" && hasValue) o.maxKvOverE = std::stod(argv[++i]);
+      else if (a == "--threads" && hasValue) o.threads = static_cast<unsigned>(std::stoul(argv[++i]));
+      else if (!a.starts_with("--")) scene = a;
+      else throw std::invalid_argument(a);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "meshless-soak: bad argument (" << e.what() << ")\n";
+    return 2;
+  }
+  try {
+    const mfem::sim::Scene s = mfem::sim::loadScene(scene);
+    const auto start = std::chrono::steady_clock::now();
+    const mfem::test::SoakResult r = mfem::test::runSoak(mfem::mesh::loadMesh(s.mesh), s.settings, o);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << scene << " seed " << o.seed << ": " << mfem::test::describe(r) << " [" << seconds << " s]\n";
+    return r.ok() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "meshless-soak: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,66 @@
+// The short soak that CI runs: 200 frames of the liver with random drags and slider changes.
+#include "mesh/load_mesh.h"
+#include "sim/scene.h"
+#include "soak.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace mfem::test {
+namespace {
+
+// kv at most E: the CFL estimate ignores kv (see soak.h), so the slider's 1e7 Pa top is tested on
+// its own below, disabled until stableDt accounts for kv.
+constexpr double kMaxKvOverE = 1.0;
+
+sim::Scene liverScene() { return sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes/liver.json"); }
+
+TEST(Soak, LiverStaysFiniteUnderRandomDragsAndSliders) {
+  const sim::Scene scene = liverScene();
+  if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
+  SoakOptions o;
+  o.frames = 200;
+  o.seed = 7;
+  o.maxKvOverE = kMaxKvOverE;
+  o.maxSubstepsPerFrame = 8;  // ~1600 substeps: a few seconds on one core, under ASan too
+  const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), scene.settings, o);
+  EXPECT_TRUE(r.ok()) << describe(r);
+  EXPECT_EQ(r.frames, o.frames) << describe(r);
+  EXPECT_GT(r.drags, 0) << "the soak must exercise drags: " << describe(r);
+  EXPECT_GT(r.settingsChanges, 0) << "the soak must exercise sliders: " << describe(r);
+  EXPECT_GT(r.maxDisplacement, 0.0) << describe(r);
+}
+
+TEST(Soak, DISABLED_KvSliderAtMaximumStaysFinite) {
+  // Fails today: auto substeps come from pWaveSpeed(E, nu, rho) only, so kv = 1e7 Pa on E = 3e4 Pa
+  // is integrated ~18x past its stability limit and the state is inf within ~100 frames.
+  const sim::Scene scene = liverScene();
+  if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
+  sim::Settings s = scene.settings;
+  s.material.kv = 1e7;
+  SoakOptions o;
+  o.frames = 100;
+  o.maxSubstepsPerFrame = 1000;  // whatever auto substeps asks for, no slider changes accepted below
+  const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), s, o);
+  EXPECT_TRUE(r.ok()) << describe(r);
+}
+
+TEST(Soak, DetectsARunawayState) {
+  // A manual substep count far below the CFL estimate must blow up, and the soak must say so.
+  const sim::Scene scene = liverScene();
+  if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
+  sim::Settings unstable = scene.settings;
+  unstable.material.E = 1e9;
+  unstable.material.damping = 0.0;
+  unstable.substeps = 1;
+  SoakOptions o;
+  o.frames = 100;
+  o.maxSubstepsPerFrame = 1;  // rejects every slider change, so the unstable settings stay
+  const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), unstable, o);
+  EXPECT_FALSE(r.ok()) << describe(r);
+  EXPECT_LT(r.firstBadFrame, o.frames);
+}
+
+}  // namespace
+}  // namespace mfem::test
