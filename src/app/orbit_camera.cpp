@@ -7,12 +7,18 @@ namespace mfem::app {
 namespace {
 constexpr float kMaxPitch = 1.55f;  // just short of pi/2, so the view never flips over the pole
 constexpr float kFitMargin = 1.1f;  // bounding sphere radius multiplier when fitting
+constexpr float kSideYaw = 0.6f;    // radians off the broad side's normal, so the view shows depth
+constexpr float kSidePitch = 0.35f; // radians above the horizon
 }  // namespace
 
 void OrbitCamera::fit(const glm::vec3& lo, const glm::vec3& hi) {
   target_ = 0.5f * (lo + hi);
   radius_ = std::max(0.5f * glm::length(hi - lo), 1e-6f);
   distance_ = kFitMargin * radius_ / std::sin(0.5f * kFovY);
+  // Look at the broad side: from +z (front-right) when the body is longest in x, from +x otherwise.
+  const glm::vec3 extent = hi - lo;
+  yaw_ = extent.z > extent.x ? 1.57f - kSideYaw : kSideYaw;
+  pitch_ = kSidePitch;
 }
 
 void OrbitCamera::orbit(glm::vec2 pixels) {

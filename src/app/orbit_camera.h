@@ -15,7 +15,7 @@ struct Ray {
 
 class OrbitCamera {
  public:
-  // Looks at the box [lo, hi] from the front-right, whole box visible (same as fit()).
+  // Looks at the box [lo, hi] from above its broad side (the +z or +x side), whole box visible.
   void fit(const glm::vec3& lo, const glm::vec3& hi);
   void orbit(glm::vec2 pixels);                       // drag in pixels: yaw with x, pitch with y
   void pan(glm::vec2 pixels, glm::ivec2 viewport);    // moves the target with the cursor

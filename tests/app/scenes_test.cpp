@@ -39,7 +39,9 @@ TEST_P(ShippedScene, Runs120FramesAndRendersTheBody) {
   const test::Image a = test::readPng(first), b = test::readPng(last);
   ASSERT_EQ(b.width, 320);
   ASSERT_EQ(b.height, 240);
-  constexpr double kMinDeviation = 3.0;  // grey-level spread of a body on a flat background; blank ~0
+  // Grey-level spread: exactly 0 for the flat background alone; the faintest shipped body (the
+  // raptor, thin parts nearly transparent in the default volume mode) measures ~2.2.
+  constexpr double kMinDeviation = 1.0;
   EXPECT_GT(test::greyDeviation(b), kMinDeviation);
   const bool moves = glm::length(parsed.settings.gravity) > 0.0;
   constexpr double kMinChange = 0.05;  // mean byte change a visibly moved body causes; identical = 0
