@@ -7,6 +7,7 @@
 #include "gl/debug.h"
 #include "gl/handles.h"
 #include "gl/headless_context.h"
+#include "mesh/generate_beam.h"
 #include "sim/cpu/cpu_solver.h"
 #include "sim/gpu/gpu_solver.h"
 
@@ -24,28 +25,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 mesh::TetMesh latticeBeam(int n) {
-  const glm::ivec3 count(n, n, 4 * n);
   constexpr double kSpacing = 0.01;  // m
-  mesh::TetMesh m;
-  auto id = [&](int i, int j, int k) { return unsigned((k * count.y + j) * count.x + i); };
-  for (int k = 0; k < count.z; ++k)
-    for (int j = 0; j < count.y; ++j)
-      for (int i = 0; i < count.x; ++i) m.position.push_back(kSpacing * glm::dvec3(i, j, k));
-  // 5 tets per cube, mirrored in alternate cubes so the faces conform (as tests/sim/lattice.h).
-  static const int even[5][4] = {{1, 2, 4, 7}, {0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}};
-  static const int odd[5][4] = {{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 3, 6}, {4, 0, 5, 6}, {7, 3, 5, 6}};
-  for (int k = 0; k + 1 < count.z; ++k)
-    for (int j = 0; j + 1 < count.y; ++j)
-      for (int i = 0; i + 1 < count.x; ++i)
-        for (const auto& t : ((i + j + k) % 2 ? odd : even)) {
-          glm::uvec4 tet;
-          for (int c = 0; c < 4; ++c) tet[c] = id(i + (t[c] & 1), j + (t[c] >> 1 & 1), k + (t[c] >> 2 & 1));
-          const glm::dvec3 a = m.position[tet[0]];
-          if (glm::determinant(glm::dmat3(m.position[tet[1]] - a, m.position[tet[2]] - a, m.position[tet[3]] - a)) < 0)
-            std::swap(tet[2], tet[3]);
-          m.tets.push_back(tet);
-        }
-  return m;
+  const double side = kSpacing * (n - 1);
+  return mesh::generateBeam(n, n, 4 * n, side, side, kSpacing * (4 * n - 1));
 }
 
 sim::Settings benchSettings() {

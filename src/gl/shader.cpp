@@ -63,23 +63,19 @@ void expandInto(const fs::path& file, ExpandedSource& out, std::vector<fs::path>
   stack.pop_back();
 }
 
-std::string shaderLog(GLuint shader) {
+// Info log of a shader or program (getIv/getLog: glGetShaderiv/InfoLog or glGetProgramiv/InfoLog).
+template <class GetIv, class GetLog>
+std::string infoLog(GLuint name, GetIv getIv, GetLog getLog) {
   GLint length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  getIv(name, GL_INFO_LOG_LENGTH, &length);
   std::string log(std::size_t(length > 0 ? length : 0), '\0');
-  if (length > 0) glGetShaderInfoLog(shader, length, nullptr, log.data());
+  if (length > 0) getLog(name, length, nullptr, log.data());
   while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
   return log;
 }
 
-std::string programLog(GLuint program) {
-  GLint length = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-  std::string log(std::size_t(length > 0 ? length : 0), '\0');
-  if (length > 0) glGetProgramInfoLog(program, length, nullptr, log.data());
-  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
-  return log;
-}
+std::string shaderLog(GLuint shader) { return infoLog(shader, glGetShaderiv, glGetShaderInfoLog); }
+std::string programLog(GLuint program) { return infoLog(program, glGetProgramiv, glGetProgramInfoLog); }
 
 std::string definesPrologue(const std::vector<Define>& defines) {
   std::string text;

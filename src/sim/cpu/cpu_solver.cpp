@@ -72,20 +72,7 @@ void CpuSolver::rebuild() {
   markFixed();
 }
 
-void CpuSolver::markFixed() {
-  fixed_.assign(data_.size(), 0);
-  for (std::size_t i = 0; i < data_.size(); ++i)
-    for (const Box& b : settings_.fixed)
-      if (glm::all(glm::greaterThanEqual(data_.restPosition[i], b.min)) &&
-          glm::all(glm::lessThanEqual(data_.restPosition[i], b.max)))
-        fixed_[i] = 1;
-  for (std::uint32_t i : settings_.fixedIndices) {
-    if (i >= data_.size())
-      throw std::invalid_argument("Settings: fixedIndices: " + std::to_string(i) + " >= #points " +
-                                  std::to_string(data_.size()));
-    fixed_[i] = 1;
-  }
-}
+void CpuSolver::markFixed() { fixed_ = fixedPoints(data_, settings_); }
 
 void CpuSolver::setSettings(const Settings& settings) {
   validateSettings(settings);

@@ -201,4 +201,20 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
   return d;
 }
 
+std::vector<std::uint8_t> fixedPoints(const PointData& data, const Settings& settings) {
+  std::vector<std::uint8_t> fixed(data.size(), 0);
+  for (std::size_t i = 0; i < data.size(); ++i)
+    for (const Box& b : settings.fixed)
+      if (glm::all(glm::greaterThanEqual(data.restPosition[i], b.min)) &&
+          glm::all(glm::lessThanEqual(data.restPosition[i], b.max)))
+        fixed[i] = 1;
+  for (std::uint32_t i : settings.fixedIndices) {
+    if (i >= data.size())
+      throw std::invalid_argument("Settings: fixedIndices: " + std::to_string(i) + " >= #points " +
+                                  std::to_string(data.size()));
+    fixed[i] = 1;
+  }
+  return fixed;
+}
+
 }  // namespace mfem::sim::cpu

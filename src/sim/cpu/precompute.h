@@ -69,4 +69,9 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
 // Mean length of the 6 edges of every tet (edges shared by tets counted once per tet), m.
 double meanTetEdge(const mesh::TetMesh& mesh);
 
+// Fixed-point flags (#N, 1 = fixed): points whose rest position lies inside any of settings.fixed
+// (boxes in rest coordinates, bounds inclusive) or is listed in settings.fixedIndices. Shared by the
+// CPU and GPU solvers. Throws std::invalid_argument for a fixed index >= #N.
+std::vector<std::uint8_t> fixedPoints(const PointData& data, const Settings& settings);
+
 }  // namespace mfem::sim::cpu

@@ -43,7 +43,7 @@ GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings) : mesh_(std::move(me
 
 void GpuSolver::rebuild() {
   data_ = cpu::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
-  fixed_ = fixedFlags(data_, settings_);
+  fixed_ = cpu::fixedPoints(data_, settings_);
   static_ = uploadStaticData(data_, fixed_);
   const std::size_t n = data_.size();
   if (!ping_.position || ping_.position.size() != GLsizeiptr(n * sizeof(glm::vec4))) {
@@ -81,7 +81,7 @@ void GpuSolver::setSettings(const Settings& settings) {
     rebuild();
   } else {
     for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
-    fixed_ = fixedFlags(data_, settings_);
+    fixed_ = cpu::fixedPoints(data_, settings_);
     updateMassAndFixed(static_, data_, fixed_);
     const std::vector<gl::Define> after = variantDefines(settings_, anyFixed(fixed_));
     const auto same = [](const gl::Define& a, const gl::Define& b) { return a.name == b.name; };

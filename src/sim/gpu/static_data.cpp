@@ -81,20 +81,4 @@ void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::
   glNamedBufferSubData(gpu.pointC.buffer.id(), 0, GLsizeiptr(c.size() * sizeof(glm::vec4)), c.data());
 }
 
-std::vector<std::uint8_t> fixedFlags(const cpu::PointData& data, const Settings& settings) {
-  std::vector<std::uint8_t> fixed(data.size(), 0);
-  for (std::size_t i = 0; i < data.size(); ++i)
-    for (const Box& b : settings.fixed)
-      if (glm::all(glm::greaterThanEqual(data.restPosition[i], b.min)) &&
-          glm::all(glm::lessThanEqual(data.restPosition[i], b.max)))
-        fixed[i] = 1;
-  for (std::uint32_t i : settings.fixedIndices) {
-    if (i >= data.size())
-      throw std::invalid_argument("Settings: fixedIndices: " + std::to_string(i) + " >= #points " +
-                                  std::to_string(data.size()));
-    fixed[i] = 1;
-  }
-  return fixed;
-}
-
 }  // namespace mfem::sim::gpu

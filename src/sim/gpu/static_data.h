@@ -30,16 +30,11 @@ struct StaticData {
   std::size_t bytes = 0;  // total GPU storage of the above
 };
 
-// fixed: #N flags (1 = fixed), as from fixedFlags(). Throws std::invalid_argument on a size mismatch
+// fixed: #N flags (1 = fixed), as from cpu::fixedPoints(). Throws std::invalid_argument on a size mismatch
 // or more pairs than GL_MAX_TEXTURE_BUFFER_SIZE texels.
 StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
 
 // Updates pointB's masses and pointC's fixed flags in place (density or fixed-set change, same mesh).
 void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
-
-// 1 for every point whose rest position lies in any settings.fixed box (inclusive) or whose index
-// is in settings.fixedIndices; the same rule as CpuSolver. Throws std::invalid_argument for an index
-// >= #points.
-std::vector<std::uint8_t> fixedFlags(const cpu::PointData& data, const Settings& settings);
 
 }  // namespace mfem::sim::gpu
