@@ -205,8 +205,10 @@ std::string findings(const std::vector<Case>& cases) {
      << " s per simulated second). ";
   if (const Case* fem = cheapestWithin(cases, "FEM", meshless->errContinuum))
     md << "The cheapest FEM run at least as accurate (" << fem->method << ", " << fem->mesh << ", dt " << dtName(fem->dt)
-       << ", error " << num(fem->errContinuum, 2) << ") costs " << num(frameMs(*fem), 3) << " ms per frame, "
-       << num(frameMs(*meshless) / frameMs(*fem), 2) << "x the meshless cost. ";
+       << ", error " << num(fem->errContinuum, 2) << ") costs " << num(frameMs(*fem), 3) << " ms per frame; the meshless "
+       << "run costs " << num(frameMs(*meshless) / frameMs(*fem), 2) << "x that. (At large dt, Newmark's period "
+       << "elongation can cancel a locking mesh's too-high frequency, so one low FEM error is not a convergence "
+       << "statement: compare its dt rows on the same mesh.) ";
   else
     md << "No FEM run here reaches that error (linear tets lock in bending, so the FEM's error is bounded below "
           "by its spatial discretisation on these meshes). ";
