@@ -24,7 +24,10 @@ struct Material {
 // Lamé parameters of a material: lambda = E nu / ((1+nu)(1-2nu)), mu = E / (2(1+nu)), Pa.
 double lameLambda(const Material& m);
 double lameMu(const Material& m);
-// P-wave speed c_p = sqrt((lambda + 2 mu) / rho), m/s: the speed the CFL estimate uses.
+// P-wave modulus lambda + 2 mu + kv, Pa. The volume term 1/2 kv V (det F - 1)^2 linearises to
+// 1/2 kv V tr(eps)^2, i.e. it adds kv to the bulk modulus (and so to lambda).
+double pWaveModulus(const Material& m);
+// P-wave speed c_p = sqrt(pWaveModulus / rho), m/s: the speed the CFL estimate uses.
 double pWaveSpeed(const Material& m);
 
 // Axis-aligned box in the mesh's REST coordinates (m); min <= max componentwise.
@@ -74,5 +77,12 @@ struct Settings {
   // 0.7 / 0.6 / 0.8 at support 1.5, so 0.3 leaves a factor 2 to 3.
   double cflSafety = 0.3;
 };
+
+// The substep rule both solvers use (DESIGN.md section 2), minSpacing = a, the smallest neighbour
+// spacing of the precompute (m, > 0):
+//   stableDt = C * a / c_p, s (C = settings.cflSafety, c_p = pWaveSpeed(settings.material));
+//   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
+double stableDt(const Settings& settings, double minSpacing);
+int substepsPerFrame(const Settings& settings, double minSpacing);
 
 }  // namespace mfem::sim

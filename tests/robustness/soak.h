@@ -9,8 +9,8 @@
 // both reported by the soak instead of being hidden:
 //   - a change that would need more than maxSubstepsPerFrame substeps per frame is rejected
 //     (counted in rejectedChanges): the viewer has no cap, so such a frame simply takes that long;
-//   - kv is drawn in [0, 1e7] and then kept <= maxKvOverE * E: the CFL estimate (pWaveSpeed)
-//     ignores kv, so a kv far above E blows the state up (Soak.DISABLED_KvSliderAtMaximumStaysFinite);
+//   - kv is drawn in [0, 1e7] and then kept <= maxKvOverE * E (infinity: the slider's full range;
+//     kv adds to the P-wave modulus, so a large kv costs substeps: Soak.KvSliderAtMaximumStaysFinite);
 //   - a manual substep count is drawn between the stable count and 400: fewer substeps than the
 //     CFL estimate is an explicit integrator's known blow-up, which the CPU solver does not guard.
 #include "mesh/tet_mesh.h"

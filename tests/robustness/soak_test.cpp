@@ -10,8 +10,7 @@
 namespace mfem::test {
 namespace {
 
-// kv at most E: the CFL estimate ignores kv (see soak.h), so the slider's 1e7 Pa top is tested on
-// its own below, disabled until stableDt accounts for kv.
+// kv at most E in the random soak; the slider's 1e7 Pa top is tested on its own below.
 constexpr double kMaxKvOverE = 1.0;
 
 sim::Scene liverScene() { return sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes/liver.json"); }
@@ -32,15 +31,15 @@ TEST(Soak, LiverStaysFiniteUnderRandomDragsAndSliders) {
   EXPECT_GT(r.maxDisplacement, 0.0) << describe(r);
 }
 
-TEST(Soak, DISABLED_KvSliderAtMaximumStaysFinite) {
-  // Fails today: auto substeps come from pWaveSpeed(E, nu, rho) only, so kv = 1e7 Pa on E = 3e4 Pa
-  // is integrated ~18x past its stability limit and the state is inf within ~100 frames.
+TEST(Soak, KvSliderAtMaximumStaysFinite) {
+  // kv = 1e7 Pa on E = 3e4 Pa: the P-wave modulus is ~90x lambda + 2 mu, so auto substeps must
+  // count kv (settings.h pWaveModulus); without it the state was inf in the first frame.
   const sim::Scene scene = liverScene();
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
   sim::Settings s = scene.settings;
   s.material.kv = 1e7;
   SoakOptions o;
-  o.frames = 100;
+  o.frames = 30;  // without kv in the CFL rule the state was inf in frame 0
   o.maxSubstepsPerFrame = 1000;  // whatever auto substeps asks for, no slider changes accepted below
   const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), s, o);
   EXPECT_TRUE(r.ok()) << describe(r);

@@ -103,14 +103,9 @@ void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity)
   velocity_ = std::move(velocity);
 }
 
-double CpuSolver::stableDt() const {
-  return settings_.cflSafety * data_.minSpacing / pWaveSpeed(settings_.material);
-}
+double CpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing); }
 
-int CpuSolver::substepsPerFrame() const {
-  if (settings_.substeps > 0) return settings_.substeps;
-  return std::max(1, static_cast<int>(std::ceil(settings_.dt / stableDt())));
-}
+int CpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing); }
 
 void CpuSolver::step() {
   const int n = substepsPerFrame();

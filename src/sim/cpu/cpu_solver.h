@@ -42,9 +42,9 @@ class CpuSolver {
   void substep(double dt);                // one leap-frog substep of dt seconds (> 0)
   void reset();                           // positions to rest, velocities to zero, drag off
 
-  // CFL estimate C * a / c_p, s (a = pointData().minSpacing, C = settings().cflSafety).
+  // sim::stableDt / sim::substepsPerFrame (settings.h) of settings() with a = pointData().minSpacing:
+  // C * a / c_p, s, with c_p including kv; settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
   double stableDt() const;
-  // settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
   int substepsPerFrame() const;
 
   // Drag `point` (and its neighbours, kernel-weighted) toward `target` (world, m) with

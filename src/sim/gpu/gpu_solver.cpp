@@ -121,14 +121,9 @@ void GpuSolver::reset() {
   watchdog_->forget();
 }
 
-double GpuSolver::stableDt() const {
-  return settings_.cflSafety * data_.minSpacing / pWaveSpeed(settings_.material);
-}
+double GpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing); }
 
-int GpuSolver::substepsPerFrame() const {
-  if (settings_.substeps > 0) return settings_.substeps;
-  return std::max(1, static_cast<int>(std::ceil(settings_.dt / stableDt())));
-}
+int GpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing); }
 
 void GpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown) {
   if (!settings_.drag) return;

@@ -112,6 +112,24 @@ TEST_F(GpuSolverTest, StiffMaterialStaysFiniteWithAutomaticSubsteps) {
   EXPECT_EQ(gpu.watchdogEvents(), 0u) << gpu.watchdogCause();
 }
 
+TEST_F(GpuSolverTest, KvFarAboveEStaysFiniteWithAutomaticSubsteps) {
+  // kv = 1e9 Pa on E = 1e6 Pa: the volume term dominates the P-wave modulus, so automatic substeps
+  // must count it (sim::pWaveModulus); the CPU and GPU share the rule.
+  Settings settings = mfem::test::cantileverSettings();
+  settings.material.kv = 1.0e9;
+  settings.material.damping = 0.0;
+  settings.substeps = 0;
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  const cpu::CpuSolver reference(mfem::test::beamMesh(), settings);
+  EXPECT_EQ(gpu.substepsPerFrame(), reference.substepsPerFrame());
+  Settings withoutKv = settings;
+  withoutKv.material.kv = 0.0;
+  EXPECT_GT(gpu.substepsPerFrame(), 10 * mfem::sim::substepsPerFrame(withoutKv, gpu.pointData().minSpacing));
+  for (int frame = 0; frame < 2; ++frame) gpu.step();
+  EXPECT_TRUE(mfem::test::allFinite(gpu.readPositions()));
+  EXPECT_TRUE(mfem::test::allFinite(gpu.readVelocities()));
+}
+
 TEST_F(GpuSolverTest, SetSettingsMatchesCpu) {
   Settings settings = mfem::test::cantileverSettings();
   cpu::CpuSolver reference(mfem::test::beamMesh(), settings);

@@ -1,0 +1,44 @@
+// Tests of src/sim/settings.cpp: Lamé parameters, the P-wave speed (with kv) and the substep rule.
+#include "sim/settings.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace mfem::sim;
+
+TEST(Settings, PWaveModulusAddsKvToTheBulkModulus) {
+  Material m;
+  m.E = 3e4;
+  m.nu = 0.45;
+  m.kv = 0.0;
+  const double withoutKv = pWaveModulus(m);
+  constexpr double kRelative = 1e-12;  // closed forms in double, a few roundings
+  EXPECT_NEAR(withoutKv, lameLambda(m) + 2.0 * lameMu(m), kRelative * withoutKv);
+  m.kv = 1e7;
+  EXPECT_NEAR(pWaveModulus(m), withoutKv + 1e7, kRelative * pWaveModulus(m));
+  EXPECT_NEAR(pWaveSpeed(m), std::sqrt((withoutKv + 1e7) / m.density), kRelative * pWaveSpeed(m));
+}
+
+TEST(Settings, StableDtShrinksWithKv) {
+  Settings s;
+  s.material.E = 3e4;
+  const double a = 2e-3;  // m, a liver-like spacing
+  const double soft = stableDt(s, a);
+  constexpr double kRelative = 1e-12;  // the same closed form, a few roundings
+  EXPECT_NEAR(soft, s.cflSafety * a / pWaveSpeed(s.material), kRelative * soft);
+  s.material.kv = 1e7;  // the kv slider's top: ~90x the P-wave modulus of E = 3e4 Pa, nu = 0.45
+  const double stiff = stableDt(s, a);
+  constexpr double kFactor = 9.0;  // sqrt((1.14e5 + 1e7) / 1.14e5) = 9.4
+  EXPECT_LT(stiff * kFactor, soft);
+  EXPECT_EQ(substepsPerFrame(s, a), int(std::ceil(s.dt / stiff)));
+}
+
+TEST(Settings, ManualSubstepsWinAndAutoIsAtLeastOne) {
+  Settings s;
+  s.substeps = 7;
+  EXPECT_EQ(substepsPerFrame(s, 1e-3), 7);
+  s.substeps = 0;
+  s.material.E = 1e2;
+  EXPECT_EQ(substepsPerFrame(s, 10.0), 1);  // a huge spacing: one substep is stable
+}
