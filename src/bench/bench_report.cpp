@@ -3,6 +3,8 @@
 // beside them. --quick is the CI size (a few minutes on 2 cores); --only 1,3 runs a subset.
 #include "bench/registry.h"
 #include "bench/report_experiments.h"
+#include "bench/report_gpu.h"
+#include "gl/headless_context.h"
 
 #include <cstdio>
 #include <ctime>
@@ -23,10 +25,17 @@ std::string cpuModel() {
   return "unknown CPU";
 }
 
+// The GL side comes from a context made here, so the line says what the GPU rows really ran on.
 std::string describeMachine() {
   std::ostringstream s;
   s << cpuModel() << ", " << std::thread::hardware_concurrency()
-    << " hardware threads (shared with other developers while this ran), Mesa llvmpipe (software GL), no GPU";
+    << " hardware threads (shared with other developers while this ran), ";
+  try {
+    gl::HeadlessContext context;
+    s << (gpuIsSoftware() ? "Mesa llvmpipe (software GL), no GPU" : "GPU: " + gpuDeviceName());
+  } catch (const std::exception& error) {
+    s << "no GL 4.5 context (" << error.what() << ")";
+  }
   return s.str();
 }
 
@@ -44,8 +53,9 @@ std::string header(const Context& ctx) {
      << "Generated " << date << " by `" << ctx.command << "`.\n\n"
      << "Machine: " << ctx.machine << ". Every timing below is wall-clock on this machine while other "
         "developers were compiling and testing on the same 2 cores, so timings carry noise of tens of percent; "
-        "accuracy numbers do not depend on it. Meshless runs are the double-precision CPU reference solver "
-        "(`sim::cpu::CpuSolver`); FEM runs are the corotated linear-tet baseline (`fem::CorotatedFem`, one Newton "
+        "accuracy numbers do not depend on it. 'Meshless CPU' runs are the double-precision CPU reference solver "
+        "(`sim::cpu::CpuSolver`, all threads); 'meshless GPU' runs (experiments 1, 2 and 5) are the float32 "
+        "transform-feedback solver (`sim::gpu::GpuSolver`) on the GL named above; FEM runs are the corotated linear-tet baseline (`fem::CorotatedFem`, one Newton "
         "step per time step, Jacobi-preconditioned CG, single-threaded). Figures and CSV files are in this folder.\n\n";
   return md.str();
 }

@@ -140,11 +140,59 @@ void drawSeries(Canvas& c, const Frame& f, const Plot& plot, std::size_t index) 
   }
 }
 
+struct Box {
+  double x0, y0, x1, y1;
+  bool contains(double x, double y, double margin) const {
+    return x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin;
+  }
+};
+
+Box legendBox(const Frame& f, LegendCorner corner, double w, double h) {
+  constexpr double kInset = 10;  // px between the legend and the axes frame
+  const bool left = corner == LegendCorner::TopLeft || corner == LegendCorner::BottomLeft;
+  const bool bottom = corner == LegendCorner::BottomLeft || corner == LegendCorner::BottomRight;
+  const double x0 = left ? f.left + kInset : f.right - w - kInset, y0 = bottom ? f.bottom - h - kInset : f.top + kInset;
+  return {x0, y0, x0 + w, y0 + h};
+}
+
+// How much of the data a legend box would hide: 20 per marker, 1 per 3 px of line under it.
+double coverage(const Frame& f, const Plot& plot, const Box& box) {
+  constexpr double kMarkerWeight = 20, kLineStep = 3, kMarkerMargin = 6;
+  double hidden = 0;
+  for (const auto& s : plot.series) {
+    bool havePrevious = false;
+    double qx = 0, qy = 0;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!drawable(s.x[i], plot.logX) || !drawable(s.y[i], plot.logY)) continue;
+      const double px = f.px(s.x[i]), py = f.py(s.y[i]);
+      if (s.markers && box.contains(px, py, kMarkerMargin)) hidden += kMarkerWeight;
+      if (s.line && havePrevious) {
+        const int n = std::max(1, int(std::hypot(px - qx, py - qy) / kLineStep));
+        for (int k = 0; k <= n; ++k)
+          if (box.contains(qx + (px - qx) * k / n, qy + (py - qy) * k / n, 1.0)) hidden += 1;
+      }
+      havePrevious = true;
+      qx = px;
+      qy = py;
+    }
+  }
+  return hidden;
+}
+
 void drawLegend(Canvas& c, const Frame& f, const Plot& plot) {
   double width = 0;
   for (const auto& s : plot.series) width = std::max(width, Canvas::textWidth(s.label, kSmallScale));
   const double rowH = 16, boxW = width + 50, boxH = rowH * double(plot.series.size()) + 8;
-  const double x0 = plot.legendTopLeft ? f.left + 10 : f.right - boxW - 10, y0 = f.top + 10;
+  Box box = legendBox(f, plot.legend == LegendCorner::Auto ? LegendCorner::TopRight : plot.legend, boxW, boxH);
+  if (plot.legend == LegendCorner::Auto) {
+    double best = coverage(f, plot, box);
+    for (LegendCorner corner : {LegendCorner::TopLeft, LegendCorner::BottomRight, LegendCorner::BottomLeft}) {
+      const Box candidate = legendBox(f, corner, boxW, boxH);
+      const double hidden = coverage(f, plot, candidate);
+      if (hidden < best) best = hidden, box = candidate;
+    }
+  }
+  const double x0 = box.x0, y0 = box.y0;
   c.fillRect(x0, y0, x0 + boxW, y0 + boxH, kWhite);
   c.line(x0, y0, x0 + boxW, y0, kGrey);
   c.line(x0, y0 + boxH, x0 + boxW, y0 + boxH, kGrey);

@@ -18,13 +18,17 @@ struct Series {
   bool dashed = false;      // dashed line (references, estimates)
 };
 
+// Where the legend goes inside the axes. Auto: the first of top right, top left, bottom right,
+// bottom left that covers the fewest markers and line pixels (markers weigh more than lines).
+enum class LegendCorner { Auto, TopRight, TopLeft, BottomRight, BottomLeft };
+
 struct Plot {
   std::string title;
   std::string xLabel, yLabel;
   bool logX = true, logY = true;
   std::vector<std::string> footer;  // small lines under the axes: machine, settings, command
   std::vector<Series> series;
-  bool legendTopLeft = false;       // default: legend in the top right corner of the axes
+  LegendCorner legend = LegendCorner::Auto;
 };
 
 // Writes a 1000 x 700 RGB PNG. Axis ranges cover every drawable point (padded). Throws

@@ -17,29 +17,25 @@ using Clock = std::chrono::steady_clock;
 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// Shared stepping loop: advance(dt) takes one step, tipU() reads the tip displacement.
-Run runLoop(const std::function<void()>& advance, const std::function<glm::dvec3()>& tipU, double dt,
-            double duration, double sampleEvery) {
+}  // namespace
+
+Run runSampled(const std::function<void(long)>& advance, const std::function<glm::dvec3()>& tipU, double dt,
+               double duration, double sampleEvery) {
   Run run;
   run.samples.push_back({0, 0.0, tipU(), 0.0});
   const long steps = std::max(1L, std::lround(duration / dt));
   const long every = std::max(1L, std::lround(sampleEvery / dt));
-  double sinceSampleS = 0.0;
-  long sinceSample = 0;
-  for (long s = 1; s <= steps; ++s) {
+  for (long done = 0; done < steps;) {
+    const long batch = std::min(every, steps - done);
     const auto t0 = Clock::now();
-    advance();
+    advance(batch);
     const double wall = secondsSince(t0);
+    done += batch;
     run.wallS += wall;
-    sinceSampleS += wall;
-    ++sinceSample;
-    run.steps = s;
-    run.simulatedS = double(s) * dt;
-    if (s % every != 0 && s != steps) continue;
+    run.steps = done;
+    run.simulatedS = double(done) * dt;
     const glm::dvec3 u = tipU();
-    run.samples.push_back({s, run.simulatedS, u, 1e3 * sinceSampleS / double(sinceSample)});
-    sinceSampleS = 0.0;
-    sinceSample = 0;
+    run.samples.push_back({done, run.simulatedS, u, 1e3 * wall / double(batch)});
     if (!finite(u)) {
       run.finite = false;
       break;
@@ -48,18 +44,16 @@ Run runLoop(const std::function<void()>& advance, const std::function<glm::dvec3
   return run;
 }
 
-}  // namespace
-
 Run runMeshless(sim::cpu::CpuSolver& solver, std::uint32_t tip, double dt, double duration, double sampleEvery) {
   const glm::dvec3 rest = solver.pointData().restPosition[tip];
-  return runLoop([&] { solver.substep(dt); }, [&] { return solver.position()[tip] - rest; }, dt, duration,
-                 sampleEvery);
+  return runSampled([&](long n) { for (long i = 0; i < n; ++i) solver.substep(dt); },
+                    [&] { return solver.position()[tip] - rest; }, dt, duration, sampleEvery);
 }
 
 Run runFem(fem::CorotatedFem& fem, std::uint32_t tip, fem::Integrator integrator, double dt, double duration,
            double sampleEvery) {
-  return runLoop([&] { fem.step(dt, integrator); }, [&] { return fem.displacement(tip); }, dt, duration,
-                 sampleEvery);
+  return runSampled([&](long n) { for (long i = 0; i < n; ++i) fem.step(dt, integrator); },
+                    [&] { return fem.displacement(tip); }, dt, duration, sampleEvery);
 }
 
 void writeTrajectory(const std::filesystem::path& file, const Run& run) {
@@ -69,6 +63,20 @@ void writeTrajectory(const std::filesystem::path& file, const Run& run) {
     rows.push_back({std::to_string(s.step), num(s.t, 8), num(s.u.x, 8), num(s.u.y, 8), num(s.u.z, 8),
                     num(s.stepMs, 4)});
   writeCsv(file, {"step", "t", "tip_ux", "tip_uy", "tip_uz", "step_ms"}, rows);
+}
+
+double maxRelativeTipDifference(const Run& a, const Run& b) {
+  double diff = -1.0, scale = 0.0;
+  for (std::size_t i = 0, j = 0; i < a.samples.size() && j < b.samples.size();) {
+    if (a.samples[i].step < b.samples[j].step) ++i;
+    else if (b.samples[j].step < a.samples[i].step) ++j;
+    else {
+      diff = std::max(diff, std::abs(a.samples[i].u.z - b.samples[j].u.z));
+      scale = std::max(scale, std::abs(b.samples[j].u.z));
+      ++i, ++j;
+    }
+  }
+  return diff >= 0.0 && scale > 0.0 ? diff / scale : std::numeric_limits<double>::quiet_NaN();
 }
 
 double tipUzAt(const Run& run, double t) {
@@ -124,15 +132,23 @@ double eulerBernoulliTipUz(double t, double sagM, double f1Hz) {
 
 Settled settleMeshless(sim::cpu::CpuSolver& solver, std::uint32_t tip, double relTolerance, double maxTime) {
   const glm::dvec3 rest = solver.pointData().restPosition[tip];
-  Settled out;
+  Settled out = settleFrames([&] { solver.step(); }, [&] { return solver.position()[tip] - rest; },
+                             solver.settings().dt, relTolerance, maxTime);
   out.substepsPerFrame = solver.substepsPerFrame();
+  return out;
+}
+
+Settled settleFrames(const std::function<void()>& frame, const std::function<glm::dvec3()>& tipU, double frameDt,
+                     double relTolerance, double maxTime) {
+  Settled out;
   double previous = 0.0;
   int quiet = 0;
-  const auto t0 = Clock::now();
   while (out.time < maxTime) {
-    solver.step();
-    out.time += solver.settings().dt;
-    out.u = solver.position()[tip] - rest;
+    const auto t0 = Clock::now();
+    frame();
+    out.wallS += secondsSince(t0);
+    out.time += frameDt;
+    out.u = tipU();
     if (!finite(out.u)) {
       out.finite = false;
       break;
@@ -146,7 +162,6 @@ Settled settleMeshless(sim::cpu::CpuSolver& solver, std::uint32_t tip, double re
     }
     previous = out.u.z;
   }
-  out.wallS = secondsSince(t0);
   return out;
 }
 

@@ -30,14 +30,23 @@ struct Run {
   double msPerStep() const { return steps > 0 ? 1e3 * wallS / double(steps) : 0.0; }
 };
 
-// Meshless: substeps of dt seconds until `duration`, a sample every `sampleEvery` s (rounded to
-// whole steps, at least one). Starts from the solver's current state at t = 0.
+// The shared stepping loop: advance(n) takes n steps of dt and returns once they are done (a GPU
+// caller finishes its queue inside), tipU() reads the tip displacement (m). Steps until `duration`,
+// a sample every `sampleEvery` s (rounded to whole steps, at least one); only advance() is timed.
+Run runSampled(const std::function<void(long)>& advance, const std::function<glm::dvec3()>& tipU, double dt,
+               double duration, double sampleEvery);
+
+// Meshless: substeps of dt seconds, sampled as runSampled. Starts from the solver's current state at t = 0.
 Run runMeshless(sim::cpu::CpuSolver& solver, std::uint32_t tip, double dt, double duration, double sampleEvery);
 // Corotated FEM: steps of dt with `integrator`, same sampling.
 Run runFem(fem::CorotatedFem& fem, std::uint32_t tip, fem::Integrator integrator, double dt, double duration,
            double sampleEvery);
 
 void writeTrajectory(const std::filesystem::path& file, const Run& run);
+
+// max |a.u_z - b.u_z| over the samples both runs have at the same step, divided by max |b.u_z|
+// (b is the reference); NaN when they share no sample.
+double maxRelativeTipDifference(const Run& a, const Run& b);
 
 // Linear interpolation of tip u_z at time t (clamped to the sampled range), m.
 double tipUzAt(const Run& run, double t);
@@ -66,5 +75,9 @@ struct Settled {
   int substepsPerFrame = 0;
 };
 Settled settleMeshless(sim::cpu::CpuSolver& solver, std::uint32_t tip, double relTolerance, double maxTime);
+// The same rule for any solver: frame() advances one frame of frameDt s and returns once it is done
+// (only frame() is timed), tipU() reads the tip displacement. substepsPerFrame is left 0.
+Settled settleFrames(const std::function<void()>& frame, const std::function<glm::dvec3()>& tipU, double frameDt,
+                     double relTolerance, double maxTime);
 
 }  // namespace mfem::bench::report

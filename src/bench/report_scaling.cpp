@@ -136,7 +136,6 @@ void plotScaling(const Context& ctx, const Table& t) {
     for (std::size_t r = 1; r < t.size(); ++r) s.x.push_back(cellNumber(t, r, pts)), s.y.push_back(cellNumber(t, r, int(c)));
     p.series.push_back(s);
   }
-  p.legendTopLeft = true;
   p.footer = footer(ctx, "meshless-bench sim lattices (n x n x 4n, 1 cm, E = 1 MPa); GPU columns ran on Mesa llvmpipe");
   writePlot(ctx.outdir / "scaling.png", p);
 }

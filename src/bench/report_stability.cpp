@@ -174,7 +174,6 @@ void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
       e.y.push_back(c.cflDt);
     }
   for (auto& [nu, s] : estimate) p.series.push_back(s);
-  p.legendTopLeft = false;
   p.footer = footer(ctx, "b20, normal kernel, h = 2, no damping, stable = finite and |H - H0| <= 0.5 max(KE + U_el) over " +
                              num(limits(ctx).duration) + " s or " + num(double(limits(ctx).maxSteps)) + " steps");
   writePlot(ctx.outdir / "stability_dt.png", p);

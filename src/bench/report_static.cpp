@@ -1,8 +1,11 @@
 // Experiment 1: static cantilever tip sag against CalculiX (REFERENCE.md) for the meshless method
-// (each kernel, several support radii; damped dynamics run to rest) and the corotated FEM.
+// (each kernel, several support radii; damped dynamics run to rest) on the CPU reference and, for the
+// normal kernel at the default support, on the GPU solver; and the corotated FEM.
 #include "bench/report_experiments.h"
+#include "bench/report_gpu.h"
 #include "bench/report_plot.h"
 #include "bench/report_runs.h"
+#include "gl/headless_context.h"
 
 #include <cmath>
 #include <map>
@@ -24,14 +27,24 @@ struct Row {
   bool converged = false;
 };
 
-Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support) {
-  // Mass-proportional damping c = 2 omega_1: the first bending mode is critically damped and every
-  // higher mode decays at c/2, so the beam comes to rest in ~0.5 s; the equilibrium is unchanged.
-  const double damping = 2.0 * 2.0 * kPi * beam.calculixF1Hz;
-  sim::cpu::CpuSolver solver(beam.mesh, beamSettings(beam, kernel, support, damping), 0);
-  const Settled s = settleMeshless(solver, beam.tip, kRestTolerance, kMaxSettleTime);
-  Row r{"meshless CPU", kernelName(kernel), beam.name, support, double(beam.mesh.position.size()),
-        -1e3 * s.u.z, 0, s.time, s.wallS, s.substepsPerFrame, s.converged && s.finite};
+// Mass-proportional damping c = 2 omega_1: the first bending mode is critically damped and every
+// higher mode decays at c/2, so the beam comes to rest in ~0.5 s; the equilibrium is unchanged.
+sim::Settings settleSettings(const Beam& beam, sim::Kernel kernel, double support) {
+  return beamSettings(beam, kernel, support, 2.0 * 2.0 * kPi * beam.calculixF1Hz);
+}
+
+Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu) {
+  Settled s;
+  if (gpu) {
+    sim::gpu::GpuSolver solver(beam.mesh, settleSettings(beam, kernel, support));
+    s = settleMeshlessGpu(solver, beam.tip, kRestTolerance, kMaxSettleTime);
+  } else {
+    sim::cpu::CpuSolver solver(beam.mesh, settleSettings(beam, kernel, support), 0);
+    s = settleMeshless(solver, beam.tip, kRestTolerance, kMaxSettleTime);
+  }
+  Row r{gpu ? "meshless GPU" : "meshless CPU", kernelName(kernel), beam.name, support,
+        double(beam.mesh.position.size()), -1e3 * s.u.z, 0, s.time, s.wallS, s.substepsPerFrame,
+        s.converged && s.finite};
   r.errorPct = 100.0 * (r.sagMm - beam.calculixSagMm) / beam.calculixSagMm;
   return r;
 }
@@ -68,10 +81,11 @@ void plotConvergence(const Context& ctx, const std::vector<Row>& rows, double pl
   std::map<std::string, Series> series;
   for (const auto& r : rows) {
     if (r.method != "corotated FEM" && std::abs(r.support - plotSupport) > 1e-9) continue;
-    const std::string label = r.method == "corotated FEM" ? "corotated linear-tet FEM (static)"
-                                                          : "meshless CPU, " + r.kernel + " kernel, h = " +
-                                                                num(plotSupport) + " x mean edge";
+    const std::string label = r.method == "corotated FEM"
+                                  ? "corotated linear-tet FEM (static)"
+                                  : r.method + ", " + r.kernel + " kernel, h = " + num(plotSupport) + " x mean edge";
     series[label].label = label;
+    series[label].dashed = r.method == "meshless GPU";  // it lies on its CPU twin: dashes show both
     series[label].x.push_back(r.points);
     series[label].y.push_back(std::abs(r.errorPct));
   }
@@ -89,7 +103,7 @@ void plotSupports(const Context& ctx, const std::vector<Row>& rows) {
   p.logX = p.logY = false;
   std::map<std::string, Series> series;
   for (const auto& r : rows) {
-    if (r.method == "corotated FEM") continue;
+    if (r.method != "meshless CPU") continue;
     const std::string label = r.mesh + ", " + r.kernel + " kernel";
     series[label].label = label;
     series[label].x.push_back(r.support);
@@ -124,6 +138,27 @@ bool included(const Context& ctx, const std::string& mesh, sim::Kernel kernel, d
   return true;
 }
 
+// GPU rows: the normal kernel at the default support; --quick on b20 only.
+bool includedGpu(const Context& ctx, const std::string& mesh, sim::Kernel kernel, double support) {
+  return kernel == sim::Kernel::Normal && std::abs(support - 2.0) < 1e-9 && (!ctx.quick || mesh == "b20");
+}
+
+// Float32 GPU against the double CPU reference, same mesh / kernel / support: one line per GPU row.
+std::string gpuCheck(const std::vector<Row>& rows, const std::string& device) {
+  std::ostringstream md;
+  md << "GPU check (float32 on " << device << " against the double-precision CPU reference, same settings): ";
+  for (const auto& g : rows) {
+    if (g.method != "meshless GPU") continue;
+    for (const auto& c : rows)
+      if (c.method == "meshless CPU" && c.mesh == g.mesh && c.kernel == g.kernel && c.support == g.support)
+        md << g.mesh << " sag " << fixed(g.sagMm, 4) << " vs " << fixed(c.sagMm, 4) << " mm, difference "
+           << num(g.sagMm - c.sagMm, 2) << " mm (" << num(std::abs(g.sagMm - c.sagMm) / c.sagMm, 2)
+           << " relative), wall " << fixed(g.wallS, 1) << " vs " << fixed(c.wallS, 1) << " s; ";
+  }
+  md << "both settle to the same rest criterion, so part of the difference is where each stopped.\n\n";
+  return md.str();
+}
+
 }  // namespace
 
 std::string staticAccuracy(const Context& ctx) {
@@ -133,6 +168,8 @@ std::string staticAccuracy(const Context& ctx) {
   const sim::Kernel kernels[] = {sim::Kernel::Normal, sim::Kernel::Spiky, sim::Kernel::Blobby};
   constexpr double kPlotSupport = 2.0;  // the default support; the convergence plot follows it
   std::vector<Row> rows;
+  gl::HeadlessContext context;  // the GPU rows' solver needs a current GL 4.5 context
+  const std::string device = gpuDeviceName();
   for (const auto& name : meshes) {
     const Beam beam = loadBeam(name);
     rows.push_back(femRow(beam));
@@ -140,9 +177,12 @@ std::string staticAccuracy(const Context& ctx) {
     for (sim::Kernel k : kernels)
       for (double h : supports) {
         if (!included(ctx, name, k, h)) continue;
-        rows.push_back(meshlessRow(beam, k, h));
-        progress(ctx, "exp1 " + name + " meshless " + kernelName(k) + " h=" + num(h) + ": sag " +
-                          fixed(rows.back().sagMm, 3) + " mm, " + fixed(rows.back().wallS, 1) + " s");
+        for (bool gpu : {false, true}) {
+          if (gpu && !includedGpu(ctx, name, k, h)) continue;
+          rows.push_back(meshlessRow(beam, k, h, gpu));
+          progress(ctx, "exp1 " + name + " " + rows.back().method + " " + kernelName(k) + " h=" + num(h) + ": sag " +
+                            fixed(rows.back().sagMm, 4) + " mm, " + fixed(rows.back().wallS, 1) + " s");
+        }
       }
   }
   writeRows(ctx, rows);
@@ -153,13 +193,17 @@ std::string staticAccuracy(const Context& ctx) {
      << "Tip sag of the REFERENCE.md cantilever (1 x 0.1 x 0.1 m, E = 1e8 Pa, nu = 0.3, rho = 1000 kg/m^3, "
         "self-weight along -z) against CalculiX's converged 20-node-brick answer for the same hex grid "
         "(b20 14.680, b40 14.716, b80 14.729 mm; Euler-Bernoulli 14.715 mm). The meshless solver has no static "
-        "solve: it runs the dynamic CPU solver (double precision, automatic substeps at C = 0.3) with "
+        "solve: it runs the dynamic solver (automatic substeps at C = 0.3) with "
         "mass-proportional damping c = 2 omega_1 (critical for the first bending mode, which leaves the "
         "equilibrium unchanged) frame by frame (1/60 s) until the tip u_z changes by less than "
         << num(kRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kMaxSettleTime)
         << " s simulated). The FEM baseline is the corotated linear-tet static solve (re-rotation until the "
-        "force residual is 1e-6 of the load).\n\n"
-     << markdown(rows) << "\n![static convergence](static_convergence.png)\n\n"
+        "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference "
+        "(`sim::cpu::CpuSolver`, both threads), 'meshless GPU' the float32 transform-feedback solver "
+        "(`sim::gpu::GpuSolver`) on "
+     << device << (gpuIsSoftware() ? ", i.e. on the same CPU cores through a software GL driver" : "")
+     << "; its wall time includes a glFinish per frame, the tip readback after each frame is not timed.\n\n"
+     << markdown(rows) << "\n" << gpuCheck(rows, device) << "\n![static convergence](static_convergence.png)\n\n"
      << (ctx.quick ? "" : "![static support](static_support.png)\n\n") << "Data: `static_sag.csv`.\n\n";
   return md.str();
 }

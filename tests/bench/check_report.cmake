@@ -1,7 +1,7 @@
 # cmake -DBENCH=<meshless-bench> -DOUT=<dir> [-DCHECK_ONLY=1] -P check_report.cmake
 # Runs the quick report into OUT (emptied first; CHECK_ONLY=1 checks an existing OUT instead) and
 # fails with a message naming the file and the reason when an output is missing, empty, malformed or
-# trivially small.
+# trivially small, or when the GPU rows (b20) are missing or disagree with the CPU reference.
 if(NOT CHECK_ONLY)
   file(REMOVE_RECURSE "${OUT}")
   execute_process(COMMAND "${BENCH}" report "${OUT}" --quick RESULT_VARIABLE rc)
@@ -48,8 +48,8 @@ foreach(link ${links})
 endforeach()
 
 # CSV files: header plus at least the rows the quick plan produces.
-foreach(pair "static_sag.csv;6" "error_vs_cost.csv;6" "stability_map.csv;6" "extreme_cases.csv;7"
-             "traj_meshless_b20_C0.3.csv;1000")
+foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "extreme_cases.csv;7"
+             "traj_meshless_b20_C0.3.csv;1000" "traj_meshless_gpu_b20_C0.3.csv;1000")
   list(GET pair 0 csv)
   list(GET pair 1 minRows)
   if(NOT EXISTS "${OUT}/${csv}")
@@ -81,4 +81,67 @@ foreach(row ${meshlessRows})
     message(FATAL_ERROR "${OUT}/static_sag.csv: implausible meshless row '${row}'")
   endif()
 endforeach()
-message(STATUS "report outputs in ${OUT}: ${linkCount} figures, all CSV files present")
+
+# The GPU rows: the float32 GPU solver must reproduce the double CPU reference on b20 (same settings).
+# Sags are written with 6 significant digits and no exponent (mm), so they are compared as integer
+# nanometres (CMake's math() has no floating point).
+function(to_nanometres value out)
+  if(NOT value MATCHES "^(-?)([0-9]+)([.]([0-9]*))?$")
+    message(FATAL_ERROR "${OUT}/static_sag.csv: sag '${value}' is not a plain decimal number of mm")
+  endif()
+  set(sign "${CMAKE_MATCH_1}")
+  set(whole "${CMAKE_MATCH_2}")
+  set(fraction "${CMAKE_MATCH_4}000000")
+  string(SUBSTRING "${fraction}" 0 6 fraction)
+  string(REGEX REPLACE "^0+([0-9])" "\\1" fraction "${fraction}")  # no leading zeros for math()
+  math(EXPR nm "${whole} * 1000000 + ${fraction}")
+  set(${out} "${sign}${nm}" PARENT_SCOPE)
+endfunction()
+file(STRINGS "${OUT}/static_sag.csv" gpuRow REGEX "^meshless GPU,normal,2,b20,")
+file(STRINGS "${OUT}/static_sag.csv" cpuRow REGEX "^meshless CPU,normal,2,b20,")
+if(NOT gpuRow OR NOT cpuRow)
+  message(FATAL_ERROR "${OUT}/static_sag.csv: no 'meshless GPU' and 'meshless CPU' rows for b20, normal, h = 2")
+endif()
+string(REPLACE "," ";" gpuCells "${gpuRow}")
+string(REPLACE "," ";" cpuCells "${cpuRow}")
+list(GET gpuCells 5 gpuSag)
+list(GET cpuCells 5 cpuSag)
+list(GET gpuCells 10 gpuConverged)
+to_nanometres("${gpuSag}" gpuNm)
+to_nanometres("${cpuSag}" cpuNm)
+# Measured ~1e-5 relative (float32 positions near 1 m; the two runs stop at the rest rule a frame
+# apart); 1e-3 (~20 um here) still catches a wrong force, kernel or dt, which move the sag by percent.
+set(maxGpuSagPerMille 1)
+math(EXPR allowedNm "${cpuNm} * ${maxGpuSagPerMille} / 1000")
+math(EXPR diffNm "${gpuNm} - ${cpuNm}")
+if(diffNm LESS 0)
+  math(EXPR diffNm "-${diffNm}")
+endif()
+if(NOT gpuConverged EQUAL 1 OR diffNm GREATER allowedNm)
+  message(FATAL_ERROR "${OUT}/static_sag.csv: GPU b20 sag ${gpuSag} mm (converged ${gpuConverged}) vs CPU "
+                      "${cpuSag} mm differs by ${diffNm} nm, more than ${allowedNm} nm (1e-3 relative)")
+endif()
+# Trajectories: each GPU row's max |u_z,GPU - u_z,CPU| / max |u_z,CPU| over 1 s (measured ~5e-5 over
+# ~5e4 float32 substeps); 1e-3 catches a wrong dt or force while allowing float round-off to build up.
+set(maxGpuTrajectoryDiff 0.001)
+file(STRINGS "${OUT}/error_vs_cost.csv" gpuRuns REGEX "^meshless GPU,b20,")
+list(LENGTH gpuRuns gpuRunCount)
+if(gpuRunCount LESS 1)
+  message(FATAL_ERROR "${OUT}/error_vs_cost.csv: no 'meshless GPU' row for b20")
+endif()
+foreach(row ${gpuRuns})
+  string(REPLACE "," ";" cells "${row}")
+  list(GET cells 7 finite)
+  list(GET cells 11 diff)
+  if(NOT finite EQUAL 1 OR NOT diff LESS maxGpuTrajectoryDiff)
+    message(FATAL_ERROR "${OUT}/error_vs_cost.csv: GPU row '${row}' is not finite or differs from the CPU run by "
+                        "${diff} (limit ${maxGpuTrajectoryDiff})")
+  endif()
+endforeach()
+string(FIND "${report}" "GPU check" gpuCheck)
+string(FIND "${report}" "**GPU.**" gpuFinding)
+if(gpuCheck EQUAL -1 OR gpuFinding EQUAL -1)
+  message(FATAL_ERROR "${OUT}/REPORT.md: the GPU-against-CPU check of experiment 1 or 2 is missing")
+endif()
+message(STATUS "report outputs in ${OUT}: ${linkCount} figures, all CSV files present, GPU b20 sag within "
+               "${diffNm} nm of the CPU's")
