@@ -3,6 +3,8 @@
 #include "app/point_fields.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <limits>
 
 namespace mfem::app {
@@ -79,6 +81,15 @@ const gl::Buffer* CpuSimulation::scalarBuffer() {
 void CpuSimulation::setPointScalar(PointScalar which) {
   uploaded_ = uploaded_ && which == scalar_;
   scalar_ = which;
+}
+
+std::string CpuSimulation::stateProblem() const {
+  const auto finite = [](const glm::dvec3& v) { return std::isfinite(v.x + v.y + v.z); };
+  const auto& x = solver_.position();
+  const auto& v = solver_.velocity();
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!finite(x[i]) || !finite(v[i])) return "non-finite position or velocity at point " + std::to_string(i);
+  return {};
 }
 
 Summary CpuSimulation::summary() {

@@ -22,6 +22,7 @@ class CpuSimulation final : public Simulation {
   const gl::Buffer& positionBuffer() override;
   const gl::Buffer* scalarBuffer() override;
   void setPointScalar(PointScalar which) override;
+  std::string stateProblem() const override;
   Summary summary() override;
   std::vector<glm::dvec3> readPositions() override { return solver_.position(); }
   const sim::cpu::CpuSolver& solver() const { return solver_; }

@@ -5,7 +5,9 @@
 namespace mfem::app {
 
 Summary GpuSimulation::summary() {
-  // Explicit readback (two buffers), once per simulated second of a headless run.
+  // Explicit readback (two buffers), once per simulated second of a headless run, of the state the
+  // watchdog has accepted or restored.
+  solver_.settleWatchdog();
   const std::vector<glm::dvec3> x = solver_.readPositions(), v = solver_.readVelocities();
   const sim::cpu::PointData& d = solver_.pointData();
   Summary s;

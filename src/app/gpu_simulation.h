@@ -22,6 +22,7 @@ class GpuSimulation final : public Simulation {
   const gl::Buffer* scalarBuffer() override { return nullptr; }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }
+  void settleWatchdog() override { solver_.settleWatchdog(); }
   Summary summary() override;
   std::vector<glm::dvec3> readPositions() override { return solver_.readPositions(); }
   const sim::gpu::GpuSolver& solver() const { return solver_; }

@@ -8,18 +8,61 @@
 #include "app/viewer.h"
 #include "gl/headless_context.h"
 
+#include <cstdio>
 #include <memory>
+#include <string>
 
 namespace mfem::app {
 namespace {
 
+// The GPU watchdog's events (its counter lives on the CPU: no readback): the first one is logged
+// when it is noticed, later ones as a count before each summary line.
+struct WatchdogLog {
+  std::size_t seen = 0, reported = 0;
+  int firstFrame = 0;
+  std::string firstCause;
+  void update(const Simulation& simulation, int frame, std::ostream& log) {
+    seen = simulation.watchdogEvents();
+    if (seen == 0 || firstFrame > 0) return;
+    firstFrame = frame;
+    firstCause = simulation.watchdogCause();
+    log << "watchdog: restored the state (" << firstCause << "), noticed at frame " << frame << '\n';
+    reported = 1;
+  }
+  void report(const Simulation& simulation, std::ostream& log) {
+    if (seen <= reported) return;
+    log << "watchdog: " << seen << " restore(s) so far, last cause: " << simulation.watchdogCause() << '\n';
+    reported = seen;
+  }
+};
+
+std::string timeText(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", t);
+  return text;
+}
+
 void runFrames(Simulation& simulation, const sim::Settings& settings, int frames, std::ostream& log) {
+  WatchdogLog watchdog;
   for (int frame = 1; frame <= frames; ++frame) {
     simulation.step(settings);
     const double t = frame * settings.dt;
-    if (crossesSecond(t - settings.dt, t))  // explicit readback on the GPU backend, once a second
-      log << summaryLine(t, frame, simulation.substepsPerFrame(), simulation.summary()) << '\n';
+    if (const std::string problem = simulation.stateProblem(); !problem.empty())
+      throw RunFailure("non-finite state at frame " + std::to_string(frame) + " (t=" + timeText(t) + " s): " + problem);
+    watchdog.update(simulation, frame, log);
+    if (crossesSecond(t - settings.dt, t)) {  // explicit readback on the GPU backend, once a second
+      const Summary summary = simulation.summary();  // after the watchdog's check of this frame
+      watchdog.update(simulation, frame, log);
+      watchdog.report(simulation, log);
+      log << summaryLine(t, frame, simulation.substepsPerFrame(), summary) << '\n';
+    }
   }
+  simulation.settleWatchdog();
+  watchdog.update(simulation, frames, log);
+  watchdog.report(simulation, log);
+  if (watchdog.seen > 0)
+    throw RunFailure("watchdog restored the state " + std::to_string(watchdog.seen) + " time(s), first noticed at frame " +
+                     std::to_string(watchdog.firstFrame) + ": " + watchdog.firstCause);
 }
 
 void screenshot(const Options& options, Session& session) {

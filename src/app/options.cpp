@@ -131,7 +131,9 @@ Opens a scene (.json) or a mesh file (.tet .off .node/.ele .msh .vtk .vtu .mesh,
   --data-dir DIR        data/ folder (default: $MFEM_DATA_DIR, else the build's source tree)
   --help                this text
 
-Exit status: 0 success, 1 failed run (the reason is printed), 2 usage error.
+Exit status: 0 success; 1 failed run, with the reason printed: bad input, or a headless run whose
+state went non-finite (CPU: "non-finite state at frame N") or that the GPU watchdog had to restore
+("watchdog restored the state K time(s), first noticed at frame N: cause"); 2 usage error.
 )";
 }
 

@@ -50,7 +50,15 @@ class Simulation {
   // GPU watchdog: how many times a non-finite or runaway state was restored, and why (last).
   virtual std::size_t watchdogEvents() const { return 0; }
   virtual std::string watchdogCause() const { return {}; }
-  // Explicit readback on the GPU backend: call only at summary marks.
+  // Why the current state is unusable, "" when it is fine. The CPU backend checks that every
+  // position and velocity is finite (O(N), host memory). The GPU backend returns "": checking
+  // there is a readback, and its watchdog restores a bad state instead (watchdogEvents()).
+  virtual std::string stateProblem() const { return {}; }
+  // GPU backend: waits until the watchdog has checked (and, when flagged, restored) the current
+  // state, so watchdogEvents() includes the last frame. A stall: summary marks and run end only.
+  virtual void settleWatchdog() {}
+  // Explicit readback on the GPU backend: call only at summary marks. The GPU backend settles the
+  // watchdog first, so the summary describes the state after any restore.
   virtual Summary summary() = 0;
   // Current positions, world m, #N. Explicit readback on the GPU backend: export only.
   virtual std::vector<glm::dvec3> readPositions() = 0;

@@ -107,6 +107,36 @@ TEST(Cli, HeadlessCpuPrintsASummaryPerSimulatedSecond) {
   EXPECT_EQ(r.output.find("t=3.00 s"), std::string::npos) << r.output;
 }
 
+namespace {
+std::string liverScene() { return std::string(MFEM_DATA_DIR) + "/scenes/liver.json"; }
+bool mentionsNan(const std::string& text) {
+  return text.find("nan") != std::string::npos || text.find("inf ") != std::string::npos;
+}
+}  // namespace
+
+TEST(Cli, BlownUpCpuRunExitsOneNamingTheFrame) {
+  // 20 substeps where the CFL rule needs ~240: the explicit integrator blows up in the first frames.
+  const auto r = runApp(liverScene() + " --headless --backend cpu --frames 20 --set substeps=20");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("non-finite state at frame "), std::string::npos) << r.output;
+  EXPECT_FALSE(mentionsNan(r.output)) << r.output;
+}
+
+TEST(Cli, GpuWatchdogRestoresFailTheRunAndTheSummaryStaysFinite) {
+  const auto r = runApp(liverScene() + " --headless --backend gpu --frames 60 --set substeps=20");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("watchdog restored the state"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("non-finite position or velocity"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("t=1.00 s"), std::string::npos) << "the summary is still printed: " << r.output;
+  EXPECT_FALSE(mentionsNan(r.output)) << "the summary describes the restored state: " << r.output;
+}
+
+TEST(Cli, StableRunExitsZeroWithoutWatchdogEvents) {
+  const auto r = runApp(std::string(MFEM_DATA_DIR) + "/scenes/beam.json --headless --backend gpu --frames 60");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("watchdog"), std::string::npos) << r.output;
+}
+
 TEST(Cli, WindowRunsAFewFramesUnderXvfb) {
   if (!test::onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run not found";
   const auto shot = test::scratch("window.png");

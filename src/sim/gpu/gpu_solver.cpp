@@ -100,6 +100,12 @@ void GpuSolver::step() {
   watchdog_->check(ping_);
 }
 
+void GpuSolver::settleWatchdog() {
+  watchdog_->poll(ping_, static_.rest, true);  // the check in flight may be of an older state
+  watchdog_->check(ping_);
+  watchdog_->poll(ping_, static_.rest, true);
+}
+
 void GpuSolver::step(const Settings& settings) {
   setSettings(settings);
   step();

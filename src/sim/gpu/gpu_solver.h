@@ -69,6 +69,10 @@ class GpuSolver {
   // CpuSolver's form (tests): drag `point` towards `target`. Throws std::out_of_range.
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active);
 
+  // Waits for the watchdog's check in flight, then checks the current state and waits for that too,
+  // restoring it when flagged: afterwards the state is the one the watchdog accepted (or restored)
+  // and watchdogEvents() includes this frame. A stall (two fence waits): summaries only.
+  void settleWatchdog();
   // Watchdog events (a flagged state restored from the last good snapshot or rest).
   std::size_t watchdogEvents() const { return watchdog_->events(); }
   const std::string& watchdogCause() const { return watchdog_->lastCause(); }

@@ -75,9 +75,11 @@ void Watchdog::check(const PointState& state) {
   glFlush();  // so the fence can signal without anyone waiting on it
 }
 
-bool Watchdog::poll(const PointState& state, const gl::Buffer& rest) {
+bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) {
   if (!fence_) return false;
-  const GLenum r = glClientWaitSync(fence_, 0, 0);
+  constexpr GLuint64 kWaitNs = 1'000'000'000;  // per try; a check is one small dispatch
+  GLenum r = glClientWaitSync(fence_, wait ? GL_SYNC_FLUSH_COMMANDS_BIT : 0, wait ? kWaitNs : 0);
+  while (wait && r == GL_TIMEOUT_EXPIRED) r = glClientWaitSync(fence_, 0, kWaitNs);
   if (r != GL_ALREADY_SIGNALED && r != GL_CONDITION_SATISFIED) return false;
   glDeleteSync(std::exchange(fence_, nullptr));
   const std::uint32_t status = *mapped_;

@@ -29,7 +29,8 @@ class Watchdog {
   void check(const PointState& state);
   // Reads a signalled check; on a flagged one copies the last good snapshot (or `rest` positions and
   // zero velocities) into `state` and returns true. Returns false when clean or not yet signalled.
-  bool poll(const PointState& state, const gl::Buffer& rest);
+  // wait = true blocks until the check in flight has signalled (a stall: for summaries only).
+  bool poll(const PointState& state, const gl::Buffer& rest, bool wait = false);
   void forget();  // drops the in-flight check and the snapshots (after reset or a new mesh)
 
   void setSpeedLimit(float speedLimit) { speedLimit_ = speedLimit; }

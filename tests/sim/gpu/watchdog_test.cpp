@@ -50,6 +50,19 @@ TEST_F(WatchdogTest, NanVelocityIsDetectedAndStateRestored) {
   EXPECT_EQ(gpu.watchdogEvents(), 1u) << "one poisoning, one event";
 }
 
+TEST_F(WatchdogTest, SettleChecksTheCurrentStateAndRestoresItAtOnce) {
+  GpuSolver gpu(mfem::test::beamMesh(), mfem::test::cantileverSettings());
+  gpu.step();
+  gpu.settleWatchdog();
+  ASSERT_EQ(gpu.watchdogEvents(), 0u) << gpu.watchdogCause();
+  injectVelocity(gpu, 100, std::numeric_limits<float>::quiet_NaN());
+  gpu.settleWatchdog();  // no frame in between: settle itself must check the poisoned state
+  EXPECT_EQ(gpu.watchdogEvents(), 1u);
+  EXPECT_NE(gpu.watchdogCause().find("non-finite"), std::string::npos) << gpu.watchdogCause();
+  EXPECT_TRUE(mfem::test::allFinite(gpu.readVelocities()));
+  EXPECT_TRUE(mfem::test::allFinite(gpu.readPositions()));
+}
+
 TEST_F(WatchdogTest, ExcessiveSpeedIsDetected) {
   // A free beam translating rigidly above the speed limit: no strain, so it stays finite and fast,
   // and only the speed bound can flag it.
