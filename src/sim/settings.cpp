@@ -10,11 +10,20 @@ double lameMu(const Material& m) { return m.E / (2.0 * (1.0 + m.nu)); }
 double pWaveModulus(const Material& m) { return lameLambda(m) + 2.0 * lameMu(m) + m.kv; }
 double pWaveSpeed(const Material& m) { return std::sqrt(pWaveModulus(m) / m.density); }
 
-double stableDt(const Settings& s, double minSpacing) { return s.cflSafety * minSpacing / pWaveSpeed(s.material); }
+double stretchStiffening(double maxStretch) {
+  constexpr double kRoundingSlack = 1e-9;  // F of the rest state is I up to the MLS sum's rounding
+  if (!(maxStretch > 1.0 + kRoundingSlack)) return 1.0;
+  return (3.0 * maxStretch * maxStretch - 1.0) / 2.0;
+}
 
-int substepsPerFrame(const Settings& s, double minSpacing) {
+double stableDt(const Settings& s, double minSpacing, double maxStretch) {
+  return s.cflSafety * minSpacing / (pWaveSpeed(s.material) * std::sqrt(stretchStiffening(maxStretch)));
+}
+
+int substepsPerFrame(const Settings& s, double minSpacing, double maxStretch) {
   if (s.substeps > 0) return s.substeps;
-  return std::max(1, static_cast<int>(std::ceil(s.dt / stableDt(s, minSpacing))));
+  constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion
+  return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDt(s, minSpacing, maxStretch)), kMaxCount)));
 }
 
 }  // namespace mfem::sim

@@ -78,11 +78,17 @@ struct Settings {
   double cflSafety = 0.3;
 };
 
+// StVK's stiffening under stretch: its uniaxial tangent modulus at principal stretch s, relative to
+// the rest one, max(1, (3 s^2 - 1) / 2) (P = s (s^2 - 1)/2 (lambda + 2 mu) along the stretch).
+double stretchStiffening(double maxStretch);
+
 // The substep rule both solvers use (DESIGN.md section 2), minSpacing = a, the smallest neighbour
-// spacing of the precompute (m, > 0):
-//   stableDt = C * a / c_p, s (C = settings.cflSafety, c_p = pWaveSpeed(settings.material));
+// spacing of the precompute (m, > 0), maxStretch = the largest principal stretch of any point's F
+// (1 at rest; the CPU solver measures it, the GPU solver uses 1: see gpu_solver.h):
+//   stableDt = C * a / (c_p sqrt(stretchStiffening(maxStretch))), s (C = settings.cflSafety,
+//              c_p = pWaveSpeed(settings.material)): the wave speed of the stretched state;
 //   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
-double stableDt(const Settings& settings, double minSpacing);
-int substepsPerFrame(const Settings& settings, double minSpacing);
+double stableDt(const Settings& settings, double minSpacing, double maxStretch = 1.0);
+int substepsPerFrame(const Settings& settings, double minSpacing, double maxStretch = 1.0);
 
 }  // namespace mfem::sim

@@ -61,15 +61,24 @@ double diagonalOf(const mesh::TetMesh& mesh) {
   return glm::length(hi - lo);
 }
 
-// Tries a random slider change; keeps it unless it needs more than the substep budget.
-void maybeChangeSettings(CpuSolver& solver, Rng& rng, const SoakOptions& o, SoakResult& r) {
+// What the CFL rule asks for with the solver's current settings and state, whatever the mode.
+int cflSubsteps(const CpuSolver& solver) {
+  sim::Settings automatic = solver.settings();
+  automatic.substeps = 0;
+  return sim::substepsPerFrame(automatic, solver.pointData().minSpacing, solver.maxStretch());
+}
+
+// Tries a random slider change; keeps it unless it needs more than the substep budget. A manual
+// count is drawn at or above the CFL count, and a change that leaves a manual count below the CFL
+// count (e.g. E raised in manual mode) is rejected too.
+void maybeChangeSettings(CpuSolver& solver, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
   sim::Settings next = solver.settings();
-  const std::string what = moveOneSlider(next, rng, solver.substepsPerFrame());
+  const std::string what = moveOneSlider(next, rng, cflSubsteps(solver));
   next.material.kv = std::min(next.material.kv, o.maxKvOverE * next.material.E);
   const sim::Settings before = solver.settings();
   const bool rebuilds = next.kernel != before.kernel || next.support != before.support;
   solver.setSettings(next);
-  if (solver.substepsPerFrame() > o.maxSubstepsPerFrame) {
+  if (solver.substepsPerFrame() > o.maxSubstepsPerFrame || solver.substepsPerFrame() < cflSubsteps(solver)) {
     solver.setSettings(before);
     ++r.rejectedChanges;
     return;
@@ -77,6 +86,18 @@ void maybeChangeSettings(CpuSolver& solver, Rng& rng, const SoakOptions& o, Soak
   r.precomputes += rebuilds ? 1 : 0;
   ++r.settingsChanges;
   r.lastChange = what;
+  if (o.trace)
+    *o.trace << "frame " << frame << ": " << what << " -> " << solver.substepsPerFrame() << " substeps (CFL needs "
+             << cflSubsteps(solver) << ", max stretch " << solver.maxStretch() << ")\n";
+}
+
+// A manual count the CFL count has overtaken since (the state stretched) goes back to automatic.
+void keepSubstepsValid(CpuSolver& solver, const SoakOptions& o, SoakResult& r) {
+  if (!o.keepCfl || solver.settings().substeps == 0 || solver.substepsPerFrame() >= cflSubsteps(solver)) return;
+  sim::Settings automatic = solver.settings();
+  automatic.substeps = 0;
+  solver.setSettings(automatic);
+  ++r.manualBelowCfl;
 }
 
 }  // namespace
@@ -98,7 +119,7 @@ SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const S
   std::uint32_t dragPoint = 0;
   glm::dvec3 target(0.0);
   for (int frame = 0; frame < o.frames; ++frame) {
-    if (rng.chance(1.0 / 20.0)) maybeChangeSettings(solver, rng, o, r);
+    if (rng.chance(1.0 / 20.0)) maybeChangeSettings(solver, rng, o, r, frame);
     if (dragFrames == 0 && rng.chance(1.0 / 30.0)) {
       dragPoint = static_cast<std::uint32_t>(rng.integer(0, points - 1));
       target = solver.pointData().restPosition[dragPoint];
@@ -112,7 +133,9 @@ SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const S
       if (glm::length(offset) > 0.5 * r.diagonal) target = rest + offset * (0.5 * r.diagonal / glm::length(offset));
       solver.setDrag(dragPoint, target, --dragFrames > 0);
     }
+    keepSubstepsValid(solver, o, r);
     r.substeps += solver.substepsPerFrame();
+    r.maxSubstepsRun = std::max(r.maxSubstepsRun, solver.substepsPerFrame());
     solver.step();
     r.frames = frame + 1;
     const double d = maxDisplacement(solver);
@@ -128,7 +151,9 @@ SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const S
 std::string describe(const SoakResult& r) {
   std::ostringstream s;
   s << r.frames << " frames, " << r.substeps << " substeps, " << r.settingsChanges << " slider changes ("
-    << r.precomputes << " precomputes, " << r.rejectedChanges << " rejected over the substep budget), " << r.drags
+    << r.precomputes << " precomputes, " << r.rejectedChanges << " rejected over the substep budget or below the CFL count, "
+    << r.manualBelowCfl << " manual counts overtaken by the CFL count), at most " << r.maxSubstepsRun
+    << " substeps per frame, " << r.drags
     << " drags, max displacement " << r.maxDisplacement << " m (diagonal " << r.diagonal << " m): "
     << (r.ok() ? "finite" : "FAILED at frame " + std::to_string(r.firstBadFrame) + " after " + r.lastChange);
   return s.str();

@@ -5,19 +5,25 @@
 //
 // The sliders move within the viewer's ranges (src/app/panel_simulation.cpp): E 1e2..1e10 Pa
 // (log), nu 0..0.49, density 10..2e4 kg/m^3 (log), frame dt 1e-4..0.05 s (log), damping 0..50 1/s,
-// kv 0..1e7 Pa, support 1.2..4 edges, kernel, substeps auto or a manual count. Two exceptions,
+// kv 0..1e7 Pa, support 1.2..4 edges, kernel, substeps auto or a manual count. Three exceptions,
 // both reported by the soak instead of being hidden:
 //   - a change that would need more than maxSubstepsPerFrame substeps per frame is rejected
-//     (counted in rejectedChanges): the viewer has no cap, so such a frame simply takes that long;
+//     (counted in rejectedChanges): a budget on the soak's run time, not a cap on a frame. The soak
+//     never runs fewer substeps than the CFL rule (sim::substepsPerFrame with the solver's measured
+//     stretch) asks for: once accepted, a frame runs whatever automatic substepping needs, even past
+//     the budget (when the state stretches; maxSubstepsRun reports it);
 //   - kv is drawn in [0, 1e7] and then kept <= maxKvOverE * E (infinity: the slider's full range;
 //     kv adds to the P-wave modulus, so a large kv costs substeps: Soak.KvSliderAtMaximumStaysFinite);
-//   - a manual substep count is drawn between the stable count and 400: fewer substeps than the
-//     CFL estimate is an explicit integrator's known blow-up, which the CPU solver does not guard.
+//   - a manual substep count is drawn between the CFL count and 400, a change that leaves a manual
+//     count below the CFL count is rejected, and a manual count that the CFL count overtakes later
+//     (the state stretched) is switched back to automatic (manualBelowCfl): fewer substeps than the
+//     CFL rule is an explicit integrator's known blow-up, which the CPU solver does not guard.
 #include "mesh/tet_mesh.h"
 #include "sim/settings.h"
 
 #include <cmath>
 #include <cstdint>
+#include <ostream>
 #include <string>
 
 namespace mfem::test {
@@ -30,13 +36,17 @@ struct SoakOptions {
   int maxSubstepsPerFrame = 64;  // slider changes needing more are rejected (see above)
   unsigned threads = 1;          // CpuSolver threads (0 = all)
   double maxKvOverE = INFINITY;  // see the note on kv above; infinity = the slider's full range
+  std::ostream* trace = nullptr;  // when set: one line per accepted change (frame, change, substeps)
+  bool keepCfl = true;            // false: leave a manual count below the CFL count (tests the detector)
 };
 
 struct SoakResult {
   int frames = 0;                 // frames run (stops at the first bad one)
   long long substeps = 0;         // total
   int settingsChanges = 0;        // accepted slider changes
-  int rejectedChanges = 0;        // over maxSubstepsPerFrame
+  int rejectedChanges = 0;        // over maxSubstepsPerFrame, or a manual count below the CFL count
+  int manualBelowCfl = 0;         // manual counts switched back to automatic (see above)
+  int maxSubstepsRun = 0;         // most substeps any frame ran
   int precomputes = 0;            // kernel/support changes (re-run the precompute)
   int drags = 0;                  // drags started
   double maxDisplacement = 0.0;   // m, over all frames and points

@@ -1,4 +1,4 @@
-// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--threads T] [SCENE.json]
+// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--threads T] [--trace] [SCENE.json]
 // Runs the CPU solver soak (soak.h) on a scene (default: data/scenes/liver.json) and prints one
 // line; exit 0 when every frame stayed finite and bounded, 1 when not, 2 on bad arguments.
 #include "mesh/load_mesh.h"
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       else if (a == "--seed" && hasValue) o.seed = std::stoull(argv[++i]);
       else if (a == "--max-substeps" && hasValue) o.maxSubstepsPerFrame = std::stoi(argv[++i]);
       else if (a == "--max-kv-over-e" && hasValue) o.maxKvOverE = std::stod(argv[++i]);
+      else if (a == "--trace") o.trace = &std::cerr;
       else if (a == "--threads" && hasValue) o.threads = static_cast<unsigned>(std::stoul(argv[++i]));
       else if (!a.starts_with("--")) scene = a;
       else throw std::invalid_argument(a);

@@ -45,6 +45,25 @@ TEST(Soak, KvSliderAtMaximumStaysFinite) {
   EXPECT_TRUE(r.ok()) << describe(r);
 }
 
+TEST(Soak, NeverRunsBelowTheCflCount) {
+  // A manual count 12x below the CFL count blows the liver up in the first frame (see below);
+  // the soak must switch it back to automatic before running it.
+  const sim::Scene scene = liverScene();
+  if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
+  sim::Settings s = scene.settings;
+  s.material.damping = 0.0;
+  s.substeps = 20;
+  SoakOptions o;
+  o.frames = 10;
+  o.maxSubstepsPerFrame = 1000;  // no start-up shortening of the frame dt: the CFL count stays ~240
+  const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), s, o);
+  EXPECT_TRUE(r.ok()) << describe(r);
+  EXPECT_EQ(r.manualBelowCfl, 1) << describe(r);
+  EXPECT_GT(r.maxSubstepsRun, 20) << describe(r);
+  o.keepCfl = false;
+  EXPECT_FALSE(runSoak(mesh::loadMesh(scene.mesh), s, o).ok()) << "the repair above must have mattered";
+}
+
 TEST(Soak, DetectsARunawayState) {
   // A manual substep count far below the CFL estimate must blow up, and the soak must say so.
   const sim::Scene scene = liverScene();
@@ -56,6 +75,7 @@ TEST(Soak, DetectsARunawayState) {
   SoakOptions o;
   o.frames = 100;
   o.maxSubstepsPerFrame = 1;  // rejects every slider change, so the unstable settings stay
+  o.keepCfl = false;          // and the harness must not repair the manual count
   const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), unstable, o);
   EXPECT_FALSE(r.ok()) << describe(r);
   EXPECT_LT(r.firstBadFrame, o.frames);

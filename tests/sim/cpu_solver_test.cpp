@@ -186,3 +186,41 @@ TEST(CpuSolver, InvalidSettingsThrow) {
   s.material.E = -1.0;
   EXPECT_THROW(CpuSolver(mesh, s), std::invalid_argument);
 }
+
+namespace {
+// Sets the state to the rest positions stretched by `factor` about their centre, zero velocity.
+void stretchAboutCentre(CpuSolver& solver, double factor) {
+  std::vector<Vec3> x = solver.pointData().restPosition;
+  Vec3 centre(0.0);
+  for (const Vec3& p : x) centre += p / double(x.size());
+  for (Vec3& p : x) p = centre + factor * (p - centre);
+  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
+}
+}  // namespace
+
+TEST(CpuSolver, StretchedStateNeedsMoreSubsteps) {
+  CpuSolver solver(mfem::test::beamMesh(), freeSettings(1e5, 0.3));
+  stretchAboutCentre(solver, 3.0);
+  constexpr double kStretch = 1e-9;  // an affine stretch is reproduced exactly by the MLS gradient
+  EXPECT_NEAR(solver.maxStretch(), 3.0, kStretch);
+  const int atRest = substepsPerFrame(solver.settings(), solver.pointData().minSpacing);
+  EXPECT_GE(solver.substepsPerFrame(), 3 * atRest);  // sqrt(stretchStiffening(3)) = sqrt(13) = 3.6
+  solver.reset();
+  EXPECT_EQ(solver.maxStretch(), 1.0);
+  EXPECT_EQ(solver.substepsPerFrame(), atRest);
+}
+
+TEST(CpuSolver, StronglyStretchedBodyRecoilsWithoutBlowingUp) {
+  // Released from twice its size (undamped), StVK's tangent stiffness is 5.5x the rest one: with
+  // the rest-state substep (2.3x too long) the stretch read 12 after 6 frames, then NaN.
+  CpuSolver solver(mfem::test::beamMesh(), freeSettings(1e5, 0.3));
+  stretchAboutCentre(solver, 2.0);
+  for (int frame = 0; frame < 20; ++frame) {
+    solver.step();
+    for (const Vec3& x : solver.position()) ASSERT_TRUE(std::isfinite(x.x + x.y + x.z)) << "frame " << frame;
+  }
+  // The recoil scrambles the undamped beam (stretch ~4-6 measured over 60 frames); a blow-up
+  // passes any bound within a frame or two.
+  constexpr double kMaxStretch = 20.0;
+  EXPECT_LT(solver.maxStretch(), kMaxStretch);
+}

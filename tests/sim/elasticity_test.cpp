@@ -101,3 +101,16 @@ TEST(Elasticity, ForceMatrixIsMinusVolumeTimesEnergyGradient) {
       EXPECT_NEAR(G[c][r], -V * dPsi, kFiniteDifference * maxAbs(G)) << c << "," << r;
     }
 }
+
+TEST(Elasticity, MaxPrincipalStretchOfRotatedStretches) {
+  constexpr Real kRounding = 1e-12;  // closed-form eigenvalue in double
+  EXPECT_NEAR(maxPrincipalStretch(Mat3(1.0)), 1.0, kRounding);
+  const Mat3 R = rotation(Vec3(1, 2, 3), 0.7), Q = rotation(Vec3(-2, 1, 0.5), 1.9);
+  EXPECT_NEAR(maxPrincipalStretch(R), 1.0, kRounding);
+  const Mat3 D(Vec3(0.5, 0, 0), Vec3(0, 2.0, 0), Vec3(0, 0, 1.2));
+  EXPECT_NEAR(maxPrincipalStretch(R * D * glm::transpose(Q)), 2.0, kRounding);  // singular values 0.5, 2, 1.2
+  const Mat3 repeated(Vec3(1.5, 0, 0), Vec3(0, 1.5, 0), Vec3(0, 0, 0.2));
+  EXPECT_NEAR(maxPrincipalStretch(Q * repeated), 1.5, kRounding);
+  const Mat3 inverted(Vec3(-3.0, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1));  // det < 0: still a stretch of 3
+  EXPECT_NEAR(maxPrincipalStretch(inverted), 3.0, kRounding);
+}

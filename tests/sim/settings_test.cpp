@@ -42,3 +42,13 @@ TEST(Settings, ManualSubstepsWinAndAutoIsAtLeastOne) {
   s.material.E = 1e2;
   EXPECT_EQ(substepsPerFrame(s, 10.0), 1);  // a huge spacing: one substep is stable
 }
+
+TEST(Settings, StretchShortensTheStableSubstep) {
+  EXPECT_EQ(stretchStiffening(1.0), 1.0);
+  EXPECT_EQ(stretchStiffening(0.5), 1.0);  // compression: the rest modulus bounds it
+  constexpr double kExact = 1e-12;          // (3 * 4 - 1) / 2 in double
+  EXPECT_NEAR(stretchStiffening(2.0), 5.5, kExact);
+  Settings s;
+  EXPECT_NEAR(stableDt(s, 1e-3, 2.0), stableDt(s, 1e-3) / std::sqrt(5.5), kExact * stableDt(s, 1e-3));
+  EXPECT_GT(substepsPerFrame(s, 1e-3, 2.0), substepsPerFrame(s, 1e-3));
+}

@@ -67,6 +67,7 @@ void CpuSolver::rebuild() {
   const std::size_t n = data_.size();
   forceMatrix_.assign(n, Mat3(0.0));
   energyDensity_.assign(n, 0.0);
+  stretch_.assign(n, 1.0);
   dragWeight_.assign(n, 0.0);
   dragActive_ = false;
   markFixed();
@@ -87,12 +88,15 @@ void CpuSolver::setSettings(const Settings& settings) {
     markFixed();
   }
   if (!settings_.drag) dragActive_ = false;
+  measureStretch();
 }
 
 void CpuSolver::reset() {
   position_ = data_.restPosition;
   velocity_.assign(data_.size(), Vec3(0.0));
   std::fill(energyDensity_.begin(), energyDensity_.end(), 0.0);
+  std::fill(stretch_.begin(), stretch_.end(), 1.0);
+  maxStretch_ = 1.0;
   dragActive_ = false;
 }
 
@@ -101,11 +105,12 @@ void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity)
     throw std::invalid_argument("CpuSolver::setState: expected " + std::to_string(data_.size()) + " points");
   position_ = std::move(position);
   velocity_ = std::move(velocity);
+  measureStretch();
 }
 
-double CpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing); }
+double CpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing, maxStretch_); }
 
-int CpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing); }
+int CpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing, maxStretch_); }
 
 void CpuSolver::step() {
   const int n = substepsPerFrame();
@@ -147,8 +152,17 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       const Mat3 E = greenStrain(F);
       forceMatrix_[i] = forceMatrix(F, hookeStress(E, lambda, mu), data_.volume[i], kv);
       energyDensity_[i] = cpu::strainEnergyDensity(F, E, lambda, mu, kv);
+      stretch_[i] = maxPrincipalStretch(F);
     }
   });
+  maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
+}
+
+void CpuSolver::measureStretch() {
+  pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
+    for (auto i = std::uint32_t(begin); i < end; ++i) stretch_[i] = maxPrincipalStretch(deformationGradient(data_, position_, i));
+  });
+  maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
 }
 
 void CpuSolver::forcePass(double dt) {

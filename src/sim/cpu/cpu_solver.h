@@ -42,10 +42,14 @@ class CpuSolver {
   void substep(double dt);                // one leap-frog substep of dt seconds (> 0)
   void reset();                           // positions to rest, velocities to zero, drag off
 
-  // sim::stableDt / sim::substepsPerFrame (settings.h) of settings() with a = pointData().minSpacing:
-  // C * a / c_p, s, with c_p including kv; settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
+  // sim::stableDt / sim::substepsPerFrame (settings.h) of settings() with a = pointData().minSpacing
+  // and maxStretch(): C * a / (c_p sqrt(stretchStiffening)), s, with c_p including kv;
+  // settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
   double stableDt() const;
   int substepsPerFrame() const;
+  // Largest principal stretch of any point's F (1 at rest): from the last strain pass, re-measured
+  // by setSettings (a new precompute reads the same positions with other neighbourhoods) and setState.
+  double maxStretch() const { return maxStretch_; }
 
   // Drag `point` (and its neighbours, kernel-weighted) toward `target` (world, m) with
   // settings().dragStiffness; active = false releases. Ignored unless settings().drag. Throws
@@ -72,6 +76,7 @@ class CpuSolver {
   void rebuild();
   void markFixed();
   void strainPass(const std::vector<Vec3>& x);
+  void measureStretch();
   void forcePass(double dt);
   void applyContacts(std::uint32_t p);
 
@@ -82,6 +87,8 @@ class CpuSolver {
   std::vector<Vec3> position_, velocity_;
   std::vector<Mat3> forceMatrix_;    // G_i of the current substep
   std::vector<double> energyDensity_;
+  std::vector<Real> stretch_;        // per point, largest principal stretch of F (last strain pass)
+  Real maxStretch_ = 1.0;
   std::vector<std::uint8_t> fixed_;
   std::vector<Real> dragWeight_;     // per point, 0 = not dragged
   Vec3 dragTarget_{0.0};

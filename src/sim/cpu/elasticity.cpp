@@ -1,5 +1,6 @@
 #include "sim/cpu/elasticity.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mfem::sim::cpu {
@@ -86,6 +87,18 @@ Real vonMises(const Mat3& stress) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) ss += dev[c][r] * dev[c][r];
   return std::sqrt(1.5 * ss);
+}
+
+Real maxPrincipalStretch(const Mat3& F) {
+  const Mat3 C = glm::transpose(F) * F;  // symmetric, eigenvalues >= 0
+  const Real q = (C[0][0] + C[1][1] + C[2][2]) / 3.0;
+  const Real offDiagonal = C[1][0] * C[1][0] + C[2][0] * C[2][0] + C[2][1] * C[2][1];
+  const Real p2 = (C[0][0] - q) * (C[0][0] - q) + (C[1][1] - q) * (C[1][1] - q) + (C[2][2] - q) * (C[2][2] - q) +
+                  2.0 * offDiagonal;
+  if (p2 <= 0.0) return std::sqrt(std::max(q, 0.0));  // C = q I
+  const Real p = std::sqrt(p2 / 6.0);
+  const Real r = std::clamp(glm::determinant((C - q * Mat3(1.0)) / p) / 2.0, -1.0, 1.0);
+  return std::sqrt(std::max(q + 2.0 * p * std::cos(std::acos(r) / 3.0), 0.0));  // trigonometric form
 }
 
 }  // namespace mfem::sim::cpu

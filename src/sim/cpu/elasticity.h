@@ -43,5 +43,8 @@ Real strainEnergyDensity(const Mat3& F, const Mat3& E, Real lambda, Real mu, Rea
 // Von Mises equivalent of a symmetric stress tensor, sqrt(3/2 s:s) with s its deviator, Pa.
 // The solver passes the second Piola-Kirchhoff stress S (equal to Cauchy at small strain).
 Real vonMises(const Mat3& stress);
+// Largest principal stretch sigma_max(F) = sqrt(largest eigenvalue of F^T F) (closed form for the
+// symmetric 3x3), 1 for any rotation, > 1 when some direction is stretched.
+Real maxPrincipalStretch(const Mat3& F);
 
 }  // namespace mfem::sim::cpu

@@ -58,7 +58,10 @@ class GpuSolver {
   void substep(double dt);              // STRAIN, FORCE, swap; dt > 0 s (throws otherwise)
   void reset();                         // rest positions, zero velocity, drag released
 
-  double stableDt() const;      // C * a / c_p, s, as CpuSolver
+  // sim::stableDt / sim::substepsPerFrame at maxStretch 1: the rest-state rule. Unlike CpuSolver
+  // the GPU solver does not measure the stretch of the current state (that would be a readback
+  // per frame); a state stretched past it is caught by the watchdog instead.
+  double stableDt() const;      // C * a / c_p, s
   int substepsPerFrame() const; // settings().substeps when > 0, else max(1, ceil(dt / stableDt()))
 
   // Mouse ray (world frame; direction need not be normalised, must be non-zero) and button state.
