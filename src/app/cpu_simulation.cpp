@@ -12,8 +12,9 @@ namespace mfem::app {
 CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings)
     : solver_(mesh, settings, 0) {}
 
-void CpuSimulation::step(const sim::Settings& settings) {
-  solver_.step(settings);
+void CpuSimulation::step(const sim::Settings& settings, int maxSubsteps) {
+  solver_.setSettings(settings);
+  solver_.step(solver_.substepPlan(maxSubsteps));
   uploaded_ = false;
 }
 

@@ -15,9 +15,10 @@ class CpuSimulation final : public Simulation {
   CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings);
   const char* backendName() const override { return "cpu"; }
   std::size_t pointCount() const override { return solver_.position().size(); }
-  void step(const sim::Settings& settings) override;
+  void step(const sim::Settings& settings, int maxSubsteps) override;
   void reset() override;
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
+  sim::SubstepPlan substepPlan(int maxSubsteps) const override { return solver_.substepPlan(maxSubsteps); }
   void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override;
   const gl::Buffer& positionBuffer() override;
   const gl::Buffer* scalarBuffer() override;

@@ -12,9 +12,13 @@ class GpuSimulation final : public Simulation {
   GpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings) : solver_(mesh, settings) {}
   const char* backendName() const override { return "gpu"; }
   std::size_t pointCount() const override { return solver_.size(); }
-  void step(const sim::Settings& settings) override { solver_.step(settings); }
+  void step(const sim::Settings& settings, int maxSubsteps) override {
+    solver_.setSettings(settings);
+    solver_.step(solver_.substepPlan(maxSubsteps));
+  }
   void reset() override { solver_.reset(); }
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
+  sim::SubstepPlan substepPlan(int maxSubsteps) const override { return solver_.substepPlan(maxSubsteps); }
   void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override {
     solver_.setPickRay(glm::dvec3(origin), glm::dvec3(dir), down);
   }

@@ -42,10 +42,10 @@ std::string timeText(double t) {
   return text;
 }
 
-void runFrames(Simulation& simulation, const sim::Settings& settings, int frames, std::ostream& log) {
+void runFrames(Simulation& simulation, const sim::Settings& settings, int frames, int maxSubsteps, std::ostream& log) {
   WatchdogLog watchdog;
   for (int frame = 1; frame <= frames; ++frame) {
-    simulation.step(settings);
+    simulation.step(settings, maxSubsteps);
     const double t = frame * settings.dt;
     if (const std::string problem = simulation.stateProblem(); !problem.empty())
       throw RunFailure("non-finite state at frame " + std::to_string(frame) + " (t=" + timeText(t) + " s): " + problem);
@@ -54,7 +54,7 @@ void runFrames(Simulation& simulation, const sim::Settings& settings, int frames
       const Summary summary = simulation.summary();  // after the watchdog's check of this frame
       watchdog.update(simulation, frame, log);
       watchdog.report(simulation, log);
-      log << summaryLine(t, frame, simulation.substepsPerFrame(), summary) << '\n';
+      log << summaryLine(t, frame, simulation.substepPlan(maxSubsteps).count, summary) << '\n';
     }
   }
   simulation.settleWatchdog();
@@ -86,11 +86,17 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
   Session session{std::move(input), nullptr, nullptr};
   const sim::Settings& settings = session.input.scene.settings;
   session.simulation = makeSimulation(options.backend, session.input.mesh, settings);
+  const int maxSubsteps = options.maxSubsteps.value_or(0);
+  const sim::SubstepPlan plan = session.simulation->substepPlan(maxSubsteps);
   log << session.input.source.string() << ": " << session.input.mesh.position.size() << " points, "
       << session.input.mesh.tets.size() << " tets, backend " << session.simulation->backendName() << ", "
-      << session.simulation->substepsPerFrame() << " substeps per frame\n";
+      << plan.required << " substeps per frame";
+  if (plan.count < plan.required)
+    log << ", capped at " << plan.count << " (--max-substeps): slow motion, simulated " << 100.0 * plan.simulatedFraction()
+        << "% of real time";
+  log << '\n';
 
-  runFrames(*session.simulation, settings, options.frames.value_or(kDefaultHeadlessFrames), log);
+  runFrames(*session.simulation, settings, options.frames.value_or(kDefaultHeadlessFrames), maxSubsteps, log);
   if (!options.exports.empty()) {
     const std::vector<glm::dvec3> x = session.simulation->readPositions();
     for (const auto& file : options.exports) {

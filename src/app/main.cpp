@@ -51,7 +51,8 @@ int runWindowed(const app::Options& options, const std::filesystem::path& file) 
     const glm::ivec2 size = window.framebufferSize();
     input.setViewport(size);
     simulationTimer.begin();
-    app::simulateFrame(*session.simulation, state.settings, input, !state.paused || state.singleStep);
+    app::simulateFrame(*session.simulation, state.settings, state.maxSubstepsPerFrame, input,
+                       !state.paused || state.singleStep);
     simulationTimer.end();
     state.singleStep = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

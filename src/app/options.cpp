@@ -47,6 +47,7 @@ const std::map<std::string, ValueHandler>& valueOptions() {
          o.file = v;
        }},
       {"--frames", [](Options& o, const std::string& v) { o.frames = parsePositive("--frames", v, 1 << 30); }},
+      {"--max-substeps", [](Options& o, const std::string& v) { o.maxSubsteps = parsePositive("--max-substeps", v, 1 << 30); }},
       {"--backend", [](Options& o, const std::string& v) {
          if (v == "gpu") o.backend = Backend::Gpu;
          else if (v == "cpu") o.backend = Backend::Cpu;
@@ -118,6 +119,10 @@ Opens a scene (.json) or a mesh file (.tet .off .node/.ele .msh .vtk .vtu .mesh,
                         line per simulated second (with --backend cpu no GL is needed at all
                         unless --screenshot is given)
   --frames N            frames to run (headless default 120; windowed: close after N frames)
+  --max-substeps N      run at most N substeps per frame; when the CFL rule needs more, each frame
+                        runs N substeps of the stable length (slow motion, never unstable).
+                        Headless default: no cap (the exact automatic count); windowed default
+                        500, also set in the Simulation panel
   --backend gpu|cpu     transform-feedback GPU solver (default) or the double-precision CPU one
   --set key=value       override a scene key, repeatable: --set material.E=2e5 --set kernel=spiky
   --export OUT.tet|OUT.vtu

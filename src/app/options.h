@@ -22,6 +22,9 @@ struct Options {
   std::optional<std::filesystem::path> file;   // scene (.json) or mesh; empty: the default scene
   bool headless = false;
   std::optional<int> frames;                   // headless default kDefaultHeadlessFrames; windowed: until closed
+  // Cap on substeps per frame (slow motion above it, see sim::planSubsteps). Headless: none unless
+  // given; windowed: the viewer's initial cap (default kViewerMaxSubsteps in viewer_state.h).
+  std::optional<int> maxSubsteps;
   Backend backend = Backend::Gpu;
   std::vector<std::string> overrides;          // "key.path=value", applied in order (sim/scene.h)
   std::vector<std::filesystem::path> exports;  // .tet and/or .vtu files written with the final state

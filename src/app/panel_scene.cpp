@@ -55,7 +55,8 @@ void scenePanel(ViewerState& state, const ViewerStats& stats) {
 void statsPanel(const ViewerStats& stats) {
   if (!ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::Text("%zu points, %zu tets, backend %s", stats.points, stats.tets, stats.backend.c_str());
-  ImGui::Text("substeps per frame: %d", stats.substeps);
+  ImGui::Text("substeps per frame: %d (real time needs %d)", stats.substeps, stats.requiredSubsteps);
+  slowMotionNote(stats);
   const auto ms = [](const std::optional<double>& v) { return v ? *v : -1.0; };
   ImGui::Text("GPU ms: simulation %.2f, rendering %.2f", ms(stats.simulationMs), ms(stats.renderMs));
   if (!stats.simulationMs || !stats.renderMs) ImGui::TextDisabled("(-1: timer queries not available yet)");

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace mfem::app {
@@ -26,19 +27,31 @@ void precomputeControls(sim::Settings& s) {
   ImGui::TextDisabled("kernel and support re-run the precompute");
 }
 
-void substepControls(sim::Settings& s, const ViewerStats& stats) {
+void substepControls(ViewerState& state, const ViewerStats& stats) {
+  sim::Settings& s = state.settings;
   bool automatic = s.substeps == 0;
-  if (ImGui::Checkbox("auto substeps", &automatic)) s.substeps = automatic ? 0 : std::max(stats.substeps, 1);
+  if (ImGui::Checkbox("auto substeps", &automatic)) s.substeps = automatic ? 0 : std::max(stats.requiredSubsteps, 1);
   ImGui::SameLine();
   if (automatic) {
-    ImGui::Text("= %d per frame", stats.substeps);
+    ImGui::Text("= %d per frame", stats.requiredSubsteps);
   } else {
     ImGui::SetNextItemWidth(120);
     ImGui::SliderInt("##substeps", &s.substeps, 1, 400, "%d", ImGuiSliderFlags_Logarithmic);
   }
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::InputInt("max substeps per frame", &state.maxSubstepsPerFrame, 100, 1000))
+    state.maxSubstepsPerFrame = std::max(state.maxSubstepsPerFrame, 1);
+  slowMotionNote(stats);
 }
 
 }  // namespace
+
+void slowMotionNote(const ViewerStats& stats) {
+  if (stats.simulatedFraction >= 1.0) return;
+  ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "slow motion: simulated %.*f%% of real time (%d of %d substeps)",
+                     stats.simulatedFraction < 0.01 ? 2 : 0, 100.0 * stats.simulatedFraction, stats.substeps,
+                     stats.requiredSubsteps);
+}
 
 void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
@@ -54,7 +67,7 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   sliderDouble("nu", m.nu, 0.0, 0.49, "%.3f");
   sliderDouble("density [kg/m3]", m.density, 10.0, 2e4, "%.0f", true);
   sliderDouble("frame dt [s]", s.dt, 1e-4, 0.05, "%.5f", true);
-  substepControls(s, stats);
+  substepControls(state, stats);
   sliderDouble("damping [1/s]", m.damping, 0.0, 50.0, "%.2f");
   sliderDouble("kv [Pa]", m.kv, 0.0, 1e7, "%.3g");
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");

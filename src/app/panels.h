@@ -10,6 +10,9 @@ void renderingPanel(ViewerState& state, const ViewerStats& stats);   // mode, sc
 void scenePanel(ViewerState& state, const ViewerStats& stats);       // scenes, reload, save, export
 void statsPanel(const ViewerStats& stats);                           // sizes, timings, plot, watchdog
 void helpPanel();                                                    // mouse and keys
+// "slow motion: simulated x% of real time" when the viewer's substep cap is below what the CFL
+// rule needs (ViewerState::maxSubstepsPerFrame); nothing otherwise.
+void slowMotionNote(const ViewerStats& stats);
 
 // All of the above, laid out down the window's left and right edges.
 void drawPanels(ViewerState& state, const ViewerStats& stats);

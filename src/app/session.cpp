@@ -12,10 +12,11 @@ Session openSession(const std::filesystem::path& file, Backend backend, const st
   return s;
 }
 
-void simulateFrame(Simulation& simulation, const sim::Settings& settings, const InputController& input, bool advance) {
+void simulateFrame(Simulation& simulation, const sim::Settings& settings, int maxSubsteps, const InputController& input,
+                   bool advance) {
   const Ray ray = input.cursorRay();
   simulation.setPickRay(ray.origin, ray.dir, input.dragging());
-  if (advance) simulation.step(settings);
+  if (advance) simulation.step(settings, maxSubsteps);
 }
 
 void drawFrame(Session& session, const render::Camera& camera, const ViewerState& state) {

@@ -21,8 +21,10 @@ struct Session {
 Session openSession(const std::filesystem::path& file, Backend backend, const std::vector<std::string>& overrides);
 
 // The frame's simulation half, shared by the window loop and the tests: the mouse ray and button
-// state go to the solver (no readback), then one frame of `settings` unless `advance` is false.
-void simulateFrame(Simulation& simulation, const sim::Settings& settings, const InputController& input, bool advance);
+// state go to the solver (no readback), then one frame of `settings` (at most maxSubsteps
+// substeps, <= 0: no cap; see Simulation::step) unless `advance` is false.
+void simulateFrame(Simulation& simulation, const sim::Settings& settings, int maxSubsteps, const InputController& input,
+                   bool advance);
 
 // The frame's rendering half: draws the current state with the state's render settings into the
 // bound framebuffer (simulation scalars when the choice and the backend have them).

@@ -33,9 +33,12 @@ class Simulation {
   virtual const char* backendName() const = 0;
   virtual std::size_t pointCount() const = 0;
   // One frame of settings.dt; settings that need a new precompute (kernel, support) redo it.
-  virtual void step(const sim::Settings& settings) = 0;
+  // maxSubsteps > 0 caps the frame's substeps (sim::planSubsteps: slow motion above it, never a
+  // longer substep); <= 0 runs the exact automatic count.
+  virtual void step(const sim::Settings& settings, int maxSubsteps) = 0;
   virtual void reset() = 0;  // rest positions, zero velocity, drag released
-  virtual int substepsPerFrame() const = 0;
+  virtual int substepsPerFrame() const = 0;  // what a real-time frame needs (no cap)
+  virtual sim::SubstepPlan substepPlan(int maxSubsteps) const = 0;  // the next frame's, under a cap
   // World-space mouse ray (dir normalised) and left-button state, every frame. Pressing grabs the
   // point nearest the ray (the GPU solver finds it on the GPU), holding pulls it toward the ray at
   // the grab depth, releasing lets go. Needs settings.drag.

@@ -20,6 +20,7 @@ render::Mode toRenderMode(RenderMode mode) {
 ViewerState initialState(const Session& session, const Options& options) {
   ViewerState state;
   state.settings = session.input.scene.settings;
+  state.maxSubstepsPerFrame = options.maxSubsteps.value_or(kViewerMaxSubsteps);
   state.render.mode = toRenderMode(options.render);
   state.render.background = {0.12f, 0.13f, 0.16f, 1.0f};
   state.render.simulationRange = {0.0f, float(1e-3 * state.settings.material.E)};  // SED at ~3 % strain
@@ -102,7 +103,10 @@ void updateStats(ViewerStats& stats, Session& session, FrameTimer& simulationTim
   stats.points = sim.pointCount();
   stats.tets = session.input.mesh.tets.size();
   stats.backend = sim.backendName();
-  stats.substeps = state.settings.substeps > 0 ? state.settings.substeps : sim.substepsPerFrame();
+  const sim::SubstepPlan plan = sim.substepPlan(state.maxSubstepsPerFrame);
+  stats.substeps = plan.count;
+  stats.requiredSubsteps = plan.required;
+  stats.simulatedFraction = plan.simulatedFraction();
   stats.simulationMs = simulationTimer.lastMs();
   const render::FrameTimings& t = session.renderer->timings();
   stats.renderMs = t.valid ? std::optional<double>(t.totalMs()) : std::nullopt;

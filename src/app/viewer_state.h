@@ -16,12 +16,22 @@ namespace mfem::app {
 // Which per-point scalar the volume shows; Simulation* need a backend scalar buffer.
 enum class ScalarChoice { Dataset, StrainEnergy, VonMises, Distance };
 
+// The viewer's default cap on substeps per frame (ViewerState::maxSubstepsPerFrame). One liver
+// substep costs ~0.7 ms of CPU on llvmpipe (2 cores) and ~10 us on a desktop GPU, so 500 keeps a
+// frame near 0.35 s in software and a few ms on a GPU; E near 1e10 Pa would otherwise ask for
+// 1e4 to 1e6 substeps per frame and freeze the window. Headless runs have no cap (--max-substeps).
+inline constexpr int kViewerMaxSubsteps = 500;
+
 struct ViewerState {
   sim::Settings settings;  // what the solver runs with, applied live every frame
   render::RenderSettings render;
   ScalarChoice scalar = ScalarChoice::Dataset;
   int transferPreset = 0;  // index into render::TransferPreset
   std::vector<render::ControlPoint> transferPoints;  // the editor's points; render.transfer is built from them
+  // Interactivity cap, viewer only (not part of sim::Settings or scene files): when the CFL rule
+  // needs more substeps, the frame runs this many with the stable substep dt (sim::planSubsteps),
+  // i.e. slow motion instead of a frozen window, and the panels say so. <= 0: no cap.
+  int maxSubstepsPerFrame = kViewerMaxSubsteps;
   bool paused = false;
   bool dragMode = false;   // mirrors InputController::dragMode
 
@@ -40,7 +50,9 @@ struct ViewerStats {
   std::filesystem::path file, meshFile;
   std::size_t points = 0, tets = 0;
   std::string backend;
-  int substeps = 0;
+  int substeps = 0;             // substeps the last frame ran (the plan's count)
+  int requiredSubsteps = 0;     // substeps a real-time frame needs (no cap)
+  double simulatedFraction = 1.0;  // of real time the capped frame simulates, (0, 1]
   std::optional<double> simulationMs, renderMs;  // GPU timer queries (newest arrived), ms
   std::deque<float> frameMs;                     // history of simulation + rendering, ms
   std::size_t watchdogEvents = 0;

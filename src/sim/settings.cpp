@@ -26,4 +26,12 @@ int substepsPerFrame(const Settings& s, double minSpacing, double maxStretch) {
   return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDt(s, minSpacing, maxStretch)), kMaxCount)));
 }
 
+SubstepPlan planSubsteps(const Settings& s, int required, int maxSubsteps) {
+  SubstepPlan plan;
+  plan.required = std::max(1, required);
+  plan.count = maxSubsteps > 0 ? std::min(plan.required, maxSubsteps) : plan.required;
+  plan.dt = s.dt / plan.required;
+  return plan;
+}
+
 }  // namespace mfem::sim

@@ -91,4 +91,16 @@ double stretchStiffening(double maxStretch);
 double stableDt(const Settings& settings, double minSpacing, double maxStretch = 1.0);
 int substepsPerFrame(const Settings& settings, double minSpacing, double maxStretch = 1.0);
 
+// One frame's substeps under an optional cap (the viewer's interactivity limit, app::ViewerState).
+struct SubstepPlan {
+  int count = 1;       // substeps to run this frame (>= 1)
+  double dt = 0.0;     // s per substep: frame dt / required, so never longer than the stable one
+  int required = 1;    // substeps a real-time frame needs (substepsPerFrame)
+  double simulatedFraction() const { return double(count) / double(required); }  // of real time, (0, 1]
+};
+// required = the rule's count for the frame (>= 1). maxSubsteps <= 0 means no cap: count = required.
+// Above a cap, count = maxSubsteps with the same substep dt = settings.dt / required: the frame
+// simulates count * dt < settings.dt (slow motion) and stays as stable as the uncapped frame.
+SubstepPlan planSubsteps(const Settings& settings, int required, int maxSubsteps);
+
 }  // namespace mfem::sim

@@ -137,6 +137,18 @@ TEST(Cli, StableRunExitsZeroWithoutWatchdogEvents) {
   EXPECT_EQ(r.output.find("watchdog"), std::string::npos) << r.output;
 }
 
+TEST(Cli, MaxSubstepsCapsTheFrameAndSaysSlowMotion) {
+  const std::string beam = std::string(MFEM_DATA_DIR) + "/scenes/beam.json --headless --backend cpu --frames 60";
+  const auto exact = runApp(beam);
+  ASSERT_EQ(exact.status, 0) << exact.output;
+  EXPECT_EQ(exact.output.find("slow motion"), std::string::npos) << "no cap unless asked: " << exact.output;
+  const auto capped = runApp(beam + " --max-substeps 1");
+  ASSERT_EQ(capped.status, 0) << capped.output;
+  EXPECT_NE(capped.output.find("capped at 1 (--max-substeps): slow motion"), std::string::npos) << capped.output;
+  EXPECT_NE(capped.output.find("substeps 1 "), std::string::npos) << capped.output;
+  EXPECT_EQ(runApp(beam + " --max-substeps 0").status, 2);
+}
+
 TEST(Cli, WindowRunsAFewFramesUnderXvfb) {
   if (!test::onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run not found";
   const auto shot = test::scratch("window.png");

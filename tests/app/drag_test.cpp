@@ -80,7 +80,7 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
     test::ReadbackWatch watch;
     for (int frame = 0; frame < kFrames; ++frame) {
       if (frame == 1) input.cursor(end);
-      app::simulateFrame(*session.simulation, state.settings, input, true);
+      app::simulateFrame(*session.simulation, state.settings, state.maxSubstepsPerFrame, input, true);
       context().bindFramebuffer();
       app::drawFrame(session, camera.camera(kViewport), state);
     }
@@ -95,7 +95,7 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
   EXPECT_LT(offRay(target, x[grabbed]), 0.5 * offRay(target, rest[grabbed]));
   EXPECT_GT(x[grabbed].y - rest[grabbed].y, 0.0);
   input.mouseButton(app::MouseButton::Left, false, {});
-  app::simulateFrame(*session.simulation, state.settings, input, true);  // releases without error
+  app::simulateFrame(*session.simulation, state.settings, state.maxSubstepsPerFrame, input, true);  // releases without error
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ScriptedDrag, ::testing::Values(app::Backend::Gpu, app::Backend::Cpu),

@@ -52,3 +52,30 @@ TEST(Settings, StretchShortensTheStableSubstep) {
   EXPECT_NEAR(stableDt(s, 1e-3, 2.0), stableDt(s, 1e-3) / std::sqrt(5.5), kExact * stableDt(s, 1e-3));
   EXPECT_GT(substepsPerFrame(s, 1e-3, 2.0), substepsPerFrame(s, 1e-3));
 }
+
+TEST(Settings, PlanWithoutACapRunsTheExactCount) {
+  Settings s;
+  const SubstepPlan plan = planSubsteps(s, 241, 0);
+  EXPECT_EQ(plan.count, 241);
+  EXPECT_EQ(plan.required, 241);
+  EXPECT_DOUBLE_EQ(plan.dt, s.dt / 241);
+  EXPECT_DOUBLE_EQ(plan.simulatedFraction(), 1.0);
+  EXPECT_EQ(planSubsteps(s, 241, 2000).count, 241);  // a cap above the need changes nothing
+  EXPECT_EQ(planSubsteps(s, 0, 0).count, 1);         // at least one substep
+}
+
+TEST(Settings, CappedPlanKeepsTheStableSubstepAndRunsSlowMotion) {
+  Settings s;
+  s.material.E = 1e10;  // the E slider's top: ~1e4 substeps per frame on a liver-like spacing
+  const double a = 2.4e-3;
+  const int required = substepsPerFrame(s, a);
+  ASSERT_GT(required, 2000);
+  const SubstepPlan plan = planSubsteps(s, required, 2000);
+  EXPECT_EQ(plan.count, 2000);
+  EXPECT_EQ(plan.required, required);
+  EXPECT_LE(plan.dt, stableDt(s, a)) << "the substep must stay within the CFL limit";
+  EXPECT_DOUBLE_EQ(plan.dt, s.dt / required);
+  EXPECT_DOUBLE_EQ(plan.simulatedFraction(), 2000.0 / required);
+  constexpr double kRounding = 1e-12;  // count * dt against the fraction of the frame dt
+  EXPECT_NEAR(plan.count * plan.dt, plan.simulatedFraction() * s.dt, kRounding * s.dt);
+}

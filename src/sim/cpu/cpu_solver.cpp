@@ -112,9 +112,14 @@ double CpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSp
 
 int CpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing, maxStretch_); }
 
-void CpuSolver::step() {
-  const int n = substepsPerFrame();
-  for (int s = 0; s < n; ++s) substep(settings_.dt / n);
+SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const {
+  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
+}
+
+void CpuSolver::step() { step(substepPlan()); }
+
+void CpuSolver::step(const SubstepPlan& plan) {
+  for (int s = 0; s < plan.count; ++s) substep(plan.dt);
 }
 
 void CpuSolver::step(const Settings& settings) {

@@ -39,6 +39,9 @@ class CpuSolver {
 
   void step();                            // one frame: substepsPerFrame() substeps of dt / n
   void step(const Settings& settings);    // setSettings(settings) then step()
+  void step(const SubstepPlan& plan);     // one frame of plan.count substeps of plan.dt (see substepPlan)
+  // The frame's plan under a cap on substeps (<= 0: none), sim::planSubsteps of substepsPerFrame().
+  SubstepPlan substepPlan(int maxSubsteps = 0) const;
   void substep(double dt);                // one leap-frog substep of dt seconds (> 0)
   void reset();                           // positions to rest, velocities to zero, drag off
 

@@ -91,12 +91,17 @@ void GpuSolver::setSettings(const Settings& settings) {
   if (!settings_.drag) dragActive_ = pickPending_ = false;
 }
 
-void GpuSolver::step() {
+SubstepPlan GpuSolver::substepPlan(int maxSubsteps) const {
+  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
+}
+
+void GpuSolver::step() { step(substepPlan()); }
+
+void GpuSolver::step(const SubstepPlan& plan) {
   watchdog_->poll(ping_, static_.rest);
   if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_);
   pickPending_ = false;
-  const int n = substepsPerFrame();
-  for (int s = 0; s < n; ++s) substep(settings_.dt / n);
+  for (int s = 0; s < plan.count; ++s) substep(plan.dt);
   watchdog_->check(ping_);
 }
 

@@ -55,6 +55,9 @@ class GpuSolver {
   // went down, substepsPerFrame() substeps of dt / n, then the next watchdog check.
   void step();
   void step(const Settings& settings);  // setSettings(settings) then step()
+  void step(const SubstepPlan& plan);   // as step(), with plan.count substeps of plan.dt
+  // The frame's plan under a cap on substeps (<= 0: none), sim::planSubsteps of substepsPerFrame().
+  SubstepPlan substepPlan(int maxSubsteps = 0) const;
   void substep(double dt);              // STRAIN, FORCE, swap; dt > 0 s (throws otherwise)
   void reset();                         // rest positions, zero velocity, drag released
 
