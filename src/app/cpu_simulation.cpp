@@ -74,9 +74,9 @@ const gl::Buffer& CpuSimulation::positionBuffer() {
   return positions_;
 }
 
-const gl::Buffer* CpuSimulation::scalarBuffer() {
+render::ScalarView CpuSimulation::scalarBuffer() {
   if (!uploaded_) upload();
-  return &scalars_;
+  return {&scalars_, 1, 0};
 }
 
 void CpuSimulation::setPointScalar(PointScalar which) {

@@ -21,7 +21,7 @@ class CpuSimulation final : public Simulation {
   sim::SubstepPlan substepPlan(int maxSubsteps) const override { return solver_.substepPlan(maxSubsteps); }
   void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override;
   const gl::Buffer& positionBuffer() override;
-  const gl::Buffer* scalarBuffer() override;
+  render::ScalarView scalarBuffer() override;
   void setPointScalar(PointScalar which) override;
   std::string stateProblem() const override;
   Summary summary() override;

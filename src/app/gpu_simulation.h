@@ -23,7 +23,12 @@ class GpuSimulation final : public Simulation {
     solver_.setPickRay(glm::dvec3(origin), glm::dvec3(dir), down);
   }
   const gl::Buffer& positionBuffer() override { return solver_.positionBuffer(); }
-  const gl::Buffer* scalarBuffer() override { return nullptr; }
+  void setPointScalar(PointScalar which) override { scalar_ = which; }
+  // GpuSolver's force-matrix buffer, 12 floats per point: texel 3i+0 .w (float 3) strain energy
+  // density, texel 3i+1 .w (float 7) von Mises.
+  render::ScalarView scalarBuffer() override {
+    return {&solver_.forceMatrixBuffer(), 12, scalar_ == PointScalar::VonMises ? 7 : 3};
+  }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }
   void settleWatchdog() override { solver_.settleWatchdog(); }
@@ -33,6 +38,7 @@ class GpuSimulation final : public Simulation {
 
  private:
   sim::gpu::GpuSolver solver_;
+  PointScalar scalar_ = PointScalar::StrainEnergy;
 };
 
 }  // namespace mfem::app

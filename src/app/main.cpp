@@ -46,7 +46,7 @@ int runWindowed(const app::Options& options, const std::filesystem::path& file) 
     app::drawPanels(state, stats);  // ui(settings): writes only the plain ViewerState
     input.dragMode = state.dragMode;
     app::handleRequests(state, session, camera, options);
-    app::applyRenderChoices(state, stats);
+    app::applyRenderChoices(state);
 
     const glm::ivec2 size = window.framebufferSize();
     input.setViewport(size);

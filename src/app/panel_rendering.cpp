@@ -48,9 +48,6 @@ void renderingPanel(ViewerState& state, const ViewerStats& stats) {
   state.scalar = ScalarChoice(scalar);
   if (state.scalar == ScalarChoice::Dataset && !stats.hasDatasetScalar)
     ImGui::TextDisabled("the mesh has no scalar: showing the fallback");
-  if ((state.scalar == ScalarChoice::StrainEnergy || state.scalar == ScalarChoice::VonMises) &&
-      !stats.hasSimulationScalar)
-    ImGui::TextDisabled("this backend has no scalar buffer: showing the fallback");
   if (state.scalar == ScalarChoice::StrainEnergy || state.scalar == ScalarChoice::VonMises)
     ImGui::SliderFloat("scalar max", &r.simulationRange.y, 1e-3f, 1e7f, "%.3g", ImGuiSliderFlags_Logarithmic);
   transferEditor(state);

@@ -23,9 +23,8 @@ void drawFrame(Session& session, const render::Camera& camera, const ViewerState
   Simulation& sim = *session.simulation;
   const bool simulationScalar = state.scalar == ScalarChoice::StrainEnergy || state.scalar == ScalarChoice::VonMises;
   sim.setPointScalar(state.scalar == ScalarChoice::VonMises ? PointScalar::VonMises : PointScalar::StrainEnergy);
-  const gl::Buffer* scalars = simulationScalar ? sim.scalarBuffer() : nullptr;
-  if (scalars)
-    session.renderer->draw(camera, sim.positionBuffer(), *scalars, state.render);
+  if (simulationScalar)
+    session.renderer->draw(camera, sim.positionBuffer(), sim.scalarBuffer(), state.render);
   else
     session.renderer->draw(camera, sim.positionBuffer(), state.render);
 }

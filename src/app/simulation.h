@@ -9,6 +9,7 @@
 #include "app/options.h"
 #include "gl/handles.h"
 #include "mesh/tet_mesh.h"
+#include "render/renderer.h"
 #include "sim/settings.h"
 
 #include <glm/glm.hpp>
@@ -19,7 +20,7 @@
 
 namespace mfem::app {
 
-// Which per-point scalar scalarBuffer() holds.
+// Which per-point scalar scalarBuffer() shows.
 enum class PointScalar { StrainEnergy, VonMises };
 
 struct Summary {
@@ -43,13 +44,13 @@ class Simulation {
   // point nearest the ray (the GPU solver finds it on the GPU), holding pulls it toward the ray at
   // the grab depth, releasing lets go. Needs settings.drag.
   virtual void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) = 0;
-  // GL buffers of the current state: vec4 (x, y, z, 1) and one float (strain energy density,
-  // J/m^3, or von Mises, Pa) per point. The CPU backend uploads its state here (needs a current GL context).
+  // GL buffers of the current state: vec4 (x, y, z, 1) per point, and the chosen scalar (strain
+  // energy density, J/m^3, or von Mises, Pa) per point as a view the renderer reads: the CPU
+  // backend uploads #N packed floats (stride 1, offset 0; needs a current GL context), the GPU
+  // backend points into its force-matrix buffer (stride 12, offset 3 or 7; see gpu_solver.h).
   virtual const gl::Buffer& positionBuffer() = 0;
   virtual void setPointScalar(PointScalar) {}
-  // nullptr when the backend has no #N float buffer of it (the GPU solver keeps its scalars
-  // interleaved in the force-matrix buffer, which the renderer cannot read; see the report).
-  virtual const gl::Buffer* scalarBuffer() = 0;
+  virtual render::ScalarView scalarBuffer() = 0;
   // GPU watchdog: how many times a non-finite or runaway state was restored, and why (last).
   virtual std::size_t watchdogEvents() const { return 0; }
   virtual std::string watchdogCause() const { return {}; }

@@ -115,7 +115,6 @@ void updateStats(ViewerStats& stats, Session& session, FrameTimer& simulationTim
   stats.watchdogEvents = sim.watchdogEvents();
   stats.watchdogCause = sim.watchdogCause();
   stats.hasDatasetScalar = session.renderer->hasDatasetScalar();
-  stats.hasSimulationScalar = session.simulation->scalarBuffer() != nullptr;
 }
 
 void takeScreenshot(ViewerState& state, glm::ivec2 size, const std::filesystem::path& file) {

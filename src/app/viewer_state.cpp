@@ -13,14 +13,14 @@ std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset) {
   return points;
 }
 
-void applyRenderChoices(ViewerState& state, const ViewerStats& stats) {
+void applyRenderChoices(ViewerState& state) {
   if (!state.transferPoints.empty())
     state.render.transfer = render::TransferFunction::fromControlPoints(state.transferPoints);
   switch (state.scalar) {
     case ScalarChoice::Dataset: state.render.scalar = render::ScalarSource::Dataset; break;
     case ScalarChoice::StrainEnergy:
     case ScalarChoice::VonMises:
-      state.render.scalar = stats.hasSimulationScalar ? render::ScalarSource::Simulation : render::ScalarSource::Auto;
+      state.render.scalar = render::ScalarSource::Simulation;  // both backends have the buffer
       break;
     case ScalarChoice::Distance: state.render.scalar = render::ScalarSource::Distance; break;
   }

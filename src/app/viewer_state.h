@@ -58,7 +58,6 @@ struct ViewerStats {
   std::size_t watchdogEvents = 0;
   std::string watchdogCause;
   bool hasDatasetScalar = false;
-  bool hasSimulationScalar = false;
   bool needsPrecompute = false;  // kernel/support changed this frame: precompute re-ran
 };
 
@@ -67,6 +66,6 @@ inline constexpr std::size_t kHistoryFrames = 300;  // PlotLines length: 5 s at 
 // Control points sampled from a preset (the editor starts from these).
 std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset);
 // render.transfer and render.scalar/simulationRange from the editor state.
-void applyRenderChoices(ViewerState& state, const ViewerStats& stats);
+void applyRenderChoices(ViewerState& state);
 
 }  // namespace mfem::app

@@ -50,6 +50,7 @@ void ProgramWithCamera::locate() {
   view = program.uniform("view");
   projection = program.uniform("projection");
   scalarRange = program.uniform("scalarRange");
+  scalarLayout = program.uniform("scalarLayout");
   opacityScale = program.uniform("opacityScale");
   colour = program.uniform("colour");
   pointSize = program.uniform("pointSize");
@@ -139,6 +140,12 @@ void Renderer::draw(const Camera& camera, const gl::Buffer& positions, const Ren
 }
 
 void Renderer::draw(const Camera& camera, const gl::Buffer& positions, const gl::Buffer& simulationScalars,
+                    const RenderSettings& settings) {
+  const ScalarView packed{&simulationScalars, 1, 0};
+  drawFrame(camera, positions, &packed, settings);
+}
+
+void Renderer::draw(const Camera& camera, const gl::Buffer& positions, const ScalarView& simulationScalars,
                     const RenderSettings& settings) {
   drawFrame(camera, positions, &simulationScalars, settings);
 }

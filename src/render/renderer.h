@@ -13,7 +13,9 @@
 // Inputs:
 //   positions: a gl::Buffer of #V vec4 (xyz world position, w ignored), e.g. the solver's current
 //              set, or restPositions4(mesh) uploaded once for a static mesh;
-//   simulation scalars (optional): a gl::Buffer of #V float, normalised with the caller's range.
+//   simulation scalars (optional): a ScalarView into a gl::Buffer of floats, scalar i at float
+//              index i * stride + offset (#V packed floats: stride 1, offset 0; GpuSolver's force-
+//              matrix buffer: stride 12, offset 3 or 7), normalised with the caller's range.
 // The target is whatever draw framebuffer is bound (it must be complete, with a depth attachment
 // for Mode::Surface). The view must be rigid (camera.h); every vertex must lie in front of the near
 // plane (tets with a vertex at clip w <= 0 are skipped, tets crossing the near plane are clipped).
@@ -34,6 +36,14 @@ enum class Mode { Volume, Surface, Wireframe, Points, FillOnly };  // FillOnly: 
 enum class ScalarSource { Auto, Dataset, Simulation, Distance };
 // Auto: the dataset's scalar if the mesh has one, else the simulation buffer if one is passed,
 // else the normalised distance to the surface. An unavailable explicit choice falls back likewise.
+
+// Per-vertex scalars inside a buffer of floats: scalar i is float i * stride + offset. The
+// renderer reads it through an R32F texture-buffer view of the whole buffer (no copy).
+struct ScalarView {
+  const gl::Buffer* buffer = nullptr;
+  int stride = 1;  // floats between consecutive vertices' scalars (>= 1)
+  int offset = 0;  // float index of vertex 0's scalar (0 <= offset < stride)
+};
 
 struct RenderSettings {
   Mode mode = Mode::Volume;
@@ -69,10 +79,14 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // positions.size() must hold #V vec4 (std::invalid_argument otherwise), as must
-  // simulationScalars #V floats. Sets viewport, program, VAO, textures, blend and depth state.
+  // positions.size() must hold #V vec4 (std::invalid_argument otherwise); simulationScalars must
+  // have a buffer, stride >= 1, 0 <= offset < stride and hold (#V - 1) * stride + offset + 1 floats
+  // (std::invalid_argument otherwise; the packed overload is stride 1, offset 0). Sets viewport,
+  // program, VAO, textures, blend and depth state.
   void draw(const Camera& camera, const gl::Buffer& positions, const RenderSettings& settings);
   void draw(const Camera& camera, const gl::Buffer& positions, const gl::Buffer& simulationScalars,
+            const RenderSettings& settings);
+  void draw(const Camera& camera, const gl::Buffer& positions, const ScalarView& simulationScalars,
             const RenderSettings& settings);
 
   // Timings of the newest completed frame; call collectTimings() (cheap, never waits) to poll,
@@ -89,9 +103,9 @@ class Renderer {
   struct Gpu;  // the GL objects (renderer_gpu.h); not part of the contract
 
  private:
-  void drawFrame(const Camera& camera, const gl::Buffer& positions, const gl::Buffer* simulation,
+  void drawFrame(const Camera& camera, const gl::Buffer& positions, const ScalarView* simulation,
                  const RenderSettings& settings);
-  void bindInputs(const gl::Buffer& positions, const gl::Buffer* simulation, const RenderSettings& settings);
+  void bindInputs(const gl::Buffer& positions, const ScalarView* simulation, const RenderSettings& settings);
   void computeKeys(const Camera& camera);
   void drawTetrahedra(const Camera& camera, const RenderSettings& settings);
   void drawInspection(const Camera& camera, const RenderSettings& settings);

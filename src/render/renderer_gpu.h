@@ -22,7 +22,7 @@ struct TimerSlot {
 
 struct ProgramWithCamera {
   gl::Program program;
-  GLint view = -1, projection = -1, scalarRange = -1, opacityScale = -1, colour = -1, pointSize = -1;
+  GLint view = -1, projection = -1, scalarRange = -1, scalarLayout = -1, opacityScale = -1, colour = -1, pointSize = -1;
   GLint tetCount = -1, perspective = -1;
   void locate();
 };

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string>
 
 namespace mfem::render {
 
@@ -27,9 +28,14 @@ void rebindView(const gl::Texture& view, GLuint& shown, const gl::Buffer& buffer
   shown = buffer.id();
 }
 
-// The scalar texture to use and its normalisation (min, 1 / (max - min)).
-std::pair<const gl::Texture*, glm::vec2> chooseScalar(Renderer::Gpu& gpu, const Renderer& r,
-                                                      const gl::Buffer* simulation, const RenderSettings& s) {
+struct ScalarChoice {
+  const gl::Texture* view;
+  glm::vec2 range;       // normalisation (min, 1 / (max - min))
+  glm::ivec2 layout{1, 0};  // (stride, offset) in texels of the view
+};
+
+// The scalar texture to use, its normalisation and layout.
+ScalarChoice chooseScalar(Renderer::Gpu& gpu, const Renderer& r, const ScalarView* simulation, const RenderSettings& s) {
   auto normaliser = [](glm::vec2 range) {
     const float span = range.y - range.x;
     return glm::vec2(range.x, span != 0.0f ? 1.0f / span : 0.0f);
@@ -39,34 +45,46 @@ std::pair<const gl::Texture*, glm::vec2> chooseScalar(Renderer::Gpu& gpu, const 
                         (s.scalar == ScalarSource::Simulation && !simulation));
   const bool sim = simulation && !dataset && s.scalar != ScalarSource::Distance;
   if (dataset) return {&gpu.datasetView, normaliser(r.datasetRange())};
-  if (sim) return {&gpu.simulationView, normaliser(s.simulationRange)};
+  if (sim) return {&gpu.simulationView, normaliser(s.simulationRange), {simulation->stride, simulation->offset}};
   return {&gpu.distanceView, glm::vec2(0.0f, 1.0f)};
+}
+
+void checkScalarView(const ScalarView& v, std::size_t vertices) {
+  if (!v.buffer) throw std::invalid_argument("Renderer::draw: simulation scalar view without a buffer");
+  if (v.stride < 1 || v.offset < 0 || v.offset >= v.stride)
+    throw std::invalid_argument("Renderer::draw: simulation scalar view needs stride >= 1 and 0 <= offset < stride, got " +
+                                std::to_string(v.stride) + ", " + std::to_string(v.offset));
+  const std::size_t floats = (vertices - 1) * std::size_t(v.stride) + std::size_t(v.offset) + 1;
+  if (std::size_t(v.buffer->size()) < floats * sizeof(float))
+    throw std::invalid_argument("Renderer::draw: simulation scalar buffer holds fewer than (#V - 1) * stride + offset + 1 = " +
+                                std::to_string(floats) + " floats");
 }
 
 }  // namespace
 
-void Renderer::bindInputs(const gl::Buffer& positions, const gl::Buffer* simulation, const RenderSettings& settings) {
+void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulation, const RenderSettings& settings) {
   Gpu& gpu = *gpu_;
   rebindView(gpu.positionView, gpu.positionSource, positions, GL_RGBA32F);
-  if (simulation) rebindView(gpu.simulationView, gpu.simulationSource, *simulation, GL_R32F);
-  const auto [scalarView, scalarRange] = chooseScalar(gpu, *this, simulation, settings);
+  if (simulation) rebindView(gpu.simulationView, gpu.simulationSource, *simulation->buffer, GL_R32F);
+  const ScalarChoice scalar = chooseScalar(gpu, *this, simulation, settings);
   glBindTextureUnit(unit::kPosition, gpu.positionView.id());
-  glBindTextureUnit(unit::kScalar, scalarView->id());
+  glBindTextureUnit(unit::kScalar, scalar.view->id());
   glBindTextureUnit(unit::kTets, gpu.tetsView.id());
   glTextureSubImage1D(gpu.transfer.id(), 0, 0, TransferFunction::kSize, GL_RGBA, GL_FLOAT,
                       settings.transfer.table.data());
   glBindTextureUnit(unit::kTransfer, gpu.transfer.id());
   glBindTextureUnit(unit::kPsi, gpu.psi.id());
-  for (ProgramWithCamera* p : {&gpu.volume, &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points})
-    glProgramUniform2f(p->program.id(), p->scalarRange, scalarRange.x, scalarRange.y);
+  for (ProgramWithCamera* p : {&gpu.volume, &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points}) {
+    glProgramUniform2f(p->program.id(), p->scalarRange, scalar.range.x, scalar.range.y);
+    glProgramUniform2i(p->program.id(), p->scalarLayout, scalar.layout.x, scalar.layout.y);
+  }
 }
 
-void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, const gl::Buffer* simulation,
+void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, const ScalarView* simulation,
                          const RenderSettings& settings) {
   if (positions.size() < GLsizeiptr(vertexCount_ * 16))
     throw std::invalid_argument("Renderer::draw: position buffer smaller than #V vec4");
-  if (simulation && simulation->size() < GLsizeiptr(vertexCount_ * 4))
-    throw std::invalid_argument("Renderer::draw: simulation scalar buffer smaller than #V floats");
+  if (simulation) checkScalarView(*simulation, vertexCount_);
   collectTimings();
   bindInputs(positions, simulation, settings);
   Gpu& gpu = *gpu_;

@@ -177,6 +177,43 @@ TEST_F(SingleTet, SimulationScalarBufferWithCallerRange) {
   EXPECT_LT(worst, kTolerance);
 }
 
+// GpuSolver's layout: 12 floats per point, the scalar at float 3 (or 7). Drawing through the
+// strided view must give exactly the image of the packed buffer, whatever the other floats hold.
+TEST_F(SingleTet, StridedSimulationScalarsEqualPackedOnes) {
+  const mesh::TetMesh tet = kClassTwo;
+  const std::vector<float> raw = {10.0f, 30.0f, 14.0f, 26.0f};
+  RenderSettings settings;
+  settings.transfer = TransferFunction::fromControlPoints({{0.0f, {1, 0, 0, 1}}, {1.0f, {0, 0.2f, 1, 0.1f}}});
+  settings.opacityScale = 4.0f;
+  settings.simulationRange = {10.0f, 30.0f};
+  const Camera camera = ortho({0.5f, 3, 2}, {0, 0, 0.5f});
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  Renderer renderer(tet);
+  const std::vector<glm::vec4> rest = restPositions4(tet);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  const gl::Buffer packed(GLsizeiptr(raw.size() * sizeof(float)), raw.data(), 0);
+  target.bind();
+  renderer.draw(camera, positions, packed, settings);
+  const std::vector<glm::vec4> expected = target.readFloat();
+  for (const int offset : {3, 7}) {
+    std::vector<float> interleaved(12 * raw.size(), 1e6f);  // out of range: any stray fetch shows
+    for (std::size_t i = 0; i < raw.size(); ++i) interleaved[12 * i + std::size_t(offset)] = raw[i];
+    const gl::Buffer strided(GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), 0);
+    renderer.draw(camera, positions, ScalarView{&strided, 12, offset}, settings);
+    const std::vector<glm::vec4> image = target.readFloat();
+    ASSERT_EQ(image.size(), expected.size());
+    int differing = 0;
+    for (std::size_t i = 0; i < image.size(); ++i) differing += image[i] != expected[i] ? 1 : 0;
+    EXPECT_EQ(differing, 0) << "offset " << offset;
+  }
+  renderer.draw(camera, positions, packed, settings);  // back to stride 1 after a strided draw
+  EXPECT_EQ(target.readFloat(), expected);
+  const gl::Buffer tooShort(GLsizeiptr(12 * 3 * sizeof(float)), nullptr, 0);
+  EXPECT_THROW(renderer.draw(camera, positions, ScalarView{&tooShort, 12, 3}, settings), std::invalid_argument);
+  EXPECT_THROW(renderer.draw(camera, positions, ScalarView{&packed, 1, 1}, settings), std::invalid_argument);
+  EXPECT_THROW(renderer.draw(camera, positions, ScalarView{}, settings), std::invalid_argument);
+}
+
 TEST_F(SingleTet, RejectsShortPositionBuffer) {
   Renderer renderer(kClassOne);
   const gl::Buffer tooSmall(16, nullptr, 0);
