@@ -1,43 +1,12 @@
 #pragma once
-// Small hand-made files for the reader tests: a per-test temporary folder removed on destruction.
+// Small hand-made files for the reader tests (TempDir from tests/support/temp_dir.h).
 #include "load_mesh.h"
-
-#include <gtest/gtest.h>
+#include "temp_dir.h"
 
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
 
 namespace mfem::test {
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::random_device rd;
-    dir_ = std::filesystem::temp_directory_path() /
-           ("mfem_mesh_" + std::string(info ? info->name() : "test") + "_" + std::to_string(rd()));
-    std::filesystem::create_directories(dir_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  // Writes bytes to dir/name and returns the path.
-  std::filesystem::path write(const std::string& name, const std::string& bytes) const {
-    const auto p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
-  }
-  const std::filesystem::path& path() const { return dir_; }
-
- private:
-  std::filesystem::path dir_;
-};
 
 // The MeshError message loadMesh throws for file, or "" when it loads.
 inline std::string loadError(const std::filesystem::path& file, const mesh::LoadOptions& o = {}) {
