@@ -13,13 +13,16 @@ CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& set
     : solver_(mesh, settings, 0) {}
 
 void CpuSimulation::step(const sim::Settings& settings, int maxSubsteps) {
+  if (sim::needsPrecompute(solver_.settings(), settings)) watchdog_.forget();  // the solver restarts from rest
   solver_.setSettings(settings);
   solver_.step(solver_.substepPlan(maxSubsteps));
+  watchdog_.check(solver_);
   uploaded_ = false;
 }
 
 void CpuSimulation::reset() {
   solver_.reset();
+  watchdog_.forget();
   grabbed_.reset();
   uploaded_ = false;
 }

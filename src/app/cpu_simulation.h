@@ -1,10 +1,12 @@
 #pragma once
-// CpuSimulation: Simulation over the double-precision CpuSolver. Picking is done on the CPU state
+// CpuSimulation: Simulation over the double-precision CpuSolver, with the same numerical watchdog
+// as the GPU backend (sim::cpu::StateWatchdog after every frame). Picking is done on the CPU state
 // (it is in host memory already): the point nearest the ray (like the GPU pick pass), if it lies
 // within kPickRadius mean edges of the ray; a press farther from the body grabs nothing.
 #include "app/simulation.h"
 #include "gl/handles.h"
 #include "sim/cpu/cpu_solver.h"
+#include "sim/cpu/state_watchdog.h"
 
 #include <optional>
 
@@ -23,6 +25,8 @@ class CpuSimulation final : public Simulation {
   const gl::Buffer& positionBuffer() override;
   render::ScalarView scalarBuffer() override;
   void setPointScalar(PointScalar which) override;
+  std::size_t watchdogEvents() const override { return watchdog_.events(); }
+  std::string watchdogCause() const override { return watchdog_.lastCause(); }
   std::string stateProblem() const override;
   Summary summary() override;
   std::vector<glm::dvec3> readPositions() override { return solver_.position(); }
@@ -33,6 +37,7 @@ class CpuSimulation final : public Simulation {
   void upload();
 
   sim::cpu::CpuSolver solver_;
+  sim::cpu::StateWatchdog watchdog_;  // checks every frame (host memory), as the GPU one does
   std::optional<std::uint32_t> grabbed_;
   double grabDepth_ = 0.0;  // distance along the ray at the grab, m
   gl::Buffer positions_, scalars_;

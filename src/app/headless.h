@@ -6,11 +6,11 @@
 // of the positions) and --screenshot (the last frame drawn once offscreen, one pixel readback).
 // Throws std::runtime_error (or a subclass) with the reason on failure, RunFailure when the run
 // itself failed (no export or screenshot is written then):
-//   CPU backend: "non-finite state at frame N (t=T s): ..." at the first frame whose state has a
-//     non-finite position or velocity (checked after every frame; the run stops there);
-//   GPU backend: "watchdog restored the state K time(s), first noticed at frame N: <cause>" after
-//     the last frame. Each restore is also logged as it is noticed ("watchdog: ..."), and the
-//     per-second summary describes the state after the watchdog's check (and restore).
+//   both backends: "watchdog restored the state K time(s), first noticed at frame N: <cause>" after
+//     the last frame (the CPU watchdog checks every frame, the GPU one as its checks arrive). Each restore is also logged as it is noticed ("watchdog: ..."), and the
+//     per-second summary describes the state after the watchdog's check (and restore);
+//   CPU backend: "non-finite state at frame N (t=T s): ..." should a state stay non-finite after
+//     its watchdog (checked after every frame; the run stops there).
 #include "app/open_input.h"
 #include "app/options.h"
 

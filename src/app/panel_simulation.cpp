@@ -24,7 +24,7 @@ void precomputeControls(sim::Settings& s) {
   if (!ImGui::IsAnyItemActive() || support == 0.0) support = s.support;
   sliderDouble("support x edge", support, 1.2, 4.0, "%.2f");
   if (ImGui::IsItemDeactivatedAfterEdit()) s.support = support;
-  ImGui::TextDisabled("kernel and support re-run the precompute");
+  ImGui::TextDisabled("kernel and support re-run the precompute\nand restart the body from rest");
 }
 
 void substepControls(ViewerState& state, const ViewerStats& stats) {

@@ -51,12 +51,14 @@ class Simulation {
   virtual const gl::Buffer& positionBuffer() = 0;
   virtual void setPointScalar(PointScalar) {}
   virtual render::ScalarView scalarBuffer() = 0;
-  // GPU watchdog: how many times a non-finite or runaway state was restored, and why (last).
+  // Numerical watchdog (both backends, sim::runawaySpeedLimit): how many times a non-finite or
+  // runaway state was restored, and why (last).
   virtual std::size_t watchdogEvents() const { return 0; }
   virtual std::string watchdogCause() const { return {}; }
   // Why the current state is unusable, "" when it is fine. The CPU backend checks that every
-  // position and velocity is finite (O(N), host memory). The GPU backend returns "": checking
-  // there is a readback, and its watchdog restores a bad state instead (watchdogEvents()).
+  // position and velocity is finite (O(N), host memory; after its watchdog this holds unless a
+  // restore itself failed). The GPU backend returns "": checking there is a readback, and its
+  // watchdog restores a bad state instead (watchdogEvents()).
   virtual std::string stateProblem() const { return {}; }
   // GPU backend: waits until the watchdog has checked (and, when flagged, restored) the current
   // state, so watchdogEvents() includes the last frame. A stall: summary marks and run end only.

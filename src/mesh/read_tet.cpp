@@ -9,12 +9,6 @@ namespace {
 constexpr std::size_t kMinVertexLineBytes = 6;  // "0 0 0\n"
 constexpr std::size_t kMinTetLineBytes = 8;     // "0 1 2 3\n"
 
-std::size_t headerCount(const TextScanner& sc, std::string_view tok, std::string_view what) {
-  const std::int64_t n = sc.parseInteger(tok, what);
-  if (n < 0) sc.fail("negative " + std::string(what));
-  return static_cast<std::size_t>(n);
-}
-
 void readVertices(TextScanner& sc, std::size_t nv, RawMesh& m) {
   bool withScalar = false;
   for (std::size_t i = 0; i < nv; ++i) {
@@ -63,14 +57,14 @@ RawMesh readQuartetTet(std::string_view text, const std::string& file) {
   TextScanner sc(text, file);
   const auto f = splitFields(sc.line("the 'tet NV NT' header"));
   if (f.size() != 3 || f[0] != "tet") sc.fail("expected the header 'tet NV NT'");
-  return readBody(sc, headerCount(sc, f[1], "vertex count"), headerCount(sc, f[2], "tetrahedron count"));
+  return readBody(sc, sc.parseCount(f[1], "vertex count"), sc.parseCount(f[2], "tetrahedron count"));
 }
 
 RawMesh readHaptOff(std::string_view text, const std::string& file) {
   TextScanner sc(text, file);
   const auto f = splitFields(sc.line("the 'NV NT' header"));
   if (f.size() != 2) sc.fail("expected the header 'NV NT' of a tetrahedral .off");
-  return readBody(sc, headerCount(sc, f[0], "vertex count"), headerCount(sc, f[1], "tetrahedron count"));
+  return readBody(sc, sc.parseCount(f[0], "vertex count"), sc.parseCount(f[1], "tetrahedron count"));
 }
 
 }  // namespace mfem::mesh

@@ -10,20 +10,14 @@ namespace {
 constexpr std::size_t kMinNodeLineBytes = 8;   // "0 0 0 0\n"
 constexpr std::size_t kMinEleLineBytes = 10;   // "0 0 1 2 3\n"
 
-std::int64_t nonNegative(const TextScanner& sc, std::string_view tok, std::string_view what) {
-  const std::int64_t v = sc.parseInteger(tok, what);
-  if (v < 0) sc.fail("negative " + std::string(what));
-  return v;
-}
-
 void readNodes(std::string_view text, const std::string& name, RawMesh& m) {
   TextScanner sc(text, name);
   const auto h = splitFields(sc.line(".node header 'n 3 nattr nmarkers'"));
   if (h.size() < 2 || h.size() > 4) sc.fail("expected the .node header 'n 3 [nattr] [nmarkers]'");
-  const auto n = static_cast<std::size_t>(nonNegative(sc, h[0], "point count"));
+  const auto n = sc.parseCount(h[0], "point count");
   if (sc.parseInteger(h[1], "dimension") != 3) sc.fail("only 3-dimensional .node files are supported");
-  const std::int64_t nattr = h.size() > 2 ? nonNegative(sc, h[2], "attribute count") : 0;
-  const std::int64_t nmark = h.size() > 3 ? nonNegative(sc, h[3], "marker count") : 0;
+  const std::int64_t nattr = h.size() > 2 ? static_cast<std::int64_t>(sc.parseCount(h[2], "attribute count")) : 0;
+  const std::int64_t nmark = h.size() > 3 ? static_cast<std::int64_t>(sc.parseCount(h[3], "marker count")) : 0;
   if (nattr > 64 || nmark > 1) sc.fail("implausible attribute/marker counts in the .node header");
   sc.checkCount(n, kMinNodeLineBytes, "points");
   m.position.reserve(n);
@@ -48,10 +42,10 @@ void readElements(std::string_view text, const std::string& name, RawMesh& m) {
   TextScanner sc(text, name);
   const auto h = splitFields(sc.line(".ele header 'nt 4 nattr'"));
   if (h.empty() || h.size() > 3) sc.fail("expected the .ele header 'ntets [4|10] [nattr]'");
-  const auto n = static_cast<std::size_t>(nonNegative(sc, h[0], "tetrahedron count"));
+  const auto n = sc.parseCount(h[0], "tetrahedron count");
   const std::int64_t corners = h.size() > 1 ? sc.parseInteger(h[1], "nodes per tetrahedron") : 4;
   if (corners != 4 && corners != 10) sc.fail("nodes per tetrahedron must be 4 or 10");
-  const std::int64_t nattr = h.size() > 2 ? nonNegative(sc, h[2], "attribute count") : 0;
+  const std::int64_t nattr = h.size() > 2 ? static_cast<std::int64_t>(sc.parseCount(h[2], "attribute count")) : 0;
   if (nattr > 64) sc.fail("implausible attribute count in the .ele header");
   sc.checkCount(n, kMinEleLineBytes, "tetrahedra");
   m.tets.reserve(n);

@@ -85,11 +85,16 @@ void TextScanner::expect(std::string_view keyword) {
   if (tok != keyword) fail("expected '" + std::string(keyword) + "' but found " + quoted(tok));
 }
 
-std::size_t TextScanner::count(std::string_view what, std::size_t minBytesEach) {
-  const std::int64_t n = integer(what);
+std::size_t TextScanner::parseCount(std::string_view tok, std::string_view what) const {
+  const std::int64_t n = parseInteger(tok, what);
   if (n < 0) fail("negative " + std::string(what) + " " + std::to_string(n));
-  checkCount(static_cast<std::uint64_t>(n), minBytesEach, what);
   return static_cast<std::size_t>(n);
+}
+
+std::size_t TextScanner::count(std::string_view what, std::size_t minBytesEach) {
+  const std::size_t n = parseCount(token(what), what);
+  checkCount(n, minBytesEach, what);
+  return n;
 }
 
 void TextScanner::checkCount(std::uint64_t n, std::size_t minBytesEach, std::string_view what) const {

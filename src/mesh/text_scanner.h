@@ -44,6 +44,8 @@ class TextScanner {
 
   double parseReal(std::string_view tok, std::string_view what) const;
   std::int64_t parseInteger(std::string_view tok, std::string_view what) const;
+  // A header count: an integer >= 0 (throws "negative <what> <n>" otherwise).
+  std::size_t parseCount(std::string_view tok, std::string_view what) const;
   // Throws unless count records of minBytesEach bytes fit in the rest of the file.
   void checkCount(std::uint64_t count, std::size_t minBytesEach, std::string_view what) const;
 

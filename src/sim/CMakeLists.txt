@@ -7,6 +7,7 @@ add_library(mfem_sim
   cpu/precompute.cpp
   cpu/neighbour_grid.cpp
   cpu/cpu_solver.cpp
+  cpu/state_watchdog.cpp
   cpu/thread_pool.cpp)
 add_library(mfem::sim ALIAS mfem_sim)
 target_include_directories(mfem_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -26,6 +26,23 @@ int substepsPerFrame(const Settings& s, double minSpacing, double maxStretch) {
   return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDt(s, minSpacing, maxStretch)), kMaxCount)));
 }
 
+bool needsPrecompute(const Settings& before, const Settings& after) {
+  return before.kernel != after.kernel || before.support != after.support;
+}
+
+double runawaySpeedLimit(const Settings& s, double restDiagonal) {
+  const double fall = std::sqrt(2.0 * glm::length(s.gravity) * restDiagonal);
+  const double drag = std::sqrt(s.dragStiffness) * restDiagonal;
+  return 10.0 * (pWaveSpeed(s.material) + fall + drag);
+}
+
+std::string describeRunaway(bool nonFinite, bool tooFast, double speedLimit) {
+  std::string cause;
+  if (nonFinite) cause = "non-finite position or velocity";
+  if (tooFast) cause += (cause.empty() ? "" : "; ") + std::string("speed above ") + std::to_string(speedLimit) + " m/s";
+  return cause;
+}
+
 SubstepPlan planSubsteps(const Settings& s, int required, int maxSubsteps) {
   SubstepPlan plan;
   plan.required = std::max(1, required);

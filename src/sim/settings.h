@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace mfem::sim {
@@ -90,6 +91,23 @@ double stretchStiffening(double maxStretch);
 //   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
 double stableDt(const Settings& settings, double minSpacing, double maxStretch = 1.0);
 int substepsPerFrame(const Settings& settings, double minSpacing, double maxStretch = 1.0);
+
+// Whether going from `before` to `after` redoes the precompute (kernel or support changed). Both
+// solvers then restart the body from rest: a deformed state of one discretisation is not a state of
+// another. The same positions read with new neighbourhoods have another elastic energy, up to 10x
+// to 100x higher on a tangled liver (measured in the soak, tests/robustness/soak.h), which kept the
+// body flailing at runaway speeds.
+bool needsPrecompute(const Settings& before, const Settings& after);
+
+// The numerical watchdog's runaway rule, shared by the GPU watchdog (sim/gpu/watchdog.h) and the CPU
+// soak: a state is exploding when any speed exceeds ten times the fastest physical speed of the
+// scene, the elastic P-wave speed plus free fall across the body plus the drag spring's swing across
+// it: 10 (c_p + sqrt(2 |g| D) + sqrt(dragStiffness) D), m/s, D = the rest bounding-box diagonal (m).
+// A blow-up grows exponentially past any such bound within a few substeps, while no physical motion
+// of the scene comes near it.
+double runawaySpeedLimit(const Settings& settings, double restDiagonal);
+// The watchdog's cause text: "non-finite position or velocity", "speed above 12.5 m/s", or both.
+std::string describeRunaway(bool nonFinite, bool tooFast, double speedLimit);
 
 // One frame's substeps under an optional cap (the viewer's interactivity limit, app::ViewerState).
 struct SubstepPlan {

@@ -114,12 +114,16 @@ bool mentionsNan(const std::string& text) {
 }
 }  // namespace
 
-TEST(Cli, BlownUpCpuRunExitsOneNamingTheFrame) {
-  // 20 substeps where the CFL rule needs ~240: the explicit integrator blows up in the first frames.
-  const auto r = runApp(liverScene() + " --headless --backend cpu --frames 20 --set substeps=20");
+TEST(Cli, CpuWatchdogRestoresFailTheRunNamingTheFrame) {
+  // 20 substeps where the CFL rule needs ~240: the explicit integrator blows up in the first frames,
+  // and the CPU watchdog restores the state as the GPU one does.
+  const auto r = runApp(liverScene() + " --headless --backend cpu --frames 70 --set substeps=20");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("non-finite state at frame "), std::string::npos) << r.output;
-  EXPECT_FALSE(mentionsNan(r.output)) << r.output;
+  EXPECT_NE(r.output.find("watchdog: restored the state ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("watchdog restored the state"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("first noticed at frame "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("t=1.00 s"), std::string::npos) << "the summary is still printed: " << r.output;
+  EXPECT_FALSE(mentionsNan(r.output)) << "the summary describes the restored state: " << r.output;
 }
 
 TEST(Cli, GpuWatchdogRestoresFailTheRunAndTheSummaryStaysFinite) {

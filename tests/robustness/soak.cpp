@@ -1,6 +1,7 @@
 #include "soak.h"
 
 #include "sim/cpu/cpu_solver.h"
+#include "sim/cpu/state_watchdog.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,6 +53,12 @@ double maxDisplacement(const CpuSolver& solver) {
   return worst;
 }
 
+double maxSpeed(const CpuSolver& solver) {
+  double worst = 0.0;
+  for (const auto& v : solver.velocity()) worst = std::max(worst, glm::length(v));
+  return worst;
+}
+
 double diagonalOf(const mesh::TetMesh& mesh) {
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
   for (const auto& p : mesh.position) {
@@ -71,24 +78,28 @@ int cflSubsteps(const CpuSolver& solver) {
 // Tries a random slider change; keeps it unless it needs more than the substep budget. A manual
 // count is drawn at or above the CFL count, and a change that leaves a manual count below the CFL
 // count (e.g. E raised in manual mode) is rejected too.
-void maybeChangeSettings(CpuSolver& solver, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
+// Returns true when the change redid the precompute (the solver restarted from rest).
+bool maybeChangeSettings(CpuSolver& solver, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
   sim::Settings next = solver.settings();
   const std::string what = moveOneSlider(next, rng, cflSubsteps(solver));
   next.material.kv = std::min(next.material.kv, o.maxKvOverE * next.material.E);
   const sim::Settings before = solver.settings();
-  const bool rebuilds = next.kernel != before.kernel || next.support != before.support;
+  const double energyBefore = o.trace ? solver.elasticEnergy() : 0.0;
+  const bool rebuilds = sim::needsPrecompute(before, next);
   solver.setSettings(next);
   if (solver.substepsPerFrame() > o.maxSubstepsPerFrame || solver.substepsPerFrame() < cflSubsteps(solver)) {
     solver.setSettings(before);
     ++r.rejectedChanges;
-    return;
+    return false;
   }
   r.precomputes += rebuilds ? 1 : 0;
   ++r.settingsChanges;
   r.lastChange = what;
   if (o.trace)
     *o.trace << "frame " << frame << ": " << what << " -> " << solver.substepsPerFrame() << " substeps (CFL needs "
-             << cflSubsteps(solver) << ", max stretch " << solver.maxStretch() << ")\n";
+             << cflSubsteps(solver) << ", max stretch " << solver.maxStretch() << ", elastic " << energyBefore << " -> "
+             << solver.elasticEnergy() << " J)\n";
+  return rebuilds;
 }
 
 // A manual count the CFL count has overtaken since (the state stretched) goes back to automatic.
@@ -112,6 +123,7 @@ SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const S
     solver.setSettings(start);
   }
   Rng rng{std::mt19937_64(o.seed)};
+  sim::cpu::StateWatchdog watchdog;  // as the viewer's CPU backend runs it (app::CpuSimulation)
   SoakResult r;
   r.diagonal = diagonalOf(mesh);
   const auto points = static_cast<int>(solver.position().size());
@@ -119,7 +131,7 @@ SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const S
   std::uint32_t dragPoint = 0;
   glm::dvec3 target(0.0);
   for (int frame = 0; frame < o.frames; ++frame) {
-    if (rng.chance(1.0 / 20.0)) maybeChangeSettings(solver, rng, o, r, frame);
+    if (rng.chance(1.0 / 20.0) && maybeChangeSettings(solver, rng, o, r, frame)) watchdog.forget();  // restarted from rest
     if (dragFrames == 0 && rng.chance(1.0 / 30.0)) {
       dragPoint = static_cast<std::uint32_t>(rng.integer(0, points - 1));
       target = solver.pointData().restPosition[dragPoint];
@@ -139,10 +151,25 @@ SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const S
     solver.step();
     r.frames = frame + 1;
     const double d = maxDisplacement(solver);
+    const double speed = maxSpeed(solver), limit = sim::runawaySpeedLimit(solver.settings(), r.diagonal);
     r.maxDisplacement = std::max(r.maxDisplacement, d);
-    if (!(d <= kMaxDisplacementDiagonals * r.diagonal)) {
+    r.maxSpeedRatio = std::max(r.maxSpeedRatio, speed / limit);
+    if (o.trace && o.statusEvery > 0 && frame % o.statusEvery == 0)
+      *o.trace << "status " << frame << ": max displacement " << d << " m, max stretch " << solver.maxStretch()
+               << ", " << solver.substepsPerFrame() << " substeps, max speed " << speed << " m/s (limit " << limit
+               << "), kinetic " << solver.kineticEnergy() << " J, elastic " << solver.elasticEnergy() << " J\n";
+    const bool runaway = !(d < INFINITY && speed <= limit);  // the watchdog's rule
+    if (runaway && !o.watchdog) {
       r.firstBadFrame = frame;
       break;
+    }
+    if (o.watchdog && watchdog.check(solver)) {
+      if (r.watchdogRestores++ == 0) r.firstRestoreFrame = frame, r.firstRestoreCause = watchdog.lastCause() + " after " + r.lastChange;
+      if (o.trace) *o.trace << "frame " << frame << ": watchdog restored the state (" << watchdog.lastCause() << ")\n";
+      if (maxDisplacement(solver) == INFINITY) {
+        r.firstBadFrame = frame;
+        break;
+      }
     }
   }
   return r;
@@ -154,7 +181,10 @@ std::string describe(const SoakResult& r) {
     << r.precomputes << " precomputes, " << r.rejectedChanges << " rejected over the substep budget or below the CFL count, "
     << r.manualBelowCfl << " manual counts overtaken by the CFL count), at most " << r.maxSubstepsRun
     << " substeps per frame, " << r.drags
-    << " drags, max displacement " << r.maxDisplacement << " m (diagonal " << r.diagonal << " m): "
+    << " drags, max displacement " << r.maxDisplacement << " m (diagonal " << r.diagonal << " m), max speed "
+    << r.maxSpeedRatio << " x the runaway limit, " << r.watchdogRestores << " watchdog restores"
+    << (r.watchdogRestores > 0 ? " (first at frame " + std::to_string(r.firstRestoreFrame) + ": " + r.firstRestoreCause + ")" : "")
+    << ": "
     << (r.ok() ? "finite" : "FAILED at frame " + std::to_string(r.firstBadFrame) + " after " + r.lastChange);
   return s.str();
 }

@@ -1,12 +1,19 @@
 #pragma once
 // Soak of the CPU reference solver: many frames of random mouse drags and random slider changes,
-// checking after every frame that each position and velocity is finite and no point has moved
-// further than kMaxDisplacementDiagonals bounding-box diagonals from rest.
+// run as the viewer's CPU backend runs them. After every frame the numerical watchdog's rule is
+// applied (sim::runawaySpeedLimit: a non-finite value, or a speed above ten times the scene's
+// physical speeds). By default the watchdog then restores the state, as in the viewer, and the soak
+// counts the restores (watchdogRestores) and fails only on a state that is still non-finite; strict
+// mode (watchdog = false) fails at the first runaway frame instead. Distance from rest is reported,
+// not judged: a soft, dense liver hanging from its fixed top legitimately stretches to several body
+// lengths (StVK: E = 100 Pa, 2e4 kg/m^3 hangs to ~10 diagonals), while a blow-up shows as speed
+// long before it shows as distance.
 //
 // The sliders move within the viewer's ranges (src/app/panel_simulation.cpp): E 1e2..1e10 Pa
 // (log), nu 0..0.49, density 10..2e4 kg/m^3 (log), frame dt 1e-4..0.05 s (log), damping 0..50 1/s,
 // kv 0..1e7 Pa, support 1.2..4 edges, kernel, substeps auto or a manual count. Three exceptions,
-// both reported by the soak instead of being hidden:
+// all reported by the soak instead of being hidden (and kernel/support changes restart the body
+// from rest: sim::needsPrecompute):
 //   - a change that would need more than maxSubstepsPerFrame substeps per frame is rejected
 //     (counted in rejectedChanges): a budget on the soak's run time, not a cap on a frame. The soak
 //     never runs fewer substeps than the CFL rule (sim::substepsPerFrame with the solver's measured
@@ -28,8 +35,6 @@
 
 namespace mfem::test {
 
-constexpr double kMaxDisplacementDiagonals = 10.0;  // drag targets stay within 0.5 diagonal of rest
-
 struct SoakOptions {
   int frames = 200;
   std::uint64_t seed = 1;
@@ -38,6 +43,10 @@ struct SoakOptions {
   double maxKvOverE = INFINITY;  // see the note on kv above; infinity = the slider's full range
   std::ostream* trace = nullptr;  // when set: one line per accepted change (frame, change, substeps)
   bool keepCfl = true;            // false: leave a manual count below the CFL count (tests the detector)
+  // true: the CPU watchdog restores a runaway frame, as in the viewer (counted in watchdogRestores);
+  // false (strict): the first runaway frame ends the soak as a failure.
+  bool watchdog = true;
+  int statusEvery = 0;            // > 0 and trace set: one status line every statusEvery frames
 };
 
 struct SoakResult {
@@ -51,7 +60,11 @@ struct SoakResult {
   int drags = 0;                  // drags started
   double maxDisplacement = 0.0;   // m, over all frames and points
   double diagonal = 0.0;          // rest bounding-box diagonal, m
-  int firstBadFrame = -1;         // first frame with a non-finite or runaway point; -1 = none
+  double maxSpeedRatio = 0.0;     // largest max_i |v_i| / sim::runawaySpeedLimit over the frames (before the watchdog)
+  int watchdogRestores = 0;       // frames the watchdog restored (options.watchdog)
+  int firstRestoreFrame = -1;
+  std::string firstRestoreCause;  // the watchdog's cause and the slider change before it
+  int firstBadFrame = -1;         // strict: first runaway frame; else first frame non-finite after the watchdog; -1 = none
   std::string lastChange;         // the slider change before firstBadFrame (or the last one)
   bool ok() const { return firstBadFrame < 0 && frames > 0; }
 };

@@ -1,6 +1,8 @@
-// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--threads T] [--trace] [SCENE.json]
+// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--threads T] [--trace] [--status-every N]
+//                    [--strict] [SCENE.json]
 // Runs the CPU solver soak (soak.h) on a scene (default: data/scenes/liver.json) and prints one
-// line; exit 0 when every frame stayed finite and bounded, 1 when not, 2 on bad arguments.
+// line; exit 0 when every frame stayed finite (after the watchdog; --strict: and under the
+// runaway speed limit, with no watchdog), 1 when not, 2 on bad arguments.
 #include "mesh/load_mesh.h"
 #include "sim/scene.h"
 #include "soak.h"
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
       else if (a == "--max-substeps" && hasValue) o.maxSubstepsPerFrame = std::stoi(argv[++i]);
       else if (a == "--max-kv-over-e" && hasValue) o.maxKvOverE = std::stod(argv[++i]);
       else if (a == "--trace") o.trace = &std::cerr;
+      else if (a == "--status-every" && hasValue) o.statusEvery = std::stoi(argv[++i]);
+      else if (a == "--strict") o.watchdog = false;
       else if (a == "--threads" && hasValue) o.threads = static_cast<unsigned>(std::stoul(argv[++i]));
       else if (!a.starts_with("--")) scene = a;
       else throw std::invalid_argument(a);

@@ -1,4 +1,5 @@
-// The short soak that CI runs: 200 frames of the liver with random drags and slider changes.
+// The short soak that CI runs: 200 frames of the liver with random drags and slider changes, and
+// the soak's own detectors (CFL repair, runaway, watchdog) shown to work.
 #include "mesh/load_mesh.h"
 #include "sim/scene.h"
 #include "soak.h"
@@ -29,6 +30,7 @@ TEST(Soak, LiverStaysFiniteUnderRandomDragsAndSliders) {
   EXPECT_GT(r.drags, 0) << "the soak must exercise drags: " << describe(r);
   EXPECT_GT(r.settingsChanges, 0) << "the soak must exercise sliders: " << describe(r);
   EXPECT_GT(r.maxDisplacement, 0.0) << describe(r);
+  EXPECT_EQ(r.watchdogRestores, 0) << "no frame came near the runaway limit: " << describe(r);
 }
 
 TEST(Soak, KvSliderAtMaximumStaysFinite) {
@@ -60,12 +62,15 @@ TEST(Soak, NeverRunsBelowTheCflCount) {
   EXPECT_TRUE(r.ok()) << describe(r);
   EXPECT_EQ(r.manualBelowCfl, 1) << describe(r);
   EXPECT_GT(r.maxSubstepsRun, 20) << describe(r);
+  EXPECT_EQ(r.watchdogRestores, 0) << describe(r);
   o.keepCfl = false;
+  o.watchdog = false;  // strict
   EXPECT_FALSE(runSoak(mesh::loadMesh(scene.mesh), s, o).ok()) << "the repair above must have mattered";
 }
 
-TEST(Soak, DetectsARunawayState) {
-  // A manual substep count far below the CFL estimate must blow up, and the soak must say so.
+TEST(Soak, DetectsARunawayStateAndTheWatchdogRestoresIt) {
+  // A manual substep count far below the CFL estimate must blow up: strict mode fails at the first
+  // runaway frame, and with the watchdog (as in the viewer) every frame ends finite, restored.
   const sim::Scene scene = liverScene();
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
   sim::Settings unstable = scene.settings;
@@ -76,9 +81,18 @@ TEST(Soak, DetectsARunawayState) {
   o.frames = 100;
   o.maxSubstepsPerFrame = 1;  // rejects every slider change, so the unstable settings stay
   o.keepCfl = false;          // and the harness must not repair the manual count
-  const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), unstable, o);
-  EXPECT_FALSE(r.ok()) << describe(r);
-  EXPECT_LT(r.firstBadFrame, o.frames);
+  o.watchdog = false;
+  const SoakResult strict = runSoak(mesh::loadMesh(scene.mesh), unstable, o);
+  EXPECT_FALSE(strict.ok()) << describe(strict);
+  EXPECT_LT(strict.firstBadFrame, o.frames);
+  o.watchdog = true;
+  const SoakResult guarded = runSoak(mesh::loadMesh(scene.mesh), unstable, o);
+  EXPECT_TRUE(guarded.ok()) << describe(guarded);
+  EXPECT_EQ(guarded.frames, o.frames);
+  EXPECT_GT(guarded.watchdogRestores, 0) << describe(guarded);
+  EXPECT_LE(guarded.firstRestoreFrame, strict.firstBadFrame) << describe(guarded);
+  // caught by its speed, before any value is non-finite
+  EXPECT_EQ(guarded.firstRestoreCause.find("speed above "), 0u) << describe(guarded);
 }
 
 }  // namespace

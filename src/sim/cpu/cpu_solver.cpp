@@ -77,11 +77,12 @@ void CpuSolver::markFixed() { fixed_ = fixedPoints(data_, settings_); }
 
 void CpuSolver::setSettings(const Settings& settings) {
   validateSettings(settings);
-  const bool precompute = settings.kernel != settings_.kernel || settings.support != settings_.support;
+  const bool precompute = needsPrecompute(settings_, settings);
   const bool density = settings.material.density != settings_.material.density;
   settings_ = settings;
   if (precompute) {
     rebuild();
+    reset();
   } else {
     if (density)
       for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];

@@ -31,8 +31,9 @@ class CpuSolver {
   CpuSolver(const CpuSolver&) = delete;
   CpuSolver& operator=(const CpuSolver&) = delete;
 
-  // Apply new settings: kernel or support changes redo the precompute, density rescales masses,
-  // fixed boxes/indices are re-evaluated. Positions and velocities are kept.
+  // Apply new settings: kernel or support changes redo the precompute and restart from rest
+  // (reset(); see sim::needsPrecompute), density rescales masses, fixed boxes/indices are
+  // re-evaluated. Otherwise positions and velocities are kept.
   void setSettings(const Settings& settings);
   const Settings& settings() const { return settings_; }
   const PointData& pointData() const { return data_; }

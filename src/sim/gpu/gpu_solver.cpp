@@ -61,24 +61,19 @@ void GpuSolver::rebuild() {
 void GpuSolver::rebuildForcePass() { force_ = std::make_unique<ForcePass>(settings_, anyFixed(fixed_)); }
 
 float GpuSolver::deriveSpeedLimit() const {
-  // Ten times the fastest physical speed of the scene: the elastic wave speed, free fall across
-  // the body, and the drag spring's swing across it. A blow-up grows exponentially past any such
-  // bound within a few substeps, while no physical motion of the scene comes near it.
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
   for (const glm::dvec3& x : data_.restPosition) lo = glm::min(lo, x), hi = glm::max(hi, x);
-  const double diag = glm::length(hi - lo);
-  const double fall = std::sqrt(2.0 * glm::length(settings_.gravity) * diag);
-  const double drag = std::sqrt(settings_.dragStiffness) * diag;
-  return float(10.0 * (pWaveSpeed(settings_.material) + fall + drag));
+  return float(runawaySpeedLimit(settings_, glm::length(hi - lo)));
 }
 
 void GpuSolver::setSettings(const Settings& settings) {
   cpu::validateSettings(settings);
-  const bool precompute = settings.kernel != settings_.kernel || settings.support != settings_.support;
+  const bool precompute = needsPrecompute(settings_, settings);
   const std::vector<gl::Define> before = variantDefines(settings_, anyFixed(fixed_));
   settings_ = settings;
   if (precompute) {
     rebuild();
+    reset();
   } else {
     for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
     fixed_ = cpu::fixedPoints(data_, settings_);

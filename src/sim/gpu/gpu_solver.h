@@ -43,9 +43,10 @@ class GpuSolver {
   GpuSolver(const GpuSolver&) = delete;
   GpuSolver& operator=(const GpuSolver&) = delete;
 
-  // Kernel or support changes redo the precompute and upload; a changed variant (kernel, floor,
-  // sphere, drag, any fixed points) rebuilds FORCE; density / fixed sets update the static data.
-  // Positions and velocities are kept.
+  // Kernel or support changes redo the precompute and upload and restart from rest (reset(); see
+  // sim::needsPrecompute); a changed variant (kernel, floor, sphere, drag, any fixed points)
+  // rebuilds FORCE; density / fixed sets update the static data. Otherwise positions and
+  // velocities are kept.
   void setSettings(const Settings& settings);
   const Settings& settings() const { return settings_; }
   const cpu::PointData& pointData() const { return data_; }

@@ -21,11 +21,7 @@ void copyBuffer(const gl::Buffer& from, const gl::Buffer& to) {
 }  // namespace
 
 std::string describeStatus(std::uint32_t status, float speedLimit) {
-  std::string cause;
-  if (status & layout::kStatusNonFinite) cause = "non-finite position or velocity";
-  if (status & layout::kStatusTooFast)
-    cause += (cause.empty() ? "" : "; ") + std::string("speed above ") + std::to_string(speedLimit) + " m/s";
-  return cause;
+  return describeRunaway((status & layout::kStatusNonFinite) != 0, (status & layout::kStatusTooFast) != 0, speedLimit);
 }
 
 Watchdog::Watchdog(std::size_t count, float speedLimit)

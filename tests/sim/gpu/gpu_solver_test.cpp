@@ -142,16 +142,19 @@ TEST_F(GpuSolverTest, SetSettingsMatchesCpu) {
     }
   };
   run(100);
+  settings.kernel = mfem::sim::Kernel::Spiky;  // a new precompute: both restart from rest
+  reference.setSettings(settings);
+  gpu.setSettings(settings);
+  constexpr double kFloatRounding = 1e-7;  // m: float32 spacing near 1 m is 6e-8
+  EXPECT_LT(mfem::test::maxDisplacement(gpu.readPositions(), gpu.pointData().restPosition), kFloatRounding);
+  EXPECT_EQ(mfem::test::maxDisplacement(reference.position(), reference.pointData().restPosition), 0.0);
+  run(100);
   settings.material.density = 2000.0;        // masses only
   settings.floor = mfem::sim::Floor{-0.05, 0.3};  // a new FORCE variant
   settings.fixed.clear();                    // the clamp lets go: the beam falls onto the floor
   reference.setSettings(settings);
   gpu.setSettings(settings);
-  run(150);
-  settings.kernel = mfem::sim::Kernel::Spiky;  // a new precompute, state kept
-  reference.setSettings(settings);
-  gpu.setSettings(settings);
-  run(150);
+  run(300);
   const double d = mfem::test::maxDifference(gpu.readPositions(), reference.position()) /
                    mfem::test::bboxDiagonal(reference.pointData().restPosition);
   EXPECT_LT(d, kTrajectoryTolerance);
