@@ -3,6 +3,7 @@
 add_library(mfem_sim
   settings.cpp
   scene.cpp
+  watchdog_policy.cpp
   cpu/elasticity.cpp
   cpu/precompute.cpp
   cpu/neighbour_grid.cpp

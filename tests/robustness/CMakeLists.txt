@@ -11,6 +11,16 @@ add_executable(meshless-soak soak_main.cpp)
 target_link_libraries(meshless-soak PRIVATE mfem_robustness_support)
 mfem_target_warnings(meshless-soak)
 
+# The GPU body of the soak (needs GL): meshless-soak --backend gpu and tests/robustness/gpu.
+if(TARGET mfem_sim_gpu)
+  add_library(mfem_robustness_gpu_support STATIC soak_gpu.cpp)
+  target_link_libraries(mfem_robustness_gpu_support PUBLIC mfem_robustness_support mfem::sim_gpu)
+  mfem_target_warnings(mfem_robustness_gpu_support)
+  target_link_libraries(meshless-soak PRIVATE mfem_robustness_gpu_support)
+  target_compile_definitions(meshless-soak PRIVATE MFEM_SOAK_GPU=1)
+  add_subdirectory(gpu)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND TARGET meshless-fem)
   add_subdirectory(cli)
 endif()

@@ -41,132 +41,170 @@ std::string moveOneSlider(sim::Settings& s, Rng& rng, int stableSubsteps) {
 }
 
 // Largest |x - X| over the points, or +inf when any position or velocity is not finite.
-double maxDisplacement(const CpuSolver& solver) {
-  const auto& X = solver.pointData().restPosition;
+double maxDisplacement(const std::vector<glm::dvec3>& x, const std::vector<glm::dvec3>& v, const std::vector<glm::dvec3>& X) {
   double worst = 0.0;
   for (std::size_t i = 0; i < X.size(); ++i) {
-    const auto& x = solver.position()[i];
-    const auto& v = solver.velocity()[i];
-    if (!std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z)) return INFINITY;
-    worst = std::max(worst, glm::length(x - X[i]));
+    if (!std::isfinite(x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z)) return INFINITY;
+    worst = std::max(worst, glm::length(x[i] - X[i]));
   }
   return worst;
 }
 
-double maxSpeed(const CpuSolver& solver) {
+double maxSpeed(const std::vector<glm::dvec3>& v) {
   double worst = 0.0;
-  for (const auto& v : solver.velocity()) worst = std::max(worst, glm::length(v));
+  for (const auto& u : v) worst = std::max(worst, glm::length(u));
   return worst;
 }
 
-double diagonalOf(const mesh::TetMesh& mesh) {
+double diagonalOf(const std::vector<glm::dvec3>& points) {
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& p : mesh.position) {
+  for (const auto& p : points) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
   return glm::length(hi - lo);
 }
 
-// What the CFL rule asks for with the solver's current settings and state, whatever the mode.
-int cflSubsteps(const CpuSolver& solver) {
-  sim::Settings automatic = solver.settings();
+// What the CFL rule asks for with the body's current settings and state, whatever the mode.
+int cflSubsteps(const SoakBody& body) {
+  sim::Settings automatic = body.settings();
   automatic.substeps = 0;
-  return sim::substepsPerFrame(automatic, solver.pointData().minSpacing, solver.maxStretch());
+  return sim::substepsPerFrame(automatic, body.minSpacing(), body.maxStretch());
 }
 
 // Tries a random slider change; keeps it unless it needs more than the substep budget. A manual
 // count is drawn at or above the CFL count, and a change that leaves a manual count below the CFL
 // count (e.g. E raised in manual mode) is rejected too.
-// Returns true when the change redid the precompute (the solver restarted from rest).
-bool maybeChangeSettings(CpuSolver& solver, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
-  sim::Settings next = solver.settings();
-  const std::string what = moveOneSlider(next, rng, cflSubsteps(solver));
+void maybeChangeSettings(SoakBody& body, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
+  sim::Settings next = body.settings();
+  const std::string what = moveOneSlider(next, rng, cflSubsteps(body));
   next.material.kv = std::min(next.material.kv, o.maxKvOverE * next.material.E);
-  const sim::Settings before = solver.settings();
-  const double energyBefore = o.trace ? solver.elasticEnergy() : 0.0;
+  const sim::Settings before = body.settings();
   const bool rebuilds = sim::needsPrecompute(before, next);
-  solver.setSettings(next);
-  if (solver.substepsPerFrame() > o.maxSubstepsPerFrame || solver.substepsPerFrame() < cflSubsteps(solver)) {
-    solver.setSettings(before);
+  const std::string energyBefore = o.trace ? body.energies() : std::string();
+  body.setSettings(next);
+  if (body.substepsPerFrame() > o.maxSubstepsPerFrame || body.substepsPerFrame() < cflSubsteps(body)) {
+    body.setSettings(before);
     ++r.rejectedChanges;
-    return false;
+    return;
   }
   r.precomputes += rebuilds ? 1 : 0;
   ++r.settingsChanges;
   r.lastChange = what;
   if (o.trace)
-    *o.trace << "frame " << frame << ": " << what << " -> " << solver.substepsPerFrame() << " substeps (CFL needs "
-             << cflSubsteps(solver) << ", max stretch " << solver.maxStretch() << ", elastic " << energyBefore << " -> "
-             << solver.elasticEnergy() << " J)\n";
-  return rebuilds;
+    *o.trace << "frame " << frame << ": " << what << " -> " << body.substepsPerFrame() << " substeps (CFL needs "
+             << cflSubsteps(body) << ", max stretch " << body.maxStretch() << "; before: " << energyBefore
+             << ", after: " << body.energies() << ")\n";
 }
 
 // A manual count the CFL count has overtaken since (the state stretched) goes back to automatic.
-void keepSubstepsValid(CpuSolver& solver, const SoakOptions& o, SoakResult& r) {
-  if (!o.keepCfl || solver.settings().substeps == 0 || solver.substepsPerFrame() >= cflSubsteps(solver)) return;
-  sim::Settings automatic = solver.settings();
+void keepSubstepsValid(SoakBody& body, const SoakOptions& o, SoakResult& r) {
+  if (!o.keepCfl || body.settings().substeps == 0 || body.substepsPerFrame() >= cflSubsteps(body)) return;
+  sim::Settings automatic = body.settings();
   automatic.substeps = 0;
-  solver.setSettings(automatic);
+  body.setSettings(automatic);
   ++r.manualBelowCfl;
 }
 
+class CpuSoakBody final : public SoakBody {
+ public:
+  CpuSoakBody(const mesh::TetMesh& mesh, const sim::Settings& settings, unsigned threads) : solver_(mesh, settings, threads) {}
+  const sim::Settings& settings() const override { return solver_.settings(); }
+  void setSettings(const sim::Settings& s) override {
+    if (sim::needsPrecompute(solver_.settings(), s)) watchdog_.forget();  // the solver restarts from rest
+    solver_.setSettings(s);
+  }
+  int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
+  double maxStretch() const override { return solver_.maxStretch(); }
+  double minSpacing() const override { return solver_.pointData().minSpacing; }
+  const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }
+  void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) override { solver_.setDrag(point, target, active); }
+  void step() override { solver_.step(); }
+  void readState(std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& v) override {
+    x = solver_.position();
+    v = solver_.velocity();
+  }
+  std::string watchdog() override { return watchdog_.check(solver_) ? watchdog_.lastCause() : std::string(); }
+  std::string energies() override {
+    std::ostringstream e;
+    e << "kinetic " << solver_.kineticEnergy() << " J, elastic " << solver_.elasticEnergy() << " J";
+    return e.str();
+  }
+
+ private:
+  CpuSolver solver_;
+  sim::cpu::StateWatchdog watchdog_;  // as the viewer's CPU backend runs it (app::CpuSimulation)
+};
+
 }  // namespace
+
+std::unique_ptr<SoakBody> makeCpuSoakBody(const mesh::TetMesh& mesh, const sim::Settings& settings, unsigned threads) {
+  return std::make_unique<CpuSoakBody>(mesh, settings, threads);
+}
 
 SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const SoakOptions& o) {
   sim::Settings start = base;
   start.drag = true;
-  CpuSolver solver(mesh, start, o.threads);
+  return runSoak(*makeCpuSoakBody(mesh, start, o.threads), o);
+}
+
+SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
+  sim::Settings start = body.settings();
+  start.drag = true;
+  body.setSettings(start);
   // Start within half the budget by shortening the frame dt (a slider too), never below its 1e-4 s.
-  while (solver.substepsPerFrame() > std::max(1, o.maxSubstepsPerFrame / 2) && start.dt > 2e-4) {
+  while (body.substepsPerFrame() > std::max(1, o.maxSubstepsPerFrame / 2) && start.dt > 2e-4) {
     start.dt *= 0.5;
-    solver.setSettings(start);
+    body.setSettings(start);
   }
   Rng rng{std::mt19937_64(o.seed)};
-  sim::cpu::StateWatchdog watchdog;  // as the viewer's CPU backend runs it (app::CpuSimulation)
   SoakResult r;
-  r.diagonal = diagonalOf(mesh);
-  const auto points = static_cast<int>(solver.position().size());
+  const std::vector<glm::dvec3>& rest = body.restPosition();
+  r.diagonal = diagonalOf(rest);
+  const auto points = static_cast<int>(rest.size());
+  std::vector<glm::dvec3> x, v;
   int dragFrames = 0;
   std::uint32_t dragPoint = 0;
   glm::dvec3 target(0.0);
   for (int frame = 0; frame < o.frames; ++frame) {
-    if (rng.chance(1.0 / 20.0) && maybeChangeSettings(solver, rng, o, r, frame)) watchdog.forget();  // restarted from rest
+    if (rng.chance(1.0 / 20.0)) maybeChangeSettings(body, rng, o, r, frame);
     if (dragFrames == 0 && rng.chance(1.0 / 30.0)) {
       dragPoint = static_cast<std::uint32_t>(rng.integer(0, points - 1));
-      target = solver.pointData().restPosition[dragPoint];
+      target = rest[dragPoint];
       dragFrames = rng.integer(10, 120);
       ++r.drags;
     }
     if (dragFrames > 0) {  // the mouse wanders, staying within half a diagonal of the grabbed point's rest
-      const glm::dvec3 rest = solver.pointData().restPosition[dragPoint];
       target += 0.02 * r.diagonal * glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-      const glm::dvec3 offset = target - rest;
-      if (glm::length(offset) > 0.5 * r.diagonal) target = rest + offset * (0.5 * r.diagonal / glm::length(offset));
-      solver.setDrag(dragPoint, target, --dragFrames > 0);
+      const glm::dvec3 offset = target - rest[dragPoint];
+      if (glm::length(offset) > 0.5 * r.diagonal) target = rest[dragPoint] + offset * (0.5 * r.diagonal / glm::length(offset));
+      body.setDrag(dragPoint, target, --dragFrames > 0);
     }
-    keepSubstepsValid(solver, o, r);
-    r.substeps += solver.substepsPerFrame();
-    r.maxSubstepsRun = std::max(r.maxSubstepsRun, solver.substepsPerFrame());
-    solver.step();
+    keepSubstepsValid(body, o, r);
+    r.substeps += body.substepsPerFrame();
+    r.maxSubstepsRun = std::max(r.maxSubstepsRun, body.substepsPerFrame());
+    body.step();
     r.frames = frame + 1;
-    const double d = maxDisplacement(solver);
-    const double speed = maxSpeed(solver), limit = sim::runawaySpeedLimit(solver.settings(), r.diagonal);
+    body.readState(x, v);
+    const double d = maxDisplacement(x, v, rest);
+    const double speed = maxSpeed(v), limit = sim::runawaySpeedLimit(body.settings(), r.diagonal);
     r.maxDisplacement = std::max(r.maxDisplacement, d);
     r.maxSpeedRatio = std::max(r.maxSpeedRatio, speed / limit);
     if (o.trace && o.statusEvery > 0 && frame % o.statusEvery == 0)
-      *o.trace << "status " << frame << ": max displacement " << d << " m, max stretch " << solver.maxStretch()
-               << ", " << solver.substepsPerFrame() << " substeps, max speed " << speed << " m/s (limit " << limit
-               << "), kinetic " << solver.kineticEnergy() << " J, elastic " << solver.elasticEnergy() << " J\n";
+      *o.trace << "status " << frame << ": max displacement " << d << " m, max stretch " << body.maxStretch() << ", "
+               << body.substepsPerFrame() << " substeps, max speed " << speed << " m/s (limit " << limit << "), "
+               << body.energies() << "\n";
     const bool runaway = !(d < INFINITY && speed <= limit);  // the watchdog's rule
     if (runaway && !o.watchdog) {
       r.firstBadFrame = frame;
       break;
     }
-    if (o.watchdog && watchdog.check(solver)) {
-      if (r.watchdogRestores++ == 0) r.firstRestoreFrame = frame, r.firstRestoreCause = watchdog.lastCause() + " after " + r.lastChange;
-      if (o.trace) *o.trace << "frame " << frame << ": watchdog restored the state (" << watchdog.lastCause() << ")\n";
-      if (maxDisplacement(solver) == INFINITY) {
+    if (!o.watchdog) continue;
+    if (const std::string cause = body.watchdog(); !cause.empty()) {
+      if (r.watchdogRestores++ == 0) r.firstRestoreFrame = frame, r.firstRestoreCause = cause + " after " + r.lastChange;
+      if (o.trace) *o.trace << "frame " << frame << ": watchdog restored the state (" << cause << ")\n";
+      body.readState(x, v);
+      if (maxDisplacement(x, v, rest) == INFINITY) {
         r.firstBadFrame = frame;
         break;
       }

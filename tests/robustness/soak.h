@@ -30,8 +30,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace mfem::test {
 
@@ -69,9 +71,33 @@ struct SoakResult {
   bool ok() const { return firstBadFrame < 0 && frames > 0; }
 };
 
-// Runs the soak on mesh starting from base (drag forced on), with its frame dt halved until a frame
-// needs at most half of maxSubstepsPerFrame substeps (or dt reaches the slider's 1e-4 s).
-// Throws std::invalid_argument when base fails cpu::validateSettings.
+// What the soak drives: one solver and its watchdog, as a viewer backend runs them. The CPU body is
+// below (makeCpuSoakBody); the GPU one is in soak_gpu.h (it needs a GL context).
+class SoakBody {
+ public:
+  virtual ~SoakBody() = default;
+  virtual const sim::Settings& settings() const = 0;
+  virtual void setSettings(const sim::Settings& s) = 0;  // a new precompute restarts from rest
+  virtual int substepsPerFrame() const = 0;              // what the next frame runs
+  virtual double maxStretch() const = 0;                 // measured (CPU) or assumed 1 (GPU)
+  virtual double minSpacing() const = 0;                 // the CFL length, m
+  virtual const std::vector<glm::dvec3>& restPosition() const = 0;
+  virtual void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) = 0;
+  virtual void step() = 0;  // one frame, the watchdog's check included where the backend has it inside
+  // The frame's state before the watchdog acts (GPU: a readback, which a test may make).
+  virtual void readState(std::vector<glm::dvec3>& position, std::vector<glm::dvec3>& velocity) = 0;
+  // Lets the watchdog act on the frame just run: the cause when it restored, "" when clean.
+  virtual std::string watchdog() = 0;
+  virtual std::string energies() { return {}; }  // for --trace: "kinetic K J, elastic U J" (CPU)
+};
+
+std::unique_ptr<SoakBody> makeCpuSoakBody(const mesh::TetMesh& mesh, const sim::Settings& settings, unsigned threads);
+
+// Runs the soak on body starting from its settings (drag forced on), with the frame dt halved
+// until a frame needs at most half of maxSubstepsPerFrame substeps (or dt reaches the slider's
+// 1e-4 s). Throws std::invalid_argument when the settings fail cpu::validateSettings.
+SoakResult runSoak(SoakBody& body, const SoakOptions& options);
+// The CPU soak: runSoak(*makeCpuSoakBody(mesh, base, options.threads), options).
 SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const SoakOptions& options);
 
 // One line: frames, substeps, changes, drags, max displacement, verdict.

@@ -1,11 +1,16 @@
 // meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--threads T] [--trace] [--status-every N]
-//                    [--strict] [SCENE.json]
+//               [--strict] [--backend cpu|gpu] [SCENE.json]
+// --backend gpu runs the GPU solver in a headless EGL context (when built with it).
 // Runs the CPU solver soak (soak.h) on a scene (default: data/scenes/liver.json) and prints one
 // line; exit 0 when every frame stayed finite (after the watchdog; --strict: and under the
 // runaway speed limit, with no watchdog), 1 when not, 2 on bad arguments.
 #include "mesh/load_mesh.h"
 #include "sim/scene.h"
 #include "soak.h"
+#ifdef MFEM_SOAK_GPU
+#include "gl/headless_context.h"
+#include "soak_gpu.h"
+#endif
 
 #include <chrono>
 #include <cstdlib>
@@ -16,6 +21,7 @@
 int main(int argc, char** argv) {
   mfem::test::SoakOptions o;
   std::string scene = std::string(MFEM_DATA_DIR) + "/scenes/liver.json";
+  std::string backend = "cpu";
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -27,6 +33,7 @@ int main(int argc, char** argv) {
       else if (a == "--trace") o.trace = &std::cerr;
       else if (a == "--status-every" && hasValue) o.statusEvery = std::stoi(argv[++i]);
       else if (a == "--strict") o.watchdog = false;
+      else if (a == "--backend" && hasValue) backend = argv[++i];
       else if (a == "--threads" && hasValue) o.threads = static_cast<unsigned>(std::stoul(argv[++i]));
       else if (!a.starts_with("--")) scene = a;
       else throw std::invalid_argument(a);
@@ -38,9 +45,23 @@ int main(int argc, char** argv) {
   try {
     const mfem::sim::Scene s = mfem::sim::loadScene(scene);
     const auto start = std::chrono::steady_clock::now();
-    const mfem::test::SoakResult r = mfem::test::runSoak(mfem::mesh::loadMesh(s.mesh), s.settings, o);
+    mfem::test::SoakResult r;
+    if (backend == "cpu") {
+      r = mfem::test::runSoak(mfem::mesh::loadMesh(s.mesh), s.settings, o);
+    } else if (backend == "gpu") {
+#ifdef MFEM_SOAK_GPU
+      const mfem::gl::HeadlessContext context;
+      context.bindFramebuffer();  // transform feedback needs a complete FBO without a surface
+      r = mfem::test::runSoak(*mfem::test::makeGpuSoakBody(mfem::mesh::loadMesh(s.mesh), s.settings), o);
+#else
+      throw std::runtime_error("built without the GPU solver");
+#endif
+    } else {
+      std::cerr << "meshless-soak: --backend must be cpu or gpu\n";
+      return 2;
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << scene << " seed " << o.seed << ": " << mfem::test::describe(r) << " [" << seconds << " s]\n";
+    std::cout << scene << " (" << backend << ") seed " << o.seed << ": " << mfem::test::describe(r) << " [" << seconds << " s]\n";
     return r.ok() ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "meshless-soak: " << e.what() << '\n';

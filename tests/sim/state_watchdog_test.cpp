@@ -1,6 +1,7 @@
 // The CPU backend's numerical watchdog (sim/cpu/state_watchdog.h) and the rules it shares with the
 // GPU one: the runaway speed limit, the cause text, and the restart on a new precompute.
 #include "sim/cpu/state_watchdog.h"
+#include "sim/watchdog_policy.h"
 
 #include "lattice.h"
 
@@ -67,10 +68,11 @@ TEST(StateWatchdog, NanVelocityIsRestoredToTheLastSnapshot) {
   CpuSolver solver(mfem::test::beamMesh(), cantilever());
   StateWatchdog watchdog;
   std::vector<Vec3> snapshot;
-  for (int frame = 1; frame <= 2 * StateWatchdog::kSnapshotInterval + 3; ++frame) {
+  constexpr int kInterval = WatchdogPolicy::kSnapshotInterval;
+  for (int frame = 1; frame <= 2 * kInterval + 3; ++frame) {
     solver.step();
     ASSERT_FALSE(watchdog.check(solver));
-    if (frame == 2 * StateWatchdog::kSnapshotInterval) snapshot = solver.position();
+    if ((frame - 1) % kInterval == 0) snapshot = solver.position();  // checks 1, 9, 17 take one
   }
   std::vector<Vec3> v = solver.velocity();
   v[17].y = std::numeric_limits<double>::quiet_NaN();
@@ -87,6 +89,13 @@ TEST(StateWatchdog, NanVelocityIsRestoredToTheLastSnapshot) {
     EXPECT_TRUE(allFinite(solver));
   }
   EXPECT_EQ(solver.settings().material.E, cantilever().material.E) << "settings are kept";
+  v = solver.velocity();
+  v[3].x = std::numeric_limits<double>::infinity();
+  solver.setState(solver.position(), v);
+  EXPECT_TRUE(watchdog.check(solver));
+  EXPECT_EQ(watchdog.events(), 2u);
+  EXPECT_EQ(maxDistance(solver.position(), solver.pointData().restPosition), 0.0)
+      << "a second flag within the repeat window goes back to rest, not to the same snapshot";
 }
 
 TEST(StateWatchdog, RunawaySpeedWithoutSnapshotRestoresRest) {
@@ -102,6 +111,31 @@ TEST(StateWatchdog, RunawaySpeedWithoutSnapshotRestoresRest) {
   v[5].x *= 0.98 / 1.01;  // just under the limit: not flagged
   solver.setState(solver.position(), v);
   EXPECT_FALSE(watchdog.check(solver));
+}
+
+TEST(WatchdogPolicy, SnapshotsEveryIntervalAndEscalatesRepeatsToRest) {
+  using R = WatchdogPolicy::Restore;
+  WatchdogPolicy p;
+  EXPECT_EQ(p.flagged(), R::Rest) << "no snapshot yet";
+  for (int i = 0; i < WatchdogPolicy::kRepeatWindow - 1; ++i) p.clean(p.beginCheck());
+  EXPECT_TRUE(p.haveGood()) << "candidates at checks 1 and 9 read clean";
+  EXPECT_EQ(p.flagged(), R::Rest) << "the first restore was only kRepeatWindow - 1 clean checks ago";
+  EXPECT_FALSE(p.haveGood()) << "escalating drops the snapshot";
+  int candidates = 0;
+  for (int i = 0; i < 3 * WatchdogPolicy::kSnapshotInterval; ++i) {
+    const bool c = p.beginCheck();
+    candidates += c;
+    p.clean(c);
+  }
+  EXPECT_EQ(candidates, 3);
+  EXPECT_EQ(p.flagged(), R::Snapshot) << "kRepeatWindow clean checks since the last restore";
+  p.clean(p.beginCheck());
+  EXPECT_EQ(p.flagged(), R::Rest) << "flagged again one check after a restore";
+  EXPECT_EQ(p.events(), 4u);
+  p.forget();
+  EXPECT_FALSE(p.haveGood());
+  EXPECT_EQ(p.events(), 4u) << "events survive forget()";
+  EXPECT_TRUE(p.beginCheck()) << "the first check after forget() takes a candidate";
 }
 
 TEST(CpuSolver, NewPrecomputeRestartsFromRest) {

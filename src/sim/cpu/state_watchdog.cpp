@@ -23,13 +23,14 @@ bool StateWatchdog::check(CpuSolver& solver) {
     if (!std::isfinite(x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z)) nonFinite = true;
     else if (glm::dot(v[i], v[i]) > limit * limit) tooFast = true;
   }
+  const bool candidate = policy_.beginCheck();
   if (!nonFinite && !tooFast) {
-    if (++checks_ % kSnapshotInterval == 0) goodPosition_ = x, goodVelocity_ = v;
+    if (candidate) goodPosition_ = x, goodVelocity_ = v;  // checked already: good at once
+    policy_.clean(candidate);
     return false;
   }
-  ++events_;
   lastCause_ = describeRunaway(nonFinite, tooFast, limit);
-  if (goodPosition_.size() == x.size()) {
+  if (policy_.flagged() == WatchdogPolicy::Restore::Snapshot) {
     solver.setState(goodPosition_, goodVelocity_);
   } else {
     solver.reset();
@@ -37,10 +38,6 @@ bool StateWatchdog::check(CpuSolver& solver) {
   return true;
 }
 
-void StateWatchdog::forget() {
-  checks_ = 0;
-  goodPosition_.clear();
-  goodVelocity_.clear();
-}
+void StateWatchdog::forget() { policy_.forget(); }
 
 }  // namespace mfem::sim::cpu

@@ -1,10 +1,11 @@
 #pragma once
 // The CPU backend's numerical watchdog: the GPU watchdog's rule and behaviour (sim/gpu/watchdog.h)
 // on host memory. check() after each frame flags a non-finite position or velocity, or a speed above
-// sim::runawaySpeedLimit; a flagged check restores the last good snapshot (or the rest state when
-// there is none) and records the cause. Every kSnapshotInterval clean checks the state is kept as
-// the last good snapshot. Settings are never touched: the user changes what caused it.
+// sim::runawaySpeedLimit; a flagged check restores the last good snapshot or the rest state
+// (sim::WatchdogPolicy decides, as on the GPU) and records the cause. Settings are never touched:
+// the user changes what caused it.
 #include "sim/cpu/cpu_solver.h"
+#include "sim/watchdog_policy.h"
 
 #include <cstddef>
 #include <string>
@@ -14,19 +15,16 @@ namespace mfem::sim::cpu {
 
 class StateWatchdog {
  public:
-  static constexpr int kSnapshotInterval = 8;  // clean checks between snapshots, as on the GPU
-
   // Checks the solver's state; on a flagged one restores it and returns true.
   bool check(CpuSolver& solver);
   void forget();  // drops the snapshot (after reset or a new precompute)
 
-  std::size_t events() const { return events_; }
+  std::size_t events() const { return policy_.events(); }
   const std::string& lastCause() const { return lastCause_; }  // "" before the first event
 
  private:
-  int checks_ = 0;
+  WatchdogPolicy policy_;
   std::vector<Vec3> goodPosition_, goodVelocity_;
-  std::size_t events_ = 0;
   std::string lastCause_;
 };
 

@@ -62,7 +62,7 @@ void Watchdog::check(const PointState& state) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, 0);
   glBindTextureUnit(layout::kUnitVelocity, 0);
   copyBuffer(status_, staging_);
-  candidateInFlight_ = checks_++ % kSnapshotInterval == 0;
+  candidateInFlight_ = policy_.beginCheck();
   if (candidateInFlight_) {
     copyBuffer(state.position, candidatePosition_);
     copyBuffer(state.velocity, candidateVelocity_);
@@ -83,18 +83,17 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
     if (candidateInFlight_) {
       std::swap(candidatePosition_, goodPosition_);
       std::swap(candidateVelocity_, goodVelocity_);
-      haveGood_ = true;
     }
+    policy_.clean(candidateInFlight_);
     return false;
   }
-  ++events_;
   lastCause_ = describeStatus(status, speedLimit_);
-  restore(state, rest);
+  restore(state, rest, policy_.flagged());
   return true;
 }
 
-void Watchdog::restore(const PointState& state, const gl::Buffer& rest) const {
-  if (haveGood_) {
+void Watchdog::restore(const PointState& state, const gl::Buffer& rest, WatchdogPolicy::Restore what) const {
+  if (what == WatchdogPolicy::Restore::Snapshot) {
     copyBuffer(goodPosition_, state.position);
     copyBuffer(goodVelocity_, state.velocity);
     return;
@@ -106,8 +105,8 @@ void Watchdog::restore(const PointState& state, const gl::Buffer& rest) const {
 
 void Watchdog::forget() {
   if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
-  haveGood_ = candidateInFlight_ = false;
-  checks_ = 0;
+  candidateInFlight_ = false;
+  policy_.forget();
 }
 
 }  // namespace mfem::sim::gpu

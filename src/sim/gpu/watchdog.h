@@ -5,9 +5,11 @@
 // poll() reads the word only when glClientWaitSync(fence, 0, 0) says it is already signalled,
 // never waits. Every kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into
 // a candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
-// A flagged check restores the last good snapshot (or the rest state when there is none).
+// A flagged check restores the last good snapshot or the rest state (sim::WatchdogPolicy, shared
+// with the CPU backend's watchdog: a second flag soon after a restore goes back to rest).
 #include "gl/handles.h"
 #include "sim/gpu/passes.h"
+#include "sim/watchdog_policy.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -17,7 +19,7 @@ namespace mfem::sim::gpu {
 
 class Watchdog {
  public:
-  static constexpr int kSnapshotInterval = 8;  // checks between candidate snapshots
+  static constexpr int kSnapshotInterval = WatchdogPolicy::kSnapshotInterval;
 
   // count points; speedLimit in m/s (> 0). Throws gl::ShaderError.
   Watchdog(std::size_t count, float speedLimit);
@@ -35,11 +37,11 @@ class Watchdog {
 
   void setSpeedLimit(float speedLimit) { speedLimit_ = speedLimit; }
   float speedLimit() const { return speedLimit_; }
-  std::size_t events() const { return events_; }
+  std::size_t events() const { return policy_.events(); }
   const std::string& lastCause() const { return lastCause_; }  // "" before the first event
 
  private:
-  void restore(const PointState& state, const gl::Buffer& rest) const;
+  void restore(const PointState& state, const gl::Buffer& rest, WatchdogPolicy::Restore what) const;
   std::size_t count_;
   float speedLimit_;
   gl::Program program_;
@@ -48,10 +50,8 @@ class Watchdog {
   const std::uint32_t* mapped_ = nullptr;
   GLsync fence_ = nullptr;
   bool candidateInFlight_ = false;
-  bool haveGood_ = false;
-  int checks_ = 0;
+  WatchdogPolicy policy_;
   gl::Buffer candidatePosition_, candidateVelocity_, goodPosition_, goodVelocity_;
-  std::size_t events_ = 0;
   std::string lastCause_;
 };
 

@@ -1,0 +1,39 @@
+#include "soak_gpu.h"
+
+#include "sim/gpu/gpu_solver.h"
+
+namespace mfem::test {
+namespace {
+
+class GpuSoakBody final : public SoakBody {
+ public:
+  GpuSoakBody(const mesh::TetMesh& mesh, const sim::Settings& settings) : solver_(mesh, settings) {}
+  const sim::Settings& settings() const override { return solver_.settings(); }
+  void setSettings(const sim::Settings& s) override { solver_.setSettings(s); }
+  int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
+  double maxStretch() const override { return 1.0; }  // the GPU CFL rule cannot measure it (gpu_solver.h)
+  double minSpacing() const override { return solver_.pointData().minSpacing; }
+  const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }
+  void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) override { solver_.setDrag(point, target, active); }
+  void step() override { solver_.step(); }
+  void readState(std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& v) override {
+    x = solver_.readPositions();
+    v = solver_.readVelocities();
+  }
+  std::string watchdog() override {
+    const std::size_t before = solver_.watchdogEvents();
+    solver_.settleWatchdog();
+    return solver_.watchdogEvents() > before ? solver_.watchdogCause() : std::string();
+  }
+
+ private:
+  sim::gpu::GpuSolver solver_;
+};
+
+}  // namespace
+
+std::unique_ptr<SoakBody> makeGpuSoakBody(const mesh::TetMesh& mesh, const sim::Settings& settings) {
+  return std::make_unique<GpuSoakBody>(mesh, settings);
+}
+
+}  // namespace mfem::test
