@@ -1,6 +1,7 @@
 // Pass FORCE (DESIGN.md section 3): one vertex per sample point p, rasterizer discarded.
 // in:  the read set's x_p, v_p (attributes); G_k of pass STRAIN; the reverse CSR (k, d_kp);
-//      d_p, m_p, rest X_p, fixed flag; the pick record for dragging.
+//      d_p, m_p, rest X_p, fixed flag; the pick record for dragging (with the centroid and offset
+//      of drag_centroid.comp, dispatched before this pass while dragging).
 // out: x_p, v_p of the write set after one leap-frog kick-drift substep of dt:
 //      f_p = G_p d_p + sum_{(k, d_kp) in R(p)} G_k d_kp, a = f/m + g - c v (+ drag),
 //      v += dt a, x += dt v; then fixed points (x = X, v = 0), floor and sphere contacts.
@@ -25,8 +26,7 @@ uniform float damping;  // c, 1/s
 layout(binding = MFEM_UNIT_POINT_C) uniform samplerBuffer pointC;  // (h, fixed, 0, 0)
 #endif
 #ifdef MFEM_DRAG
-layout(binding = MFEM_UNIT_POSITION) uniform samplerBuffer positions;
-layout(binding = MFEM_UNIT_PICK) uniform usamplerBuffer pick;
+layout(binding = MFEM_UNIT_PICK) uniform usamplerBuffer pick;  // texels: record, offset, centre
 uniform bool dragActive;
 uniform vec3 dragOrigin;     // target = dragOrigin + dragDirection * pick depth, world m
 uniform vec3 dragDirection;
@@ -82,8 +82,11 @@ void main() {
   vec3 a = f / restMass.w + gravity - damping * v;
 #ifdef MFEM_DRAG
   if (dragging) {
+    // conservative pull of the neighbourhood's weighted centroid (drag_centroid.comp)
     vec3 target = dragOrigin + dragDirection * uintBitsToFloat(record.z);
-    a += dragWeight * dragStiffness * (target - texelFetch(positions, picked).xyz);
+    vec3 offset = uintBitsToFloat(texelFetch(pick, 1).xyz);
+    vec3 centre = uintBitsToFloat(texelFetch(pick, 2).xyz);
+    a += dragWeight * dragStiffness * (target + offset - centre);
   }
 #endif
   v += dt * a;

@@ -4,7 +4,7 @@
 //   stage 1: atomicMin of the index among the points whose distance bits equal the minimum
 //            (ties go to the lowest index);
 //   stage 2: one invocation stores the pick depth t = dot(x - origin, direction) and found = 1.
-// The caller resets the record to {MFEM_PICK_NONE, MFEM_PICK_NONE, 0, 0} before stage 0 and puts a
+// The caller resets the record to {MFEM_PICK_NONE, MFEM_PICK_NONE, 0, 0, 0...} before stage 0 and puts a
 // shader-storage barrier between stages. Pass FORCE reads the record as a texture buffer.
 #include "../common/layout.glsl"
 
@@ -16,6 +16,8 @@ layout(std430, binding = MFEM_SSBO_PICK) buffer PickRecord {
   uint index;
   uint depthBits;
   uint found;
+  vec4 offset;    // drag_centroid.comp's (reset to 0 with the record)
+  vec4 centre;
 } record;
 
 uniform vec3 rayOrigin;     // world, m

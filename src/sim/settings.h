@@ -68,7 +68,12 @@ struct Settings {
   std::optional<Floor> floor;              // absent: no floor
   std::optional<Sphere> sphere;            // absent: no sphere
   bool drag = false;                       // mouse dragging enabled
-  // Drag spring, 1/s^2: the dragged neighbourhood feels a = dragStiffness * w * (target - x_p).
+  // Drag spring, 1/s^2. The grabbed point p and its neighbours j (weights w_j = W(|X_j - X_p|, h_p)
+  // / W(0, h_p), w_p = 1) feel a_j = dragStiffness * w_j * (target + o - c), c = sum w m x / sum w m
+  // their weighted centroid and o = c - x_p at the grab (so nothing jumps when it starts). This is
+  // the gradient of 1/2 k M_w |target + o - c|^2: a conservative spring that can only hold the
+  // energy it stores. (Pulling every neighbour by the grabbed point's own offset, target - x_p, is
+  // not conservative: on a soft liver it pumped energy in until points flew at runaway speeds.)
   // 400 1/s^2 is a 20 rad/s (~3 Hz) spring, stiff enough to follow the mouse, stable for any
   // substep below 0.1 s (explicit spring limit dt < 2 / 20 s).
   double dragStiffness = 400.0;

@@ -78,7 +78,7 @@ int cflSubsteps(const SoakBody& body) {
 void maybeChangeSettings(SoakBody& body, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
   sim::Settings next = body.settings();
   const std::string what = moveOneSlider(next, rng, cflSubsteps(body));
-  next.material.kv = std::min(next.material.kv, o.maxKvOverE * next.material.E);
+  next.material.kv = std::max(std::min(next.material.kv, o.maxKvOverE * next.material.E), o.minKvOverE * next.material.E);
   const sim::Settings before = body.settings();
   const bool rebuilds = sim::needsPrecompute(before, next);
   const std::string energyBefore = o.trace ? body.energies() : std::string();
@@ -170,7 +170,7 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
     if (rng.chance(1.0 / 20.0)) maybeChangeSettings(body, rng, o, r, frame);
     if (dragFrames == 0 && rng.chance(1.0 / 30.0)) {
       dragPoint = static_cast<std::uint32_t>(rng.integer(0, points - 1));
-      target = rest[dragPoint];
+      target = x.empty() ? rest[dragPoint] : x[dragPoint];  // the grab starts where the point is, as in the viewer
       dragFrames = rng.integer(10, 120);
       ++r.drags;
     }

@@ -9,6 +9,10 @@
 // lengths (StVK: E = 100 Pa, 2e4 kg/m^3 hangs to ~10 diagonals), while a blow-up shows as speed
 // long before it shows as distance.
 //
+// Drags: now and then a random point is grabbed where it is (as the viewer's pick does) and the
+// mouse wanders 2% of the rest diagonal per frame for 10..120 frames, staying within half a diagonal
+// of the point's rest position; the solver's drag spring (settings.dragStiffness) pulls it along.
+//
 // The sliders move within the viewer's ranges (src/app/panel_simulation.cpp): E 1e2..1e10 Pa
 // (log), nu 0..0.49, density 10..2e4 kg/m^3 (log), frame dt 1e-4..0.05 s (log), damping 0..50 1/s,
 // kv 0..1e7 Pa, support 1.2..4 edges, kernel, substeps auto or a manual count. Three exceptions,
@@ -43,6 +47,7 @@ struct SoakOptions {
   int maxSubstepsPerFrame = 64;  // slider changes needing more are rejected (see above)
   unsigned threads = 1;          // CpuSolver threads (0 = all)
   double maxKvOverE = INFINITY;  // see the note on kv above; infinity = the slider's full range
+  double minKvOverE = 0.0;       // > 0: kv kept >= minKvOverE * E (an experiment: inversion resistance)
   std::ostream* trace = nullptr;  // when set: one line per accepted change (frame, change, substeps)
   bool keepCfl = true;            // false: leave a manual count below the CFL count (tests the detector)
   // true: the CPU watchdog restores a runaway frame, as in the viewer (counted in watchdogRestores);

@@ -1,5 +1,5 @@
-// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--threads T] [--trace] [--status-every N]
-//               [--strict] [--backend cpu|gpu] [SCENE.json]
+// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--min-kv-over-e R] [--threads T] [--trace] [--status-every N]
+//               [--strict] [--backend cpu|gpu] [--cfl-safety C] [SCENE.json]
 // --backend gpu runs the GPU solver in a headless EGL context (when built with it).
 // Runs the CPU solver soak (soak.h) on a scene (default: data/scenes/liver.json) and prints one
 // line; exit 0 when every frame stayed finite (after the watchdog; --strict: and under the
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   mfem::test::SoakOptions o;
   std::string scene = std::string(MFEM_DATA_DIR) + "/scenes/liver.json";
   std::string backend = "cpu";
+  double cflSafety = 0.0;  // > 0: overrides the scene's settings.cflSafety
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -30,9 +31,11 @@ int main(int argc, char** argv) {
       else if (a == "--seed" && hasValue) o.seed = std::stoull(argv[++i]);
       else if (a == "--max-substeps" && hasValue) o.maxSubstepsPerFrame = std::stoi(argv[++i]);
       else if (a == "--max-kv-over-e" && hasValue) o.maxKvOverE = std::stod(argv[++i]);
+      else if (a == "--min-kv-over-e" && hasValue) o.minKvOverE = std::stod(argv[++i]);
       else if (a == "--trace") o.trace = &std::cerr;
       else if (a == "--status-every" && hasValue) o.statusEvery = std::stoi(argv[++i]);
       else if (a == "--strict") o.watchdog = false;
+      else if (a == "--cfl-safety" && hasValue) cflSafety = std::stod(argv[++i]);
       else if (a == "--backend" && hasValue) backend = argv[++i];
       else if (a == "--threads" && hasValue) o.threads = static_cast<unsigned>(std::stoul(argv[++i]));
       else if (!a.starts_with("--")) scene = a;
@@ -43,7 +46,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const mfem::sim::Scene s = mfem::sim::loadScene(scene);
+    mfem::sim::Scene s = mfem::sim::loadScene(scene);
+    if (cflSafety > 0.0) s.settings.cflSafety = cflSafety;
     const auto start = std::chrono::steady_clock::now();
     mfem::test::SoakResult r;
     if (backend == "cpu") {

@@ -128,8 +128,17 @@ void CpuSolver::step(const Settings& settings) {
   step();
 }
 
+Vec3 CpuSolver::dragCentroid() const {
+  Vec3 c(0.0);
+  Real m = 0.0;
+  for (std::size_t j = 0; j < dragWeight_.size(); ++j)
+    if (dragWeight_[j] > 0.0) c += dragWeight_[j] * data_.mass[j] * position_[j], m += dragWeight_[j] * data_.mass[j];
+  return c / m;
+}
+
 void CpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool active) {
   if (point >= data_.size()) throw std::out_of_range("CpuSolver::setDrag: point " + std::to_string(point));
+  const bool newGrab = !dragActive_ || point != dragPoint_;
   dragActive_ = active && settings_.drag;
   if (!dragActive_) return;
   dragPoint_ = point;
@@ -141,6 +150,7 @@ void CpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool acti
     const std::uint32_t j = data_.neighbours[e];
     dragWeight_[j] = kernelWeight(settings_.kernel, glm::length(data_.restPosition[j] - data_.restPosition[point]), h) / w0;
   }
+  if (newGrab) dragOffset_ = dragCentroid() - position_[point];
 }
 
 void CpuSolver::substep(double dt) {
@@ -172,8 +182,8 @@ void CpuSolver::measureStretch() {
 }
 
 void CpuSolver::forcePass(double dt) {
-  // The dragged point's position is read by its neighbours, so it is taken before any point moves.
-  const Vec3 dragPull = dragActive_ ? settings_.dragStiffness * (dragTarget_ - position_[dragPoint_]) : Vec3(0.0);
+  // The dragged neighbourhood's centroid is read by all of it, so it is taken before any point moves.
+  const Vec3 dragPull = dragActive_ ? settings_.dragStiffness * (dragTarget_ + dragOffset_ - dragCentroid()) : Vec3(0.0);
   const Real c = settings_.material.damping;
   pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {

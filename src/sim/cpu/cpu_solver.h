@@ -56,8 +56,9 @@ class CpuSolver {
   double maxStretch() const { return maxStretch_; }
 
   // Drag `point` (and its neighbours, kernel-weighted) toward `target` (world, m) with
-  // settings().dragStiffness; active = false releases. Ignored unless settings().drag. Throws
-  // std::out_of_range for a bad index.
+  // settings().dragStiffness, as Settings::dragStiffness describes: a new point (or the first call
+  // after a release) is a new grab and fixes the centroid offset. active = false releases. Ignored
+  // unless settings().drag. Throws std::out_of_range for a bad index.
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active);
 
   // State, world frame (#N each). setState throws std::invalid_argument on a size mismatch.
@@ -98,6 +99,8 @@ class CpuSolver {
   Vec3 dragTarget_{0.0};
   std::uint32_t dragPoint_ = 0;
   bool dragActive_ = false;
+  Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
+  Vec3 dragCentroid() const;         // sum w_j m_j x_j / sum w_j m_j over the dragged neighbourhood
 };
 
 // Throws std::invalid_argument naming the field when E <= 0, nu outside [0, 0.5), density <= 0,

@@ -142,15 +142,19 @@ void GpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction
 
 void GpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool active) {
   if (point >= size()) throw std::out_of_range("GpuSolver::setDrag: point " + std::to_string(point));
+  const bool newGrab = !dragActive_ || point != dragPoint_;
   dragActive_ = active && settings_.drag;
   pickPending_ = false;
   if (!dragActive_) return;
-  picker_->set(point, 0.0f);  // target = origin + direction * 0
+  dragPoint_ = point;
+  picker_->set(point, 0.0f, newGrab);  // target = origin + direction * 0
   rayOrigin_ = glm::vec3(target);
   rayDirection_ = glm::vec3(0.0f, 0.0f, -1.0f);
 }
 
-DragInput GpuSolver::dragInput() const { return {&picker_->view(), dragActive_, rayOrigin_, rayDirection_}; }
+DragInput GpuSolver::dragInput() const {
+  return {&picker_->view(), &picker_->record(), dragActive_, rayOrigin_, rayDirection_};
+}
 
 std::size_t GpuSolver::gpuBytes() const {
   std::size_t bytes = static_.bytes + std::size_t(G_.storage.buffer.size()) + std::size_t(picker_->record().size());
@@ -191,7 +195,7 @@ std::vector<double> GpuSolver::readVonMises() const {
 }
 
 std::uint32_t GpuSolver::readPickedPoint() const {
-  std::uint32_t record[4];
+  std::uint32_t record[4];  // the first texel (picker.h)
   glGetNamedBufferSubData(picker_->record().id(), 0, sizeof(record), record);
   return record[3] ? record[1] : layout::kPickNone;
 }

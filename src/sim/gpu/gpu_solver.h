@@ -125,6 +125,7 @@ class GpuSolver {
   std::unique_ptr<Watchdog> watchdog_;
   glm::vec3 rayOrigin_{0.0f}, rayDirection_{0.0f, 0.0f, -1.0f};
   bool buttonDown_ = false, pickPending_ = false, dragActive_ = false;
+  std::uint32_t dragPoint_ = 0;  // setDrag's point (a new one is a new grab)
 };
 
 }  // namespace mfem::sim::gpu

@@ -107,7 +107,24 @@ ForcePass::ForcePass(const Settings& settings, bool anyFixed)
       floorY_(program_.uniform("floorY")),
       floorFriction_(program_.uniform("floorFriction")),
       sphereCenter_(program_.uniform("sphereCenter")),
-      sphereRadius_(program_.uniform("sphereRadius")) {}
+      sphereRadius_(program_.uniform("sphereRadius")) {
+  if (settings.drag)
+    centroid_ = gl::buildProgram({{GL_COMPUTE_SHADER, "sim/drag_centroid.comp"}}, variantDefines(settings, anyFixed));
+}
+
+void ForcePass::updateDragCentroid(const PointState& read, const StaticData& data, const DragInput& drag) const {
+  glUseProgram(centroid_.id());
+  glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
+  glBindTextureUnit(layout::kUnitNeighbours, data.neighbours.view.id());
+  glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
+  glBindTextureUnit(layout::kUnitPointB, data.pointB.view.id());
+  glBindTextureUnit(layout::kUnitPointC, data.pointC.view.id());
+  glBindTextureUnit(layout::kUnitPick, 0);  // written below as a storage buffer
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboPick, drag.record->id());
+  glDispatchCompute(1, 1, 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboPick, 0);
+}
 
 void ForcePass::setUniforms(const DragInput& drag, double dt, const Settings& s) const {
   const GLuint p = program_.id();
@@ -133,8 +150,8 @@ void ForcePass::setUniforms(const DragInput& drag, double dt, const Settings& s)
 
 void ForcePass::run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
                     const DragInput& drag, GLsizei count, double dt, const Settings& settings) const {
+  if (drag.active && drag.record && centroid_) updateDragCentroid(read, data, drag);
   setUniforms(drag, dt, settings);
-  glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());
   glBindTextureUnit(layout::kUnitReverse, data.reverse.view.id());
   glBindTextureUnit(layout::kUnitReverseOffset, data.reverseOffset.view.id());

@@ -50,7 +50,8 @@ class StrainPass {
 
 // The drag input of FORCE: the pick record (a texture-buffer view of Picker's record) and the ray.
 struct DragInput {
-  const gl::Texture* pick = nullptr;
+  const gl::Texture* pick = nullptr;   // the pick record's view (picker.h)
+  const gl::Buffer* record = nullptr;  // the record itself, for drag_centroid.comp
   bool active = false;
   glm::vec3 origin{0.0f}, direction{0.0f};
 };
@@ -58,13 +59,16 @@ struct DragInput {
 class ForcePass {
  public:
   ForcePass(const Settings& settings, bool anyFixed);  // compiles the variant; throws gl::ShaderError
-  // One kick-drift substep of dt seconds from `read` into every element of `write`.
+  // One kick-drift substep of dt seconds from `read` into every element of `write`. While a drag
+  // is active it first dispatches drag_centroid.comp (same variant) on `read`.
   void run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
            const DragInput& drag, GLsizei count, double dt, const Settings& settings) const;
 
  private:
   void setUniforms(const DragInput& drag, double dt, const Settings& settings) const;
+  void updateDragCentroid(const PointState& read, const StaticData& data, const DragInput& drag) const;
   gl::Program program_;
+  gl::Program centroid_;  // drag_centroid.comp, only in the MFEM_DRAG variant
   GLint dt_, gravity_, damping_, dragActive_, dragOrigin_, dragDirection_, dragStiffness_;
   GLint floorY_, floorFriction_, sphereCenter_, sphereRadius_;
 };

@@ -8,7 +8,7 @@
 
 namespace mfem::sim::gpu {
 namespace {
-using Record = std::array<std::uint32_t, 4>;
+using Record = std::array<std::uint32_t, 12>;  // three RGBA32UI texels (picker.h)
 }
 
 Picker::Picker()
@@ -24,13 +24,13 @@ Picker::Picker()
 }
 
 void Picker::clear() const {
-  const Record r{layout::kPickNone, layout::kPickNone, 0u, 0u};
+  const Record r{layout::kPickNone, layout::kPickNone, 0u, 0u};  // offset and centroid 0
   glNamedBufferSubData(record_.id(), 0, sizeof(r), r.data());
 }
 
-void Picker::set(std::uint32_t index, float depth) const {
-  const Record r{0u, index, std::bit_cast<std::uint32_t>(depth), 1u};
-  glNamedBufferSubData(record_.id(), 0, sizeof(r), r.data());
+void Picker::set(std::uint32_t index, float depth, bool newGrab) const {
+  const Record r{0u, index, std::bit_cast<std::uint32_t>(depth), 1u};  // offset 0: taken anew
+  glNamedBufferSubData(record_.id(), 0, GLsizeiptr((newGrab ? 8 : 4) * sizeof(std::uint32_t)), r.data());
 }
 
 void Picker::find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction) const {

@@ -1,9 +1,11 @@
 #pragma once
-// Picking without readback (DESIGN.md section 3). The pick record is a 16-byte GPU buffer
-// {uint distanceBits, uint index, float depth (as bits), uint found}: `index` is the point nearest
-// to the mouse ray (perpendicular distance, points in front of the origin only, ties to the lowest
-// index), `depth` its ray parameter t at the moment of the pick (m), found = 1 once a point was
-// found. FORCE reads it through view() (RGBA32UI) and pulls towards origin + direction * depth.
+// Picking without readback (DESIGN.md section 3). The pick record is a 48-byte GPU buffer, three
+// texels: {uint distanceBits, uint index, float depth (as bits), uint found}: `index` is the point
+// nearest to the mouse ray (perpendicular distance, points in front of the origin only, ties to the
+// lowest index), `depth` its ray parameter t at the moment of the pick (m), found = 1 once a point
+// was found; then vec4 offset and vec4 centroid, written by drag_centroid.comp (offset.w = 0 until
+// the grab's first substep). FORCE reads it through view() (RGBA32UI) and pulls the dragged
+// neighbourhood's centroid towards origin + direction * depth + offset.
 #include "gl/handles.h"
 #include "sim/gpu/passes.h"
 
@@ -17,9 +19,10 @@ class Picker {
   // Three compute dispatches over `read` (no readback): fills the record for the ray.
   // direction must be unit length (world frame).
   void find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction) const;
-  // Writes the record directly (a 16-byte upload): `index` at ray depth `depth`, found = 1.
-  void set(std::uint32_t index, float depth) const;
-  void clear() const;  // found = 0, index = none
+  // Writes the record directly (an upload): `index` at ray depth `depth`, found = 1; newGrab also
+  // clears the offset, so the next centroid dispatch takes it anew.
+  void set(std::uint32_t index, float depth, bool newGrab) const;
+  void clear() const;  // found = 0, index = none, no offset
   const gl::Buffer& record() const { return record_; }
   const gl::Texture& view() const { return view_; }
 

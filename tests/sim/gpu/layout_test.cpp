@@ -68,8 +68,7 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                                                          {"outPosition", "outVelocity"});
   EXPECT_EQ(glGetAttribLocation(force.id(), "position"), layout::kLocPosition);
   EXPECT_EQ(glGetAttribLocation(force.id(), "velocity"), layout::kLocVelocity);
-  const std::map<std::string, int> units = {{"positions", layout::kUnitPosition},
-                                            {"forceMatrices", layout::kUnitForceMatrix},
+  const std::map<std::string, int> units = {{"forceMatrices", layout::kUnitForceMatrix},
                                             {"reverseNeighbours", layout::kUnitReverse},
                                             {"reverseOffset", layout::kUnitReverseOffset},
                                             {"pointA", layout::kUnitPointA},
@@ -81,6 +80,20 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
     ASSERT_NE(location, -1) << name;
     GLint bound = -1;
     glGetUniformiv(force.id(), location, &bound);
+    EXPECT_EQ(bound, unit) << name;
+  }
+  const mfem::gl::Program centroid =
+      mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/drag_centroid.comp"}}, {{"MFEM_KERNEL_NORMAL"}});
+  const std::map<std::string, int> centroidUnits = {{"positions", layout::kUnitPosition},
+                                                    {"neighbours", layout::kUnitNeighbours},
+                                                    {"neighbourOffset", layout::kUnitNeighbourOffset},
+                                                    {"pointB", layout::kUnitPointB},
+                                                    {"pointC", layout::kUnitPointC}};
+  for (const auto& [name, unit] : centroidUnits) {
+    const GLint location = centroid.uniform(name.c_str());
+    ASSERT_NE(location, -1) << name;
+    GLint bound = -1;
+    glGetUniformiv(centroid.id(), location, &bound);
     EXPECT_EQ(bound, unit) << name;
   }
   const mfem::gl::Program strain = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {},

@@ -1,0 +1,93 @@
+// The drag spring of the CPU solver (Settings::dragStiffness): the neighbourhood's weighted centroid
+// is pulled, so a grab starts without a jump and the spring is conservative.
+#include "sim/cpu/cpu_solver.h"
+#include "sim/cpu/elasticity.h"
+
+#include "lattice.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace mfem::sim;
+using namespace mfem::sim::cpu;
+
+namespace {
+
+Settings freeBeam() {
+  Settings s;
+  s.material = {2e4, 0.3, 1000.0, 0.0, 0.0};  // undamped
+  s.gravity = Vec3(0.0);
+  s.fixed = {Box{Vec3(-1.0), Vec3(1.0, 1.0, 0.01)}};  // clamped at z = 0
+  s.drag = true;
+  s.dragStiffness = 400.0;
+  return s;
+}
+
+// The drag weights and the weighted centroid exactly as Settings::dragStiffness defines them.
+struct Neighbourhood {
+  std::vector<std::pair<std::uint32_t, double>> weightedMass;  // (j, w_j m_j), p included
+  double total = 0.0;
+  Neighbourhood(const PointData& d, Kernel kernel, std::uint32_t p) {
+    const double h = d.support[p], w0 = kernelWeight(kernel, 0.0, h);
+    weightedMass.push_back({p, d.mass[p]});
+    for (std::uint32_t e = d.neighbourOffset[p]; e < d.neighbourOffset[p + 1]; ++e) {
+      const std::uint32_t j = d.neighbours[e];
+      weightedMass.push_back({j, kernelWeight(kernel, glm::length(d.restPosition[j] - d.restPosition[p]), h) / w0 * d.mass[j]});
+    }
+    for (const auto& [j, wm] : weightedMass) total += wm;
+  }
+  Vec3 centroid(const std::vector<Vec3>& x) const {
+    Vec3 c(0.0);
+    for (const auto& [j, wm] : weightedMass) c += wm * x[j];
+    return c / total;
+  }
+};
+
+TEST(Drag, GrabStartsWithoutAJump) {
+  Settings s = freeBeam();
+  s.gravity = Vec3(0.0, -9.81, 0.0);  // a sagging beam: the centroid is not at the grabbed point
+  CpuSolver solver(mfem::test::beamMesh(), s);
+  for (int f = 0; f < 20; ++f) solver.step();
+  const std::uint32_t p = 170;  // near the free tip
+  const std::vector<Vec3> x0 = solver.position(), v0 = solver.velocity();
+  const double dt = 1e-4;
+  solver.substep(dt);
+  const std::vector<Vec3> free = solver.velocity();
+  solver.setState(x0, v0);
+  solver.setDrag(p, x0[p], true);  // the mouse is where the point is
+  solver.substep(dt);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < free.size(); ++i) worst = std::max(worst, glm::length(solver.velocity()[i] - free[i]));
+  EXPECT_LT(worst, 1e-12) << "grabbing a point where it is must not pull anything";
+}
+
+TEST(Drag, SpringIsConservative) {
+  // Undamped, no gravity: kinetic + elastic + 1/2 k M_w |target + o - c|^2 stays constant (up to
+  // leap-frog's bounded oscillation) while the tip is held 5 cm off.
+  const Settings s = freeBeam();
+  CpuSolver solver(mfem::test::beamMesh(), s);
+  const std::uint32_t p = 170;
+  const Neighbourhood hood(solver.pointData(), s.kernel, p);
+  const Vec3 offset = hood.centroid(solver.position()) - solver.position()[p];
+  const Vec3 target = solver.position()[p] + Vec3(0.05, 0.0, 0.0);
+  const auto energy = [&] {
+    const Vec3 stretch = target + offset - hood.centroid(solver.position());
+    return solver.kineticEnergy() + solver.elasticEnergy() + 0.5 * s.dragStiffness * hood.total * glm::dot(stretch, stretch);
+  };
+  solver.setDrag(p, target, true);
+  const double e0 = energy();
+  ASSERT_GT(e0, 0.0);
+  const double dt = 0.2 * solver.stableDt();
+  double worst = 0.0, kineticMax = 0.0;
+  for (int n = 0; n < 4000; ++n) {
+    solver.substep(dt);
+    worst = std::max(worst, std::abs(energy() - e0));
+    kineticMax = std::max(kineticMax, solver.kineticEnergy());
+  }
+  EXPECT_GT(kineticMax, 0.3 * e0) << "the spring must have set the beam moving";
+  // measured 0.46 %; pulling every neighbour by target - x_p instead grew 1.8 J to 1058 J here
+  EXPECT_LT(worst, 0.01 * e0) << "energy drift of the held drag, J (initial " << e0 << " J)";
+}
+
+}  // namespace
