@@ -41,4 +41,18 @@ float vonMises(mat3 stress) {
   return sqrt(1.5 * (dot(dev[0], dev[0]) + dot(dev[1], dev[1]) + dot(dev[2], dev[2])));
 }
 
+// Largest principal stretch sqrt(largest eigenvalue of F^T F), the closed trigonometric form of
+// maxPrincipalStretch in elasticity.cpp: 1 for any rotation.
+float maxPrincipalStretch(mat3 F) {
+  mat3 C = transpose(F) * F;
+  float q = (C[0][0] + C[1][1] + C[2][2]) / 3.0;
+  float offDiagonal = C[1][0] * C[1][0] + C[2][0] * C[2][0] + C[2][1] * C[2][1];
+  float p2 = (C[0][0] - q) * (C[0][0] - q) + (C[1][1] - q) * (C[1][1] - q) + (C[2][2] - q) * (C[2][2] - q) +
+             2.0 * offDiagonal;
+  if (p2 <= 0.0) return sqrt(max(q, 0.0));
+  float p = sqrt(p2 / 6.0);
+  float r = clamp(determinant((C - q * mat3(1.0)) / p) / 2.0, -1.0, 1.0);
+  return sqrt(max(q + 2.0 * p * cos(acos(r) / 3.0), 0.0));
+}
+
 #endif

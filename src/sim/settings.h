@@ -90,7 +90,8 @@ double stretchStiffening(double maxStretch);
 
 // The substep rule both solvers use (DESIGN.md section 2), minSpacing = a, the smallest neighbour
 // spacing of the precompute (m, > 0), maxStretch = the largest principal stretch of any point's F
-// (1 at rest; the CPU solver measures it, the GPU solver uses 1: see gpu_solver.h):
+// (1 at rest; the CPU solver measures it every strain pass, the GPU solver in its watchdog pass:
+// see gpu_solver.h):
 //   stableDt = C * a / (c_p sqrt(stretchStiffening(maxStretch))), s (C = settings.cflSafety,
 //              c_p = pWaveSpeed(settings.material)): the wave speed of the stretched state;
 //   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).

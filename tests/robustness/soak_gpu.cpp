@@ -11,7 +11,7 @@ class GpuSoakBody final : public SoakBody {
   const sim::Settings& settings() const override { return solver_.settings(); }
   void setSettings(const sim::Settings& s) override { solver_.setSettings(s); }
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
-  double maxStretch() const override { return 1.0; }  // the GPU CFL rule cannot measure it (gpu_solver.h)
+  double maxStretch() const override { return solver_.maxStretch(); }  // the watchdog's, a frame or two old
   double minSpacing() const override { return solver_.pointData().minSpacing; }
   const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) override { solver_.setDrag(point, target, active); }

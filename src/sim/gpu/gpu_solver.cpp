@@ -97,12 +97,12 @@ void GpuSolver::step(const SubstepPlan& plan) {
   if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_);
   pickPending_ = false;
   for (int s = 0; s < plan.count; ++s) substep(plan.dt);
-  watchdog_->check(ping_);
+  watchdog_->check(ping_, static_);
 }
 
 void GpuSolver::settleWatchdog() {
   watchdog_->poll(ping_, static_.rest, true);  // the check in flight may be of an older state
-  watchdog_->check(ping_);
+  watchdog_->check(ping_, static_);
   watchdog_->poll(ping_, static_.rest, true);
 }
 
@@ -127,9 +127,11 @@ void GpuSolver::reset() {
   watchdog_->forget();
 }
 
-double GpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing); }
+double GpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing, maxStretch()); }
 
-int GpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing); }
+int GpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing, maxStretch()); }
+
+double GpuSolver::maxStretch() const { return watchdog_->measuredStretch(); }
 
 void GpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown) {
   if (!settings_.drag) return;

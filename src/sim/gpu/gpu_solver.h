@@ -62,10 +62,13 @@ class GpuSolver {
   void substep(double dt);              // STRAIN, FORCE, swap; dt > 0 s (throws otherwise)
   void reset();                         // rest positions, zero velocity, drag released
 
-  // sim::stableDt / sim::substepsPerFrame at maxStretch 1: the rest-state rule. Unlike CpuSolver
-  // the GPU solver does not measure the stretch of the current state (that would be a readback
-  // per frame); a state stretched past it is caught by the watchdog instead.
-  double stableDt() const;      // C * a / c_p, s
+  // sim::stableDt / sim::substepsPerFrame with maxStretch(), as CpuSolver's rule. The stretch
+  // comes from the watchdog's last clean check (its second status word, read only once signalled):
+  // a frame or two old where the CPU solver's is one substep old, and 1 after a reset, a restore
+  // or a new precompute until the next check arrives. A state that stretches faster than that is
+  // caught by the watchdog.
+  double stableDt() const;      // C * a / (c_p sqrt(stretchStiffening)), s
+  double maxStretch() const;    // largest principal stretch of the last checked state (1 = rest)
   int substepsPerFrame() const; // settings().substeps when > 0, else max(1, ceil(dt / stableDt()))
 
   // Mouse ray (world frame; direction need not be normalised, must be non-zero) and button state.

@@ -3,6 +3,8 @@
 #include "gl/shader.h"
 #include "sim/gpu/layout.h"
 
+#include <algorithm>
+#include <bit>
 #include <utility>
 
 namespace mfem::sim::gpu {
@@ -30,8 +32,8 @@ Watchdog::Watchdog(std::size_t count, float speedLimit)
       program_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}})),
       countLocation_(program_.uniform("count")),
       speedLimitLocation_(program_.uniform("speedLimit")),
-      status_(sizeof(std::uint32_t), nullptr),
-      staging_(sizeof(std::uint32_t), nullptr, GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT),
+      status_(2 * sizeof(std::uint32_t), nullptr),
+      staging_(2 * sizeof(std::uint32_t), nullptr, GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT),
       candidatePosition_(snapshotBuffer(count, "snapshot.candidate.position")),
       candidateVelocity_(snapshotBuffer(count, "snapshot.candidate.velocity")),
       goodPosition_(snapshotBuffer(count, "snapshot.good.position")),
@@ -39,7 +41,7 @@ Watchdog::Watchdog(std::size_t count, float speedLimit)
   status_.label("watchdog.status");
   staging_.label("watchdog.staging");
   mapped_ = static_cast<const std::uint32_t*>(glMapNamedBufferRange(
-      staging_.id(), 0, sizeof(std::uint32_t), GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT));
+      staging_.id(), 0, 2 * sizeof(std::uint32_t), GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT));
 }
 
 Watchdog::~Watchdog() {
@@ -47,7 +49,7 @@ Watchdog::~Watchdog() {
   if (staging_) glUnmapNamedBuffer(staging_.id());
 }
 
-void Watchdog::check(const PointState& state) {
+void Watchdog::check(const PointState& state, const StaticData& data) {
   if (fence_) return;
   const std::uint32_t zero = 0;
   glClearNamedBufferData(status_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
@@ -56,6 +58,8 @@ void Watchdog::check(const PointState& state) {
   glUseProgram(program_.id());
   glBindTextureUnit(layout::kUnitPosition, state.positionView.id());
   glBindTextureUnit(layout::kUnitVelocity, state.velocityView.id());
+  glBindTextureUnit(layout::kUnitNeighbours, data.neighbours.view.id());
+  glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, status_.id());
   glDispatchCompute(GLuint((count_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -78,8 +82,9 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
   while (wait && r == GL_TIMEOUT_EXPIRED) r = glClientWaitSync(fence_, 0, kWaitNs);
   if (r != GL_ALREADY_SIGNALED && r != GL_CONDITION_SATISFIED) return false;
   glDeleteSync(std::exchange(fence_, nullptr));
-  const std::uint32_t status = *mapped_;
+  const std::uint32_t status = mapped_[0];
   if (status == 0) {
+    measuredStretch_ = std::max(1.0f, std::bit_cast<float>(mapped_[1]));
     if (candidateInFlight_) {
       std::swap(candidatePosition_, goodPosition_);
       std::swap(candidateVelocity_, goodVelocity_);
@@ -88,6 +93,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
     return false;
   }
   lastCause_ = describeStatus(status, speedLimit_);
+  measuredStretch_ = 1.0f;  // of the restored state: unknown until its check
   restore(state, rest, policy_.flagged());
   return true;
 }
@@ -106,6 +112,7 @@ void Watchdog::restore(const PointState& state, const gl::Buffer& rest, Watchdog
 void Watchdog::forget() {
   if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
   candidateInFlight_ = false;
+  measuredStretch_ = 1.0f;
   policy_.forget();
 }
 

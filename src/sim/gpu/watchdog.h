@@ -3,7 +3,7 @@
 // been read) a compute pass ORs status bits into a GPU word (non-finite x or v; a speed above the
 // limit), the word is copied into a persistently mapped 4-byte staging buffer and a fence is set.
 // poll() reads the word only when glClientWaitSync(fence, 0, 0) says it is already signalled,
-// never waits. Every kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into
+// never waits. The same pass measures the largest principal stretch (a second word). Every kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into
 // a candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
 // A flagged check restores the last good snapshot or the rest state (sim::WatchdogPolicy, shared
 // with the CPU backend's watchdog: a second flag soon after a restore goes back to rest).
@@ -27,8 +27,8 @@ class Watchdog {
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
 
-  // Issues a check of `state` unless one is still in flight.
-  void check(const PointState& state);
+  // Issues a check of `state` unless one is still in flight (data: its neighbour lists, for F).
+  void check(const PointState& state, const StaticData& data);
   // Reads a signalled check; on a flagged one copies the last good snapshot (or `rest` positions and
   // zero velocities) into `state` and returns true. Returns false when clean or not yet signalled.
   // wait = true blocks until the check in flight has signalled (a stall: for summaries only).
@@ -39,6 +39,10 @@ class Watchdog {
   float speedLimit() const { return speedLimit_; }
   std::size_t events() const { return policy_.events(); }
   const std::string& lastCause() const { return lastCause_; }  // "" before the first event
+  // Largest principal stretch of any point's F in the last clean check (1 before any, after
+  // forget() and after a restore): the GPU solver's substep rule reads it, as the CPU one reads its
+  // own strain pass's. A frame or two old, like every status word.
+  float measuredStretch() const { return measuredStretch_; }
 
  private:
   void restore(const PointState& state, const gl::Buffer& rest, WatchdogPolicy::Restore what) const;
@@ -53,6 +57,7 @@ class Watchdog {
   WatchdogPolicy policy_;
   gl::Buffer candidatePosition_, candidateVelocity_, goodPosition_, goodVelocity_;
   std::string lastCause_;
+  float measuredStretch_ = 1.0f;
 };
 
 // Human-readable cause of a status word ("non-finite position or velocity", "speed above 12 m/s").

@@ -4,6 +4,7 @@
 #include "gl_fixture.h"
 #include "gpu_test_support.h"
 #include "sim/gpu/gpu_solver.h"
+#include "sim/cpu/cpu_solver.h"
 #include "sim/gpu/layout.h"
 
 #include <limits>
@@ -84,4 +85,27 @@ TEST(WatchdogStatus, DescribesEveryCause) {
   EXPECT_NE(mfem::sim::gpu::describeStatus(layout::kStatusNonFinite, 1.0f).find("non-finite"), std::string::npos);
   const std::string both = mfem::sim::gpu::describeStatus(layout::kStatusNonFinite | layout::kStatusTooFast, 3.0f);
   EXPECT_NE(both.find("speed above 3"), std::string::npos) << both;
+}
+
+TEST_F(WatchdogTest, MeasuresTheStretchTheCpuSolverMeasures) {
+  // A non-uniformly stretched and sheared beam (no readback in the measurement: it arrives with
+  // the status word). The GPU's substep count then follows the stretch as the CPU's does.
+  const mfem::sim::Settings settings = mfem::test::cantileverSettings();
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  mfem::sim::cpu::CpuSolver cpu(mfem::test::beamMesh(), settings);
+  EXPECT_EQ(gpu.maxStretch(), 1.0) << "nothing measured yet";
+  std::vector<glm::dvec3> x = gpu.pointData().restPosition;
+  for (glm::dvec3& p : x) p = glm::dvec3(1.8 * p.x + 0.3 * p.z, p.y, p.z * (1.0 + 0.4 * p.z));
+  const std::vector<glm::dvec3> v(x.size(), glm::dvec3(0.0));
+  gpu.setState(x, v);
+  cpu.setState(x, v);
+  gpu.settleWatchdog();
+  ASSERT_EQ(gpu.watchdogEvents(), 0u) << gpu.watchdogCause();
+  ASSERT_GT(cpu.maxStretch(), 1.5);
+  constexpr double kFloatTolerance = 1e-5;  // relative: float32 F and eigenvalue form
+  EXPECT_NEAR(gpu.maxStretch(), cpu.maxStretch(), kFloatTolerance * cpu.maxStretch());
+  EXPECT_EQ(gpu.substepsPerFrame(), cpu.substepsPerFrame());
+  EXPECT_GT(gpu.substepsPerFrame(), mfem::sim::substepsPerFrame(settings, gpu.pointData().minSpacing));
+  gpu.reset();
+  EXPECT_EQ(gpu.maxStretch(), 1.0) << "reset forgets the measurement";
 }
