@@ -213,6 +213,17 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
   return r;
 }
 
+Runaway runawayCase(const sim::Settings& base, int frames) {
+  Runaway r{base, {}};
+  r.settings.material.E = 1e9;
+  r.settings.material.damping = 0.0;
+  r.settings.substeps = 1;
+  r.options.frames = frames;
+  r.options.maxSubstepsPerFrame = 1;  // rejects every slider change, so the unstable settings stay
+  r.options.keepCfl = false;          // and the harness must not repair the manual count
+  return r;
+}
+
 std::string describe(const SoakResult& r) {
   std::ostringstream s;
   s << r.frames << " frames, " << r.substeps << " substeps, " << r.settingsChanges << " slider changes ("

@@ -105,6 +105,15 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& options);
 // The CPU soak: runSoak(*makeCpuSoakBody(mesh, base, options.threads), options).
 SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const SoakOptions& options);
 
+// A blow-up for the detector tests: base with E = 1e9 Pa, no damping and 1 manual substep where
+// the CFL rule needs hundreds, and options that keep it so (every slider change rejected, the manual
+// count not repaired).
+struct Runaway {
+  sim::Settings settings;
+  SoakOptions options;
+};
+Runaway runawayCase(const sim::Settings& base, int frames);
+
 // One line: frames, substeps, changes, drags, max displacement, verdict.
 std::string describe(const SoakResult& r);
 

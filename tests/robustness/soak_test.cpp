@@ -73,14 +73,7 @@ TEST(Soak, DetectsARunawayStateAndTheWatchdogRestoresIt) {
   // runaway frame, and with the watchdog (as in the viewer) every frame ends finite, restored.
   const sim::Scene scene = liverScene();
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
-  sim::Settings unstable = scene.settings;
-  unstable.material.E = 1e9;
-  unstable.material.damping = 0.0;
-  unstable.substeps = 1;
-  SoakOptions o;
-  o.frames = 100;
-  o.maxSubstepsPerFrame = 1;  // rejects every slider change, so the unstable settings stay
-  o.keepCfl = false;          // and the harness must not repair the manual count
+  auto [unstable, o] = runawayCase(scene.settings, 100);
   o.watchdog = false;
   const SoakResult strict = runSoak(mesh::loadMesh(scene.mesh), unstable, o);
   EXPECT_FALSE(strict.ok()) << describe(strict);

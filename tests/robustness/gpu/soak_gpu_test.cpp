@@ -36,14 +36,7 @@ TEST_F(SoakGpu, RunawayIsRestoredByTheGpuWatchdog) {
   // As Soak.DetectsARunawayStateAndTheWatchdogRestoresIt: 1 substep where E = 1e9 needs hundreds.
   const sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes/liver.json");
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
-  sim::Settings unstable = scene.settings;
-  unstable.material.E = 1e9;
-  unstable.material.damping = 0.0;
-  unstable.substeps = 1;
-  SoakOptions o;
-  o.frames = 40;
-  o.maxSubstepsPerFrame = 1;
-  o.keepCfl = false;
+  const auto [unstable, o] = runawayCase(scene.settings, 40);
   const auto body = makeGpuSoakBody(mesh::loadMesh(scene.mesh), unstable);
   const SoakResult r = runSoak(*body, o);
   EXPECT_TRUE(r.ok()) << "every frame ends finite after the watchdog: " << describe(r);

@@ -62,6 +62,17 @@ TEST(Layout, GlslDefinesMatchTheConstexprs) {
 
 class LayoutGl : public mfem::test::GlTest {};
 
+// Each sampler of `program` is bound to its layout unit.
+void expectUnits(const mfem::gl::Program& program, const std::map<std::string, int>& units) {
+  for (const auto& [name, unit] : units) {
+    const GLint location = program.uniform(name.c_str());
+    ASSERT_NE(location, -1) << name;
+    GLint bound = -1;
+    glGetUniformiv(program.id(), location, &bound);
+    EXPECT_EQ(bound, unit) << name;
+  }
+}
+
 TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
   const mfem::gl::Program force = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}},
                                                          {{"MFEM_DRAG"}, {"MFEM_FIXED"}},
@@ -75,13 +86,7 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                                             {"pointB", layout::kUnitPointB},
                                             {"pointC", layout::kUnitPointC},
                                             {"pick", layout::kUnitPick}};
-  for (const auto& [name, unit] : units) {
-    const GLint location = force.uniform(name.c_str());
-    ASSERT_NE(location, -1) << name;
-    GLint bound = -1;
-    glGetUniformiv(force.id(), location, &bound);
-    EXPECT_EQ(bound, unit) << name;
-  }
+  expectUnits(force, units);
   const mfem::gl::Program centroid =
       mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/drag_centroid.comp"}}, {{"MFEM_KERNEL_NORMAL"}});
   const std::map<std::string, int> centroidUnits = {{"positions", layout::kUnitPosition},
@@ -89,13 +94,7 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                                                     {"neighbourOffset", layout::kUnitNeighbourOffset},
                                                     {"pointB", layout::kUnitPointB},
                                                     {"pointC", layout::kUnitPointC}};
-  for (const auto& [name, unit] : centroidUnits) {
-    const GLint location = centroid.uniform(name.c_str());
-    ASSERT_NE(location, -1) << name;
-    GLint bound = -1;
-    glGetUniformiv(centroid.id(), location, &bound);
-    EXPECT_EQ(bound, unit) << name;
-  }
+  expectUnits(centroid, centroidUnits);
   const mfem::gl::Program strain = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {},
                                                           {"g0", "g1", "g2"}, GL_INTERLEAVED_ATTRIBS);
   EXPECT_EQ(glGetAttribLocation(strain.id(), "position"), layout::kLocPosition);
