@@ -131,8 +131,11 @@ void CpuSolver::step(const Settings& settings) {
 Vec3 CpuSolver::dragCentroid() const {
   Vec3 c(0.0);
   Real m = 0.0;
-  for (std::size_t j = 0; j < dragWeight_.size(); ++j)
-    if (dragWeight_[j] > 0.0) c += dragWeight_[j] * data_.mass[j] * position_[j], m += dragWeight_[j] * data_.mass[j];
+  for (const std::uint32_t j : dragHood_) {
+    const Real wm = dragWeight_[j] * data_.mass[j];
+    c += wm * position_[j];
+    m += wm;
+  }
   return c / m;
 }
 
@@ -146,8 +149,10 @@ void CpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool acti
   std::fill(dragWeight_.begin(), dragWeight_.end(), 0.0);
   const Real h = data_.support[point], w0 = kernelWeight(settings_.kernel, 0.0, h);
   dragWeight_[point] = 1.0;
+  dragHood_.assign(1, point);
   for (std::uint32_t e = data_.neighbourOffset[point]; e < data_.neighbourOffset[point + 1]; ++e) {
     const std::uint32_t j = data_.neighbours[e];
+    dragHood_.push_back(j);
     dragWeight_[j] = kernelWeight(settings_.kernel, glm::length(data_.restPosition[j] - data_.restPosition[point]), h) / w0;
   }
   if (newGrab) dragOffset_ = dragCentroid() - position_[point];

@@ -96,6 +96,7 @@ class CpuSolver {
   Real maxStretch_ = 1.0;
   std::vector<std::uint8_t> fixed_;
   std::vector<Real> dragWeight_;     // per point, 0 = not dragged
+  std::vector<std::uint32_t> dragHood_;  // the dragged point and its neighbours
   Vec3 dragTarget_{0.0};
   std::uint32_t dragPoint_ = 0;
   bool dragActive_ = false;
