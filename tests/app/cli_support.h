@@ -1,29 +1,13 @@
 #pragma once
-// Runs the real meshless-fem binary (MFEM_APP_EXE) and reads its PNGs, for the CLI tests.
-#include <cstdio>
+// Runs the real meshless-fem binary (run_app.h) and reads its PNGs, for the CLI tests.
+#include "run_app.h"
+
+#include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 namespace mfem::test {
-
-struct RunResult {
-  int status = -1;      // exit status
-  std::string output;   // stdout and stderr together
-};
-
-inline RunResult runApp(const std::string& args, const std::string& prefix = "") {
-  const std::string command = prefix + "'" MFEM_APP_EXE "' " + args + " 2>&1";
-  RunResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
 
 inline bool onPath(const std::string& tool) {
   return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0;

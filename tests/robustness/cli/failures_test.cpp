@@ -1,37 +1,20 @@
 // meshless-fem must fail with a message naming what is wrong (file:line for shaders and meshes,
 // the key for parameters) and the documented exit status: 1 failed run, 2 usage error.
+#include "run_app.h"
 #include "temp_dir.h"
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace mfem::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct AppRun {
-  int status = -1;
-  std::string output;  // stdout + stderr
-};
-
-AppRun runApp(const std::string& args) {
-  AppRun r;
-  FILE* pipe = popen(("'" MFEM_APP_EXE "' " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
 
 const std::string kBeam = std::string(MFEM_DATA_DIR) + "/scenes/beam.json";
 const std::string kCpu = " --headless --backend cpu --frames 1";
@@ -54,36 +37,31 @@ fs::path shaderCopy(const TempDir& dir, const std::string& rel, int at, const st
   return copy;
 }
 
-TEST(CliFailures, BrokenShaderNamesFileAndLine) {
+// Runs the beam on the GPU backend with shaderCopy(rel, at, line) and expects exit 1 naming `expected`.
+void expectShaderFailure(const std::string& rel, int at, const std::string& line, const std::string& expected) {
   TempDir dir("cli");
-  const fs::path shaders = shaderCopy(dir, "sim/strain.vert", 3, "this is not GLSL;");
-  const AppRun r = runApp(kBeam + kGpu + " --shader-dir " + shaders.string());
+  const fs::path shaders = shaderCopy(dir, rel, at, line);
+  const RunResult r = runApp(kBeam + kGpu + " --shader-dir " + shaders.string());
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("strain.vert:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+}
+
+TEST(CliFailures, BrokenShaderNamesFileAndLine) {
+  expectShaderFailure("sim/strain.vert", 3, "this is not GLSL;", "strain.vert:3");
 }
 
 TEST(CliFailures, BrokenIncludedShaderNamesTheIncludedFile) {
-  TempDir dir("cli");
-  const fs::path shaders = shaderCopy(dir, "common/elasticity.glsl", 2, "vec3 broken = ;");
-  const AppRun r = runApp(kBeam + kGpu + " --shader-dir " + shaders.string());
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("elasticity.glsl:2"), std::string::npos) << r.output;
+  expectShaderFailure("common/elasticity.glsl", 2, "vec3 broken = ;", "elasticity.glsl:2");
 }
 
-TEST(CliFailures, MissingShaderNamesThePath) {
-  TempDir dir("cli");
-  const fs::path shaders = shaderCopy(dir, "sim/force.vert", 0, "");
-  const AppRun r = runApp(kBeam + kGpu + " --shader-dir " + shaders.string());
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("force.vert"), std::string::npos) << r.output;
-}
+TEST(CliFailures, MissingShaderNamesThePath) { expectShaderFailure("sim/force.vert", 0, "", "force.vert"); }
 
 TEST(CliFailures, SceneThatIsAFolderOrNotJsonExitsOne) {
   TempDir dir("cli");
   fs::create_directories(dir.path() / "folder.json");
   const fs::path garbage = dir.write("garbage.json", "{ \"mesh\": \"../beam.tet\", \"material\": { \"E\": ");
   for (const fs::path& p : {dir.path() / "folder.json", garbage}) {
-    const AppRun r = runApp(p.string() + kCpu);
+    const RunResult r = runApp(p.string() + kCpu);
     EXPECT_EQ(r.status, 1) << p << ": " << r.output;
     EXPECT_NE(r.output.find(p.filename().string()), std::string::npos) << r.output;
   }
@@ -94,7 +72,7 @@ TEST(CliFailures, UnreadableSceneExitsOne) {
   TempDir dir("cli");
   const fs::path p = dir.write("locked.json", "{}");
   fs::permissions(p, fs::perms::none);
-  const AppRun r = runApp(p.string() + kCpu);
+  const RunResult r = runApp(p.string() + kCpu);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("locked.json"), std::string::npos) << r.output;
 }
@@ -102,7 +80,7 @@ TEST(CliFailures, UnreadableSceneExitsOne) {
 TEST(CliFailures, OutOfRangeParametersOnTheCommandLineExitOneNamingTheKey) {
   for (const std::string set : {"material.E=0", "material.E=-5", "material.nu=0.5", "material.nu=-0.1", "dt=0",
                                 "dt=-0.01", "material.E=nan"}) {
-    const AppRun r = runApp(kBeam + kCpu + " --set " + set);
+    const RunResult r = runApp(kBeam + kCpu + " --set " + set);
     EXPECT_EQ(r.status, 1) << set << ": " << r.output;
     EXPECT_NE(r.output.find(set.substr(0, set.find('='))), std::string::npos) << set << ": " << r.output;
   }
@@ -115,7 +93,7 @@ TEST(CliFailures, OutOfRangeParametersInASceneFileExitOneNamingTheKey) {
            {"material.E", R"("material": {"E": 0})"}, {"material.nu", R"("material": {"nu": 0.5})"},
            {"material.nu", R"("material": {"nu": -0.2})"}, {"dt", R"("dt": 0)"}, {"dt", R"("dt": -1)"}}) {
     const fs::path p = dir.write("bad.json", "{\"mesh\": \"" + mesh + "\", " + json + "}");
-    const AppRun r = runApp(p.string() + kCpu);
+    const RunResult r = runApp(p.string() + kCpu);
     EXPECT_EQ(r.status, 1) << json << ": " << r.output;
     EXPECT_NE(r.output.find(key), std::string::npos) << json << ": " << r.output;
     EXPECT_NE(r.output.find("bad.json"), std::string::npos) << json << ": " << r.output;
@@ -124,7 +102,7 @@ TEST(CliFailures, OutOfRangeParametersInASceneFileExitOneNamingTheKey) {
 
 TEST(CliFailures, UsageErrorsExitTwo) {
   for (const std::string args : {"--frames -3", "--size 0x0", "--backend", "--set", "a.tet b.tet"}) {
-    const AppRun r = runApp(args);
+    const RunResult r = runApp(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;
     EXPECT_NE(r.output.find("meshless-fem"), std::string::npos) << args << ": " << r.output;
   }
