@@ -4,8 +4,8 @@
 //   stage 1: atomicMin of the index among the points whose distance bits equal the minimum
 //            (ties go to the lowest index);
 //   stage 2: one invocation stores the pick depth t = dot(x - origin, direction) and found = 1.
-// The caller resets the record to {MFEM_PICK_NONE, MFEM_PICK_NONE, 0, 0, 0...} before stage 0 and puts a
-// shader-storage barrier between stages. Pass FORCE reads the record as a texture buffer.
+// The caller resets the record to {MFEM_PICK_NONE, MFEM_PICK_NONE, 0, 0} (offset and centre 0)
+// before stage 0 and puts a shader-storage barrier between stages. Pass FORCE reads the record as a texture buffer.
 #include "../common/layout.glsl"
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;

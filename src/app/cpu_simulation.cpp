@@ -13,7 +13,6 @@ CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& set
     : solver_(mesh, settings, 0) {}
 
 void CpuSimulation::step(const sim::Settings& settings, int maxSubsteps) {
-  if (sim::needsPrecompute(solver_.settings(), settings)) watchdog_.forget();  // the solver restarts from rest
   solver_.setSettings(settings);
   solver_.step(solver_.substepPlan(maxSubsteps));
   watchdog_.check(solver_);
@@ -22,7 +21,6 @@ void CpuSimulation::step(const sim::Settings& settings, int maxSubsteps) {
 
 void CpuSimulation::reset() {
   solver_.reset();
-  watchdog_.forget();
   grabbed_.reset();
   uploaded_ = false;
 }

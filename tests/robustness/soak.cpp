@@ -56,15 +56,6 @@ double maxSpeed(const std::vector<glm::dvec3>& v) {
   return worst;
 }
 
-double diagonalOf(const std::vector<glm::dvec3>& points) {
-  glm::dvec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& p : points) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  return glm::length(hi - lo);
-}
-
 // What the CFL rule asks for with the body's current settings and state, whatever the mode.
 int cflSubsteps(const SoakBody& body) {
   sim::Settings automatic = body.settings();
@@ -110,13 +101,11 @@ class CpuSoakBody final : public SoakBody {
  public:
   CpuSoakBody(const mesh::TetMesh& mesh, const sim::Settings& settings, unsigned threads) : solver_(mesh, settings, threads) {}
   const sim::Settings& settings() const override { return solver_.settings(); }
-  void setSettings(const sim::Settings& s) override {
-    if (sim::needsPrecompute(solver_.settings(), s)) watchdog_.forget();  // the solver restarts from rest
-    solver_.setSettings(s);
-  }
+  void setSettings(const sim::Settings& s) override { solver_.setSettings(s); }
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
   double maxStretch() const override { return solver_.maxStretch(); }
   double minSpacing() const override { return solver_.pointData().minSpacing; }
+  double restDiagonal() const override { return solver_.pointData().restDiagonal; }
   const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) override { solver_.setDrag(point, target, active); }
   void step() override { solver_.step(); }
@@ -160,7 +149,7 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
   Rng rng{std::mt19937_64(o.seed)};
   SoakResult r;
   const std::vector<glm::dvec3>& rest = body.restPosition();
-  r.diagonal = diagonalOf(rest);
+  r.diagonal = body.restDiagonal();
   const auto points = static_cast<int>(rest.size());
   std::vector<glm::dvec3> x, v;
   int dragFrames = 0;

@@ -86,6 +86,7 @@ class SoakBody {
   virtual int substepsPerFrame() const = 0;              // what the next frame runs
   virtual double maxStretch() const = 0;                 // measured (CPU) or assumed 1 (GPU)
   virtual double minSpacing() const = 0;                 // the CFL length, m
+  virtual double restDiagonal() const = 0;               // m (sim::runawaySpeedLimit's D)
   virtual const std::vector<glm::dvec3>& restPosition() const = 0;
   virtual void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) = 0;
   virtual void step() = 0;  // one frame, the watchdog's check included where the backend has it inside

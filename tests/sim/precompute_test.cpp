@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 using namespace mfem::sim;
@@ -30,6 +31,7 @@ TEST(Precompute, BeamHasSeedCountsAndExactTotals) {
   EXPECT_NEAR(std::accumulate(d.volume.begin(), d.volume.end(), 0.0), 0.3 * 0.3 * 1.0, kSum);
   EXPECT_NEAR(std::accumulate(d.mass.begin(), d.mass.end(), 0.0), 90.0, kSum * 1000);
   EXPECT_NEAR(d.minSpacing, 0.1, kSum);
+  EXPECT_NEAR(d.restDiagonal, std::sqrt(0.3 * 0.3 + 0.3 * 0.3 + 1.0), kSum);
   EXPECT_EQ(d.isolated, 0u);
 }
 

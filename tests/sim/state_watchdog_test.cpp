@@ -98,6 +98,26 @@ TEST(StateWatchdog, NanVelocityIsRestoredToTheLastSnapshot) {
       << "a second flag within the repeat window goes back to rest, not to the same snapshot";
 }
 
+TEST(StateWatchdog, SnapshotOfAnotherStartIsNeverRestored) {
+  // Snapshots taken before a new precompute (which restarts the solver) belong to the old
+  // discretisation: a flag after it restores rest.
+  Settings s = cantilever();
+  CpuSolver solver(mfem::test::beamMesh(), s);
+  StateWatchdog watchdog;
+  for (int frame = 0; frame < 3 * WatchdogPolicy::kSnapshotInterval; ++frame) {
+    solver.step();
+    ASSERT_FALSE(watchdog.check(solver));
+  }
+  s.support = 2.5;
+  solver.setSettings(s);
+  solver.step();
+  std::vector<Vec3> v = solver.velocity();
+  v[17].y = std::numeric_limits<double>::quiet_NaN();
+  solver.setState(solver.position(), v);
+  EXPECT_TRUE(watchdog.check(solver));
+  EXPECT_EQ(maxDistance(solver.position(), solver.pointData().restPosition), 0.0);
+}
+
 TEST(StateWatchdog, RunawaySpeedWithoutSnapshotRestoresRest) {
   CpuSolver solver(mfem::test::beamMesh(), cantilever());
   StateWatchdog watchdog;

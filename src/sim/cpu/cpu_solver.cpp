@@ -99,6 +99,7 @@ void CpuSolver::reset() {
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
   maxStretch_ = 1.0;
   dragActive_ = false;
+  ++restarts_;
 }
 
 void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity) {

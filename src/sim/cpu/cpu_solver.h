@@ -45,6 +45,9 @@ class CpuSolver {
   SubstepPlan substepPlan(int maxSubsteps = 0) const;
   void substep(double dt);                // one leap-frog substep of dt seconds (> 0)
   void reset();                           // positions to rest, velocities to zero, drag off
+  // How many times the state restarted from rest (reset(), including a new precompute's): a
+  // snapshot taken before the count changed belongs to another start (sim/cpu/state_watchdog.h).
+  std::size_t restarts() const { return restarts_; }
 
   // sim::stableDt / sim::substepsPerFrame (settings.h) of settings() with a = pointData().minSpacing
   // and maxStretch(): C * a / (c_p sqrt(stretchStiffening)), s, with c_p including kv;
@@ -100,6 +103,7 @@ class CpuSolver {
   Vec3 dragTarget_{0.0};
   std::uint32_t dragPoint_ = 0;
   bool dragActive_ = false;
+  std::size_t restarts_ = 0;
   Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
   Vec3 dragCentroid() const;         // sum w_j m_j x_j / sum w_j m_j over the dragged neighbourhood
 };

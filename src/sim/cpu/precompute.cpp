@@ -1,5 +1,6 @@
 #include "sim/cpu/precompute.h"
 
+#include "mesh/mesh_stats.h"
 #include "sim/cpu/elasticity.h"
 #include "sim/cpu/neighbour_grid.h"
 
@@ -189,6 +190,8 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
   PointData d;
   d.restPosition = mesh.position;
   d.meanEdge = mesh.tets.empty() ? pointSetSpacing(d.restPosition) : meanTetEdge(mesh);
+  const mesh::Box bounds = mesh::boundingBox(d.restPosition);
+  d.restDiagonal = glm::length(bounds.max - bounds.min);
   d.baseSupport = supportFactor * d.meanEdge;
   buildForward(d, kernel);
   buildReverse(d);

@@ -44,6 +44,7 @@ struct PointData {
   Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)
   Real baseSupport = 0.0;        // support factor * meanEdge, m
   Real minSpacing = 0.0;         // smallest |X_j - X_i| over all neighbour pairs, m (CFL length a)
+  Real restDiagonal = 0.0;       // rest bounding-box diagonal, m (sim::runawaySpeedLimit's D)
   std::size_t grownSupport = 0;  // points whose h_i had to grow for conditioning
   std::size_t isolated = 0;      // points still ill-conditioned after growing (A_i pseudo-inverted)
 

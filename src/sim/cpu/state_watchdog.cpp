@@ -1,21 +1,15 @@
 #include "sim/cpu/state_watchdog.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace mfem::sim::cpu {
-namespace {
-
-double restDiagonal(const PointData& data) {
-  Vec3 lo(INFINITY), hi(-INFINITY);
-  for (const Vec3& x : data.restPosition) lo = glm::min(lo, x), hi = glm::max(hi, x);
-  return glm::length(hi - lo);
-}
-
-}  // namespace
 
 bool StateWatchdog::check(CpuSolver& solver) {
-  const double limit = runawaySpeedLimit(solver.settings(), restDiagonal(solver.pointData()));
+  if (solver.restarts() != restarts_) {
+    policy_.forget();
+    restarts_ = solver.restarts();
+  }
+  const double limit = runawaySpeedLimit(solver.settings(), solver.pointData().restDiagonal);
   const auto& x = solver.position();
   const auto& v = solver.velocity();
   bool nonFinite = false, tooFast = false;
@@ -34,10 +28,9 @@ bool StateWatchdog::check(CpuSolver& solver) {
     solver.setState(goodPosition_, goodVelocity_);
   } else {
     solver.reset();
+    restarts_ = solver.restarts();  // its own restart: keep the policy's repeat window
   }
   return true;
 }
-
-void StateWatchdog::forget() { policy_.forget(); }
 
 }  // namespace mfem::sim::cpu

@@ -15,15 +15,17 @@ namespace mfem::sim::cpu {
 
 class StateWatchdog {
  public:
-  // Checks the solver's state; on a flagged one restores it and returns true.
+  // Checks the solver's state; on a flagged one restores it and returns true. A restart of the
+  // solver since the last check (CpuSolver::restarts(): reset or a new precompute) drops the
+  // snapshot first, as the GPU solver's reset() does for its watchdog.
   bool check(CpuSolver& solver);
-  void forget();  // drops the snapshot (after reset or a new precompute)
 
   std::size_t events() const { return policy_.events(); }
   const std::string& lastCause() const { return lastCause_; }  // "" before the first event
 
  private:
   WatchdogPolicy policy_;
+  std::size_t restarts_ = 0;  // the solver's restarts() the snapshot belongs to
   std::vector<Vec3> goodPosition_, goodVelocity_;
   std::string lastCause_;
 };

@@ -60,11 +60,7 @@ void GpuSolver::rebuild() {
 
 void GpuSolver::rebuildForcePass() { force_ = std::make_unique<ForcePass>(settings_, anyFixed(fixed_)); }
 
-float GpuSolver::deriveSpeedLimit() const {
-  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const glm::dvec3& x : data_.restPosition) lo = glm::min(lo, x), hi = glm::max(hi, x);
-  return float(runawaySpeedLimit(settings_, glm::length(hi - lo)));
-}
+float GpuSolver::deriveSpeedLimit() const { return float(runawaySpeedLimit(settings_, data_.restDiagonal)); }
 
 void GpuSolver::setSettings(const Settings& settings) {
   cpu::validateSettings(settings);

@@ -150,7 +150,7 @@ void ForcePass::setUniforms(const DragInput& drag, double dt, const Settings& s)
 
 void ForcePass::run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
                     const DragInput& drag, GLsizei count, double dt, const Settings& settings) const {
-  if (drag.active && drag.record && centroid_) updateDragCentroid(read, data, drag);
+  if (drag.active && centroid_) updateDragCentroid(read, data, drag);
   setUniforms(drag, dt, settings);
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());
   glBindTextureUnit(layout::kUnitReverse, data.reverse.view.id());

@@ -51,7 +51,7 @@ class StrainPass {
 // The drag input of FORCE: the pick record (a texture-buffer view of Picker's record) and the ray.
 struct DragInput {
   const gl::Texture* pick = nullptr;   // the pick record's view (picker.h)
-  const gl::Buffer* record = nullptr;  // the record itself, for drag_centroid.comp
+  const gl::Buffer* record = nullptr;  // the record itself, for drag_centroid.comp (required when active)
   bool active = false;
   glm::vec3 origin{0.0f}, direction{0.0f};
 };

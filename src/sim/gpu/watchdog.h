@@ -1,10 +1,11 @@
 #pragma once
 // Numerical watchdog of the GPU state, with no stalls: once per frame (when the previous check has
 // been read) a compute pass ORs status bits into a GPU word (non-finite x or v; a speed above the
-// limit), the word is copied into a persistently mapped 4-byte staging buffer and a fence is set.
-// poll() reads the word only when glClientWaitSync(fence, 0, 0) says it is already signalled,
-// never waits. The same pass measures the largest principal stretch (a second word). Every kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into
-// a candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
+// limit) and atomicMax-es the largest principal stretch (float bits) into a second; both are copied
+// into a persistently mapped 8-byte staging buffer and a fence is set. poll() reads them only when
+// glClientWaitSync(fence, 0, 0) says it is already signalled, never waits. Every
+// WatchdogPolicy::kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into a
+// candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
 // A flagged check restores the last good snapshot or the rest state (sim::WatchdogPolicy, shared
 // with the CPU backend's watchdog: a second flag soon after a restore goes back to rest).
 #include "gl/handles.h"
@@ -19,8 +20,6 @@ namespace mfem::sim::gpu {
 
 class Watchdog {
  public:
-  static constexpr int kSnapshotInterval = WatchdogPolicy::kSnapshotInterval;
-
   // count points; speedLimit in m/s (> 0). Throws gl::ShaderError.
   Watchdog(std::size_t count, float speedLimit);
   ~Watchdog();
