@@ -1,12 +1,12 @@
 // Point-based elasticity of Müller et al. 2004, the float twins of src/sim/cpu/elasticity.h:
 // same names, same argument order, same formulas, so the two files can be diffed side by side.
 // F maps rest offsets to deformed offsets; E, S in the rest frame; stresses in Pa.
-// mlsGradient itself (the sum of mlsGradientTerm over the neighbours) is the loop in strain.vert,
-// since GLSL functions cannot take the unbounded neighbour arrays.
+// The sum over the neighbours (deformationGradient) reads the neighbour buffers, so it lives in
+// point_response.glsl with the samplers; pointResponse here is the one caller of the stress chain.
 #ifndef MFEM_ELASTICITY_GLSL
 #define MFEM_ELASTICITY_GLSL
 
-// One pair's term of the MLS gradient: (x_j - x_i) d_ij^T (Eq. 9 in the d_ij form of DESIGN.md).
+// One pair's term of the MLS gradient: (x_j - x_i) d_ij^T (Eq. 9 in the d_ij form of docs/DESIGN.md).
 mat3 mlsGradientTerm(vec3 xi, vec3 xj, vec3 dij) { return outerProduct(xj - xi, dij); }
 
 // Green-St Venant strain E = 1/2 (F^T F - I), Eq. 2 with the textbook 1/2.
@@ -53,6 +53,30 @@ float maxPrincipalStretch(mat3 F) {
   float p = sqrt(p2 / 6.0);
   float r = clamp(determinant((C - q * mat3(1.0)) / p) / 2.0, -1.0, 1.0);
   return sqrt(max(q + 2.0 * p * cos(acos(r) / 3.0), 0.0));
+}
+
+// Everything one point's F gives, computed once (PointResponse in elasticity.h).
+struct PointResponse {
+  mat3 F;
+  mat3 stress;       // second Piola-Kirchhoff S, Pa
+  mat3 forceMatrix;  // G_i, N m
+  float energyDensity;  // J/m^3 incl. kv
+  float vonMises;       // of S, Pa
+  float detF;
+  float stretch;        // largest principal stretch
+};
+
+PointResponse pointResponse(mat3 F, float volume, float lambda, float mu, float kv) {
+  PointResponse r;
+  r.F = F;
+  mat3 E = greenStrain(F);
+  r.stress = hookeStress(E, lambda, mu);
+  r.forceMatrix = forceMatrix(F, r.stress, volume, kv);
+  r.energyDensity = strainEnergyDensity(F, E, lambda, mu, kv);
+  r.vonMises = vonMises(r.stress);
+  r.detF = determinant(F);
+  r.stretch = maxPrincipalStretch(F);
+  return r;
 }
 
 #endif

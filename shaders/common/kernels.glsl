@@ -40,4 +40,7 @@ float kernelWeight(float r, float h) {
 #endif
 }
 
+// The drag spring's weight W(r, h) / W(0, h) (dragWeight in elasticity.h): 1 at the grabbed point.
+float dragWeight(float r, float h) { return kernelWeight(r, h) / kernelWeight(0.0, h); }
+
 #endif

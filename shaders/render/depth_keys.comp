@@ -2,7 +2,7 @@
 // Orthographic: eye z; perspective: -|corners| (distance to the eye), both negative in front.
 #include "render_layout.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 0) writeonly buffer Keys { uint keys[]; };
+layout(std430, binding = MFEM_RENDER_SSBO_KEYS) writeonly buffer Keys { uint keys[]; };
 uniform mat4 view;
 uniform uint tetCount;
 uniform int perspective;

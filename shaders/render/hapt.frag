@@ -1,11 +1,12 @@
 // HAPT fragment stage: emission-absorption along the ray segment between the front and back
 // faces, with partial pre-integration (Moreland and Angel 2004; src/render/preintegration.h).
+#include "render_units.glsl"
 noperspective in vec4 frontH;
 noperspective in float frontInvW;
 noperspective in vec4 backH;
 noperspective in float backInvW;
-layout(binding = 3) uniform sampler1D transfer;  // 256 RGBA: colour, relative extinction
-layout(binding = 4) uniform sampler2D psiTable;  // psi(gamma_f, gamma_b), x = front
+layout(binding = MFEM_RENDER_UNIT_TRANSFER) uniform sampler1D transfer;  // 256 RGBA: colour, relative extinction
+layout(binding = MFEM_RENDER_UNIT_PSI) uniform sampler2D psiTable;  // psi(gamma_f, gamma_b), x = front
 uniform float opacityScale;                      // extinction per world unit at alpha 1
 out vec4 colour;                                 // premultiplied
 

@@ -1,9 +1,10 @@
 // MFEM_SHADE_SURFACE: flat-shaded boundary faces (headlight, two-sided), coloured by the
 // transfer function. MFEM_FLAT_COLOUR: constant colour (wireframe). MFEM_POINT_SPRITES: round
 // points coloured by the transfer function.
+#include "render_units.glsl"
 in vec3 eye;
 in float value;
-layout(binding = 3) uniform sampler1D transfer;
+layout(binding = MFEM_RENDER_UNIT_TRANSFER) uniform sampler1D transfer;
 uniform vec4 colour;
 out vec4 fragColour;
 

@@ -6,14 +6,12 @@
 // k w_j (target + offset - c) starts at zero. Built with FORCE's variant defines (the kernel).
 #include "../common/layout.glsl"
 #include "../common/kernels.glsl"
+#include "../common/point_response.glsl"
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
-layout(binding = MFEM_UNIT_POSITION) uniform samplerBuffer positions;
-layout(binding = MFEM_UNIT_NEIGHBOURS) uniform usamplerBuffer neighbours;
-layout(binding = MFEM_UNIT_NEIGHBOUR_OFFSET) uniform usamplerBuffer neighbourOffset;
-layout(binding = MFEM_UNIT_POINT_B) uniform samplerBuffer pointB;  // (X, mass)
-layout(binding = MFEM_UNIT_POINT_C) uniform samplerBuffer pointC;  // (h, fixed, 0, 0)
+layout(binding = MFEM_UNIT_REST_POSITION_MASS) uniform samplerBuffer restPositionMass;  // (X, mass)
+layout(binding = MFEM_UNIT_SUPPORT_FIXED) uniform samplerBuffer supportFixed;  // (h, fixed, 0, 0)
 layout(std430, binding = MFEM_SSBO_PICK) buffer PickRecord {
   uint distanceBits;
   uint index;
@@ -31,15 +29,14 @@ void main() {
   vec4 sum = vec4(0.0);
   if (found) {
     int p = int(record.index);
-    vec4 restP = texelFetch(pointB, p);
-    float h = texelFetch(pointC, p).x;
-    float w0 = kernelWeight(0.0, h);
+    vec4 restP = texelFetch(restPositionMass, p);
+    float h = texelFetch(supportFixed, p).x;
     if (local == 0u) sum = restP.w * vec4(texelFetch(positions, p).xyz, 1.0);
     int end = int(texelFetch(neighbourOffset, p + 1).x);
     for (int e = int(texelFetch(neighbourOffset, p).x) + int(local); e < end; e += MFEM_COMPUTE_GROUP) {
       int j = int(texelFetch(neighbours, e).w);
-      vec4 restJ = texelFetch(pointB, j);
-      float wm = kernelWeight(distance(restJ.xyz, restP.xyz), h) / w0 * restJ.w;
+      vec4 restJ = texelFetch(restPositionMass, j);
+      float wm = dragWeight(distance(restJ.xyz, restP.xyz), h) * restJ.w;
       sum += wm * vec4(texelFetch(positions, j).xyz, 1.0);
     }
   }

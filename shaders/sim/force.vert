@@ -1,4 +1,4 @@
-// Pass FORCE (DESIGN.md section 3): one vertex per sample point p, rasterizer discarded.
+// Pass FORCE (docs/DESIGN.md section 3): one vertex per sample point p, rasterizer discarded.
 // in:  the read set's x_p, v_p (attributes); G_k of pass STRAIN; the reverse CSR (k, d_kp);
 //      d_p, m_p, rest X_p, fixed flag; the pick record for dragging (with the centroid and offset
 //      of drag_centroid.comp, dispatched before this pass while dragging).
@@ -15,15 +15,15 @@ layout(location = MFEM_LOC_VELOCITY) in vec4 velocity;
 layout(binding = MFEM_UNIT_FORCE_MATRIX) uniform samplerBuffer forceMatrices;
 layout(binding = MFEM_UNIT_REVERSE) uniform usamplerBuffer reverseNeighbours;
 layout(binding = MFEM_UNIT_REVERSE_OFFSET) uniform usamplerBuffer reverseOffset;
-layout(binding = MFEM_UNIT_POINT_A) uniform samplerBuffer pointA;
-layout(binding = MFEM_UNIT_POINT_B) uniform samplerBuffer pointB;
+layout(binding = MFEM_UNIT_SELF_VECTOR_VOLUME) uniform samplerBuffer selfVectorVolume;
+layout(binding = MFEM_UNIT_REST_POSITION_MASS) uniform samplerBuffer restPositionMass;
 
 uniform float dt;       // substep, s
 uniform vec3 gravity;   // m/s^2
 uniform float damping;  // c, 1/s
 
 #if defined(MFEM_DRAG) || defined(MFEM_FIXED)
-layout(binding = MFEM_UNIT_POINT_C) uniform samplerBuffer pointC;  // (h, fixed, 0, 0)
+layout(binding = MFEM_UNIT_SUPPORT_FIXED) uniform samplerBuffer supportFixed;  // (h, fixed, 0, 0)
 #endif
 #ifdef MFEM_DRAG
 layout(binding = MFEM_UNIT_PICK) uniform usamplerBuffer pick;  // texels: record, offset, centre
@@ -51,21 +51,21 @@ mat3 fetchForceMatrix(int k) {
 
 void main() {
   int p = gl_VertexID;
-  vec4 restMass = texelFetch(pointB, p);
+  vec4 restMass = texelFetch(restPositionMass, p);
 #ifdef MFEM_DRAG
   uvec4 record = texelFetch(pick, 0);
   bool dragging = dragActive && record.w != 0u;
   int picked = dragging ? int(record.y) : -1;
-  float dragWeight = p == picked ? 1.0 : 0.0;
+  float weight = p == picked ? 1.0 : 0.0;
 #endif
 #ifdef MFEM_FIXED
-  if (texelFetch(pointC, p).y != 0.0) {
+  if (texelFetch(supportFixed, p).y != 0.0) {
     outPosition = vec4(restMass.xyz, 0.0);
     outVelocity = vec4(0.0);
     return;
   }
 #endif
-  vec3 f = fetchForceMatrix(p) * texelFetch(pointA, p).xyz;
+  vec3 f = fetchForceMatrix(p) * texelFetch(selfVectorVolume, p).xyz;
   int end = int(texelFetch(reverseOffset, p + 1).x);
   for (int e = int(texelFetch(reverseOffset, p).x); e < end; ++e) {
     uvec4 pair = texelFetch(reverseNeighbours, e);
@@ -73,8 +73,8 @@ void main() {
     f += fetchForceMatrix(k) * uintBitsToFloat(pair.xyz);
 #ifdef MFEM_DRAG
     if (k == picked) {
-      float h = texelFetch(pointC, k).x;
-      dragWeight = kernelWeight(distance(restMass.xyz, texelFetch(pointB, k).xyz), h) / kernelWeight(0.0, h);
+      float h = texelFetch(supportFixed, k).x;
+      weight = dragWeight(distance(restMass.xyz, texelFetch(restPositionMass, k).xyz), h);
     }
 #endif
   }
@@ -86,7 +86,7 @@ void main() {
     vec3 target = dragOrigin + dragDirection * uintBitsToFloat(record.z);
     vec3 offset = uintBitsToFloat(texelFetch(pick, 1).xyz);
     vec3 centre = uintBitsToFloat(texelFetch(pick, 2).xyz);
-    a += dragWeight * dragStiffness * (target + offset - centre);
+    a += weight * dragStiffness * (target + offset - centre);
   }
 #endif
   v += dt * a;

@@ -1,4 +1,4 @@
-// Picking without readback (DESIGN.md section 3), three dispatches over the read set's positions:
+// Picking without readback (docs/DESIGN.md section 3), three dispatches over the read set's positions:
 //   stage 0: atomicMin of the float bits of each point's distance to the ray (points in front of
 //            the origin only; non-negative floats order like their bit patterns);
 //   stage 1: atomicMin of the index among the points whose distance bits equal the minimum

@@ -4,14 +4,11 @@
 // float bits: non-negative floats order like their bits), which the GPU solver's substep rule
 // uses as the CPU one does. The caller clears both words before the dispatch.
 #include "../common/layout.glsl"
-#include "../common/elasticity.glsl"
+#include "../common/point_response.glsl"
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
-layout(binding = MFEM_UNIT_POSITION) uniform samplerBuffer positions;
 layout(binding = MFEM_UNIT_VELOCITY) uniform samplerBuffer velocities;
-layout(binding = MFEM_UNIT_NEIGHBOURS) uniform usamplerBuffer neighbours;
-layout(binding = MFEM_UNIT_NEIGHBOUR_OFFSET) uniform usamplerBuffer neighbourOffset;
 layout(std430, binding = MFEM_SSBO_STATUS) buffer Status {
   uint status;
   uint stretchBits;  // largest principal stretch, float bits
@@ -30,12 +27,6 @@ void main() {
     return;
   }
   if (dot(v, v) > speedLimit * speedLimit) atomicOr(status, MFEM_STATUS_TOO_FAST);
-  mat3 F = mat3(0.0);  // as strain.vert
-  int end = int(texelFetch(neighbourOffset, i + 1).x);
-  for (int e = int(texelFetch(neighbourOffset, i).x); e < end; ++e) {
-    uvec4 pair = texelFetch(neighbours, e);
-    F += mlsGradientTerm(x, texelFetch(positions, int(pair.w)).xyz, uintBitsToFloat(pair.xyz));
-  }
-  float stretch = maxPrincipalStretch(F);
+  float stretch = maxPrincipalStretch(deformationGradient(i, x));
   if (stretch >= 0.0 && !isinf(stretch)) atomicMax(stretchBits, floatBitsToUint(stretch));
 }

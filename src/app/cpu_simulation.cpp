@@ -10,44 +10,17 @@
 namespace mfem::app {
 
 CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings)
-    : solver_(mesh, settings, 0) {}
+    : solver_(mesh, settings, 0, true) {}
 
 void CpuSimulation::step(const sim::Settings& settings, int maxSubsteps) {
-  solver_.setSettings(settings);
+  if (!(settings == solver_.settings())) solver_.setSettings(settings);
   solver_.step(solver_.substepPlan(maxSubsteps));
-  watchdog_.check(solver_);
   uploaded_ = false;
 }
 
 void CpuSimulation::reset() {
   solver_.reset();
-  grabbed_.reset();
   uploaded_ = false;
-}
-
-void CpuSimulation::setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) {
-  const glm::dvec3 o(origin), d = glm::normalize(glm::dvec3(dir));
-  const auto& x = solver_.position();
-  if (!down || !solver_.settings().drag) {
-    if (grabbed_) solver_.setDrag(*grabbed_, x[*grabbed_], false);
-    grabbed_.reset();
-    return;
-  }
-  if (!grabbed_) {  // the point nearest the ray, as the GPU solver's pick pass chooses
-    const double radius = kPickRadius * solver_.pointData().meanEdge;
-    double best = radius;
-    for (std::uint32_t i = 0; i < x.size(); ++i) {
-      const double t = glm::dot(x[i] - o, d);
-      const double off = glm::length(x[i] - (o + t * d));
-      if (t > 0.0 && off < best) {
-        best = off;
-        grabbed_ = i;
-        grabDepth_ = t;
-      }
-    }
-    if (!grabbed_) return;
-  }
-  solver_.setDrag(*grabbed_, o + grabDepth_ * d, true);
 }
 
 void CpuSimulation::upload() {

@@ -1,14 +1,11 @@
 #pragma once
-// CpuSimulation: Simulation over the double-precision CpuSolver, with the same numerical watchdog
-// as the GPU backend (sim::cpu::StateWatchdog after every frame). Picking is done on the CPU state
-// (it is in host memory already): the point nearest the ray (like the GPU pick pass), if it lies
-// within kPickRadius mean edges of the ray; a press farther from the body grabs nothing.
+// CpuSimulation: Simulation over the double-precision CpuSolver with its watchdog on (the GPU
+// backend's rule, sim::cpu::StateWatchdog after every frame) and its own picking (CpuSolver::
+// setPickRay: the point nearest the ray within sim::cpu::kPickRadius mean edges of it). It uploads
+// the state to GL buffers when the renderer asks for them after a frame.
 #include "app/simulation.h"
 #include "gl/handles.h"
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/state_watchdog.h"
-
-#include <optional>
 
 namespace mfem::app {
 
@@ -21,31 +18,26 @@ class CpuSimulation final : public Simulation {
   void reset() override;
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
   sim::SubstepPlan substepPlan(int maxSubsteps) const override { return solver_.substepPlan(maxSubsteps); }
-  void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override;
+  void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override {
+    solver_.setPickRay(glm::dvec3(origin), glm::dvec3(dir), down);
+  }
   const gl::Buffer& positionBuffer() override;
   render::ScalarView scalarBuffer() override;
   void setPointScalar(PointScalar which) override;
-  std::size_t watchdogEvents() const override { return watchdog_.events(); }
-  std::string watchdogCause() const override { return watchdog_.lastCause(); }
+  std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
+  std::string watchdogCause() const override { return solver_.watchdogCause(); }
   std::string stateProblem() const override;
   Summary summary() override;
   std::vector<glm::dvec3> readPositions() override { return solver_.position(); }
   const sim::cpu::CpuSolver& solver() const { return solver_; }
-  std::optional<std::uint32_t> grabbed() const { return grabbed_; }
 
  private:
   void upload();
 
   sim::cpu::CpuSolver solver_;
-  sim::cpu::StateWatchdog watchdog_;  // checks every frame (host memory), as the GPU one does
-  std::optional<std::uint32_t> grabbed_;
-  double grabDepth_ = 0.0;  // distance along the ray at the grab, m
   gl::Buffer positions_, scalars_;
   PointScalar scalar_ = PointScalar::StrainEnergy;
   bool uploaded_ = false;   // GL buffers hold the current state
 };
-
-// Grab radius around the ray in mean tet edges: generous, so a click on the silhouette grabs.
-inline constexpr double kPickRadius = 2.0;
 
 }  // namespace mfem::app

@@ -13,7 +13,7 @@ class GpuSimulation final : public Simulation {
   const char* backendName() const override { return "gpu"; }
   std::size_t pointCount() const override { return solver_.size(); }
   void step(const sim::Settings& settings, int maxSubsteps) override {
-    solver_.setSettings(settings);
+    if (!(settings == solver_.settings())) solver_.setSettings(settings);
     solver_.step(solver_.substepPlan(maxSubsteps));
   }
   void reset() override { solver_.reset(); }
@@ -24,11 +24,7 @@ class GpuSimulation final : public Simulation {
   }
   const gl::Buffer& positionBuffer() override { return solver_.positionBuffer(); }
   void setPointScalar(PointScalar which) override { scalar_ = which; }
-  // GpuSolver's force-matrix buffer, 12 floats per point: texel 3i+0 .w (float 3) strain energy
-  // density, texel 3i+1 .w (float 7) von Mises.
-  render::ScalarView scalarBuffer() override {
-    return {&solver_.forceMatrixBuffer(), 12, scalar_ == PointScalar::VonMises ? 7 : 3};
-  }
+  render::ScalarView scalarBuffer() override { return solver_.scalarView(scalar_); }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }
   void settleWatchdog() override { solver_.settleWatchdog(); }

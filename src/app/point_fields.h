@@ -1,7 +1,7 @@
 #pragma once
-// Per-point fields of a deformed state for export, from the solver's own rest data and kernels
-// (sim::cpu::initPointData, elasticity.h): F_i = mlsGradient, E_i = greenStrain(F_i),
-// S_i = hookeStress(E_i), and from those the strain energy density, von Mises and det F.
+// Per-point fields of a deformed state for export, from the solver's own rest data and point
+// response (sim::cpu::initPointData, sim::cpu::pointResponse): the strain energy density, von Mises
+// and det F the solvers compute.
 #include "sim/cpu/precompute.h"
 #include "sim/settings.h"
 

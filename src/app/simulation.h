@@ -21,7 +21,7 @@
 namespace mfem::app {
 
 // Which per-point scalar scalarBuffer() shows.
-enum class PointScalar { StrainEnergy, VonMises };
+using PointScalar = sim::PointScalar;
 
 struct Summary {
   double kineticEnergy = 0.0;    // J, sum 1/2 m_i |v_i|^2
@@ -47,7 +47,7 @@ class Simulation {
   // GL buffers of the current state: vec4 (x, y, z, 1) per point, and the chosen scalar (strain
   // energy density, J/m^3, or von Mises, Pa) per point as a view the renderer reads: the CPU
   // backend uploads #N packed floats (stride 1, offset 0; needs a current GL context), the GPU
-  // backend points into its force-matrix buffer (stride 12, offset 3 or 7; see gpu_solver.h).
+  // backend hands out its solver's view into the force-matrix buffer (GpuSolver::scalarView).
   virtual const gl::Buffer& positionBuffer() = 0;
   virtual void setPointScalar(PointScalar) {}
   virtual render::ScalarView scalarBuffer() = 0;

@@ -3,10 +3,10 @@
 // drawn with a trivial constant-colour fragment shader, and the wall time per frame.
 #include "bench/registry.h"
 
-#ifdef HAVE_MFEM_RENDER
 #include "gl/debug.h"
 #include "gl/headless_context.h"
 #include "mesh/load_mesh.h"
+#include "mesh/shared_data.h"
 #include "render/mesh_features.h"
 #include "render/offscreen.h"
 #include "render/renderer.h"
@@ -55,10 +55,7 @@ Averages timeFrames(render::Renderer& renderer, const render::Camera& camera, co
   return sum;
 }
 
-fs::path sharedData() {
-  const char* env = std::getenv("MFEM_SHARED_DATA");
-  return env ? fs::path(env) : fs::path(MFEM_SHARED_DATA_DIR);
-}
+fs::path sharedData() { return mesh::sharedDataDir(); }
 
 int benchRender(const std::vector<std::string>& args) {
   int size = 1024, frames = 20;
@@ -109,4 +106,3 @@ int benchRender(const std::vector<std::string>& args) {
 const bool registered = mfem::bench::add("render", "HAPT ms/frame (keys, sort, draw) at 1024^2 for liver, spx, raptor", &benchRender);
 
 }  // namespace
-#endif

@@ -2,7 +2,6 @@
 // the CPU reference (1 thread, all threads) and the GPU transform-feedback path on lattice beams
 // (n x n x 4n points, 1 cm spacing, clamped at z = 0, E = 1 MPa, nu = 0.3), plus GPU bytes per point.
 // GPU time is GL_TIME_ELAPSED around a batch of substeps (this benchmark may wait for results).
-#if defined(HAVE_MFEM_SIM_GPU)
 #include "bench/registry.h"
 #include "gl/debug.h"
 #include "gl/handles.h"
@@ -145,4 +144,3 @@ const bool registered = add("sim", "ms per substep, CPU reference vs GPU passes,
 
 }  // namespace
 }  // namespace mfem::bench
-#endif

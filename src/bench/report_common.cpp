@@ -1,5 +1,7 @@
 #include "bench/report_common.h"
 
+#include "mesh/shared_data.h"
+
 #include "mesh/load_mesh.h"
 #include "sim/fem/beam_files.h"
 
@@ -57,11 +59,6 @@ std::vector<std::string> footer(const Context& ctx, const std::string& settings)
 
 namespace {
 
-std::filesystem::path sharedDataDir() {
-  if (const char* env = std::getenv("MFEM_SHARED_DATA"); env && *env) return env;
-  return MFEM_SHARED_DATA_DIR;
-}
-
 struct BeamReference {
   const char* name;
   double calculixSagMm, calculixF1Hz, linearTetSagMm;
@@ -77,7 +74,7 @@ Beam loadBeam(const std::string& name) {
   for (const auto& r : kBeamReferences)
     if (name == r.name) ref = &r;
   if (!ref) throw std::invalid_argument("unknown beam '" + name + "' (b20, b40 or b80)");
-  const std::filesystem::path base = sharedDataDir() / "beam_benchmark" / name;
+  const std::filesystem::path base = mesh::sharedDataDir() / "beam_benchmark" / name;
   Beam beam;
   beam.name = name;
   beam.mesh = mesh::loadMesh(std::filesystem::path(base).replace_extension(".node"));

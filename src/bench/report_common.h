@@ -51,7 +51,7 @@ inline constexpr double kBeamLength = 1.0, kBeamHeight = 0.1;
 inline constexpr double kEulerBernoulliSagMm = 14.715;  // 3 rho g L^4 / (2 E H^2), REFERENCE.md
 
 // Loads <shared data>/beam_benchmark/<name>.{node,ele,fix0,tip}; the shared data folder is
-// $MFEM_SHARED_DATA_DIR or the build's MFEM_SHARED_DATA_DIR. Throws mesh::MeshError (file:line:
+// mesh::sharedDataDir() ($MFEM_SHARED_DATA or ../shared/data beside the clone). Throws mesh::MeshError (file:line:
 // reason) for a bad or missing file and std::invalid_argument for an unknown name.
 Beam loadBeam(const std::string& name);
 

@@ -4,7 +4,7 @@
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
 #include "mesh/generate_beam.h"
-#include "sim/cpu/elasticity.h"
+#include "sim/cpu/point_response.h"
 
 #include <cmath>
 #include <functional>
@@ -36,11 +36,8 @@ double maxDetDeviation(const sim::cpu::CpuSolver& s, std::size_t* unrecovered = 
   const auto& d = s.pointData();
   const auto& x = s.position();
   double worst = 0.0;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    sim::cpu::Mat3 F(0.0);
-    for (std::uint32_t k = d.neighbourOffset[i]; k < d.neighbourOffset[i + 1]; ++k)
-      F += sim::cpu::mlsGradientTerm(x[i], x[d.neighbours[k]], d.dij[k]);
-    const double det = glm::determinant(F), dev = std::abs(det - 1.0);
+  for (std::uint32_t i = 0; i < d.size(); ++i) {
+    const double det = glm::determinant(sim::cpu::deformationGradient(d, x, i)), dev = std::abs(det - 1.0);
     if (!std::isfinite(dev)) return std::numeric_limits<double>::infinity();
     worst = std::max(worst, dev);
     if (unrecovered && dev >= kRecovered) ++*unrecovered;

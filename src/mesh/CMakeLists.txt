@@ -23,9 +23,11 @@ add_library(mfem_mesh
   write_tet.cpp
   generate_beam.cpp
   generate_liver.cpp
-  point_triangle.cpp)
+  point_triangle.cpp
+  shared_data.cpp)
 add_library(mfem::mesh ALIAS mfem_mesh)
-target_include_directories(mfem_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mfem_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(mfem_mesh PRIVATE MFEM_SHARED_DATA_DIR="${MFEM_SHARED_DATA_DIR}")
 target_link_libraries(mfem_mesh PUBLIC glm::glm PRIVATE TetGen::TetGen ZLIB::ZLIB tinyxml2::tinyxml2)
 mfem_target_warnings(mfem_mesh)
 

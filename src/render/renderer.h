@@ -1,7 +1,7 @@
 #pragma once
 // Renderer: HAPT volume rendering (Maximo, Marroquim, Farias 2010, after Shirley-Tuchman 1990) of
 // a tet mesh whose current vertex positions live in a GPU buffer, plus inspection modes. Every
-// frame runs on the GPU with no readback (DESIGN.md section 4):
+// frame runs on the GPU with no readback (docs/DESIGN.md section 4):
 //   keys   per tet, the eye-space z of its deformed centroid (compute, render/depth_keys.comp);
 //   sort   stable GPU radix sort of (key, tet id) -> draw order, farthest first (RadixSort);
 //   draw   one point per tet in that order; hapt.vert fetches the 4 vertices and scalars through
@@ -14,12 +14,13 @@
 //   positions: a gl::Buffer of #V vec4 (xyz world position, w ignored), e.g. the solver's current
 //              set, or restPositions4(mesh) uploaded once for a static mesh;
 //   simulation scalars (optional): a ScalarView into a gl::Buffer of floats, scalar i at float
-//              index i * stride + offset (#V packed floats: stride 1, offset 0; GpuSolver's force-
-//              matrix buffer: stride 12, offset 3 or 7), normalised with the caller's range.
+//              index i * stride + offset (#V packed floats: stride 1, offset 0; or a view its
+//              owner hands out, e.g. GpuSolver::scalarView), normalised with the caller's range.
 // The target is whatever draw framebuffer is bound (it must be complete, with a depth attachment
 // for Mode::Surface). The view must be rigid (camera.h); every vertex must lie in front of the near
 // plane (tets with a vertex at clip w <= 0 are skipped, tets crossing the near plane are clipped).
 #include "gl/handles.h"
+#include "gl/strided_floats.h"
 #include "mesh/tet_mesh.h"
 #include "render/camera.h"
 #include "render/radix_sort.h"
@@ -39,11 +40,7 @@ enum class ScalarSource { Auto, Dataset, Simulation, Distance };
 
 // Per-vertex scalars inside a buffer of floats: scalar i is float i * stride + offset. The
 // renderer reads it through an R32F texture-buffer view of the whole buffer (no copy).
-struct ScalarView {
-  const gl::Buffer* buffer = nullptr;
-  int stride = 1;  // floats between consecutive vertices' scalars (>= 1)
-  int offset = 0;  // float index of vertex 0's scalar (0 <= offset < stride)
-};
+using ScalarView = gl::StridedFloats;
 
 struct RenderSettings {
   Mode mode = Mode::Volume;

@@ -1,16 +1,17 @@
 #pragma once
 // Private to the renderer: the GL objects one Renderer owns (one struct per pass group) and the
-// texture-unit / binding numbers its shaders declare (shaders/render/render_layout.glsl).
+// texture-unit / binding numbers its shaders declare (shaders/render/render_units.glsl; the two
+// are checked against each other by tests/render/render_layout_test.cpp).
 #include "gl/handles.h"
 
 #include <array>
 
 namespace mfem::render {
 
-namespace unit {  // texture units, matching layout(binding = N) in render_layout.glsl
+namespace unit {  // texture units: MFEM_RENDER_UNIT_* of render_units.glsl
 constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4;
 }
-constexpr GLuint kKeysBinding = 0;  // depth_keys.comp writes the sort keys to this SSBO
+constexpr GLuint kKeysBinding = 0;  // MFEM_RENDER_SSBO_KEYS: depth_keys.comp writes the sort keys here
 constexpr int kPsiTableSize = 128;
 
 struct TimerSlot {

@@ -7,20 +7,14 @@ add_library(mfem_sim
   cpu/elasticity.cpp
   cpu/precompute.cpp
   cpu/neighbour_grid.cpp
+  cpu/point_response.cpp
   cpu/cpu_solver.cpp
   cpu/state_watchdog.cpp
   cpu/thread_pool.cpp)
 add_library(mfem::sim ALIAS mfem_sim)
 target_include_directories(mfem_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(mfem_sim PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads)
-if(TARGET mfem_mesh)
-  target_link_libraries(mfem_sim PUBLIC mfem_mesh)
-endif()
+target_link_libraries(mfem_sim PUBLIC mfem::mesh glm::glm PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads)
 mfem_target_warnings(mfem_sim)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt)
-  add_subdirectory(gpu)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)
-  add_subdirectory(fem)
-endif()
+add_subdirectory(gpu)
+add_subdirectory(fem)

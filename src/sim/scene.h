@@ -1,5 +1,5 @@
 #pragma once
-// Scene files (DESIGN.md section 6): JSON holding the mesh path and the Settings.
+// Scene files (docs/DESIGN.md section 6): JSON holding the mesh path and the Settings.
 // Every error is a SceneError whose what() is "file: key.path: reason", e.g.
 //   "beam.json: material.nu: must be in [0, 0.5), got 0.7".
 // Missing keys take the Settings defaults (settings.h); unknown keys are errors.

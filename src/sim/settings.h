@@ -1,7 +1,7 @@
 #pragma once
 // Settings: everything the user (scene file, command line, UI) can choose about one simulation.
 // Plain data, no GL, SI units throughout (m, kg, s, Pa). The UI writes this struct; solvers read it.
-// Defaults follow DESIGN.md section 6 (a soft-tissue material, frame step 1/60 s, automatic substeps).
+// Defaults follow docs/DESIGN.md section 6 (a soft-tissue material, frame step 1/60 s, automatic substeps).
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -20,6 +20,7 @@ struct Material {
   double density = 1060.0;  // rho, kg/m^3 (> 0)
   double damping = 2.0;     // mass-proportional damping c, 1/s (>= 0): a_damp = -c v
   double kv = 0.0;          // volume-conservation stiffness k_v, Pa (>= 0), Müller et al. 2004 Eq. 11
+  bool operator==(const Material&) const = default;
 };
 
 // Lamé parameters of a material: lambda = E nu / ((1+nu)(1-2nu)), mu = E / (2(1+nu)), Pa.
@@ -31,10 +32,18 @@ double pWaveModulus(const Material& m);
 // P-wave speed c_p = sqrt(pWaveModulus / rho), m/s: the speed the CFL estimate uses.
 double pWaveSpeed(const Material& m);
 
+// A per-point scalar of the solvers' strain pass that the renderer can show.
+enum class PointScalar {
+  StrainEnergy,  // strain energy density incl. the kv term, J/m^3
+  VonMises,      // von Mises of the second Piola-Kirchhoff stress S, Pa
+  DetF,          // det F, 1 (volume ratio)
+};
+
 // Axis-aligned box in the mesh's REST coordinates (m); min <= max componentwise.
 struct Box {
   glm::dvec3 min{0.0};
   glm::dvec3 max{0.0};
+  bool operator==(const Box&) const = default;
 };
 
 // Horizontal floor plane y = y (world, m). Tangential friction is Coulomb-like: the tangential
@@ -42,18 +51,20 @@ struct Box {
 struct Floor {
   double y = 0.0;
   double friction = 0.5;
+  bool operator==(const Floor&) const = default;
 };
 
 // Static sphere obstacle (world, m), frictionless; radius > 0.
 struct Sphere {
   glm::dvec3 center{0.0};
   double radius = 0.1;
+  bool operator==(const Sphere&) const = default;
 };
 
 struct Settings {
   Material material;
   Kernel kernel = Kernel::Normal;
-  // Support radius h as a multiple of the mean tet edge length of the mesh (DESIGN.md section 6's
+  // Support radius h as a multiple of the mean tet edge length of the mesh (docs/DESIGN.md section 6's
   // 2.0). On the 5-tets-per-cube beam the mean edge is 1.25 lattice spacings, so h = 2.5 spacings:
   // 41 neighbours per point on average (80 inside, 19 at a corner), no point needs its h grown,
   // and the beam tolerated C up to 1.0 (vs 0.7 at support 1.5, which has 17 per point and sags
@@ -78,17 +89,24 @@ struct Settings {
   // substep below 0.1 s (explicit spring limit dt < 2 / 20 s).
   double dragStiffness = 400.0;
   // CFL safety factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing). 0.3 is the
-  // start value DESIGN.md section 2 gives. Measured on the beam (E = 1 MPa, nu = 0.3, 3000 undamped
+  // start value docs/DESIGN.md section 2 gives. Measured on the beam (E = 1 MPa, nu = 0.3, 3000 undamped
   // substeps): stable up to C = 1.0 / 0.9 / 1.1 (normal / spiky / blobby) at support 2.0, and
   // 0.7 / 0.6 / 0.8 at support 1.5, so 0.3 leaves a factor 2 to 3.
   double cflSafety = 0.3;
+  // Field by field: the app applies settings to a solver only when they differ from its own.
+  bool operator==(const Settings&) const = default;
 };
+
+// Throws std::invalid_argument naming the field when E <= 0, nu outside [0, 0.5), density <= 0,
+// damping < 0, kv < 0, support <= 0, dt <= 0, substeps < 0, cflSafety <= 0, a box with min > max,
+// a sphere radius <= 0 or a floor friction < 0, or any non-finite number. Both solvers call it.
+void validateSettings(const Settings& settings);
 
 // StVK's stiffening under stretch: its uniaxial tangent modulus at principal stretch s, relative to
 // the rest one, max(1, (3 s^2 - 1) / 2) (P = s (s^2 - 1)/2 (lambda + 2 mu) along the stretch).
 double stretchStiffening(double maxStretch);
 
-// The substep rule both solvers use (DESIGN.md section 2), minSpacing = a, the smallest neighbour
+// The substep rule both solvers use (docs/DESIGN.md section 2), minSpacing = a, the smallest neighbour
 // spacing of the precompute (m, > 0), maxStretch = the largest principal stretch of any point's F
 // (1 at rest; the CPU solver measures it every strain pass, the GPU solver in its watchdog pass:
 // see gpu_solver.h):

@@ -31,9 +31,32 @@ double offRay(const app::Ray& ray, const glm::dvec3& p) {
 
 // The point the solver grabbed (read back after the frames, outside the watched span).
 std::uint32_t grabbedPoint(app::Simulation& simulation) {
-  if (auto* cpu = dynamic_cast<app::CpuSimulation*>(&simulation)) return cpu->grabbed().value_or(~0u);
+  if (auto* cpu = dynamic_cast<app::CpuSimulation*>(&simulation)) return cpu->solver().pickedPoint().value_or(~0u);
   return dynamic_cast<app::GpuSimulation&>(simulation).solver().readPickedPoint();
 }
+
+// The window loop's pieces without a window: beam.json's session, the viewer state, the camera
+// fitted to the scene and the input controller at kViewport.
+struct Viewer {
+  Viewer(app::Backend backend, const std::vector<std::string>& overrides)
+      : session(app::openSession(app::dataDir() / "scenes" / "beam.json", backend, overrides)),
+        state(app::initialState(session, app::Options{})),
+        input(camera) {
+    const auto [lo, hi] = app::sceneBounds(session);
+    camera.fit(lo, hi);
+    input.setViewport(kViewport);
+  }
+  // One frame as the window loop runs it: simulate, then draw into the context's framebuffer.
+  void frame(const gl::HeadlessContext& context) {
+    app::simulateFrame(*session.simulation, state.settings, state.maxSubstepsPerFrame, input, true);
+    context.bindFramebuffer();
+    app::drawFrame(session, camera.camera(kViewport), state);
+  }
+  app::Session session;
+  app::ViewerState state;
+  app::OrbitCamera camera;
+  app::InputController input;
+};
 
 class ScriptedDrag : public test::GlTest, public ::testing::WithParamInterface<app::Backend> {};
 class ReadbackCounter : public test::GlTest {};
@@ -55,14 +78,9 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
   // The beam (0.3 x 0.3 x 1 m, clamped at z = 0) without gravity, so only the drag moves it; soft
   // enough that the drag spring wins over bending, damped near critically for the 20 rad/s drag
   // spring so it settles within the frames instead of swinging past the cursor.
-  app::Session session = app::openSession(app::dataDir() / "scenes" / "beam.json", GetParam(),
-                                          {"gravity=[0,0,0]", "material.E=5e4", "material.damping=30"});
-  app::ViewerState state = app::initialState(session, app::Options{});
-  app::OrbitCamera camera;
-  app::InputController input(camera);
+  Viewer viewer(GetParam(), {"gravity=[0,0,0]", "material.E=5e4", "material.damping=30"});
+  auto& [session, state, camera, input] = viewer;
   const auto [lo, hi] = app::sceneBounds(session);
-  camera.fit(lo, hi);
-  input.setViewport(kViewport);
 
   // A point of the free end (largest z, nearest the axis), and where it appears on screen.
   const auto& rest = session.input.mesh.position;
@@ -80,9 +98,7 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
     test::ReadbackWatch watch;
     for (int frame = 0; frame < kFrames; ++frame) {
       if (frame == 1) input.cursor(end);
-      app::simulateFrame(*session.simulation, state.settings, state.maxSubstepsPerFrame, input, true);
-      context().bindFramebuffer();
-      app::drawFrame(session, camera.camera(kViewport), state);
+      viewer.frame(context());
     }
     for (const auto& [name, count] : test::ReadbackCounter::get().calls) ADD_FAILURE() << name << " x" << count;
   }
@@ -96,6 +112,31 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
   EXPECT_GT(x[grabbed].y - rest[grabbed].y, 0.0);
   input.mouseButton(app::MouseButton::Left, false, {});
   app::simulateFrame(*session.simulation, state.settings, state.maxSubstepsPerFrame, input, true);  // releases without error
+}
+
+// Static simulation data: what the solvers upload once per precompute (GPU: the "static.*" buffers)
+// or per settings change (CPU: nothing on GL; its per-frame state upload is "cpu.*").
+int staticUploads() {
+  int n = 0;
+  for (const auto& [label, count] : test::ReadbackCounter::get().uploads)
+    if (label.rfind("static.", 0) == 0) n += count;
+  return n;
+}
+
+TEST_P(ScriptedDrag, UnchangedFrameUploadsNoStaticData) {
+  Viewer viewer(GetParam(), {});
+  const auto frame = [&] { viewer.frame(context()); };
+  frame();  // the first frame may apply the viewer's own settings
+  {
+    test::ReadbackWatch watch;
+    for (int f = 0; f < 3; ++f) frame();
+    EXPECT_EQ(staticUploads(), 0) << "an unchanged frame re-uploaded static simulation data";
+  }
+  if (GetParam() != app::Backend::Gpu) return;
+  viewer.state.settings.material.density *= 2.0;  // positive control: a density change uploads the masses
+  test::ReadbackWatch watch;
+  frame();
+  EXPECT_GT(staticUploads(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ScriptedDrag, ::testing::Values(app::Backend::Gpu, app::Backend::Cpu),

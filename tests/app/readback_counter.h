@@ -4,6 +4,8 @@
 // function pointers, swapped for counting wrappers) and glReadPixels, glFinish (core 1.x entry
 // points that GLEW does not wrap: defined here, so this executable's definition takes precedence
 // over libGL's, and forwarded with dlsym(RTLD_NEXT)). Include in exactly one test file.
+// It also records uploads by glNamedBufferSubData, by the label of the buffer they write
+// (glObjectLabel; "" for an unlabelled one), so a test can check what a frame re-uploads.
 #include "gl/gl.h"
 
 #include <dlfcn.h>
@@ -20,6 +22,7 @@ struct ReadbackCounter {
   }
   bool armed = false;
   std::map<std::string, int> calls;
+  std::map<std::string, int> uploads;  // buffer label -> glNamedBufferSubData calls
   int total() const {
     int n = 0;
     for (const auto& [name, count] : calls) n += count;
@@ -37,6 +40,17 @@ inline PFNGLMAPBUFFERPROC realMapBuffer;
 inline PFNGLMAPBUFFERRANGEPROC realMapBufferRange;
 inline PFNGLMAPNAMEDBUFFERPROC realMapNamedBuffer;
 inline PFNGLMAPNAMEDBUFFERRANGEPROC realMapNamedBufferRange;
+inline PFNGLNAMEDBUFFERSUBDATAPROC realNamedBufferSubData;
+
+inline void GLAPIENTRY namedBufferSubData(GLuint b, GLintptr o, GLsizeiptr s, const void* d) {
+  if (ReadbackCounter::get().armed) {
+    char label[256] = {};
+    GLsizei length = 0;
+    glGetObjectLabel(GL_BUFFER, b, sizeof(label), &length, label);
+    ++ReadbackCounter::get().uploads[std::string(label, std::size_t(length))];
+  }
+  realNamedBufferSubData(b, o, s, d);
+}
 
 inline void GLAPIENTRY getBufferSubData(GLenum t, GLintptr o, GLsizeiptr s, void* d) {
   ReadbackCounter::get().hit("glGetBufferSubData");
@@ -75,7 +89,9 @@ class ReadbackWatch {
     realMapBufferRange = std::exchange(__glewMapBufferRange, mapBufferRange);
     realMapNamedBuffer = std::exchange(__glewMapNamedBuffer, mapNamedBuffer);
     realMapNamedBufferRange = std::exchange(__glewMapNamedBufferRange, mapNamedBufferRange);
+    realNamedBufferSubData = std::exchange(__glewNamedBufferSubData, namedBufferSubData);
     ReadbackCounter::get().calls.clear();
+    ReadbackCounter::get().uploads.clear();
     ReadbackCounter::get().armed = true;
   }
   ~ReadbackWatch() {
@@ -87,6 +103,7 @@ class ReadbackWatch {
     __glewMapBufferRange = realMapBufferRange;
     __glewMapNamedBuffer = realMapNamedBuffer;
     __glewMapNamedBufferRange = realMapNamedBufferRange;
+    __glewNamedBufferSubData = realNamedBufferSubData;
   }
   ReadbackWatch(const ReadbackWatch&) = delete;
   ReadbackWatch& operator=(const ReadbackWatch&) = delete;

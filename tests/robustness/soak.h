@@ -101,7 +101,7 @@ std::unique_ptr<SoakBody> makeCpuSoakBody(const mesh::TetMesh& mesh, const sim::
 
 // Runs the soak on body starting from its settings (drag forced on), with the frame dt halved
 // until a frame needs at most half of maxSubstepsPerFrame substeps (or dt reaches the slider's
-// 1e-4 s). Throws std::invalid_argument when the settings fail cpu::validateSettings.
+// 1e-4 s). Throws std::invalid_argument when the settings fail validateSettings.
 SoakResult runSoak(SoakBody& body, const SoakOptions& options);
 // The CPU soak: runSoak(*makeCpuSoakBody(mesh, base, options.threads), options).
 SoakResult runSoak(const mesh::TetMesh& mesh, const sim::Settings& base, const SoakOptions& options);

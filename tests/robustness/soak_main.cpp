@@ -7,10 +7,8 @@
 #include "mesh/load_mesh.h"
 #include "sim/scene.h"
 #include "soak.h"
-#ifdef MFEM_SOAK_GPU
 #include "gl/headless_context.h"
 #include "soak_gpu.h"
-#endif
 
 #include <chrono>
 #include <cstdlib>
@@ -53,13 +51,9 @@ int main(int argc, char** argv) {
     if (backend == "cpu") {
       r = mfem::test::runSoak(mfem::mesh::loadMesh(s.mesh), s.settings, o);
     } else if (backend == "gpu") {
-#ifdef MFEM_SOAK_GPU
       const mfem::gl::HeadlessContext context;
       context.bindFramebuffer();  // transform feedback needs a complete FBO without a surface
       r = mfem::test::runSoak(*mfem::test::makeGpuSoakBody(mfem::mesh::loadMesh(s.mesh), s.settings), o);
-#else
-      throw std::runtime_error("built without the GPU solver");
-#endif
     } else {
       std::cerr << "meshless-soak: --backend must be cpu or gpu\n";
       return 2;

@@ -91,3 +91,20 @@ TEST(Drag, SpringIsConservative) {
 }
 
 }  // namespace
+
+TEST(Drag, PickRayGrabsTheNearestPointNearTheRay) {
+  CpuSolver solver(mfem::test::beamMesh(), freeBeam());
+  const auto& X = solver.pointData().restPosition;
+  const std::uint32_t target = std::uint32_t(X.size() / 2);
+  const Vec3 origin = X[target] + Vec3(0.0, 0.0, 5.0), down(0.0, 0.0, -1.0);
+  solver.setPickRay(origin + Vec3(1e-4, 0.0, 0.0), down, true);  // press, just beside the point
+  ASSERT_TRUE(solver.pickedPoint().has_value());
+  // Nearest to the ray: every point at the same x, y lies on it too, so compare distances.
+  const auto off = [&](std::uint32_t i) { return glm::length(Vec3(X[i].x, X[i].y, 0.0) - Vec3(X[target].x + 1e-4, X[target].y, 0.0)); };
+  for (std::uint32_t i = 0; i < X.size(); ++i) EXPECT_GE(off(i) + 1e-12, off(*solver.pickedPoint()));
+  solver.setPickRay(origin, down, false);  // release
+  EXPECT_FALSE(solver.pickedPoint().has_value());
+  const double far = 10.0 * kPickRadius * solver.pointData().meanEdge;
+  solver.setPickRay(origin + Vec3(far, 0.0, 0.0), down, true);  // a press beside the body grabs nothing
+  EXPECT_FALSE(solver.pickedPoint().has_value());
+}

@@ -176,3 +176,20 @@ TEST(CpuSolver, NewPrecomputeRestartsFromRest) {
 }
 
 }  // namespace
+
+TEST(StateWatchdog, SolverOwnsItsWatchdogWhenAskedTo) {
+  // CpuSolver(..., watchdog = true) checks at the end of every step(), as GpuSolver::step() does; a
+  // reference solver (the default) shows the blow-up instead.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const bool on : {true, false}) {
+    CpuSolver solver(mfem::test::beamMesh(), cantilever(), 1, on);
+    for (int frame = 0; frame < 10; ++frame) solver.step();
+    std::vector<Vec3> v = solver.velocity();
+    v.back() = Vec3(nan);  // a free point (the clamped ones are reset to rest every substep)
+    solver.setState(solver.position(), v);
+    solver.step();
+    EXPECT_EQ(allFinite(solver), on);
+    EXPECT_EQ(solver.watchdogEvents(), on ? 1u : 0u);
+    EXPECT_EQ(solver.watchdogCause(), on ? "non-finite position or velocity" : "");
+  }
+}

@@ -2,6 +2,8 @@
 // Where the test suite finds data: the project's own data/ and the shared third-party datasets
 // in ../shared/data (overridable with MFEM_SHARED_DATA). Tests that need a shared file skip with a
 // clear message when it is absent: MFEM_REQUIRE_SHARED("liver/liver.msh", path);
+#include "mesh/shared_data.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,10 +12,7 @@
 
 namespace mfem::test {
 
-inline std::filesystem::path sharedDataDir() {
-  if (const char* env = std::getenv("MFEM_SHARED_DATA")) return env;
-  return MFEM_SHARED_DATA_DIR;
-}
+inline std::filesystem::path sharedDataDir() { return mesh::sharedDataDir(); }
 inline std::filesystem::path projectDataDir() { return MFEM_DATA_DIR; }
 inline std::filesystem::path sharedFile(const std::string& rel) { return sharedDataDir() / rel; }
 

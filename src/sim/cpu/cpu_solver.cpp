@@ -1,6 +1,7 @@
 #include "sim/cpu/cpu_solver.h"
 
-#include "sim/cpu/elasticity.h"
+#include "sim/cpu/point_response.h"
+#include "sim/cpu/state_watchdog.h"
 #include "sim/cpu/thread_pool.h"
 
 #include <algorithm>
@@ -10,18 +11,6 @@
 
 namespace mfem::sim::cpu {
 namespace {
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("Settings: " + what);
-}
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-Mat3 deformationGradient(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i) {
-  Mat3 F(0.0);
-  for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e)
-    F += mlsGradientTerm(x[i], x[d.neighbours[e]], d.dij[e]);
-  return F;
-}
 
 // f_p = G_p d_p + sum_{(k, d_kp) in R(p)} G_k d_kp: the gather form the GPU FORCE pass uses.
 Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p) {
@@ -33,28 +22,11 @@ Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p
 
 }  // namespace
 
-void validateSettings(const Settings& s) {
-  const Material& m = s.material;
-  require(m.E > 0.0 && std::isfinite(m.E), "material.E must be > 0");
-  require(m.nu >= 0.0 && m.nu < 0.5, "material.nu must be in [0, 0.5)");
-  require(m.density > 0.0 && std::isfinite(m.density), "material.density must be > 0");
-  require(m.damping >= 0.0 && std::isfinite(m.damping), "material.damping must be >= 0");
-  require(m.kv >= 0.0 && std::isfinite(m.kv), "material.kv must be >= 0");
-  require(s.support > 0.0 && std::isfinite(s.support), "support must be > 0");
-  require(s.dt > 0.0 && std::isfinite(s.dt), "dt must be > 0");
-  require(s.substeps >= 0, "substeps must be >= 0 (0 = auto)");
-  require(s.cflSafety > 0.0 && std::isfinite(s.cflSafety), "cfl must be > 0");
-  require(s.dragStiffness >= 0.0 && std::isfinite(s.dragStiffness), "dragStiffness must be >= 0");
-  require(finite(s.gravity), "gravity must be finite");
-  for (const Box& b : s.fixed)
-    require(finite(b.min) && finite(b.max) && glm::all(glm::lessThanEqual(b.min, b.max)),
-            "fixed box needs finite min <= max");
-  if (s.floor) require(std::isfinite(s.floor->y) && s.floor->friction >= 0.0, "floor: bad y or friction");
-  if (s.sphere) require(finite(s.sphere->center) && s.sphere->radius > 0.0, "sphere.radius must be > 0");
-}
-
-CpuSolver::CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads)
-    : mesh_(std::move(mesh)), settings_(std::move(settings)), pool_(std::make_unique<ThreadPool>(threads)) {
+CpuSolver::CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads, bool watchdog)
+    : mesh_(std::move(mesh)),
+      settings_(std::move(settings)),
+      pool_(std::make_unique<ThreadPool>(threads)),
+      watchdog_(watchdog ? std::make_unique<StateWatchdog>() : nullptr) {
   validateSettings(settings_);
   rebuild();
   reset();
@@ -80,7 +52,7 @@ void CpuSolver::setSettings(const Settings& settings) {
   const bool precompute = needsPrecompute(settings_, settings);
   const bool density = settings.material.density != settings_.material.density;
   settings_ = settings;
-  if (precompute) {
+  if (precompute) {  // reset() puts the state at rest, whose stretch is 1
     rebuild();
     reset();
   } else {
@@ -88,8 +60,10 @@ void CpuSolver::setSettings(const Settings& settings) {
       for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
     markFixed();
   }
-  if (!settings_.drag) dragActive_ = false;
-  measureStretch();
+  if (!settings_.drag) {
+    dragActive_ = false;
+    picked_.reset();
+  }
 }
 
 void CpuSolver::reset() {
@@ -99,6 +73,7 @@ void CpuSolver::reset() {
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
   maxStretch_ = 1.0;
   dragActive_ = false;
+  picked_.reset();
   ++restarts_;
 }
 
@@ -122,7 +97,12 @@ void CpuSolver::step() { step(substepPlan()); }
 
 void CpuSolver::step(const SubstepPlan& plan) {
   for (int s = 0; s < plan.count; ++s) substep(plan.dt);
+  if (watchdog_) watchdog_->check(*this);
 }
+
+std::size_t CpuSolver::watchdogEvents() const { return watchdog_ ? watchdog_->events() : 0; }
+
+std::string CpuSolver::watchdogCause() const { return watchdog_ ? watchdog_->lastCause() : std::string(); }
 
 void CpuSolver::step(const Settings& settings) {
   setSettings(settings);
@@ -148,15 +128,42 @@ void CpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool acti
   dragPoint_ = point;
   dragTarget_ = target;
   std::fill(dragWeight_.begin(), dragWeight_.end(), 0.0);
-  const Real h = data_.support[point], w0 = kernelWeight(settings_.kernel, 0.0, h);
+  const Real h = data_.support[point];
   dragWeight_[point] = 1.0;
   dragHood_.assign(1, point);
   for (std::uint32_t e = data_.neighbourOffset[point]; e < data_.neighbourOffset[point + 1]; ++e) {
     const std::uint32_t j = data_.neighbours[e];
     dragHood_.push_back(j);
-    dragWeight_[j] = kernelWeight(settings_.kernel, glm::length(data_.restPosition[j] - data_.restPosition[point]), h) / w0;
+    dragWeight_[j] = dragWeight(settings_.kernel, glm::length(data_.restPosition[j] - data_.restPosition[point]), h);
   }
   if (newGrab) dragOffset_ = dragCentroid() - position_[point];
+}
+
+void CpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown) {
+  if (!settings_.drag) return;
+  if (!(glm::length(direction) > 0.0)) throw std::invalid_argument("CpuSolver::setPickRay: zero direction");
+  const glm::dvec3 d = glm::normalize(direction);
+  const bool press = buttonDown && !buttonDown_;
+  buttonDown_ = buttonDown;
+  if (!buttonDown) {
+    if (picked_) setDrag(*picked_, position_[*picked_], false);
+    picked_.reset();
+    return;
+  }
+  if (press) {  // the point nearest the ray, as the GPU solver's pick pass chooses
+    picked_.reset();
+    double best = kPickRadius * data_.meanEdge;
+    for (std::uint32_t i = 0; i < data_.size(); ++i) {
+      const double t = glm::dot(position_[i] - origin, d);
+      const double off = glm::length(position_[i] - (origin + t * d));
+      if (t > 0.0 && off < best) {
+        best = off;
+        picked_ = i;
+        pickDepth_ = t;
+      }
+    }
+  }
+  if (picked_) setDrag(*picked_, origin + pickDepth_ * d, true);
 }
 
 void CpuSolver::substep(double dt) {
@@ -166,15 +173,12 @@ void CpuSolver::substep(double dt) {
 }
 
 void CpuSolver::strainPass(const std::vector<Vec3>& x) {
-  const Real lambda = lameLambda(settings_.material), mu = lameMu(settings_.material);
-  const Real kv = settings_.material.kv;
   pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
     for (auto i = std::uint32_t(begin); i < end; ++i) {
-      const Mat3 F = deformationGradient(data_, x, i);
-      const Mat3 E = greenStrain(F);
-      forceMatrix_[i] = forceMatrix(F, hookeStress(E, lambda, mu), data_.volume[i], kv);
-      energyDensity_[i] = cpu::strainEnergyDensity(F, E, lambda, mu, kv);
-      stretch_[i] = maxPrincipalStretch(F);
+      const PointResponse r = pointResponse(data_, x, i, settings_.material);
+      forceMatrix_[i] = r.forceMatrix;
+      energyDensity_[i] = r.energyDensity;
+      stretch_[i] = r.stretch;
     }
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
@@ -240,12 +244,9 @@ double CpuSolver::kineticEnergy() const {
 }
 
 double CpuSolver::elasticEnergy() const {
-  const Real lambda = lameLambda(settings_.material), mu = lameMu(settings_.material);
   double e = 0.0;
-  for (std::uint32_t i = 0; i < data_.size(); ++i) {
-    const Mat3 F = deformationGradient(data_, position_, i);
-    e += data_.volume[i] * cpu::strainEnergyDensity(F, greenStrain(F), lambda, mu, settings_.material.kv);
-  }
+  for (std::uint32_t i = 0; i < data_.size(); ++i)
+    e += data_.volume[i] * pointResponse(data_, position_, i, settings_.material).energyDensity;
   return e;
 }
 
@@ -256,12 +257,8 @@ double CpuSolver::gravityEnergy() const {
 }
 
 std::vector<Vec3> CpuSolver::internalForces() const {
-  const Real lambda = lameLambda(settings_.material), mu = lameMu(settings_.material);
   std::vector<Mat3> G(data_.size());
-  for (std::uint32_t i = 0; i < data_.size(); ++i) {
-    const Mat3 F = deformationGradient(data_, position_, i);
-    G[i] = forceMatrix(F, hookeStress(greenStrain(F), lambda, mu), data_.volume[i], settings_.material.kv);
-  }
+  for (std::uint32_t i = 0; i < data_.size(); ++i) G[i] = pointResponse(data_, position_, i, settings_.material).forceMatrix;
   std::vector<Vec3> f(data_.size());
   for (std::uint32_t p = 0; p < data_.size(); ++p) f[p] = gatherForce(data_, G, p);
   return f;

@@ -1,5 +1,5 @@
 #pragma once
-// CpuSolver: the double-precision reference of the meshless FEM step (DESIGN.md section 2), with no
+// CpuSolver: the double-precision reference of the meshless FEM step (docs/DESIGN.md section 2), with no
 // GL. It is the oracle for the GPU port (same precompute, same gather-form forces, same order of
 // operations per substep) and the multi-core CPU baseline of the benchmarks.
 //
@@ -16,17 +16,26 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace mfem::sim::cpu {
 
+class StateWatchdog;
 class ThreadPool;
+
+// Grab radius of setPickRay around the ray, in mean tet edges: generous, so a click on the
+// silhouette grabs, while a press farther from the body grabs nothing.
+inline constexpr double kPickRadius = 2.0;
 
 class CpuSolver {
  public:
-  // threads: 0 = all hardware threads, 1 = serial. Throws std::invalid_argument when the settings
-  // are invalid (see validateSettings) or a fixed index is out of range.
-  CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads = 1);
+  // threads: 0 = all hardware threads, 1 = serial. watchdog: step() ends with the numerical
+  // watchdog's check (sim/cpu/state_watchdog.h), as GpuSolver::step() does; off by default, since a
+  // reference run must show a blow-up rather than restore it. Throws std::invalid_argument when
+  // the settings are invalid (see validateSettings) or a fixed index is out of range.
+  CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads = 1, bool watchdog = false);
   ~CpuSolver();
   CpuSolver(const CpuSolver&) = delete;
   CpuSolver& operator=(const CpuSolver&) = delete;
@@ -38,9 +47,10 @@ class CpuSolver {
   const Settings& settings() const { return settings_; }
   const PointData& pointData() const { return data_; }
 
-  void step();                            // one frame: substepsPerFrame() substeps of dt / n
+  void step();                            // one frame: substepsPerFrame() substeps of dt / n (+ watchdog)
   void step(const Settings& settings);    // setSettings(settings) then step()
-  void step(const SubstepPlan& plan);     // one frame of plan.count substeps of plan.dt (see substepPlan)
+  void step(const SubstepPlan& plan);     // plan.count substeps of plan.dt (see substepPlan), then the
+                                          // watchdog's check when it is on
   // The frame's plan under a cap on substeps (<= 0: none), sim::planSubsteps of substepsPerFrame().
   SubstepPlan substepPlan(int maxSubsteps = 0) const;
   void substep(double dt);                // one leap-frog substep of dt seconds (> 0)
@@ -54,8 +64,8 @@ class CpuSolver {
   // settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
   double stableDt() const;
   int substepsPerFrame() const;
-  // Largest principal stretch of any point's F (1 at rest): from the last strain pass, re-measured
-  // by setSettings (a new precompute reads the same positions with other neighbourhoods) and setState.
+  // Largest principal stretch of any point's F (1 at rest): from the last strain pass, 1 after a
+  // reset (a new precompute restarts from rest), re-measured by setState.
   double maxStretch() const { return maxStretch_; }
 
   // Drag `point` (and its neighbours, kernel-weighted) toward `target` (world, m) with
@@ -63,6 +73,18 @@ class CpuSolver {
   // after a release) is a new grab and fixes the centroid offset. active = false releases. Ignored
   // unless settings().drag. Throws std::out_of_range for a bad index.
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active);
+  // Mouse ray (world frame; direction non-zero, need not be normalised) and button state, as
+  // GpuSolver::setPickRay: the frame the button goes down grabs the point nearest the ray among
+  // those in front of the origin and within kPickRadius mean edges of the ray (none: nothing is
+  // grabbed); while it stays down setDrag pulls that point toward origin + direction * (grab
+  // depth); releasing lets go. Ignored unless settings().drag.
+  void setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown);
+  std::optional<std::uint32_t> pickedPoint() const { return picked_; }  // setPickRay's grab
+
+  // The watchdog's events (a flagged state restored from its last good snapshot or rest) and the
+  // last cause; 0 and "" when the watchdog is off.
+  std::size_t watchdogEvents() const;
+  std::string watchdogCause() const;
 
   // State, world frame (#N each). setState throws std::invalid_argument on a size mismatch.
   const std::vector<Vec3>& position() const { return position_; }
@@ -105,12 +127,11 @@ class CpuSolver {
   bool dragActive_ = false;
   std::size_t restarts_ = 0;
   Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
+  std::optional<std::uint32_t> picked_;  // setPickRay's grab
+  double pickDepth_ = 0.0;               // distance along the ray at the grab, m
+  bool buttonDown_ = false;
+  std::unique_ptr<StateWatchdog> watchdog_;  // null when off
   Vec3 dragCentroid() const;         // sum w_j m_j x_j / sum w_j m_j over the dragged neighbourhood
 };
-
-// Throws std::invalid_argument naming the field when E <= 0, nu outside [0, 0.5), density <= 0,
-// damping < 0, kv < 0, support <= 0, dt <= 0, substeps < 0, cflSafety <= 0, a box with min > max,
-// a sphere radius <= 0 or a floor friction < 0, or any non-finite number.
-void validateSettings(const Settings& settings);
 
 }  // namespace mfem::sim::cpu

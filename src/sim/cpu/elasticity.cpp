@@ -32,6 +32,8 @@ Real kernelWeight(Kernel kernel, Real r, Real h) {
   return 0.0;
 }
 
+Real dragWeight(Kernel kernel, Real r, Real h) { return kernelWeight(kernel, r, h) / kernelWeight(kernel, 0.0, h); }
+
 Real kernelNormalisation(Kernel kernel, Real h) {
   // A 2000-interval Simpson rule of the smooth integrand is exact to ~1e-12 and works for every
   // kernel alike (the blobby integral has no tidy closed form).
@@ -87,6 +89,19 @@ Real vonMises(const Mat3& stress) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) ss += dev[c][r] * dev[c][r];
   return std::sqrt(1.5 * ss);
+}
+
+PointResponse pointResponse(const Mat3& F, Real volume, Real lambda, Real mu, Real kv) {
+  PointResponse r;
+  r.F = F;
+  const Mat3 E = greenStrain(F);
+  r.stress = hookeStress(E, lambda, mu);
+  r.forceMatrix = forceMatrix(F, r.stress, volume, kv);
+  r.energyDensity = strainEnergyDensity(F, E, lambda, mu, kv);
+  r.vonMises = vonMises(r.stress);
+  r.detF = glm::determinant(F);
+  r.stretch = maxPrincipalStretch(F);
+  return r;
 }
 
 Real maxPrincipalStretch(const Mat3& F) {

@@ -9,7 +9,7 @@
 
 namespace mfem::sim::cpu {
 
-// Kernels of s = r / h, without normalisation (it cancels in d_ij, DESIGN.md section 2); zero for
+// Kernels of s = r / h, without normalisation (it cancels in d_ij, docs/DESIGN.md section 2); zero for
 // s >= 1 and for s < 0. W(0) = 1 for normal and spiky; blobby peaks at 1 - e^-4.
 Real kernelPoly6(Real s);   // "normal": (1 - s^2)^3, Müller et al. 2004 Eq. 6 (the poly6 of SPH)
 Real kernelSpiky(Real s);   // (1 - s)^3, Müller et al. 2003 spiky kernel shape
@@ -17,11 +17,14 @@ Real kernelBlobby(Real s);  // exp(-4 s^2) - exp(-4): truncated Gaussian blob, o
                             // seed's formula was lost); continuous at s = 1, smooth inside
 // Dispatch on the kernel choice; r >= 0 and h > 0 in metres.
 Real kernelWeight(Kernel kernel, Real r, Real h);
+// The drag spring's weight of a point at rest distance r from the grabbed one (Settings::dragStiffness):
+// W(r, h) / W(0, h), so the grabbed point has 1 and the weight falls to 0 at the support h.
+Real dragWeight(Kernel kernel, Real r, Real h);
 // Constant c with integral over the ball of c W(r/h) dV = 1, i.e. c = 1 / (h^3 * 4 pi int_0^1 W s^2 ds),
 // 1/m^3. Only the kernel-density volume estimate needs it.
 Real kernelNormalisation(Kernel kernel, Real h);
 
-// One pair's term of the MLS gradient: (x_j - x_i) d_ij^T (Eq. 9 with the d_ij form of DESIGN.md).
+// One pair's term of the MLS gradient: (x_j - x_i) d_ij^T (Eq. 9 with the d_ij form of docs/DESIGN.md).
 Mat3 mlsGradientTerm(const Vec3& xi, const Vec3& xj, const Vec3& dij);
 // Deformation gradient F_i = sum_j (x_j - x_i) d_ij^T, over `count` neighbours: xj[k] and dij[k]
 // are the k-th neighbour's deformed position and vector. Affine x = B X + c gives F = B exactly.
@@ -43,6 +46,19 @@ Real strainEnergyDensity(const Mat3& F, const Mat3& E, Real lambda, Real mu, Rea
 // Von Mises equivalent of a symmetric stress tensor, sqrt(3/2 s:s) with s its deviator, Pa.
 // The solver passes the second Piola-Kirchhoff stress S (equal to Cauchy at small strain).
 Real vonMises(const Mat3& stress);
+// Everything one point's F gives (Eqs. 2-14), computed once: the only caller of greenStrain,
+// hookeStress, forceMatrix and strainEnergyDensity outside the tests of those functions.
+struct PointResponse {
+  Mat3 F{1.0};            // deformation gradient (rest -> deformed)
+  Mat3 stress{0.0};       // second Piola-Kirchhoff S, Pa (rest frame)
+  Mat3 forceMatrix{0.0};  // G_i, N m (G_i d_ij is the force on neighbour j)
+  Real energyDensity = 0.0;  // strain energy density incl. the kv term, J/m^3
+  Real vonMises = 0.0;       // von Mises of S, Pa
+  Real detF = 1.0;           // volume ratio (< 0: inverted neighbourhood)
+  Real stretch = 1.0;        // largest principal stretch of F
+};
+// F: the point's deformation gradient; volume V_i (m^3), Lamé lambda, mu and kv (Pa).
+PointResponse pointResponse(const Mat3& F, Real volume, Real lambda, Real mu, Real kv);
 // Largest principal stretch sigma_max(F) = sqrt(largest eigenvalue of F^T F) (closed form for the
 // symmetric 3x3), 1 for any rotation, > 1 when some direction is stretched.
 Real maxPrincipalStretch(const Mat3& F);

@@ -1,6 +1,5 @@
 #include "sim/gpu/gpu_solver.h"
 
-#include "sim/cpu/cpu_solver.h"
 #include "sim/gpu/layout.h"
 
 #include <algorithm>
@@ -37,7 +36,7 @@ void fillNaN(const gl::Buffer& b) {
 }  // namespace
 
 GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings) : mesh_(std::move(mesh)), settings_(std::move(settings)) {
-  cpu::validateSettings(settings_);
+  validateSettings(settings_);
   rebuild();
 }
 
@@ -63,17 +62,21 @@ void GpuSolver::rebuildForcePass() { force_ = std::make_unique<ForcePass>(settin
 float GpuSolver::deriveSpeedLimit() const { return float(runawaySpeedLimit(settings_, data_.restDiagonal)); }
 
 void GpuSolver::setSettings(const Settings& settings) {
-  cpu::validateSettings(settings);
+  validateSettings(settings);
   const bool precompute = needsPrecompute(settings_, settings);
   const std::vector<gl::Define> before = variantDefines(settings_, anyFixed(fixed_));
+  const bool density = settings.material.density != settings_.material.density;
   settings_ = settings;
   if (precompute) {
     rebuild();
     reset();
   } else {
-    for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
-    fixed_ = cpu::fixedPoints(data_, settings_);
-    updateMassAndFixed(static_, data_, fixed_);
+    std::vector<std::uint8_t> fixed = cpu::fixedPoints(data_, settings_);
+    if (density || fixed != fixed_) {  // the only static data a setting changes without a precompute
+      for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
+      fixed_ = std::move(fixed);
+      updateMassAndFixed(static_, data_, fixed_);
+    }
     const std::vector<gl::Define> after = variantDefines(settings_, anyFixed(fixed_));
     const auto same = [](const gl::Define& a, const gl::Define& b) { return a.name == b.name; };
     if (!std::equal(before.begin(), before.end(), after.begin(), after.end(), same)) rebuildForcePass();
@@ -157,7 +160,7 @@ DragInput GpuSolver::dragInput() const {
 std::size_t GpuSolver::gpuBytes() const {
   std::size_t bytes = static_.bytes + std::size_t(G_.storage.buffer.size()) + std::size_t(picker_->record().size());
   for (const PointState* s : {&ping_, &pong_}) bytes += std::size_t(s->position.size() + s->velocity.size());
-  return bytes + 4 * std::size_t(ping_.position.size()) + 2 * sizeof(std::uint32_t);  // + watchdog snapshots
+  return bytes + watchdog_->bytes();
 }
 
 std::vector<glm::dvec3> GpuSolver::readPositions() const {
@@ -178,19 +181,17 @@ std::vector<glm::dmat3> GpuSolver::readForceMatrices() const {
   return G;
 }
 
-std::vector<double> GpuSolver::readStrainEnergyDensity() const {
-  const std::vector<glm::vec4> g = readVec4(G_.storage.buffer, 3 * size());
+std::vector<double> GpuSolver::readScalar(PointScalar which) const {
+  std::vector<float> g(kForceMatrixFloats * size());
+  glGetNamedBufferSubData(G_.storage.buffer.id(), 0, GLsizeiptr(g.size() * sizeof(float)), g.data());
   std::vector<double> e(size());
-  for (std::size_t i = 0; i < size(); ++i) e[i] = g[3 * i].w;
+  for (std::size_t i = 0; i < size(); ++i) e[i] = g[kForceMatrixFloats * i + scalarFloat(which)];
   return e;
 }
 
-std::vector<double> GpuSolver::readVonMises() const {
-  const std::vector<glm::vec4> g = readVec4(G_.storage.buffer, 3 * size());
-  std::vector<double> s(size());
-  for (std::size_t i = 0; i < size(); ++i) s[i] = g[3 * i + 1].w;
-  return s;
-}
+std::vector<double> GpuSolver::readStrainEnergyDensity() const { return readScalar(PointScalar::StrainEnergy); }
+
+std::vector<double> GpuSolver::readVonMises() const { return readScalar(PointScalar::VonMises); }
 
 std::uint32_t GpuSolver::readPickedPoint() const {
   std::uint32_t record[4];  // the first texel (picker.h)

@@ -1,5 +1,5 @@
 #pragma once
-// GpuSolver: the meshless FEM step of DESIGN.md sections 2-3 on the GPU in float32, as two
+// GpuSolver: the meshless FEM step of docs/DESIGN.md sections 2-3 on the GPU in float32, as two
 // transform-feedback vertex passes per substep (STRAIN -> FORCE, then swap ping/pong), with GPU
 // picking and a stall-free numerical watchdog. Same precompute (cpu::initPointData), same forces,
 // same order of operations as cpu::CpuSolver, whose method names it shares.
@@ -19,6 +19,7 @@
 //     forceMatrixTexture(). The same buffer object for the solver's whole life. After reset() it
 //     holds zeros until the next substep.
 #include "gl/handles.h"
+#include "gl/strided_floats.h"
 #include "mesh/tet_mesh.h"
 #include "sim/cpu/precompute.h"
 #include "sim/gpu/passes.h"
@@ -37,7 +38,7 @@ namespace mfem::sim::gpu {
 
 class GpuSolver {
  public:
-  // Throws std::invalid_argument for invalid settings (cpu::validateSettings) or a bad fixed index,
+  // Throws std::invalid_argument for invalid settings (validateSettings) or a bad fixed index,
   // gl::ShaderError when a pass does not build.
   GpuSolver(mesh::TetMesh mesh, Settings settings);
   GpuSolver(const GpuSolver&) = delete;
@@ -93,6 +94,10 @@ class GpuSolver {
   const gl::Buffer& velocityBuffer() const { return ping_.velocity; }
   const gl::Buffer& forceMatrixBuffer() const { return G_.storage.buffer; }
   const gl::Texture& forceMatrixTexture() const { return G_.storage.view; }
+  // Where `which` of every point sits in forceMatrixBuffer() (the layout above): for the renderer.
+  gl::StridedFloats scalarView(PointScalar which) const {
+    return {&G_.storage.buffer, kForceMatrixFloats, scalarFloat(which)};
+  }
   const gl::Buffer& pickRecordBuffer() const { return picker_->record(); }  // see picker.h
   // Bytes of GPU buffer storage the solver owns (state, G, static data, pick, watchdog), total.
   std::size_t gpuBytes() const;
@@ -103,6 +108,7 @@ class GpuSolver {
   std::vector<glm::dmat3> readForceMatrices() const;  // G_i of the last STRAIN pass
   std::vector<double> readStrainEnergyDensity() const;  // J/m^3
   std::vector<double> readVonMises() const;             // Pa
+  std::vector<double> readScalar(PointScalar which) const;  // the last STRAIN pass's, #N
   std::uint32_t readPickedPoint() const;  // layout::kPickNone when nothing is picked
   // Upload a state (tests); throws std::invalid_argument on a size mismatch.
   void setState(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& velocity);

@@ -89,7 +89,7 @@ void StrainPass::run(const PointState& read, const StaticData& data, const Force
   glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
   glBindTextureUnit(layout::kUnitNeighbours, data.neighbours.view.id());
   glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
-  glBindTextureUnit(layout::kUnitPointA, data.pointA.view.id());
+  glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // G is being captured: keep it off every unit
   runCapture(program_, read.vao, out.capture, count);
 }
@@ -117,8 +117,8 @@ void ForcePass::updateDragCentroid(const PointState& read, const StaticData& dat
   glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
   glBindTextureUnit(layout::kUnitNeighbours, data.neighbours.view.id());
   glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
-  glBindTextureUnit(layout::kUnitPointB, data.pointB.view.id());
-  glBindTextureUnit(layout::kUnitPointC, data.pointC.view.id());
+  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
+  glBindTextureUnit(layout::kUnitSupportFixed, data.supportFixed.view.id());
   glBindTextureUnit(layout::kUnitPick, 0);  // written below as a storage buffer
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboPick, drag.record->id());
   glDispatchCompute(1, 1, 1);
@@ -155,9 +155,9 @@ void ForcePass::run(const PointState& read, const PointState& write, const Stati
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());
   glBindTextureUnit(layout::kUnitReverse, data.reverse.view.id());
   glBindTextureUnit(layout::kUnitReverseOffset, data.reverseOffset.view.id());
-  glBindTextureUnit(layout::kUnitPointA, data.pointA.view.id());
-  glBindTextureUnit(layout::kUnitPointB, data.pointB.view.id());
-  glBindTextureUnit(layout::kUnitPointC, data.pointC.view.id());
+  glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
+  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
+  glBindTextureUnit(layout::kUnitSupportFixed, data.supportFixed.view.id());
   glBindTextureUnit(layout::kUnitPick, drag.pick ? drag.pick->id() : 0);
   glBindTextureUnit(layout::kUnitVelocity, 0);
   runCapture(program_, read.vao, write.capture, count);

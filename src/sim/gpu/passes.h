@@ -1,5 +1,5 @@
 #pragma once
-// The two transform-feedback passes of one substep (DESIGN.md section 3) and the ping-pong point
+// The two transform-feedback passes of one substep (docs/DESIGN.md section 3) and the ping-pong point
 // state they read and write. Each run() binds everything it needs (program, VAO, transform
 // feedback object, texture units, GL_RASTERIZER_DISCARD) and leaves rasterizer discard off; the
 // caller's framebuffer stays bound (a complete FBO must be bound for any draw).
@@ -26,6 +26,11 @@ PointState makePointState(std::size_t count, const char* name);  // "ping" / "po
 
 // The force matrices G, 3 x vec4 per point (48 bytes): texel 3i+c = (column c of G_i, scalar_c),
 // scalar_0 = strain energy density J/m^3, scalar_1 = von Mises of S Pa, scalar_2 = det F.
+// The float index of point i's `which` within the buffer is i * kForceMatrixFloats + scalarFloat(which).
+inline constexpr int kForceMatrixFloats = 12;
+constexpr int scalarFloat(PointScalar which) {
+  return which == PointScalar::StrainEnergy ? 3 : which == PointScalar::VonMises ? 7 : 11;
+}
 struct ForceMatrices {
   TextureBuffer storage;          // RGBA32F view, 3 #N texels
   gl::TransformFeedback capture;  // binding 0 = storage.buffer

@@ -1,5 +1,5 @@
 #pragma once
-// Picking without readback (DESIGN.md section 3). The pick record is a 48-byte GPU buffer, three
+// Picking without readback (docs/DESIGN.md section 3). The pick record is a 48-byte GPU buffer, three
 // texels: {uint distanceBits, uint index, float depth (as bits), uint found}: `index` is the point
 // nearest to the mouse ray (perpendicular distance, points in front of the origin only, ties to the
 // lowest index), `depth` its ray parameter t at the moment of the pick (m), found = 1 once a point

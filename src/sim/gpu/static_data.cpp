@@ -29,13 +29,13 @@ std::vector<glm::uvec4> pairTexels(const std::vector<std::uint32_t>& index, cons
   return texels;
 }
 
-std::vector<glm::vec4> pointBTexels(const cpu::PointData& data) {
+std::vector<glm::vec4> restPositionMassTexels(const cpu::PointData& data) {
   std::vector<glm::vec4> b(data.size());
   for (std::size_t i = 0; i < data.size(); ++i) b[i] = glm::vec4(glm::vec3(data.restPosition[i]), float(data.mass[i]));
   return b;
 }
 
-std::vector<glm::vec4> pointCTexels(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
+std::vector<glm::vec4> supportFixedTexels(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
   std::vector<glm::vec4> c(data.size());
   for (std::size_t i = 0; i < data.size(); ++i) c[i] = glm::vec4(float(data.support[i]), fixed[i] ? 1.0f : 0.0f, 0, 0);
   return c;
@@ -63,22 +63,22 @@ StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::u
     a[i] = glm::vec4(glm::vec3(data.di[i]), float(data.volume[i]));
     rest[i] = glm::vec4(glm::vec3(data.restPosition[i]), 0.0f);
   }
-  s.pointA = makeTextureBuffer(a, GL_RGBA32F, "static.pointA");
-  s.pointB = makeTextureBuffer(pointBTexels(data), GL_RGBA32F, "static.pointB");
-  s.pointC = makeTextureBuffer(pointCTexels(data, fixed), GL_RGBA32F, "static.pointC");
+  s.selfVectorVolume = makeTextureBuffer(a, GL_RGBA32F, "static.selfVectorVolume");
+  s.restPositionMass = makeTextureBuffer(restPositionMassTexels(data), GL_RGBA32F, "static.restPositionMass");
+  s.supportFixed = makeTextureBuffer(supportFixedTexels(data, fixed), GL_RGBA32F, "static.supportFixed");
   s.rest = gl::Buffer(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data());
   s.rest.label("static.rest");
-  for (const TextureBuffer* t : {&s.neighbours, &s.neighbourOffset, &s.reverse, &s.reverseOffset, &s.pointA,
-                                 &s.pointB, &s.pointC})
+  for (const TextureBuffer* t : {&s.neighbours, &s.neighbourOffset, &s.reverse, &s.reverseOffset, &s.selfVectorVolume,
+                                 &s.restPositionMass, &s.supportFixed})
     s.bytes += std::size_t(t->buffer.size());
   s.bytes += std::size_t(s.rest.size());
   return s;
 }
 
 void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
-  const std::vector<glm::vec4> b = pointBTexels(data), c = pointCTexels(data, fixed);
-  glNamedBufferSubData(gpu.pointB.buffer.id(), 0, GLsizeiptr(b.size() * sizeof(glm::vec4)), b.data());
-  glNamedBufferSubData(gpu.pointC.buffer.id(), 0, GLsizeiptr(c.size() * sizeof(glm::vec4)), c.data());
+  const std::vector<glm::vec4> b = restPositionMassTexels(data), c = supportFixedTexels(data, fixed);
+  glNamedBufferSubData(gpu.restPositionMass.buffer.id(), 0, GLsizeiptr(b.size() * sizeof(glm::vec4)), b.data());
+  glNamedBufferSubData(gpu.supportFixed.buffer.id(), 0, GLsizeiptr(c.size() * sizeof(glm::vec4)), c.data());
 }
 
 }  // namespace mfem::sim::gpu

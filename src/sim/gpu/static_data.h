@@ -5,9 +5,9 @@
 //   neighbourOffset R32UI,    #N + 1
 //   reverse         RGBA32UI, #pairs:  (bits of d_kp.xyz 1/m, k)       reverse CSR (k's vector d_kp)
 //   reverseOffset   R32UI,    #N + 1
-//   pointA          RGBA32F,  #N:      (d_i.xyz 1/m, volume m^3)
-//   pointB          RGBA32F,  #N:      (rest position m, mass kg)
-//   pointC          RGBA32F,  #N:      (support h_i m, fixed 0/1, 0, 0)
+//   selfVectorVolume          RGBA32F,  #N:      (d_i.xyz 1/m, volume m^3)
+//   restPositionMass          RGBA32F,  #N:      (rest position m, mass kg)
+//   supportFixed          RGBA32F,  #N:      (support h_i m, fixed 0/1, 0, 0)
 //   rest            RGBA32F,  #N:      (rest position m, 0): the source of reset and of fixed points
 // Needs a current GL 4.5 context.
 #include "gl/handles.h"
@@ -25,7 +25,7 @@ struct TextureBuffer {
 };
 
 struct StaticData {
-  TextureBuffer neighbours, neighbourOffset, reverse, reverseOffset, pointA, pointB, pointC;
+  TextureBuffer neighbours, neighbourOffset, reverse, reverseOffset, selfVectorVolume, restPositionMass, supportFixed;
   gl::Buffer rest;
   std::size_t bytes = 0;  // total GPU storage of the above
 };
@@ -34,7 +34,7 @@ struct StaticData {
 // or more pairs than GL_MAX_TEXTURE_BUFFER_SIZE texels.
 StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
 
-// Updates pointB's masses and pointC's fixed flags in place (density or fixed-set change, same mesh).
+// Updates restPositionMass's masses and supportFixed's fixed flags in place (density or fixed-set change, same mesh).
 void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
 
 }  // namespace mfem::sim::gpu

@@ -109,6 +109,14 @@ void Watchdog::restore(const PointState& state, const gl::Buffer& rest, Watchdog
   glClearNamedBufferData(state.velocity.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
 }
 
+std::size_t Watchdog::bytes() const {
+  std::size_t b = 0;
+  for (const gl::Buffer* buffer : {&status_, &staging_, &candidatePosition_, &candidateVelocity_, &goodPosition_,
+                                   &goodVelocity_})
+    b += std::size_t(buffer->size());
+  return b;
+}
+
 void Watchdog::forget() {
   if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
   candidateInFlight_ = false;

@@ -42,6 +42,7 @@ class Watchdog {
   // forget() and after a restore): the GPU solver's substep rule reads it, as the CPU one reads its
   // own strain pass's. A frame or two old, like every status word.
   float measuredStretch() const { return measuredStretch_; }
+  std::size_t bytes() const;  // GPU storage it owns: status words, staging, the four snapshot buffers
 
  private:
   void restore(const PointState& state, const gl::Buffer& rest, WatchdogPolicy::Restore what) const;

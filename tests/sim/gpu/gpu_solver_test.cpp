@@ -6,9 +6,7 @@
 #include "gl_fixture.h"
 #include "gpu_test_support.h"
 #include "sim/cpu/cpu_solver.h"
-#ifdef MFEM_HAVE_MESH_LOADER
 #include "mesh/load_mesh.h"
-#endif
 
 #include <string>
 
@@ -51,9 +49,6 @@ TEST_F(GpuSolverTest, BeamFollowsCpuFor500Substeps) {
 
 TEST_F(GpuSolverTest, LiverFollowsCpuFor500Substeps) {
   MFEM_REQUIRE_SHARED("liver/liver.msh", path);
-#ifndef MFEM_HAVE_MESH_LOADER
-  GTEST_SKIP() << "mfem::mesh (loadMesh) is not built yet";
-#else
   const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(path);
   Settings settings;  // soft tissue defaults, falling onto a floor just below the liver
   double lowest = mesh.position[0].y;
@@ -62,7 +57,6 @@ TEST_F(GpuSolverTest, LiverFollowsCpuFor500Substeps) {
   const double d = relativeDivergence(mesh, settings, 500);
   EXPECT_LT(d, kTrajectoryTolerance);
   RecordProperty("liver_relative_difference", mfem::test::scientific(d));
-#endif
 }
 
 TEST_F(GpuSolverTest, FloorVariantMatchesCpu) {

@@ -4,7 +4,7 @@
 #include "gl_fixture.h"
 #include "gpu_test_support.h"
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/elasticity.h"
+#include "sim/cpu/point_response.h"
 #include "sim/gpu/gpu_solver.h"
 
 #include <cmath>
@@ -34,12 +34,7 @@ std::vector<glm::dvec3> deformed(const std::vector<glm::dvec3>& rest) {
 std::vector<glm::dmat3> cpuForceMatrices(const cpu::PointData& d, const std::vector<glm::dvec3>& x,
                                          const mfem::sim::Material& m) {
   std::vector<glm::dmat3> G(d.size());
-  for (std::uint32_t i = 0; i < d.size(); ++i) {
-    glm::dmat3 F(0.0);
-    for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e)
-      F += cpu::mlsGradientTerm(x[i], x[d.neighbours[e]], d.dij[e]);
-    G[i] = cpu::forceMatrix(F, cpu::hookeStress(cpu::greenStrain(F), lameLambda(m), lameMu(m)), d.volume[i], m.kv);
-  }
+  for (std::uint32_t i = 0; i < d.size(); ++i) G[i] = cpu::pointResponse(d, x, i, m).forceMatrix;
   return G;
 }
 

@@ -1,5 +1,7 @@
 #include "sim/fem/tool/baseline_options.h"
 
+#include "mesh/shared_data.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -22,9 +24,7 @@ double number(const std::string& flag, const std::string& text) {
 // "b40" means <shared data>/beam_benchmark/b40.node; anything else is a path.
 std::filesystem::path resolveMesh(const std::string& name) {
   if (name.find('/') != std::string::npos || name.find('.') != std::string::npos) return name;
-  const char* env = std::getenv("MFEM_SHARED_DATA");
-  const std::filesystem::path shared = env ? env : MFEM_SHARED_DATA_DIR;
-  return shared / "beam_benchmark" / (name + ".node");
+  return mesh::sharedDataDir() / "beam_benchmark" / (name + ".node");
 }
 }  // namespace
 
