@@ -41,18 +41,23 @@ float vonMises(mat3 stress) {
   return sqrt(1.5 * (dot(dev[0], dev[0]) + dot(dev[1], dev[1]) + dot(dev[2], dev[2])));
 }
 
-// Largest principal stretch sqrt(largest eigenvalue of F^T F), the closed trigonometric form of
-// maxPrincipalStretch in elasticity.cpp: 1 for any rotation.
-float maxPrincipalStretch(mat3 F) {
+// sqrt(1 + max_i |sigma_i^2 - 1|) over F's singular values (equivalentStretch in elasticity.h): the
+// largest principal stretch, or the compression's equivalent when that is larger; 1 for a rotation.
+float equivalentStretch(mat3 F) {
   mat3 C = transpose(F) * F;
   float q = (C[0][0] + C[1][1] + C[2][2]) / 3.0;
   float offDiagonal = C[1][0] * C[1][0] + C[2][0] * C[2][0] + C[2][1] * C[2][1];
   float p2 = (C[0][0] - q) * (C[0][0] - q) + (C[1][1] - q) * (C[1][1] - q) + (C[2][2] - q) * (C[2][2] - q) +
              2.0 * offDiagonal;
-  if (p2 <= 0.0) return sqrt(max(q, 0.0));
-  float p = sqrt(p2 / 6.0);
-  float r = clamp(determinant((C - q * mat3(1.0)) / p) / 2.0, -1.0, 1.0);
-  return sqrt(max(q + 2.0 * p * cos(acos(r) / 3.0), 0.0));
+  float largest = q, smallest = q;
+  if (p2 > 0.0) {
+    float p = sqrt(p2 / 6.0);
+    float r = clamp(determinant((C - q * mat3(1.0)) / p) / 2.0, -1.0, 1.0);
+    float phi = acos(r) / 3.0;
+    largest = q + 2.0 * p * cos(phi);
+    smallest = q + 2.0 * p * cos(phi + 2.0943951);
+  }
+  return sqrt(1.0 + max(abs(largest - 1.0), abs(smallest - 1.0)));
 }
 
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).
@@ -63,7 +68,7 @@ struct PointResponse {
   float energyDensity;  // J/m^3 incl. kv
   float vonMises;       // of S, Pa
   float detF;
-  float stretch;        // largest principal stretch
+  float stretch;        // equivalentStretch(F)
 };
 
 PointResponse pointResponse(mat3 F, float volume, float lambda, float mu, float kv) {
@@ -75,7 +80,7 @@ PointResponse pointResponse(mat3 F, float volume, float lambda, float mu, float 
   r.energyDensity = strainEnergyDensity(F, E, lambda, mu, kv);
   r.vonMises = vonMises(r.stress);
   r.detF = determinant(F);
-  r.stretch = maxPrincipalStretch(F);
+  r.stretch = equivalentStretch(F);
   return r;
 }
 

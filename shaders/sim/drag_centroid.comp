@@ -10,7 +10,6 @@
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
-layout(binding = MFEM_UNIT_REST_POSITION_MASS) uniform samplerBuffer restPositionMass;  // (X, mass)
 layout(binding = MFEM_UNIT_SUPPORT_FIXED) uniform samplerBuffer supportFixed;  // (h, fixed, 0, 0)
 layout(std430, binding = MFEM_SSBO_PICK) buffer PickRecord {
   uint distanceBits;

@@ -27,6 +27,6 @@ void main() {
     return;
   }
   if (dot(v, v) > speedLimit * speedLimit) atomicOr(status, MFEM_STATUS_TOO_FAST);
-  float stretch = maxPrincipalStretch(deformationGradient(i, x));
+  float stretch = equivalentStretch(deformationGradient(i, x));
   if (stretch >= 0.0 && !isinf(stretch)) atomicMax(stretchBits, floatBitsToUint(stretch));
 }

@@ -27,8 +27,20 @@ void precomputeControls(sim::Settings& s) {
   ImGui::TextDisabled("kernel and support re-run the precompute\nand restart the body from rest");
 }
 
+// A slider whose value reaches the settings on release: nu and kv change the shape of the stiffness,
+// so the spectral substep rule re-estimates omega_max (~120 force evaluations) for each new value.
+void sliderOnRelease(const char* label, double& target, double lo, double hi, const char* fmt, double& held) {
+  if (!ImGui::IsAnyItemActive() || std::isnan(held)) held = target;
+  sliderDouble(label, held, lo, hi, fmt);
+  if (ImGui::IsItemDeactivatedAfterEdit()) target = held;
+}
+
 void substepControls(ViewerState& state, const ViewerStats& stats) {
   sim::Settings& s = state.settings;
+  int rule = int(s.substepRule);
+  if (ImGui::Combo("substep rule", &rule, "spectral (omega_max)\0geometric (0.3 a / c_p)\0"))
+    s.substepRule = sim::SubstepRule(rule);
+  if (s.substepRule == sim::SubstepRule::Spectral) sliderDouble("safety x limit", s.spectralSafety, 0.1, 1.0, "%.2f");
   bool automatic = s.substeps == 0;
   if (ImGui::Checkbox("auto substeps", &automatic)) s.substeps = automatic ? 0 : std::max(stats.requiredSubsteps, 1);
   ImGui::SameLine();
@@ -64,12 +76,14 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   if (ImGui::Button("Reset (R)")) state.reset = true;
   precomputeControls(s);
   sliderDouble("E [Pa]", m.E, kMinE, kMaxE, "%.3g", true);
-  sliderDouble("nu", m.nu, 0.0, 0.49, "%.3f");
+  static double nu = NAN, kv = NAN;
+  sliderOnRelease("nu", m.nu, 0.0, 0.49, "%.3f", nu);
   sliderDouble("density [kg/m3]", m.density, 10.0, 2e4, "%.0f", true);
   sliderDouble("frame dt [s]", s.dt, 1e-4, 0.05, "%.5f", true);
   substepControls(state, stats);
   sliderDouble("damping [1/s]", m.damping, 0.0, 50.0, "%.2f");
-  sliderDouble("kv [Pa]", m.kv, 0.0, 1e7, "%.3g");
+  sliderOnRelease("kv [Pa]", m.kv, 0.0, 1e7, "%.3g", kv);
+  ImGui::TextDisabled("nu and kv apply on release (a new stable step estimate)");
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
   ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
   sliderDouble("drag stiffness [1/s2]", s.dragStiffness, 10.0, 1e6, "%.3g", true);

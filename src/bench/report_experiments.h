@@ -11,6 +11,7 @@ namespace mfem::bench::report {
 std::string staticAccuracy(const Context& ctx);   // 1. static cantilever sag vs CalculiX
 std::string errorVsCost(const Context& ctx);      // 2. tip trajectory error against wall time
 std::string stabilityMap(const Context& ctx);     // 3. largest stable dt over E x nu, auto substeps
+std::string stabilityOnMeshes(const Context& ctx); // 3b. the automatic dt against the truth on real meshes
 std::string extremeCases(const Context& ctx);     // 4. drag, drop, compression, inversion, stiff
 std::string framesAndScaling(const Context& ctx); // 5. seed Table 1 / Figure 7 counterparts
 

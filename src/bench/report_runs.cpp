@@ -23,7 +23,9 @@ Run runSampled(const std::function<void(long)>& advance, const std::function<glm
                double duration, double sampleEvery) {
   Run run;
   run.samples.push_back({0, 0.0, tipU(), 0.0});
-  const long steps = std::max(1L, std::lround(duration / dt));
+  // Enough steps to reach `duration` (rounding to the nearest count could stop up to dt / 2 short).
+  constexpr double kCountSlack = 1e-9;  // relative: a duration that is a whole number of steps stays so
+  const long steps = std::max(1L, long(std::ceil(duration / dt * (1.0 - kCountSlack))));
   const long every = std::max(1L, std::lround(sampleEvery / dt));
   for (long done = 0; done < steps;) {
     const long batch = std::min(every, steps - done);

@@ -91,7 +91,7 @@ void plotConvergence(const Context& ctx, const std::vector<Row>& rows, double pl
   }
   for (auto& [label, s] : series) p.series.push_back(s);
   p.footer = footer(ctx, "E = 1e8 Pa, nu = 0.3, rho = 1000, g = 9.81 -z; meshless: damped (c = 2 omega_1) to rest, "
-                         "auto substeps (C = 0.3)");
+                         "automatic substeps");
   writePlot(ctx.outdir / "static_convergence.png", p);
 }
 
@@ -193,7 +193,7 @@ std::string staticAccuracy(const Context& ctx) {
      << "Tip sag of the REFERENCE.md cantilever (1 x 0.1 x 0.1 m, E = 1e8 Pa, nu = 0.3, rho = 1000 kg/m^3, "
         "self-weight along -z) against CalculiX's converged 20-node-brick answer for the same hex grid "
         "(b20 14.680, b40 14.716, b80 14.729 mm; Euler-Bernoulli 14.715 mm). The meshless solver has no static "
-        "solve: it runs the dynamic solver (automatic substeps at C = 0.3) with "
+        "solve: it runs the dynamic solver (automatic substeps) with "
         "mass-proportional damping c = 2 omega_1 (critical for the first bending mode, which leaves the "
         "equilibrium unchanged) frame by frame (1/60 s) until the tip u_z changes by less than "
         << num(kRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kMaxSettleTime)

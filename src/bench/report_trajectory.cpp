@@ -33,9 +33,9 @@ Run femRun(const Beam& beam, fem::Integrator integrator, double dt) {
 }
 
 // The same settings and dt on both solvers (one precompute rule), so their samples share steps.
-Run meshlessRun(const Beam& beam, double cfl, bool gpu, double& dt) {
+Run meshlessRun(const Beam& beam, double safety, bool gpu, double& dt) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 0.0);
-  s.cflSafety = cfl;
+  s.spectralSafety = safety;
   if (!gpu) {
     sim::cpu::CpuSolver solver(beam.mesh, s, 0);
     dt = solver.stableDt();
@@ -51,17 +51,18 @@ Run meshlessRun(const Beam& beam, double cfl, bool gpu, double& dt) {
 
 struct Plan {
   std::vector<std::string> meshes;                    // FEM meshes
-  std::map<std::string, std::vector<double>> cfl;     // meshless C per mesh
+  std::map<std::string, std::vector<double>> safety;  // meshless fractions of the stability limit per mesh
   std::map<std::string, std::vector<double>> newmark, euler;  // FEM dt per mesh (reference excluded)
-  std::set<std::string> gpuMeshes;                    // meshes whose meshless C list also runs on the GPU
+  std::set<std::string> gpuMeshes;                    // meshes whose meshless list also runs on the GPU
 };
 
 Plan plan(const Context& ctx) {
   if (ctx.quick)
-    return {{"b20"}, {{"b20", {0.3, 0.15}}}, {{"b20", {1e-3, 1.0 / 60}}}, {{"b20", {1e-3, 1.0 / 60}}}, {"b20"}};
+    return {{"b20"}, {{"b20", {kDefaultSafety, kDefaultSafety / 2}}}, {{"b20", {1e-3, 1.0 / 60}}}, {{"b20", {1e-3, 1.0 / 60}}}, {"b20"}};
   const std::vector<double> dts = {1e-4, 1e-3, 1.0 / 240, 1.0 / 60};
   return {{"b20", "b40", "b80"},
-          {{"b20", {0.6, 0.3, 0.15, 0.075}}, {"b40", {0.3, 0.15}}},
+          {{"b20", {kDefaultSafety, kDefaultSafety / 2, kDefaultSafety / 4, kDefaultSafety / 8}},
+           {"b40", {kDefaultSafety, kDefaultSafety / 2}}},
           {{"b20", {1e-3, 1.0 / 240, 1.0 / 60}}, {"b40", {1e-3, 1.0 / 240, 1.0 / 60}}, {"b80", {1.0 / 240, 1.0 / 60}}},
           {{"b20", dts}, {"b40", dts}, {"b80", {1.0 / 60}}},
           {"b20", "b40"}};
@@ -77,15 +78,15 @@ std::vector<Case> runAll(const Context& ctx, std::map<std::string, Run>& referen
       writeTrajectory(ctx.outdir / ("traj_fem_newmark_" + name + "_ref_1e-4.csv"), references[name]);
       progress(ctx, "exp2 " + name + " reference FEM Newmark dt=1e-4: " + fixed(references[name].wallS, 1) + " s");
     }
-    for (double c : p.cfl.count(name) ? p.cfl.at(name) : std::vector<double>{})
+    for (double c : p.safety.count(name) ? p.safety.at(name) : std::vector<double>{})
       for (bool gpu : {false, true}) {
         if (gpu && !p.gpuMeshes.count(name)) continue;
         Case k{gpu ? "meshless GPU" : "meshless CPU", name,
-               std::string(gpu ? "traj_meshless_gpu_" : "traj_meshless_") + name + "_C" + num(c), 0, c, {}};
+               std::string(gpu ? "traj_meshless_gpu_" : "traj_meshless_") + name + "_s" + num(c), 0, c, {}};
         k.run = meshlessRun(beam, c, gpu, k.dt);
         if (gpu) k.gpuVsCpu = maxRelativeTipDifference(k.run, cases.back().run);  // the CPU run just before
         cases.push_back(std::move(k));
-        progress(ctx, "exp2 " + name + " " + cases.back().method + " C=" + num(c) + ": " +
+        progress(ctx, "exp2 " + name + " " + cases.back().method + " s=" + num(c) + ": " +
                           fixed(cases.back().run.wallS, 1) + " s" + (cases.back().run.finite ? "" : " (blew up)"));
       }
     for (const auto& [integrator, method, dts] :
@@ -124,11 +125,11 @@ std::string errorVsCost(const Context& ctx) {
   evaluate(ctx, cases, references);
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : cases)
-    rows.push_back({c.method, c.mesh, num(c.dt, 6), num(c.cfl), std::to_string(c.run.steps), num(c.run.msPerStep()),
+    rows.push_back({c.method, c.mesh, num(c.dt, 6), num(c.safety), std::to_string(c.run.steps), num(c.run.msPerStep()),
                     num(c.run.wallPerSimulatedS()), c.run.finite ? "1" : "0", num(c.f1Hz), num(c.errContinuum), num(c.errSameMesh),
                     num(c.gpuVsCpu), c.label + ".csv"});
   writeCsv(ctx.outdir / "error_vs_cost.csv",
-           {"method", "mesh", "dt", "cfl_C", "steps", "ms_per_step", "wall_s_per_sim_s", "finite", "first_swing_hz",
+           {"method", "mesh", "dt", "safety", "steps", "ms_per_step", "wall_s_per_sim_s", "finite", "first_swing_hz",
             "rel_rms_err_continuum", "rel_rms_err_same_mesh_fem", "gpu_vs_cpu_max_rel_diff", "trajectory"},
            rows);
   plots(ctx, cases, references, device);
@@ -143,7 +144,7 @@ std::string errorVsCost(const Context& ctx) {
         "corotated FEM with Newmark dt = 1e-4 on the same mesh (not run on b80: ~35 min). (b) only measures time-"
         "stepping error for the FEM, but for the meshless runs it mixes in the difference between the two spatial "
         "discretisations. Cost = wall seconds per simulated second; the meshless solver uses both threads, the FEM "
-        "one (it is single-threaded). Meshless: normal kernel, h = 2 x mean edge, dt = C a / c_p; 'meshless GPU' is "
+        "one (it is single-threaded). Meshless: normal kernel, h = 2 x mean edge, dt = s x the stability limit 2 / omega_max (s = " << num(kDefaultSafety) << " is the automatic rule's default); 'meshless GPU' is "
         "the float32 transform-feedback solver on "
      << device << " with the same settings and dt: each batch of substeps between two samples ends with glFinish "
         "inside the timer, and only the tip's vec4 is read back, outside it.\n\n"

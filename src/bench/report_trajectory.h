@@ -3,6 +3,7 @@
 // and the section) and report_trajectory_output.cpp (plots, table, computed findings).
 #include "bench/report_common.h"
 #include "bench/report_runs.h"
+#include "sim/settings.h"
 
 #include <limits>
 #include <map>
@@ -16,10 +17,12 @@ inline constexpr double kSampleEvery = 1e-3;  // s between trajectory samples (e
 inline constexpr double kReferenceDt = 1e-4;  // REFERENCE.md: Newmark dt = 1e-4 is the reference
 // Continuum reference: CalculiX's finest-grid sag and first frequency (80x8x8 bricks).
 inline constexpr double kContinuumSagM = 14.729e-3, kContinuumF1Hz = 5.0923;
+// The automatic substep rule's default fraction of the stability limit (sim::Settings::spectralSafety).
+inline const double kDefaultSafety = sim::Settings{}.spectralSafety;
 
 struct Case {
   std::string method, mesh, label;  // method: "meshless CPU", "meshless GPU", "FEM ..."; label: the file stem
-  double dt = 0, cfl = 0;           // cfl: meshless safety factor C (dt = C a / c_p), 0 for FEM
+  double dt = 0, safety = 0;        // safety: meshless dt as a fraction of the stability limit 2 / omega_max, 0 for FEM
   Run run;
   double errContinuum = 0, errSameMesh = 0, f1Hz = 0;
   // meshless GPU only: maxRelativeTipDifference against the CPU run of the same mesh and C.

@@ -46,7 +46,7 @@ std::string gpuFindings(const std::vector<Case>& cases, const std::string& gpuDe
   for (std::size_t i = 1; i < cases.size(); ++i) {
     const Case &g = cases[i], &c = cases[i - 1];  // each GPU run follows its CPU twin
     if (g.method != "meshless GPU" || c.method != "meshless CPU") continue;
-    md << " " << g.mesh << " C = " << num(g.cfl) << ": difference " << num(g.gpuVsCpu, 2) << ", error "
+    md << " " << g.mesh << " s = " << num(g.safety) << ": difference " << num(g.gpuVsCpu, 2) << ", error "
        << num(g.errContinuum, 3) << " vs " << num(c.errContinuum, 3) << ", " << num(g.run.wallPerSimulatedS(), 3)
        << " vs " << num(c.run.wallPerSimulatedS(), 3) << " wall s per simulated s (GPU/CPU "
        << num(g.run.wallPerSimulatedS() / c.run.wallPerSimulatedS(), 2) << ");";
@@ -99,8 +99,8 @@ void plots(const Context& ctx, const std::vector<Case>& cases, const std::map<st
   if (references.count(mesh)) add("FEM Newmark dt 1e-4, " + mesh, references.at(mesh), false);
   for (const auto& c : cases)  // the GPU runs would hide under their CPU twins: see the check instead
     if (c.mesh == mesh && c.run.finite && c.method != "meshless GPU" &&
-        (std::abs(c.cfl - 0.3) < 1e-9 || (c.method == "FEM backward Euler" && std::abs(c.dt - 1.0 / 60) < 1e-12)))
-      add(c.method + (c.cfl > 0 ? " C = 0.3, " : " dt 1/60, ") + mesh, c.run, false);
+        (std::abs(c.safety - kDefaultSafety) < 1e-9 || (c.method == "FEM backward Euler" && std::abs(c.dt - 1.0 / 60) < 1e-12)))
+      add(c.method + (c.safety > 0 ? " automatic dt, " : " dt 1/60, ") + mesh, c.run, false);
   t.footer = footer(ctx, "E = 1e8, nu = 0.3, rho = 1000, g = 9.81 along -z from t = 0, no damping");
   writePlot(ctx.outdir / "tip_trajectories.png", t);
 }
@@ -110,7 +110,7 @@ std::string table(const std::vector<Case>& cases) {
   md << "| method | mesh | dt (s) | steps | ms/step | wall s per sim s | ms per 1/60 s frame | first swing f (Hz) | "
         "RMS err vs continuum | RMS err vs same-mesh FEM Newmark 1e-4 |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& c : cases)
-    md << "| " << c.method << (c.cfl > 0 ? " (C = " + num(c.cfl) + ")" : "") << " | " << c.mesh << " | " << dtName(c.dt)
+    md << "| " << c.method << (c.safety > 0 ? " (s = " + num(c.safety) + ")" : "") << " | " << c.mesh << " | " << dtName(c.dt)
        << " | " << c.run.steps << " | " << num(c.run.msPerStep(), 3) << " | " << num(c.run.wallPerSimulatedS(), 3)
        << " | " << num(1e3 * c.run.wallPerSimulatedS() / 60.0, 3) << " | " << num(c.f1Hz, 3) << " | "
        << (c.run.finite ? num(c.errContinuum, 3) : "unstable") << " | "
@@ -125,7 +125,7 @@ std::string findings(const std::vector<Case>& cases, const std::string& gpuDevic
     if (c.method == "meshless CPU" && c.errContinuum < meshless->errContinuum) meshless = &c;
   std::ostringstream md;
   const auto frameMs = [](const Case& c) { return 1e3 * c.run.wallPerSimulatedS() / 60.0; };
-  md << "**Finding.** The most accurate meshless run (" << meshless->mesh << ", C = " << num(meshless->cfl)
+  md << "**Finding.** The most accurate meshless run (" << meshless->mesh << ", s = " << num(meshless->safety)
      << ") has error " << num(meshless->errContinuum, 2) << " at " << num(frameMs(*meshless), 3)
      << " ms of CPU wall time per 1/60 s frame (" << num(meshless->run.wallPerSimulatedS(), 3)
      << " s per simulated second). ";
@@ -141,13 +141,13 @@ std::string findings(const std::vector<Case>& cases, const std::string& gpuDevic
   md << "The seed reports 1.25 ms (meshless, GPU) against 40 ms (corotated FEM) per frame for its 176-point beam, "
         "meshless/FEM = 0.031. Here, per 1/60 s frame on the same mesh: ";
   for (const auto& c : cases) {
-    if (c.method != "meshless CPU" || std::abs(c.cfl - 0.3) > 1e-9 || !c.run.finite) continue;
+    if (c.method != "meshless CPU" || std::abs(c.safety - kDefaultSafety) > 1e-9 || !c.run.finite) continue;
     for (const auto& f : cases)
       if (f.method == "FEM backward Euler" && f.mesh == c.mesh && std::abs(f.dt - 1.0 / 60) < 1e-12)
-        md << c.mesh << " meshless (C = 0.3) " << num(frameMs(c), 3) << " ms vs FEM backward Euler dt 1/60 "
+        md << c.mesh << " meshless (automatic dt) " << num(frameMs(c), 3) << " ms vs FEM backward Euler dt 1/60 "
            << num(frameMs(f), 3) << " ms, ratio " << num(frameMs(c) / frameMs(f), 2) << "; ";
   }
-  md << "the meshless cost is set by its explicit substeps (dt = C a / c_p), the FEM's by one sparse solve per "
+  md << "the meshless cost is set by its explicit substeps (dt = s x 2 / omega_max), the FEM's by one sparse solve per "
         "frame.\n\n";
   return md.str() + gpuFindings(cases, gpuDevice, gpuSoftware);
 }

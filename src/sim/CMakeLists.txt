@@ -8,6 +8,7 @@ add_library(mfem_sim
   cpu/precompute.cpp
   cpu/neighbour_grid.cpp
   cpu/point_response.cpp
+  cpu/rest_spectrum.cpp
   cpu/cpu_solver.cpp
   cpu/state_watchdog.cpp
   cpu/thread_pool.cpp)

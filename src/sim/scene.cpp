@@ -90,6 +90,11 @@ Kernel kernelFrom(const json& j, const Where& w) {
   if (j == "blobby") return Kernel::Blobby;
   w.fail("expected \"normal\", \"spiky\" or \"blobby\", got " + j.dump());
 }
+SubstepRule substepRuleFrom(const json& j, const Where& w) {
+  if (j == "spectral") return SubstepRule::Spectral;
+  if (j == "geometric") return SubstepRule::Geometric;
+  w.fail("expected \"spectral\" or \"geometric\", got " + j.dump());
+}
 int substepsFrom(const json& j, const Where& w) {
   if (j == "auto") return 0;
   if (!j.is_number_integer() || j.get<long long>() < 1 || j.get<long long>() > 1000000)
@@ -146,6 +151,11 @@ const Fields& settingsFields() {
          s.drag = j.get<bool>();
        }},
       {"dragStiffness", [](Settings& s, const json& j, const Where& w) { s.dragStiffness = positive(j, w); }},
+      {"substepRule", [](Settings& s, const json& j, const Where& w) { s.substepRule = substepRuleFrom(j, w); }},
+      {"spectralSafety", [](Settings& s, const json& j, const Where& w) {
+         s.spectralSafety = positive(j, w);
+         if (s.spectralSafety > 1.0) w.fail("must be <= 1 (a fraction of the stability limit), got " + j.dump());
+       }},
       {"cfl", [](Settings& s, const json& j, const Where& w) { s.cflSafety = positive(j, w); }}};
   return f;
 }
@@ -225,6 +235,8 @@ json toJson(const Settings& s) {
   if (s.sphere) j["sphere"] = {{"center", v3(s.sphere->center)}, {"radius", s.sphere->radius}};
   j["drag"] = s.drag;
   j["dragStiffness"] = s.dragStiffness;
+  j["substepRule"] = s.substepRule == SubstepRule::Spectral ? "spectral" : "geometric";
+  j["spectralSafety"] = s.spectralSafety;
   j["cfl"] = s.cflSafety;
   return j;
 }

@@ -25,7 +25,8 @@ struct Scene {
 // Keys: mesh (string, required), material {E, nu, density, damping, kv}, kernel
 // ("normal"|"spiky"|"blobby"), support (> 0), dt (> 0), substeps ("auto" or integer >= 1),
 // gravity [x,y,z], fixed [{min:[3], max:[3]}...], fixedIndices [uint...], floor {y, friction},
-// sphere {center:[3], radius}, drag (bool), dragStiffness (> 0), cfl (> 0).
+// sphere {center:[3], radius}, drag (bool), dragStiffness (> 0), substepRule ("spectral" |
+// "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor).
 Scene loadScene(const std::filesystem::path& file);
 // Same, from JSON text; `name` is what error messages call the file; relative mesh paths are
 // resolved against `baseDir`.

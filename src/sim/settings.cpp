@@ -26,6 +26,7 @@ void validateSettings(const Settings& s) {
   require(s.dt > 0.0 && std::isfinite(s.dt), "dt must be > 0");
   require(s.substeps >= 0, "substeps must be >= 0 (0 = auto)");
   require(s.cflSafety > 0.0 && std::isfinite(s.cflSafety), "cfl must be > 0");
+  require(s.spectralSafety > 0.0 && s.spectralSafety <= 1.0, "spectralSafety must be in (0, 1]");
   require(s.dragStiffness >= 0.0 && std::isfinite(s.dragStiffness), "dragStiffness must be >= 0");
   require(finite(s.gravity), "gravity must be finite");
   for (const Box& b : s.fixed)
@@ -40,20 +41,33 @@ double lameMu(const Material& m) { return m.E / (2.0 * (1.0 + m.nu)); }
 double pWaveModulus(const Material& m) { return lameLambda(m) + 2.0 * lameMu(m) + m.kv; }
 double pWaveSpeed(const Material& m) { return std::sqrt(pWaveModulus(m) / m.density); }
 
-double stretchStiffening(double maxStretch) {
+double stretchStiffening(const Material& m, double maxStretch) {
   constexpr double kRoundingSlack = 1e-9;  // F of the rest state is I up to the MLS sum's rounding
   if (!(maxStretch > 1.0 + kRoundingSlack)) return 1.0;
-  return (3.0 * maxStretch * maxStretch - 1.0) / 2.0;
+  const double e = maxStretch * maxStretch - 1.0;  // max_i |sigma_i^2 - 1|
+  const double elastic = lameLambda(m) + 2.0 * lameMu(m);
+  const double volumeChange = std::max(std::pow(1.0 + e, 1.5) - 1.0, 1.0 - std::pow(std::max(0.0, 1.0 - e), 1.5));
+  const double volume = (1.0 + e) * (1.0 + e) + std::sqrt(1.0 + e) * volumeChange;
+  return (elastic * (1.0 + 2.5 * e) + m.kv * volume) / pWaveModulus(m);
 }
 
-double stableDt(const Settings& s, double minSpacing, double maxStretch) {
-  return s.cflSafety * minSpacing / (pWaveSpeed(s.material) * std::sqrt(stretchStiffening(maxStretch)));
+double stableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {
+  if (!std::isfinite(maxStretch))
+    throw std::runtime_error("substep rule: the state is not finite (largest stretch " + std::to_string(maxStretch) +
+                             "); reset the body");
+  const double stiffening = stretchStiffening(s.material, maxStretch);
+  if (s.substepRule == SubstepRule::Geometric)
+    return s.cflSafety * scale.minSpacing / (pWaveSpeed(s.material) * std::sqrt(stiffening));
+  const double omega2 = scale.restOmegaSquared * stiffening + (s.drag ? s.dragStiffness : 0.0);
+  const double c = s.material.damping;
+  if (!(omega2 > 0.0)) return s.dt;  // nothing oscillates (e.g. a single point): any step is stable
+  return s.spectralSafety * (std::sqrt(c * c + 4.0 * omega2) - c) / omega2;
 }
 
-int substepsPerFrame(const Settings& s, double minSpacing, double maxStretch) {
+int substepsPerFrame(const Settings& s, const StabilityScale& scale, double maxStretch) {
   if (s.substeps > 0) return s.substeps;
   constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion
-  return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDt(s, minSpacing, maxStretch)), kMaxCount)));
+  return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDt(s, scale, maxStretch)), kMaxCount)));
 }
 
 bool needsPrecompute(const Settings& before, const Settings& after) {

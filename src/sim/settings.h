@@ -32,6 +32,12 @@ double pWaveModulus(const Material& m);
 // P-wave speed c_p = sqrt(pWaveModulus / rho), m/s: the speed the CFL estimate uses.
 double pWaveSpeed(const Material& m);
 
+// How the automatic substep count is found (sim::stableDt below).
+enum class SubstepRule {
+  Spectral,   // from omega_max of the discretised system at rest (cpu::RestSpectrum): the default
+  Geometric,  // C * a / c_p from the smallest neighbour spacing a: the fallback, for comparison
+};
+
 // A per-point scalar of the solvers' strain pass that the renderer can show.
 enum class PointScalar {
   StrainEnergy,  // strain energy density incl. the kv term, J/m^3
@@ -88,33 +94,56 @@ struct Settings {
   // 400 1/s^2 is a 20 rad/s (~3 Hz) spring, stiff enough to follow the mouse, stable for any
   // substep below 0.1 s (explicit spring limit dt < 2 / 20 s).
   double dragStiffness = 400.0;
-  // CFL safety factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing). 0.3 is the
-  // start value docs/DESIGN.md section 2 gives. Measured on the beam (E = 1 MPa, nu = 0.3, 3000 undamped
-  // substeps): stable up to C = 1.0 / 0.9 / 1.1 (normal / spiky / blobby) at support 2.0, and
-  // 0.7 / 0.6 / 0.8 at support 1.5, so 0.3 leaves a factor 2 to 3.
+  SubstepRule substepRule = SubstepRule::Spectral;
+  // Safety factor of the spectral rule: dt = spectralSafety x the damped leap-frog limit at omega_max
+  // (2 / omega_max undamped). The linear limit is exact (Lanczos matches a dense eigen-solve), but
+  // StVK is not linear: on the liver, perturbed by 1e-6 / 1e-3 / 1e-2 mean edges, undamped runs are
+  // stable up to >= 0.9 / 0.88 / 0.85 of it. 0.8 keeps that margin (README, Substeps and stability).
+  double spectralSafety = 0.8;
+  // Geometric rule's factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing). Measured on
+  // the beam (E = 1 MPa, nu = 0.3, 3000 undamped substeps): stable up to C = 1.0 / 0.9 / 1.1
+  // (normal / spiky / blobby) at support 2.0, and 0.7 / 0.6 / 0.8 at support 1.5; on a TetGen mesh
+  // with a few close points it is 6-10x too conservative (the liver's a is 1/4 of its median spacing).
   double cflSafety = 0.3;
   // Field by field: the app applies settings to a solver only when they differ from its own.
   bool operator==(const Settings&) const = default;
 };
 
 // Throws std::invalid_argument naming the field when E <= 0, nu outside [0, 0.5), density <= 0,
-// damping < 0, kv < 0, support <= 0, dt <= 0, substeps < 0, cflSafety <= 0, a box with min > max,
+// damping < 0, kv < 0, support <= 0, dt <= 0, substeps < 0, cflSafety <= 0, spectralSafety outside
+// (0, 1], a box with min > max,
 // a sphere radius <= 0 or a floor friction < 0, or any non-finite number. Both solvers call it.
 void validateSettings(const Settings& settings);
 
-// StVK's stiffening under stretch: its uniaxial tangent modulus at principal stretch s, relative to
-// the rest one, max(1, (3 s^2 - 1) / 2) (P = s (s^2 - 1)/2 (lambda + 2 mu) along the stretch).
-double stretchStiffening(double maxStretch);
+// How much stiffer than at rest the material can be when no principal stretch exceeds s: a bound on
+// the largest tangent modulus of dP/dF relative to the rest P-wave modulus M0 = lambda + 2 mu + kv,
+//   (M_el max(1, 2.5 s^2 - 1.5) + kv max(1, 2 s^4 - s)) / M0,  M_el = lambda + 2 mu.
+// StVK's dP = dF S + F dS: the material part is at most s^2 M_el, the geometric part |S| at most
+// (3 lambda / 2 + mu)(s^2 - 1) <= 1.5 M_el (s^2 - 1); the volume term's d[(J - 1) cof F] is at most
+// |cof F|^2 + |J - 1| |d cof F| <= s^4 + s (s^3 - 1). (The uniaxial (3 s^2 - 1) / 2 used before
+// misses the geometric part: a beam released from twice its size then blew up at 0.9 of the limit.)
+// 1 for s <= 1 (compression softens StVK; the rest modulus bounds it).
+double stretchStiffening(const Material& material, double maxStretch);
 
-// The substep rule both solvers use (docs/DESIGN.md section 2), minSpacing = a, the smallest neighbour
-// spacing of the precompute (m, > 0), maxStretch = the largest principal stretch of any point's F
-// (1 at rest; the CPU solver measures it every strain pass, the GPU solver in its watchdog pass:
-// see gpu_solver.h):
-//   stableDt = C * a / (c_p sqrt(stretchStiffening(maxStretch))), s (C = settings.cflSafety,
-//              c_p = pWaveSpeed(settings.material)): the wave speed of the stretched state;
+// What the substep rule needs to know of a discretisation.
+struct StabilityScale {
+  double minSpacing = 0.0;        // a: smallest neighbour spacing of the precompute, m (geometric rule)
+  double restOmegaSquared = 0.0;  // omega_max^2 of M^-1 K at rest for the settings' material, 1/s^2
+                                  // (cpu::RestSpectrum; spectral rule)
+};
+
+// The substep rule both solvers use (docs/DESIGN.md section 2). maxStretch = the largest principal
+// stretch of any point's F (1 at rest; the CPU solver measures it every strain pass, the GPU solver
+// in its watchdog pass: see gpu_solver.h); the stiffening s = stretchStiffening(material, maxStretch).
+//   spectral:  omega^2 = restOmegaSquared s + (settings.drag ? dragStiffness : 0), and with damping
+//              c the leap-frog step with a = f/m - c v is stable for dt^2 omega^2 < 4 - 2 c dt, so
+//              stableDt = spectralSafety (sqrt(c^2 + 4 omega^2) - c) / omega^2 (2 / omega at c = 0);
+//   geometric: stableDt = C a / (c_p sqrt(s)) (C = settings.cflSafety, c_p = pWaveSpeed);
 //   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
-double stableDt(const Settings& settings, double minSpacing, double maxStretch = 1.0);
-int substepsPerFrame(const Settings& settings, double minSpacing, double maxStretch = 1.0);
+// Throws std::runtime_error ("the state is not finite ...") when maxStretch is not finite: a
+// blown-up state has no meaningful stable step, and counting one from it gave 2^30 substeps.
+double stableDt(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
+int substepsPerFrame(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
 
 // Whether going from `before` to `after` redoes the precompute (kernel or support changed). Both
 // solvers then restart the body from rest: a deformed state of one discretisation is not a state of

@@ -56,11 +56,11 @@ double maxSpeed(const std::vector<glm::dvec3>& v) {
   return worst;
 }
 
-// What the CFL rule asks for with the body's current settings and state, whatever the mode.
+// What the automatic substep rule asks for with the body's current settings and state, whatever the mode.
 int cflSubsteps(const SoakBody& body) {
   sim::Settings automatic = body.settings();
   automatic.substeps = 0;
-  return sim::substepsPerFrame(automatic, body.minSpacing(), body.maxStretch());
+  return sim::substepsPerFrame(automatic, body.stabilityScale(), body.maxStretch());
 }
 
 // Tries a random slider change; keeps it unless it needs more than the substep budget. A manual
@@ -104,7 +104,7 @@ class CpuSoakBody final : public SoakBody {
   void setSettings(const sim::Settings& s) override { solver_.setSettings(s); }
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
   double maxStretch() const override { return solver_.maxStretch(); }
-  double minSpacing() const override { return solver_.pointData().minSpacing; }
+  sim::StabilityScale stabilityScale() const override { return solver_.stabilityScale(); }
   double restDiagonal() const override { return solver_.pointData().restDiagonal; }
   const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) override { solver_.setDrag(point, target, active); }

@@ -85,7 +85,7 @@ class SoakBody {
   virtual void setSettings(const sim::Settings& s) = 0;  // a new precompute restarts from rest
   virtual int substepsPerFrame() const = 0;              // what the next frame runs
   virtual double maxStretch() const = 0;                 // measured (CPU) or assumed 1 (GPU)
-  virtual double minSpacing() const = 0;                 // the CFL length, m
+  virtual sim::StabilityScale stabilityScale() const = 0;  // what the substep rule needs (settings.h)
   virtual double restDiagonal() const = 0;               // m (sim::runawaySpeedLimit's D)
   virtual const std::vector<glm::dvec3>& restPosition() const = 0;
   virtual void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) = 0;

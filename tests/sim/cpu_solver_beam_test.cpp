@@ -71,7 +71,7 @@ TEST(CpuSolverBeam, AutoSubstepsKeepStiffNearlyIncompressibleBeamFinite) {
   CpuSolver solver(mfem::test::beamMesh(), s, 0);
   const int n = solver.substepsPerFrame();
   EXPECT_EQ(n, int(std::ceil(s.dt / solver.stableDt())));
-  EXPECT_GT(n, 1000);  // c_p = 4.1 km/s on a 0.1 m spacing: ~2300 substeps per 1/60 s frame
+  EXPECT_GT(n, 500);  // c_p = 4.1 km/s on a 0.1 m spacing: 850 substeps per 1/60 s frame (2300 by 0.3 a / c_p)
   for (int frame = 0; frame < 6; ++frame) solver.step();  // 0.1 s
   for (const Vec3& x : solver.position()) ASSERT_TRUE(std::isfinite(x.x + x.y + x.z));
   // Static Euler-Bernoulli sag is 0.16 mm; undamped, the tip swings to at most twice that.

@@ -78,7 +78,10 @@ TEST(Drag, SpringIsConservative) {
   solver.setDrag(p, target, true);
   const double e0 = energy();
   ASSERT_GT(e0, 0.0);
-  const double dt = 0.2 * solver.stableDt();
+  // A short step: the test is about the spring, and the kinetic energy of leap-frog's half-step
+  // velocities swings by O(omega dt) in the stiff modes (0.06 x the stable step, as before the
+  // spectral rule made that step 3x longer).
+  const double dt = 0.06 * solver.stableDt();
   double worst = 0.0, kineticMax = 0.0;
   for (int n = 0; n < 4000; ++n) {
     solver.substep(dt);

@@ -102,15 +102,21 @@ TEST(Elasticity, ForceMatrixIsMinusVolumeTimesEnergyGradient) {
     }
 }
 
-TEST(Elasticity, MaxPrincipalStretchOfRotatedStretches) {
-  constexpr Real kRounding = 1e-12;  // closed-form eigenvalue in double
-  EXPECT_NEAR(maxPrincipalStretch(Mat3(1.0)), 1.0, kRounding);
+TEST(Elasticity, EquivalentStretchOfRotatedStretchesAndCompressions) {
+  constexpr Real kRounding = 1e-12;  // closed-form eigenvalues in double
+  EXPECT_NEAR(equivalentStretch(Mat3(1.0)), 1.0, kRounding);
   const Mat3 R = rotation(Vec3(1, 2, 3), 0.7), Q = rotation(Vec3(-2, 1, 0.5), 1.9);
-  EXPECT_NEAR(maxPrincipalStretch(R), 1.0, kRounding);
+  EXPECT_NEAR(equivalentStretch(R), 1.0, kRounding);
   const Mat3 D(Vec3(0.5, 0, 0), Vec3(0, 2.0, 0), Vec3(0, 0, 1.2));
-  EXPECT_NEAR(maxPrincipalStretch(R * D * glm::transpose(Q)), 2.0, kRounding);  // singular values 0.5, 2, 1.2
-  const Mat3 repeated(Vec3(1.5, 0, 0), Vec3(0, 1.5, 0), Vec3(0, 0, 0.2));
-  EXPECT_NEAR(maxPrincipalStretch(Q * repeated), 1.5, kRounding);
+  // singular values 0.5, 2, 1.2: |2^2 - 1| = 3 beats |0.5^2 - 1| = 0.75, so the largest stretch, 2
+  EXPECT_NEAR(equivalentStretch(R * D * glm::transpose(Q)), 2.0, kRounding);
+  const Mat3 repeated(Vec3(1.5, 0, 0), Vec3(0, 1.5, 0), Vec3(0, 0, 0.9));
+  constexpr Real kRepeated = 1e-8;  // acos near a repeated eigenvalue keeps half the digits
+  EXPECT_NEAR(equivalentStretch(Q * repeated), 1.5, kRepeated);
   const Mat3 inverted(Vec3(-3.0, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1));  // det < 0: still a stretch of 3
-  EXPECT_NEAR(maxPrincipalStretch(inverted), 3.0, kRounding);
+  EXPECT_NEAR(equivalentStretch(inverted), 3.0, kRounding);
+  // Compression: singular values 0.3, 1, 1.1 -> |0.09 - 1| = 0.91 beats |1.21 - 1| = 0.21.
+  const Mat3 squeezed(Vec3(0.3, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1.1));
+  EXPECT_NEAR(equivalentStretch(R * squeezed * Q), std::sqrt(1.91), kRounding);
+  EXPECT_NEAR(equivalentStretch(Mat3(0.0)), std::sqrt(2.0), kRounding);  // collapsed to a point
 }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 using namespace mfem::sim;
 
@@ -20,13 +22,14 @@ TEST(Settings, PWaveModulusAddsKvToTheBulkModulus) {
   EXPECT_NEAR(pWaveSpeed(m), std::sqrt((withoutKv + 1e7) / m.density), kRelative * pWaveSpeed(m));
 }
 
-TEST(Settings, StableDtShrinksWithKv) {
+TEST(Settings, GeometricStableDtShrinksWithKv) {
   Settings s;
+  s.substepRule = SubstepRule::Geometric;
   s.material.E = 3e4;
-  const double a = 2e-3;  // m, a liver-like spacing
+  const StabilityScale a{2e-3, 0.0};  // m, a liver-like spacing
   const double soft = stableDt(s, a);
   constexpr double kRelative = 1e-12;  // the same closed form, a few roundings
-  EXPECT_NEAR(soft, s.cflSafety * a / pWaveSpeed(s.material), kRelative * soft);
+  EXPECT_NEAR(soft, s.cflSafety * a.minSpacing / pWaveSpeed(s.material), kRelative * soft);
   s.material.kv = 1e7;  // the kv slider's top: ~90x the P-wave modulus of E = 3e4 Pa, nu = 0.45
   const double stiff = stableDt(s, a);
   constexpr double kFactor = 9.0;  // sqrt((1.14e5 + 1e7) / 1.14e5) = 9.4
@@ -37,20 +40,56 @@ TEST(Settings, StableDtShrinksWithKv) {
 TEST(Settings, ManualSubstepsWinAndAutoIsAtLeastOne) {
   Settings s;
   s.substeps = 7;
-  EXPECT_EQ(substepsPerFrame(s, 1e-3), 7);
+  EXPECT_EQ(substepsPerFrame(s, {1e-3, 1e8}), 7);
   s.substeps = 0;
-  s.material.E = 1e2;
-  EXPECT_EQ(substepsPerFrame(s, 10.0), 1);  // a huge spacing: one substep is stable
+  EXPECT_EQ(substepsPerFrame(s, {10.0, 1.0}), 1);  // omega = 1 rad/s: one substep is stable
+}
+
+TEST(Settings, SpectralStableDtIsTheDampedLeapFrogLimit) {
+  Settings s;
+  s.material.damping = 0.0;
+  s.spectralSafety = 1.0;
+  const StabilityScale scale{0.0, 1e6};  // omega_max = 1000 rad/s
+  constexpr double kRelative = 1e-12;    // closed forms, a few roundings
+  EXPECT_NEAR(stableDt(s, scale), 2e-3, kRelative);  // 2 / omega
+  // With damping c the step v += dt (-omega^2 x - c v), x += dt v is stable while
+  // dt^2 omega^2 < 4 - 2 c dt: at the returned dt both sides are equal.
+  s.material.damping = 300.0;
+  const double dt = stableDt(s, scale);
+  EXPECT_NEAR(dt * dt * 1e6, 4.0 - 2.0 * 300.0 * dt, kRelative * 4.0);
+  EXPECT_LT(dt, 2e-3);
+  // The stretch stiffens omega^2; the drag spring adds its stiffness; the safety factor scales dt.
+  s.material.damping = 0.0;
+  EXPECT_NEAR(stableDt(s, scale, 2.0), 2.0 / std::sqrt(1e6 * stretchStiffening(s.material, 2.0)), kRelative);
+  s.drag = true;
+  s.dragStiffness = 3e6;
+  EXPECT_NEAR(stableDt(s, scale), 1e-3, kRelative);  // omega^2 = 4e6
+  s.spectralSafety = 0.5;
+  EXPECT_NEAR(stableDt(s, scale), 0.5e-3, kRelative);
+}
+
+TEST(Settings, NonFiniteStretchIsRefusedNotCounted) {
+  const Settings s;
+  EXPECT_THROW(substepsPerFrame(s, {1e-3, 1e6}, std::numeric_limits<double>::quiet_NaN()), std::runtime_error);
+  EXPECT_THROW(substepsPerFrame(s, {1e-3, 1e6}, std::numeric_limits<double>::infinity()), std::runtime_error);
 }
 
 TEST(Settings, StretchShortensTheStableSubstep) {
-  EXPECT_EQ(stretchStiffening(1.0), 1.0);
-  EXPECT_EQ(stretchStiffening(0.5), 1.0);  // compression: the rest modulus bounds it
-  constexpr double kExact = 1e-12;          // (3 * 4 - 1) / 2 in double
-  EXPECT_NEAR(stretchStiffening(2.0), 5.5, kExact);
   Settings s;
-  EXPECT_NEAR(stableDt(s, 1e-3, 2.0), stableDt(s, 1e-3) / std::sqrt(5.5), kExact * stableDt(s, 1e-3));
-  EXPECT_GT(substepsPerFrame(s, 1e-3, 2.0), substepsPerFrame(s, 1e-3));
+  EXPECT_EQ(stretchStiffening(s.material, 1.0), 1.0);
+  EXPECT_EQ(stretchStiffening(s.material, 0.5), 1.0);  // compression: the rest modulus bounds it
+  constexpr double kExact = 1e-12;                      // 2.5 * 4 - 1.5 in double
+  EXPECT_NEAR(stretchStiffening(s.material, 2.0), 8.5, kExact);
+  s.material.kv = 1e12;  // the volume term dominates: its bound 2 s^4 - s takes over
+  EXPECT_NEAR(stretchStiffening(s.material, 2.0), 30.0, 1e-4);
+  s.material.kv = 0.0;
+  for (const SubstepRule rule : {SubstepRule::Geometric, SubstepRule::Spectral}) {
+    s.substepRule = rule;
+    s.material.damping = 0.0;  // the spectral rule's damped limit is not a pure 1/omega scaling
+    const StabilityScale scale{1e-3, 1e8};
+    EXPECT_NEAR(stableDt(s, scale, 2.0), stableDt(s, scale) / std::sqrt(8.5), kExact * stableDt(s, scale));
+    EXPECT_GT(substepsPerFrame(s, scale, 2.0), substepsPerFrame(s, scale));
+  }
 }
 
 TEST(Settings, PlanWithoutACapRunsTheExactCount) {
@@ -66,8 +105,9 @@ TEST(Settings, PlanWithoutACapRunsTheExactCount) {
 
 TEST(Settings, CappedPlanKeepsTheStableSubstepAndRunsSlowMotion) {
   Settings s;
+  s.substepRule = SubstepRule::Geometric;
   s.material.E = 1e10;  // the E slider's top: ~1e4 substeps per frame on a liver-like spacing
-  const double a = 2.4e-3;
+  const StabilityScale a{2.4e-3, 0.0};
   const int required = substepsPerFrame(s, a);
   ASSERT_GT(required, 2000);
   const SubstepPlan plan = planSubsteps(s, required, 2000);

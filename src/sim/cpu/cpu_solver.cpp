@@ -10,17 +10,6 @@
 #include <string>
 
 namespace mfem::sim::cpu {
-namespace {
-
-// f_p = G_p d_p + sum_{(k, d_kp) in R(p)} G_k d_kp: the gather form the GPU FORCE pass uses.
-Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p) {
-  Vec3 f = G[p] * d.di[p];
-  for (std::uint32_t e = d.reverseOffset[p]; e < d.reverseOffset[p + 1]; ++e)
-    f += G[d.reverseNeighbours[e]] * d.dkp[e];
-  return f;
-}
-
-}  // namespace
 
 CpuSolver::CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads, bool watchdog)
     : mesh_(std::move(mesh)),
@@ -36,6 +25,7 @@ CpuSolver::~CpuSolver() = default;
 
 void CpuSolver::rebuild() {
   data_ = initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
+  spectrum_.invalidate();
   const std::size_t n = data_.size();
   forceMatrix_.assign(n, Mat3(0.0));
   energyDensity_.assign(n, 0.0);
@@ -85,9 +75,18 @@ void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity)
   measureStretch();
 }
 
-double CpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing, maxStretch_); }
+StabilityScale CpuSolver::stabilityScale() const {
+  StabilityScale scale{data_.minSpacing, 0.0};
+  if (settings_.substepRule == SubstepRule::Spectral)
+    scale.restOmegaSquared = spectrum_.omegaSquared(data_, settings_.material, pool_.get());
+  return scale;
+}
 
-int CpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing, maxStretch_); }
+double CpuSolver::stableDt() const { return sim::stableDt(settings_, stabilityScale(), maxStretch_); }
+
+int CpuSolver::substepsPerFrame() const {
+  return sim::substepsPerFrame(settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale(), maxStretch_);
+}
 
 SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const {
   return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
@@ -186,7 +185,7 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
 
 void CpuSolver::measureStretch() {
   pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto i = std::uint32_t(begin); i < end; ++i) stretch_[i] = maxPrincipalStretch(deformationGradient(data_, position_, i));
+    for (auto i = std::uint32_t(begin); i < end; ++i) stretch_[i] = equivalentStretch(deformationGradient(data_, position_, i));
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
 }
@@ -257,11 +256,7 @@ double CpuSolver::gravityEnergy() const {
 }
 
 std::vector<Vec3> CpuSolver::internalForces() const {
-  std::vector<Mat3> G(data_.size());
-  for (std::uint32_t i = 0; i < data_.size(); ++i) G[i] = pointResponse(data_, position_, i, settings_.material).forceMatrix;
-  std::vector<Vec3> f(data_.size());
-  for (std::uint32_t p = 0; p < data_.size(); ++p) f[p] = gatherForce(data_, G, p);
-  return f;
+  return cpu::internalForces(data_, position_, settings_.material, pool_.get());
 }
 
 }  // namespace mfem::sim::cpu

@@ -12,6 +12,7 @@
 #include "mesh/tet_mesh.h"
 #include "sim/cpu/precision.h"
 #include "sim/cpu/precompute.h"
+#include "sim/cpu/rest_spectrum.h"
 #include "sim/settings.h"
 
 #include <cstdint>
@@ -59,11 +60,14 @@ class CpuSolver {
   // snapshot taken before the count changed belongs to another start (sim/cpu/state_watchdog.h).
   std::size_t restarts() const { return restarts_; }
 
-  // sim::stableDt / sim::substepsPerFrame (settings.h) of settings() with a = pointData().minSpacing
-  // and maxStretch(): C * a / (c_p sqrt(stretchStiffening)), s, with c_p including kv;
-  // settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
+  // sim::stableDt / sim::substepsPerFrame (settings.h) of settings() with stabilityScale() and
+  // maxStretch(): settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
   double stableDt() const;
   int substepsPerFrame() const;
+  // a = pointData().minSpacing and, under the spectral rule, omega_max^2 at rest (cpu::RestSpectrum:
+  // estimated on first use after a precompute or a nu / kv change, ~2 x 60 force evaluations;
+  // scaled for E and density). Throws std::runtime_error where stableDt does.
+  StabilityScale stabilityScale() const;
   // Largest principal stretch of any point's F (1 at rest): from the last strain pass, 1 after a
   // reset (a new precompute restarts from rest), re-measured by setState.
   double maxStretch() const { return maxStretch_; }
@@ -131,6 +135,7 @@ class CpuSolver {
   double pickDepth_ = 0.0;               // distance along the ray at the grab, m
   bool buttonDown_ = false;
   std::unique_ptr<StateWatchdog> watchdog_;  // null when off
+  mutable RestSpectrum spectrum_;            // the spectral rule's estimate, made on first use
   Vec3 dragCentroid() const;         // sum w_j m_j x_j / sum w_j m_j over the dragged neighbourhood
 };
 

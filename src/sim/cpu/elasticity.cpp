@@ -100,20 +100,25 @@ PointResponse pointResponse(const Mat3& F, Real volume, Real lambda, Real mu, Re
   r.energyDensity = strainEnergyDensity(F, E, lambda, mu, kv);
   r.vonMises = vonMises(r.stress);
   r.detF = glm::determinant(F);
-  r.stretch = maxPrincipalStretch(F);
+  r.stretch = equivalentStretch(F);
   return r;
 }
 
-Real maxPrincipalStretch(const Mat3& F) {
-  const Mat3 C = glm::transpose(F) * F;  // symmetric, eigenvalues >= 0
+Real equivalentStretch(const Mat3& F) {
+  const Mat3 C = glm::transpose(F) * F;  // symmetric, eigenvalues sigma_i^2 >= 0
   const Real q = (C[0][0] + C[1][1] + C[2][2]) / 3.0;
   const Real offDiagonal = C[1][0] * C[1][0] + C[2][0] * C[2][0] + C[2][1] * C[2][1];
   const Real p2 = (C[0][0] - q) * (C[0][0] - q) + (C[1][1] - q) * (C[1][1] - q) + (C[2][2] - q) * (C[2][2] - q) +
                   2.0 * offDiagonal;
-  if (p2 <= 0.0) return std::sqrt(std::max(q, 0.0));  // C = q I
-  const Real p = std::sqrt(p2 / 6.0);
-  const Real r = std::clamp(glm::determinant((C - q * Mat3(1.0)) / p) / 2.0, -1.0, 1.0);
-  return std::sqrt(std::max(q + 2.0 * p * std::cos(std::acos(r) / 3.0), 0.0));  // trigonometric form
+  Real largest = q, smallest = q;
+  if (p2 > 0.0) {
+    const Real p = std::sqrt(p2 / 6.0);
+    const Real r = std::clamp(glm::determinant((C - q * Mat3(1.0)) / p) / 2.0, -1.0, 1.0);
+    const Real phi = std::acos(r) / 3.0;
+    largest = q + 2.0 * p * std::cos(phi);
+    smallest = q + 2.0 * p * std::cos(phi + 2.0943951023931957);  // + 2 pi / 3
+  }
+  return std::sqrt(1.0 + std::max(std::abs(largest - 1.0), std::abs(smallest - 1.0)));
 }
 
 }  // namespace mfem::sim::cpu

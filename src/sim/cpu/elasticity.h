@@ -46,6 +46,13 @@ Real strainEnergyDensity(const Mat3& F, const Mat3& E, Real lambda, Real mu, Rea
 // Von Mises equivalent of a symmetric stress tensor, sqrt(3/2 s:s) with s its deviator, Pa.
 // The solver passes the second Piola-Kirchhoff stress S (equal to Cauchy at small strain).
 Real vonMises(const Mat3& stress);
+// How far F is from a rotation, as the substep rule reads it (sim::stretchStiffening):
+// sqrt(1 + max_i |sigma_i^2 - 1|) over the singular values sigma_i of F (eigenvalues of F^T F,
+// closed form): the largest principal stretch when F stretches most, sqrt(2 - sigma_min^2) when
+// it compresses more than it stretches (StVK's stress, and so its geometric stiffness, grows under
+// either); 1 for any rotation.
+Real equivalentStretch(const Mat3& F);
+
 // Everything one point's F gives (Eqs. 2-14), computed once: the only caller of greenStrain,
 // hookeStress, forceMatrix and strainEnergyDensity outside the tests of those functions.
 struct PointResponse {
@@ -55,12 +62,9 @@ struct PointResponse {
   Real energyDensity = 0.0;  // strain energy density incl. the kv term, J/m^3
   Real vonMises = 0.0;       // von Mises of S, Pa
   Real detF = 1.0;           // volume ratio (< 0: inverted neighbourhood)
-  Real stretch = 1.0;        // largest principal stretch of F
+  Real stretch = 1.0;        // equivalentStretch(F)
 };
 // F: the point's deformation gradient; volume V_i (m^3), Lamé lambda, mu and kv (Pa).
 PointResponse pointResponse(const Mat3& F, Real volume, Real lambda, Real mu, Real kv);
-// Largest principal stretch sigma_max(F) = sqrt(largest eigenvalue of F^T F) (closed form for the
-// symmetric 3x3), 1 for any rotation, > 1 when some direction is stretched.
-Real maxPrincipalStretch(const Mat3& F);
 
 }  // namespace mfem::sim::cpu

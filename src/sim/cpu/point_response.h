@@ -12,12 +12,27 @@
 
 namespace mfem::sim::cpu {
 
-// F_i = sum_{j in N(i)} (x_j - x_i) d_ij^T over data's forward list (Eq. 9 in the d_ij form).
-// x: #N deformed positions (world, m); i < #N. The rest state gives F = I up to rounding.
+class ThreadPool;
+
+// F_i = I + sum_{j in N(i)} (u_j - u_i) d_ij^T, u = x - X, over data's forward list: the MLS
+// displacement gradient of Müller et al. 2004 (Eqs. 8-9 in the d_ij form), F = I + grad u. Equal to
+// sum_j (x_j - x_i) d_ij^T wherever sum_j x_ij d_ij^T = I (every well-conditioned point), but the rest
+// state gives F = I exactly, and a small strain of a stiff body keeps its float32 digits on the GPU
+// (x_j - x_i of nearby points cancels; u_j - u_i does not carry X). x: #N deformed positions
+// (world, m); i < #N.
 Mat3 deformationGradient(const PointData& data, const std::vector<Vec3>& x, std::uint32_t i);
 
 // pointResponse(deformationGradient(data, x, i), V_i, Lamé parameters and kv of `material`).
 PointResponse pointResponse(const PointData& data, const std::vector<Vec3>& x, std::uint32_t i,
                             const Material& material);
+
+// f_p = G_p d_p + sum_{(k, d_kp) in R(p)} G_k d_kp: the gather form both solvers' force passes use.
+// G: #N force matrices (N m); result in N.
+Vec3 gatherForce(const PointData& data, const std::vector<Mat3>& G, std::uint32_t p);
+
+// Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i), N, #N.
+// pool: optional, parallel over points (null: serial).
+std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>& x, const Material& material,
+                                 ThreadPool* pool = nullptr);
 
 }  // namespace mfem::sim::cpu

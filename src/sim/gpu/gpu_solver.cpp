@@ -42,6 +42,7 @@ GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings) : mesh_(std::move(me
 
 void GpuSolver::rebuild() {
   data_ = cpu::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
+  spectrum_.invalidate();
   fixed_ = cpu::fixedPoints(data_, settings_);
   static_ = uploadStaticData(data_, fixed_);
   const std::size_t n = data_.size();
@@ -126,9 +127,17 @@ void GpuSolver::reset() {
   watchdog_->forget();
 }
 
-double GpuSolver::stableDt() const { return sim::stableDt(settings_, data_.minSpacing, maxStretch()); }
+StabilityScale GpuSolver::stabilityScale() const {
+  StabilityScale scale{data_.minSpacing, 0.0};
+  if (settings_.substepRule == SubstepRule::Spectral) scale.restOmegaSquared = spectrum_.omegaSquared(data_, settings_.material);
+  return scale;
+}
 
-int GpuSolver::substepsPerFrame() const { return sim::substepsPerFrame(settings_, data_.minSpacing, maxStretch()); }
+double GpuSolver::stableDt() const { return sim::stableDt(settings_, stabilityScale(), maxStretch()); }
+
+int GpuSolver::substepsPerFrame() const {
+  return sim::substepsPerFrame(settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale(), maxStretch());
+}
 
 double GpuSolver::maxStretch() const { return watchdog_->measuredStretch(); }
 

@@ -22,6 +22,7 @@
 #include "gl/strided_floats.h"
 #include "mesh/tet_mesh.h"
 #include "sim/cpu/precompute.h"
+#include "sim/cpu/rest_spectrum.h"
 #include "sim/gpu/passes.h"
 #include "sim/gpu/picker.h"
 #include "sim/gpu/static_data.h"
@@ -68,7 +69,10 @@ class GpuSolver {
   // a frame or two old where the CPU solver's is one substep old, and 1 after a reset, a restore
   // or a new precompute until the next check arrives. A state that stretches faster than that is
   // caught by the watchdog.
-  double stableDt() const;      // C * a / (c_p sqrt(stretchStiffening)), s
+  double stableDt() const;      // sim::stableDt of stabilityScale() and maxStretch(), s
+  // As CpuSolver::stabilityScale: the same estimate, made on the CPU from the same precompute (no
+  // GPU readback), so both backends count the same substeps for the same state.
+  StabilityScale stabilityScale() const;
   double maxStretch() const;    // largest principal stretch of the last checked state (1 = rest)
   int substepsPerFrame() const; // settings().substeps when > 0, else max(1, ceil(dt / stableDt()))
 
@@ -120,6 +124,7 @@ class GpuSolver {
   void rebuildForcePass();
   float deriveSpeedLimit() const;
   DragInput dragInput() const;
+  mutable cpu::RestSpectrum spectrum_;  // the spectral rule's estimate, made on first use
 
   mesh::TetMesh mesh_;
   Settings settings_;

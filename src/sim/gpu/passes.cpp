@@ -90,6 +90,7 @@ void StrainPass::run(const PointState& read, const StaticData& data, const Force
   glBindTextureUnit(layout::kUnitNeighbours, data.neighbours.view.id());
   glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
   glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
+  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // G is being captured: keep it off every unit
   runCapture(program_, read.vao, out.capture, count);
 }

@@ -60,6 +60,7 @@ void Watchdog::check(const PointState& state, const StaticData& data) {
   glBindTextureUnit(layout::kUnitVelocity, state.velocityView.id());
   glBindTextureUnit(layout::kUnitNeighbours, data.neighbours.view.id());
   glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
+  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, status_.id());
   glDispatchCompute(GLuint((count_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -118,7 +118,7 @@ TEST_F(GpuSolverTest, KvFarAboveEStaysFiniteWithAutomaticSubsteps) {
   EXPECT_EQ(gpu.substepsPerFrame(), reference.substepsPerFrame());
   Settings withoutKv = settings;
   withoutKv.material.kv = 0.0;
-  EXPECT_GT(gpu.substepsPerFrame(), 10 * mfem::sim::substepsPerFrame(withoutKv, gpu.pointData().minSpacing));
+  EXPECT_GT(gpu.substepsPerFrame(), 10 * cpu::CpuSolver(mfem::test::beamMesh(), withoutKv).substepsPerFrame());
   for (int frame = 0; frame < 2; ++frame) gpu.step();
   EXPECT_TRUE(mfem::test::allFinite(gpu.readPositions()));
   EXPECT_TRUE(mfem::test::allFinite(gpu.readVelocities()));
@@ -128,7 +128,9 @@ TEST_F(GpuSolverTest, SetSettingsMatchesCpu) {
   Settings settings = mfem::test::cantileverSettings();
   cpu::CpuSolver reference(mfem::test::beamMesh(), settings);
   GpuSolver gpu(mfem::test::beamMesh(), settings);
-  const double dt = reference.stableDt();
+  // A third of the stable step (the former geometric rule's): the floor contact below is a
+  // discontinuity where float and double part ways, and a longer step lands 3x deeper into it.
+  const double dt = reference.stableDt() / 3.0;
   auto run = [&](int substeps) {
     for (int s = 0; s < substeps; ++s) {
       reference.substep(dt);
@@ -166,4 +168,22 @@ TEST_F(GpuSolverTest, ResetRestoresRestState) {
   constexpr double kFloatRounding = 1e-7;  // m: float32 spacing near 1 m is 6e-8
   EXPECT_LT(mfem::test::maxDisplacement(gpu.readPositions(), gpu.pointData().restPosition), kFloatRounding);
   EXPECT_EQ(mfem::test::maxDisplacement(gpu.readVelocities(), std::vector<glm::dvec3>(gpu.size())), 0.0);
+}
+
+TEST_F(GpuSolverTest, BodyAtRestStaysAtRest) {
+  // A free 21 x 5 x 5 lattice beam (0.5 x 0.1 x 0.1 m, E = 1 MPa, nu = 0.4) with no gravity, damping
+  // or constraints. With F from positions (sum (x_j - x_i) d_ij^T) float32 rounding made F != I at
+  // rest: kinetic energy grew from 9.6e-8 J at 1 s to 3.0e-5 J at 100 s. F = I + grad u gives F = I
+  // exactly, so nothing may move at all: not a bit.
+  Settings settings;
+  settings.material = {1e6, 0.4, 1000.0, 0.0, 0.0};
+  settings.gravity = glm::dvec3(0.0);
+  const mfem::mesh::TetMesh mesh = mfem::test::latticeMesh({21, 5, 5}, {0.5, 0.1, 0.1});
+  GpuSolver gpu(mesh, settings);
+  for (int frame = 0; frame < 120; ++frame) gpu.step();  // 2 s (100 s: also exactly 0, README)
+  const std::vector<glm::dvec3> x = gpu.readPositions(), v = gpu.readVelocities();
+  std::vector<glm::dvec3> rest;  // what the GPU starts from: the float32 rest positions
+  for (const glm::dvec3& X : gpu.pointData().restPosition) rest.push_back(glm::dvec3(glm::vec3(X)));
+  EXPECT_EQ(mfem::test::maxDisplacement(x, rest), 0.0);
+  EXPECT_EQ(mfem::test::maxDisplacement(v, std::vector<glm::dvec3>(v.size(), glm::dvec3(0.0))), 0.0);
 }

@@ -64,7 +64,15 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
   const mfem::gl::Program strain = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {},
                                                           {"g0", "g1", "g2"}, GL_INTERLEAVED_ATTRIBS);
   EXPECT_EQ(glGetAttribLocation(strain.id(), "position"), layout::kLocPosition);
-  GLint bound = -1;
-  glGetUniformiv(strain.id(), strain.uniform("neighbours"), &bound);
-  EXPECT_EQ(bound, layout::kUnitNeighbours);
+  expectUnits(strain, {{"positions", layout::kUnitPosition},
+                       {"neighbours", layout::kUnitNeighbours},
+                       {"neighbourOffset", layout::kUnitNeighbourOffset},
+                       {"restPositionMass", layout::kUnitRestPositionMass},
+                       {"selfVectorVolume", layout::kUnitSelfVectorVolume}});
+  const mfem::gl::Program watchdog = mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}});
+  expectUnits(watchdog, {{"positions", layout::kUnitPosition},
+                         {"velocities", layout::kUnitVelocity},
+                         {"neighbours", layout::kUnitNeighbours},
+                         {"neighbourOffset", layout::kUnitNeighbourOffset},
+                         {"restPositionMass", layout::kUnitRestPositionMass}});
 }

@@ -105,7 +105,7 @@ TEST_F(WatchdogTest, MeasuresTheStretchTheCpuSolverMeasures) {
   constexpr double kFloatTolerance = 1e-5;  // relative: float32 F and eigenvalue form
   EXPECT_NEAR(gpu.maxStretch(), cpu.maxStretch(), kFloatTolerance * cpu.maxStretch());
   EXPECT_EQ(gpu.substepsPerFrame(), cpu.substepsPerFrame());
-  EXPECT_GT(gpu.substepsPerFrame(), mfem::sim::substepsPerFrame(settings, gpu.pointData().minSpacing));
+  EXPECT_GT(gpu.substepsPerFrame(), mfem::sim::substepsPerFrame(settings, gpu.stabilityScale()));
   gpu.reset();
   EXPECT_EQ(gpu.maxStretch(), 1.0) << "reset forgets the measurement";
 }
