@@ -47,7 +47,8 @@ std::vector<Body> bodies(const Context& ctx) {
 }
 
 struct Row {
-  std::string body, material;
+  std::string body, material;  // material: "shipped" or "swept"
+  double E = 0, nu = 0;
   std::size_t points = 0;
   double autoDt = 0, maxDt = 0, geometricDt = 0;
   bool bounded = true;
@@ -85,7 +86,7 @@ std::string stabilityOnMeshes(const Context& ctx) {
         sim::Material m = shipped.material;
         m.E = E;
         m.nu = nu;
-        materials.push_back({"E " + num(E, 1) + ", nu " + num(nu), m});
+        materials.push_back({"swept", m});
       }
     sim::cpu::CpuSolver solver(mesh, shipped, 0);
     for (const auto& [label, material] : materials) {
@@ -96,7 +97,9 @@ std::string stabilityOnMeshes(const Context& ctx) {
       Row r;
       r.body = body.name;
       r.points = solver.pointData().size();
-      r.material = label + " (E " + num(material.E, 2) + ", nu " + num(material.nu) + ")";
+      r.material = label;
+      r.E = material.E;
+      r.nu = material.nu;
       r.autoDt = solver.stableDt();
       r.autoSubsteps = solver.substepsPerFrame();
       sim::Settings geometric = s;
@@ -108,14 +111,15 @@ std::string stabilityOnMeshes(const Context& ctx) {
       r.trials = limit.trials;
       r.seconds = secondsSince(t0);
       rows.push_back(r);
-      progress(ctx, "exp3b " + r.body + " " + r.material + ": auto / largest stable " + num(r.ratio(), 3));
+      progress(ctx, "exp3b " + r.body + " E " + num(r.E, 2) + " nu " + num(r.nu) + ": auto / largest stable " +
+                        num(r.ratio(), 3));
     }
   }
   std::vector<std::vector<std::string>> csv;
   double lo = INFINITY, hi = 0;
   int outside = 0;
   for (const Row& r : rows) {
-    csv.push_back({r.body, r.material, std::to_string(r.points), num(r.autoDt), num(r.maxDt), r.bounded ? "1" : "0",
+    csv.push_back({r.body, r.material, num(r.E), num(r.nu), std::to_string(r.points), num(r.autoDt), num(r.maxDt), r.bounded ? "1" : "0",
                    num(r.ratio()), num(r.geometricDt), std::to_string(r.autoSubsteps), std::to_string(r.trials),
                    num(r.seconds)});
     lo = std::min(lo, r.ratio());
@@ -123,7 +127,7 @@ std::string stabilityOnMeshes(const Context& ctx) {
     outside += (r.ratio() < 0.5 || r.ratio() > 1.0) ? 1 : 0;
   }
   writeCsv(ctx.outdir / "stability_meshes.csv",
-           {"body", "material", "points", "auto_dt", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt",
+           {"body", "material", "E", "nu", "points", "auto_dt", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt",
             "auto_substeps_per_frame", "trials", "seconds"},
            csv);
   std::ostringstream md;
@@ -134,10 +138,11 @@ std::string stabilityOnMeshes(const Context& ctx) {
         "2^(1/" << (1 << bisections) << ")). The geometric column is the former rule 0.3 a / c_p.\n\n"
      << "Over the " << rows.size() << " cases the automatic dt is " << num(lo, 3) << " to " << num(hi, 3)
      << " of the largest stable fixed dt (" << outside << " outside [0.5, 1]).\n\n"
-     << "| body | points | material | automatic dt (s) | largest stable dt (s) | auto / largest | geometric dt (s) | "
-        "auto substeps / 1/60 s frame |\n|---|---:|---|---:|---:|---:|---:|---:|\n";
+     << "| body | points | material | E (Pa) | nu | automatic dt (s) | largest stable dt (s) | auto / largest | geometric dt (s) | "
+        "auto substeps / 1/60 s frame |\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows)
-    md << "| " << r.body << " | " << r.points << " | " << r.material << " | " << num(r.autoDt, 3) << " | "
+    md << "| " << r.body << " | " << r.points << " | " << r.material << " | " << num(r.E, 2) << " | " << num(r.nu)
+       << " | " << num(r.autoDt, 3) << " | "
        << (r.bounded ? "" : r.maxDt > r.autoDt ? ">= " : "< ") << num(r.maxDt, 3) << " | " << num(r.ratio(), 3)
        << " | " << num(r.geometricDt, 3) << " | " << r.autoSubsteps << " |\n";
   md << "\n" << skipped.str() << (skipped.str().empty() ? "" : "\n") << "Data: `stability_meshes.csv`.\n\n";

@@ -48,8 +48,8 @@ foreach(link ${links})
 endforeach()
 
 # CSV files: header plus at least the rows the quick plan produces.
-foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "extreme_cases.csv;7"
-             "traj_meshless_b20_C0.3.csv;1000" "traj_meshless_gpu_b20_C0.3.csv;1000")
+foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "stability_meshes.csv;4"
+             "extreme_cases.csv;7" "traj_meshless_b20_s0.8.csv;1000" "traj_meshless_gpu_b20_s0.8.csv;1000")
   list(GET pair 0 csv)
   list(GET pair 1 minRows)
   if(NOT EXISTS "${OUT}/${csv}")
@@ -137,6 +137,27 @@ foreach(row ${gpuRuns})
     message(FATAL_ERROR "${OUT}/error_vs_cost.csv: GPU row '${row}' is not finite or differs from the CPU run by "
                         "${diff} (limit ${maxGpuTrajectoryDiff})")
   endif()
+endforeach()
+# The automatic dt against the measured largest stable dt (issue #11): every cell of the stability map
+# and every real-mesh case within [0.5, 1] of it, and automatic substepping stable in every map cell.
+foreach(pair "stability_map.csv;5" "stability_meshes.csv;8")
+  list(GET pair 0 csv)
+  list(GET pair 1 column)
+  file(STRINGS "${OUT}/${csv}" rows)
+  list(REMOVE_AT rows 0)
+  foreach(row ${rows})
+    string(REPLACE "," ";" cells "${row}")
+    list(GET cells ${column} ratio)
+    if(NOT ratio GREATER_EQUAL 0.5 OR NOT ratio LESS_EQUAL 1.0)
+      message(FATAL_ERROR "${OUT}/${csv}: automatic / largest stable dt ${ratio} outside [0.5, 1] in '${row}'")
+    endif()
+    if(csv STREQUAL "stability_map.csv")
+      list(GET cells 8 autoStable)
+      if(NOT autoStable EQUAL 1)
+        message(FATAL_ERROR "${OUT}/${csv}: automatic substepping unstable in '${row}'")
+      endif()
+    endif()
+  endforeach()
 endforeach()
 string(FIND "${report}" "GPU check" gpuCheck)
 string(FIND "${report}" "**GPU.**" gpuFinding)
