@@ -2,6 +2,7 @@
 // sort, draw, total from GL_TIME_ELAPSED queries; this benchmark waits for them), the same scene
 // drawn with a trivial constant-colour fragment shader, and the wall time per frame.
 #include "bench/registry.h"
+#include "bench/render_timing.h"
 
 #include "gl/debug.h"
 #include "gl/headless_context.h"
@@ -21,39 +22,6 @@ namespace {
 
 using namespace mfem;
 namespace fs = std::filesystem;
-
-struct Averages {
-  double keys = 0, sort = 0, draw = 0;              // GL_TIME_ELAPSED
-  double wallKeys = 0, wallSort = 0, wallDraw = 0;  // glFinish around each stage
-  double wall = 0;                                  // whole frame, no stage sync
-};
-
-Averages timeFrames(render::Renderer& renderer, const render::Camera& camera, const gl::Buffer& positions,
-                    const render::RenderSettings& settings, int frames) {
-  Averages sum;
-  for (int f = -3; f < frames; ++f) {  // 3 warm-up frames
-    renderer.setStageSync(false);
-    const auto start = std::chrono::steady_clock::now();
-    renderer.draw(camera, positions, settings);
-    glFinish();  // benchmark only: wait so the queries of this frame are ready
-    const auto stop = std::chrono::steady_clock::now();
-    renderer.collectTimings();
-    const render::FrameTimings gpu = renderer.timings();
-    renderer.setStageSync(true);
-    renderer.draw(camera, positions, settings);
-    const render::FrameTimings synced = renderer.timings();
-    if (f < 0) continue;
-    sum.keys += gpu.keysMs / frames;
-    sum.sort += gpu.sortMs / frames;
-    sum.draw += gpu.drawMs / frames;
-    sum.wallKeys += synced.wallKeysMs / frames;
-    sum.wallSort += synced.wallSortMs / frames;
-    sum.wallDraw += synced.wallDrawMs / frames;
-    sum.wall += std::chrono::duration<double, std::milli>(stop - start).count() / frames;
-  }
-  renderer.setStageSync(false);
-  return sum;
-}
 
 fs::path sharedData() { return mesh::sharedDataDir(); }
 
@@ -88,9 +56,9 @@ int benchRender(const std::vector<std::string>& args) {
     render::RenderSettings settings;
     settings.opacityScale = 6.0f / glm::length(hi - lo);
     target.bind();
-    const Averages volume = timeFrames(renderer, camera, positions, settings, frames);
+    const bench::RenderAverages volume = bench::timeRenderFrames(renderer, camera, positions, settings, frames);
     settings.mode = render::Mode::FillOnly;
-    const Averages fill = timeFrames(renderer, camera, positions, settings, frames);
+    const bench::RenderAverages fill = bench::timeRenderFrames(renderer, camera, positions, settings, frames);
     std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f / %.2f / %.2f | %.2f | %.2f |\n", name,
                 m.position.size(), m.tets.size(), volume.keys, volume.sort, volume.draw,
                 volume.keys + volume.sort + volume.draw, fill.draw, volume.wallKeys, volume.wallSort,

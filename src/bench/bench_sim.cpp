@@ -3,6 +3,7 @@
 // (n x n x 4n points, 1 cm spacing, clamped at z = 0, E = 1 MPa, nu = 0.3), plus GPU bytes per point.
 // GPU time is GL_TIME_ELAPSED around a batch of substeps (this benchmark may wait for results).
 #include "bench/registry.h"
+#include "bench/sim_timing.h"
 #include "gl/debug.h"
 #include "gl/handles.h"
 #include "gl/headless_context.h"
@@ -20,69 +21,6 @@
 
 namespace mfem::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-mesh::TetMesh latticeBeam(int n) {
-  constexpr double kSpacing = 0.01;  // m
-  const double side = kSpacing * (n - 1);
-  return mesh::generateBeam(n, n, 4 * n, side, side, kSpacing * (4 * n - 1));
-}
-
-sim::Settings benchSettings() {
-  sim::Settings s;
-  s.material.E = 1.0e6;
-  s.material.nu = 0.3;
-  s.fixed.push_back({{-1.0, -1.0, -1.0}, {1.0, 1.0, 0.001}});
-  return s;
-}
-
-double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-// Substeps in one timed batch: enough for ~0.3 s of work given a first estimate, at least 2.
-int batchSize(double estimateSeconds) { return std::clamp(int(0.3 / std::max(estimateSeconds, 1e-6)), 2, 200); }
-
-double cpuMsPerSubstep(const mesh::TetMesh& mesh, unsigned threads) {
-  sim::cpu::CpuSolver solver(mesh, benchSettings(), threads);
-  const double dt = solver.stableDt();
-  auto t0 = Clock::now();
-  solver.substep(dt);
-  const int n = batchSize(seconds(t0));
-  t0 = Clock::now();
-  for (int s = 0; s < n; ++s) solver.substep(dt);
-  return 1e3 * seconds(t0) / n;
-}
-
-struct GpuResult {
-  double wallMsPerSubstep = 0.0;  // batch + glFinish, wall clock
-  double msPerSubstep = 0.0, bytesPerPoint = 0.0, precomputeSeconds = 0.0;
-  std::size_t pairs = 0;
-};
-
-GpuResult gpuTiming(const mesh::TetMesh& mesh) {
-  auto t0 = Clock::now();
-  sim::gpu::GpuSolver solver(mesh, benchSettings());
-  GpuResult r;
-  r.precomputeSeconds = seconds(t0);
-  r.bytesPerPoint = double(solver.gpuBytes()) / double(solver.size());
-  r.pairs = solver.pointData().neighbours.size();
-  const double dt = solver.stableDt();
-  t0 = Clock::now();
-  solver.substep(dt);  // warm-up: first use of the programs and buffers
-  glFinish();
-  const int n = batchSize(seconds(t0));
-  gl::Query query(GL_TIME_ELAPSED);
-  t0 = Clock::now();
-  glBeginQuery(GL_TIME_ELAPSED, query.id());
-  for (int s = 0; s < n; ++s) solver.substep(dt);
-  glEndQuery(GL_TIME_ELAPSED);
-  glFinish();
-  r.wallMsPerSubstep = 1e3 * seconds(t0) / n;
-  GLuint64 ns = 0;
-  glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &ns);  // waits: fine in a benchmark
-  r.msPerSubstep = 1e-6 * double(ns) / n;
-  return r;
-}
 
 std::vector<int> parseSizes(const std::string& list) {
   std::vector<int> sizes;
@@ -123,10 +61,10 @@ int benchSim(const std::vector<std::string>& args) {
   for (int n : edges) {
     const mesh::TetMesh mesh = latticeBeam(n);
     const std::size_t points = mesh.position.size();
-    const GpuResult gpu = gpuTiming(mesh);
+    const GpuResult gpu = gpuTiming(mesh, benchSettings());
     std::string cpu1 = "skipped", cpuN = "skipped", cpuRate = "-";
     if (points <= cpuMax) {
-      const double ms1 = cpuMsPerSubstep(mesh, 1), msN = cpuMsPerSubstep(mesh, threads);
+      const double ms1 = cpuMsPerSubstep(mesh, benchSettings(), 1), msN = cpuMsPerSubstep(mesh, benchSettings(), threads);
       cpu1 = std::to_string(ms1).substr(0, 7);
       cpuN = std::to_string(msN).substr(0, 7);
       cpuRate = rate(msN, points);

@@ -29,14 +29,14 @@ Limits limits(const Context& ctx) {
 }
 
 struct Cell {
-  double E = 0, nu = 0, autoDt = 0, geometricDt = 0, maxDt = 0;
+  double E = 0, nu = 0, autoDt = 0, autoMinDt = 0, geometricDt = 0, maxDt = 0;
   bool bounded = true;
   int autoSubsteps = 0;
   bool autoStable = false;
   double autoMsPerFrame = 0;
   bool femEulerStable = false, femNewmarkStable = false;
   double femEulerMs = 0, femNewmarkMs = 0;
-  double ratio() const { return autoDt / maxDt; }
+  double ratio() const { return autoDt / maxDt; }  // both near rest, without gravity
 };
 
 bool femStable(const Beam& beam, double E, double nu, fem::Integrator integrator, const Limits& lim, double& msPerStep) {
@@ -66,7 +66,12 @@ Cell runCell(const Beam& beam, double E, double nu, const Limits& lim) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 0.0);
   s.material.E = E;
   s.material.nu = nu;
-  sim::cpu::CpuSolver solver(beam.mesh, s, 0);
+  // The limit itself is measured without gravity: a soft beam collapsing under its weight is a
+  // large-deformation run, not a stability limit (and a long fixed step over a short trial can pass
+  // through the collapse). The automatic run below has gravity on.
+  sim::Settings weightless = s;
+  weightless.gravity = glm::dvec3(0.0);
+  sim::cpu::CpuSolver solver(beam.mesh, weightless, 0);
   Cell c;
   c.E = E;
   c.nu = nu;
@@ -74,16 +79,20 @@ Cell runCell(const Beam& beam, double E, double nu, const Limits& lim) {
   sim::Settings geometric = s;
   geometric.substepRule = sim::SubstepRule::Geometric;
   c.geometricDt = sim::stableDt(geometric, solver.stabilityScale());
-  const StableLimit limit = largestStableDt(solver, c.autoDt, lim.duration, lim.maxTrialSteps, lim.bisections);
+  // A fixed number of steps per trial: the limit is a property of the step, and a long step over a
+  // short simulated time would pass in a handful of steps.
+  const StableLimit limit = largestStableDt(solver, c.autoDt, INFINITY, lim.maxTrialSteps, lim.bisections);
   c.maxDt = limit.dt;
   c.bounded = limit.bounded;
-  // Automatic substeps at the frame step, read from the rest state (largestStableDt leaves it there).
-  c.autoSubsteps = solver.substepsPerFrame();
-  const double sub = kFrameDt / c.autoSubsteps;
+  // Automatic substepping as the viewer runs it (the count follows the state), from the same start,
+  // with gravity.
+  solver.setSettings(s);
   const auto t0 = std::chrono::steady_clock::now();
-  c.autoStable = stableAt(solver, sub, lim.duration, lim.maxSteps);
-  const long steps = std::min(lim.maxSteps, long(std::ceil(lim.duration / sub)));
-  c.autoMsPerFrame = 1e3 * secondsSince(t0) / double(steps) * c.autoSubsteps;
+  const AutomaticRun automatic = runAutomatic(solver, lim.duration, lim.maxSteps);
+  c.autoStable = automatic.stable;
+  c.autoMinDt = automatic.minStableDt;
+  c.autoSubsteps = automatic.maxSubsteps;
+  c.autoMsPerFrame = 1e3 * secondsSince(t0) / double(std::max(automatic.steps, 1L)) * c.autoSubsteps;
   c.femEulerStable = femStable(beam, E, nu, fem::Integrator::BackwardEuler, lim, c.femEulerMs);
   c.femNewmarkStable = femStable(beam, E, nu, fem::Integrator::Newmark, lim, c.femNewmarkMs);
   return c;
@@ -139,11 +148,12 @@ void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
 
 std::string table(const std::vector<Cell>& cells) {
   std::ostringstream md;
-  md << "| E (Pa) | nu | automatic dt (s) | largest stable dt (s) | auto / largest | geometric dt (s) | auto substeps / frame | "
+  md << "| E (Pa) | nu | automatic dt at rest (s) | smallest automatic dt (s) | largest stable dt (s) | auto / largest | "
+        "geometric dt (s) | most auto substeps / frame | "
         "auto stable | meshless ms / frame | FEM BE 1/60 stable | FEM BE ms / frame | FEM Newmark 1/60 stable | FEM Newmark ms / frame |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---|---:|\n";
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---|---:|\n";
   for (const auto& c : cells)
-    md << "| " << num(c.E, 2) << " | " << num(c.nu) << " | " << num(c.autoDt, 3) << " | "
+    md << "| " << num(c.E, 2) << " | " << num(c.nu) << " | " << num(c.autoDt, 3) << " | " << num(c.autoMinDt, 3) << " | "
        << (c.bounded ? "" : c.maxDt > c.autoDt ? ">= " : "< ") << num(c.maxDt, 3) << " | " << num(c.ratio(), 3) << " | "
        << num(c.geometricDt, 3) << " | " << c.autoSubsteps << " | " << (c.autoStable ? "yes" : "**no**") << " | "
        << num(c.autoMsPerFrame, 3) << " | " << (c.femEulerStable ? "yes" : "**no**") << " | " << num(c.femEulerMs, 3)
@@ -162,8 +172,8 @@ std::string ratioFinding(const std::vector<Cell>& cells) {
     unstable += c.autoStable ? 0 : 1;
   }
   std::ostringstream s;
-  s << "Over the " << cells.size() << " cells the automatic dt is " << num(lo, 3) << " to " << num(hi, 3)
-    << " of the largest stable fixed dt (" << outside << " outside [0.5, 1]); automatic substepping was "
+  s << "Over the " << cells.size() << " cells the automatic dt is " << num(lo, 3) << " to "
+    << num(hi, 3) << " of the largest stable fixed dt (" << outside << " outside [0.5, 1]); automatic substepping was "
     << (unstable ? "**unstable in " + std::to_string(unstable) + " cells**" : "stable in every cell") << ".";
   return s.str();
 }
@@ -183,26 +193,29 @@ std::string stabilityMap(const Context& ctx) {
     }
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : cells)
-    rows.push_back({num(c.E), num(c.nu), num(c.autoDt), num(c.maxDt), c.bounded ? "1" : "0", num(c.ratio()),
+    rows.push_back({num(c.E), num(c.nu), num(c.autoDt), num(c.autoMinDt), num(c.maxDt), c.bounded ? "1" : "0", num(c.ratio()),
                     num(c.geometricDt), std::to_string(c.autoSubsteps), c.autoStable ? "1" : "0", num(c.autoMsPerFrame),
                     c.femEulerStable ? "1" : "0", num(c.femEulerMs), c.femNewmarkStable ? "1" : "0", num(c.femNewmarkMs)});
   writeCsv(ctx.outdir / "stability_map.csv",
-           {"E", "nu", "auto_dt", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt", "auto_substeps",
+           {"E", "nu", "auto_dt_at_rest", "auto_dt_min", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt", "auto_substeps",
             "auto_stable", "meshless_ms_per_frame", "fem_be_stable", "fem_be_ms_per_frame", "fem_newmark_stable",
             "fem_newmark_ms_per_frame"},
            rows);
   plotMap(ctx, cells);
   std::ostringstream md;
   md << "## 3. Stability map\n\n"
-     << "Small beam b20 (189 points), normal kernel, h = 2 x mean edge, no damping, gravity on. Every trial starts "
+     << "Small beam b20 (189 points), normal kernel, h = 2 x mean edge, no damping. Every trial starts "
         "from rest plus a pseudo-random displacement of " << num(kPerturbation) << " mean edges on every free point (so "
         "every mode, the highest included, carries energy from the start). A run is stable when every position stays "
         "finite and the total energy H = KE + U_el + U_grav drifts by at most " << num(kEnergyDriftFraction)
      << " of the largest KE + U_el seen (checked every " << kEnergyCheckEvery << " steps), over " << num(lim.duration)
-     << " s simulated or " << lim.maxSteps << " steps, whichever comes first (each bisection trial at most "
-     << lim.maxTrialSteps << " steps). The largest stable fixed dt is bracketed by doubling or halving from the "
+     << " s simulated or " << lim.maxSteps << " steps, whichever comes first, for the automatic run; each bisection "
+        "trial runs " << lim.maxTrialSteps << " steps. The largest stable fixed dt is bracketed by doubling or halving from the "
         "automatic dt, then " << lim.bisections << " geometric bisections (so it is resolved to a factor 2^(1/"
-     << (1 << lim.bisections) << ")). 'automatic' is the solver's rule: " << num(sim::Settings{}.spectralSafety)
+     << (1 << lim.bisections) << ")). The bisection trials run without gravity (the rule's limit, near rest); the "
+        "automatic run is the viewer's automatic substepping with gravity from the same start (the count follows the "
+        "state's stretch frame by frame, so a soft beam collapsing under its weight takes more substeps as it goes; "
+        "'smallest automatic dt' is the rule's tightest dt in it). 'automatic' is the solver's rule: " << num(sim::Settings{}.spectralSafety)
      << " x 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1 K at rest (Lanczos, " << sim::cpu::kLanczosSteps
      << " steps); the geometric column is the former rule 0.3 a / c_p (a = smallest neighbour spacing). The FEM columns "
         "run the implicit corotated FEM at dt = 1/60 for the same time; its ms / frame is one step. Meshless ms / frame "

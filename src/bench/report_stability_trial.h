@@ -18,8 +18,19 @@ inline constexpr int kEnergyCheckEvery = 25;  // steps between energy checks (on
 // a few hundred steps instead of waiting for rounding to seed the unstable mode.
 inline constexpr double kPerturbation = 1e-3;
 
-// Resets the solver, perturbs it, and runs min(maxSteps, ceil(duration / dt)) substeps of dt.
+// Resets the solver, perturbs it, and runs min(maxSteps, ceil(duration / dt)) substeps of dt
+// (duration may be infinite: maxSteps then).
 bool stableAt(sim::cpu::CpuSolver& solver, double dt, double duration, long maxSteps);
+
+// The same start and criterion under automatic substepping as the viewer runs it: frame after frame
+// of solver.substepPlan() (the count follows the state's stretch), until `duration` or maxSteps.
+struct AutomaticRun {
+  bool stable = true;
+  double minStableDt = 0.0;  // the smallest dt the rule gave during the run (at rest: solver.stableDt()), s
+  int maxSubsteps = 0;       // the most substeps one frame took
+  long steps = 0;
+};
+AutomaticRun runAutomatic(sim::cpu::CpuSolver& solver, double duration, long maxSteps);
 
 // The largest stable fixed dt near `start`: doubled (or halved) until the trial changes outcome, at
 // most kMaxBracketSteps times, then `bisections` geometric bisections. dt is the largest stable step

@@ -83,7 +83,7 @@ void maybeChangeSettings(SoakBody& body, Rng& rng, const SoakOptions& o, SoakRes
   ++r.settingsChanges;
   r.lastChange = what;
   if (o.trace)
-    *o.trace << "frame " << frame << ": " << what << " -> " << body.substepsPerFrame() << " substeps (CFL needs "
+    *o.trace << "frame " << frame << ": " << what << " -> " << body.substepsPerFrame() << " substeps (the automatic rule needs "
              << cflSubsteps(body) << ", max stretch " << body.maxStretch() << "; before: " << energyBefore
              << ", after: " << body.energies() << ")\n";
 }

@@ -48,7 +48,7 @@ TEST(Soak, KvSliderAtMaximumStaysFinite) {
 }
 
 TEST(Soak, NeverRunsBelowTheCflCount) {
-  // A manual count 12x below the CFL count blows the liver up in the first frame (see below);
+  // A manual count of 20, half the automatic count, blows the undamped liver up (see below);
   // the soak must switch it back to automatic before running it.
   const sim::Scene scene = liverScene();
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
@@ -57,7 +57,7 @@ TEST(Soak, NeverRunsBelowTheCflCount) {
   s.substeps = 20;
   SoakOptions o;
   o.frames = 10;
-  o.maxSubstepsPerFrame = 1000;  // no start-up shortening of the frame dt: the CFL count stays ~240
+  o.maxSubstepsPerFrame = 1000;  // no start-up shortening of the frame dt: the automatic count stays ~45
   const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), s, o);
   EXPECT_TRUE(r.ok()) << describe(r);
   EXPECT_EQ(r.manualBelowCfl, 1) << describe(r);

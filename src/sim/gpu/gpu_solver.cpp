@@ -172,6 +172,12 @@ std::size_t GpuSolver::gpuBytes() const {
   return bytes + watchdog_->bytes();
 }
 
+std::size_t GpuSolver::bytesPerSubstep() const {
+  constexpr std::size_t kStrainPerPoint = 104, kForcePerPoint = 168, kStrainPerPair = 48, kForcePerPair = 64;
+  const std::size_t pairs = data_.neighbours.size();
+  return size() * (kStrainPerPoint + kForcePerPoint) + pairs * (kStrainPerPair + kForcePerPair);
+}
+
 std::vector<glm::dvec3> GpuSolver::readPositions() const {
   const std::vector<glm::vec4> v = readVec4(ping_.position, size());
   return std::vector<glm::dvec3>(v.begin(), v.end());

@@ -105,6 +105,12 @@ class GpuSolver {
   const gl::Buffer& pickRecordBuffer() const { return picker_->record(); }  // see picker.h
   // Bytes of GPU buffer storage the solver owns (state, G, static data, pick, watchdog), total.
   std::size_t gpuBytes() const;
+  // Bytes one substep moves (STRAIN + FORCE, no drag), every texel fetch and captured output counted
+  // once, caches ignored: per point 104 (STRAIN: x_i, offsets, X_i, d_i and V_i, G_i written) + 168
+  // (FORCE: x, v, X and m, h and fixed, d_i, G_p, offsets, x and v written); per pair 48 (STRAIN: the
+  // pair texel, x_j, X_j) + 64 (FORCE: the reverse pair texel, G_k). Divided by the device's
+  // bandwidth it is the floor under a substep's time.
+  std::size_t bytesPerSubstep() const;
 
   // Readbacks (stall; tests and export only). #N each, world frame.
   std::vector<glm::dvec3> readPositions() const;
