@@ -83,7 +83,7 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   substepControls(state, stats);
   sliderDouble("damping [1/s]", m.damping, 0.0, 50.0, "%.2f");
   sliderOnRelease("kv [Pa]", m.kv, 0.0, 1e7, "%.3g", kv);
-  ImGui::TextDisabled("nu and kv apply on release (a new stable step estimate)");
+  ImGui::TextDisabled("nu and kv apply on release\n(they re-estimate the stable step)");
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
   ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
   sliderDouble("drag stiffness [1/s2]", s.dragStiffness, 10.0, 1e6, "%.3g", true);

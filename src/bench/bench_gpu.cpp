@@ -255,28 +255,16 @@ int benchGpu(const std::vector<std::string>& args) {
   }
 
   std::vector<RenderRow> renderRows;
-  const std::pair<const char*, fs::path> meshes[] = {{"liver", fs::path(MFEM_DATA_DIR) / "liver.tet"},
-                                                     {"spx", mesh::sharedDataDir() / "spx/spx.vtk"},
-                                                     {"raptor", mesh::sharedDataDir() / "raptor/raptorTetra_19409.vtu"}};
   for (const int size : {1024, 2048}) {
     const render::OffscreenTarget target(size, size);
-    for (const auto& [name, file] : meshes) {
+    for (const auto& [name, file] : renderDatasets()) {
       if (!fs::exists(file)) {
         skipped << "- render, " << name << ": skipped (" << file.string() << " not found)\n";
         continue;
       }
-      const mesh::TetMesh m = mesh::loadMesh(file);
-      render::Renderer renderer(m);
-      const std::vector<glm::vec4> rest = render::restPositions4(m);
-      const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
-      const auto [lo, hi] = render::restBounds(m);
-      const render::Camera camera = render::fitToBounds(lo, hi, {0.4f, -0.3f, -1}, {size, size});
-      render::RenderSettings settings;
-      settings.opacityScale = 6.0f / glm::length(hi - lo);
       target.bind();
-      RenderRow r{name, size, timeRenderFrames(renderer, camera, positions, settings, quick ? 3 : 50), {}};
-      settings.mode = render::Mode::FillOnly;
-      r.fill = timeRenderFrames(renderer, camera, positions, settings, quick ? 3 : 50);
+      const auto [volume, fill] = timeRestMesh(mesh::loadMesh(file), size, quick ? 3 : 50);
+      const RenderRow r{name, size, volume, fill};
       renderRows.push_back(r);
       progress("render " + std::string(name) + " " + std::to_string(size) + ": " + num(r.volume.total(), 3) + " ms GPU");
     }

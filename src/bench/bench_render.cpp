@@ -23,8 +23,6 @@ namespace {
 using namespace mfem;
 namespace fs = std::filesystem;
 
-fs::path sharedData() { return mesh::sharedDataDir(); }
-
 int benchRender(const std::vector<std::string>& args) {
   int size = 1024, frames = 20;
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
@@ -38,27 +36,14 @@ int benchRender(const std::vector<std::string>& args) {
   std::printf("| mesh | points | tets | keys ms | sort ms | draw ms | total ms | fill-shader draw ms | "
               "wall: keys / sort / draw ms | wall: fill draw ms | wall ms/frame |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  const std::pair<const char*, fs::path> datasets[] = {
-      {"liver", fs::path(MFEM_DATA_DIR) / "liver.tet"},
-      {"spx", sharedData() / "spx/spx.vtk"},
-      {"raptor", sharedData() / "raptor/raptorTetra_19409.vtu"}};
-  for (const auto& [name, file] : datasets) {
+  for (const auto& [name, file] : bench::renderDatasets()) {
     if (!fs::exists(file)) {
       std::printf("| %s | skipped: %s not found | | | | | | | | | |\n", name, file.string().c_str());
       continue;
     }
     const mesh::TetMesh m = mesh::loadMesh(file);
-    render::Renderer renderer(m);
-    const std::vector<glm::vec4> rest = render::restPositions4(m);
-    const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
-    const auto [lo, hi] = render::restBounds(m);
-    const render::Camera camera = render::fitToBounds(lo, hi, {0.4f, -0.3f, -1}, {size, size});
-    render::RenderSettings settings;
-    settings.opacityScale = 6.0f / glm::length(hi - lo);
     target.bind();
-    const bench::RenderAverages volume = bench::timeRenderFrames(renderer, camera, positions, settings, frames);
-    settings.mode = render::Mode::FillOnly;
-    const bench::RenderAverages fill = bench::timeRenderFrames(renderer, camera, positions, settings, frames);
+    const auto [volume, fill] = bench::timeRestMesh(m, size, frames);
     std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f / %.2f / %.2f | %.2f | %.2f |\n", name,
                 m.position.size(), m.tets.size(), volume.keys, volume.sort, volume.draw,
                 volume.keys + volume.sort + volume.draw, fill.draw, volume.wallKeys, volume.wallSort,

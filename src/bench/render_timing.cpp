@@ -1,5 +1,8 @@
 #include "bench/render_timing.h"
 
+#include "mesh/shared_data.h"
+#include "render/mesh_features.h"
+
 #include <chrono>
 
 namespace mfem::bench {
@@ -29,6 +32,27 @@ RenderAverages timeRenderFrames(render::Renderer& renderer, const render::Camera
   }
   renderer.setStageSync(false);
   return sum;
+}
+
+std::vector<std::pair<const char*, std::filesystem::path>> renderDatasets() {
+  return {{"liver", std::filesystem::path(MFEM_DATA_DIR) / "liver.tet"},
+          {"spx", mesh::sharedDataDir() / "spx/spx.vtk"},
+          {"raptor", mesh::sharedDataDir() / "raptor/raptorTetra_19409.vtu"}};
+}
+
+VolumeAndFill timeRestMesh(const mesh::TetMesh& m, int size, int frames) {
+  render::Renderer renderer(m);
+  const std::vector<glm::vec4> rest = render::restPositions4(m);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  const auto [lo, hi] = render::restBounds(m);
+  const render::Camera camera = render::fitToBounds(lo, hi, {0.4f, -0.3f, -1}, {size, size});
+  render::RenderSettings settings;
+  settings.opacityScale = 6.0f / glm::length(hi - lo);
+  VolumeAndFill r;
+  r.volume = timeRenderFrames(renderer, camera, positions, settings, frames);
+  settings.mode = render::Mode::FillOnly;
+  r.fill = timeRenderFrames(renderer, camera, positions, settings, frames);
+  return r;
 }
 
 }  // namespace mfem::bench

@@ -4,6 +4,10 @@
 // the wall time of a whole frame. Benchmarks only: it waits for every query.
 #include "render/renderer.h"
 
+#include <filesystem>
+#include <utility>
+#include <vector>
+
 namespace mfem::bench {
 
 struct RenderAverages {
@@ -16,5 +20,15 @@ struct RenderAverages {
 // Mean of `frames` frames after 3 warm-up frames, into the bound framebuffer.
 RenderAverages timeRenderFrames(render::Renderer& renderer, const render::Camera& camera, const gl::Buffer& positions,
                                 const render::RenderSettings& settings, int frames);
+
+// The render benchmarks' meshes: the bundled liver, spx and the raptor (shared data), by name.
+std::vector<std::pair<const char*, std::filesystem::path>> renderDatasets();
+
+// HAPT and the constant-colour fill draw of `mesh` at rest, into the bound size x size framebuffer,
+// camera fitted to the rest bounds, opacity 6 / diagonal.
+struct VolumeAndFill {
+  RenderAverages volume, fill;
+};
+VolumeAndFill timeRestMesh(const mesh::TetMesh& mesh, int size, int frames);
 
 }  // namespace mfem::bench

@@ -2,6 +2,7 @@
 # Runs `meshless-bench gpu OUT --quick` (OUT emptied first) and fails naming the file and the reason
 # when REPORT.md lacks a section or the device line, a CSV is missing or short, or a measured number
 # is not a positive finite value.
+include(${CMAKE_CURRENT_LIST_DIR}/csv_rows.cmake)
 file(REMOVE_RECURSE "${OUT}")
 execute_process(COMMAND "${BENCH}" gpu "${OUT}" --quick RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -21,16 +22,7 @@ foreach(spec "frame.csv;1;4 8 9" "render.csv;2;5 7" "scaling.csv;2;2 4 6 7" "see
   list(GET spec 1 minRows)
   list(GET spec 2 columns)
   separate_arguments(columns)
-  if(NOT EXISTS "${OUT}/${csv}")
-    message(FATAL_ERROR "${OUT}/${csv}: missing")
-  endif()
-  file(STRINGS "${OUT}/${csv}" lines)
-  list(LENGTH lines count)
-  math(EXPR rows "${count} - 1")
-  if(rows LESS minRows)
-    message(FATAL_ERROR "${OUT}/${csv}: ${rows} data rows, expected at least ${minRows}")
-  endif()
-  list(REMOVE_AT lines 0)
+  mfem_csv_rows("${OUT}/${csv}" ${minRows} lines)
   foreach(line ${lines})
     string(REPLACE "," ";" cells "${line}")
     foreach(c ${columns})

@@ -2,6 +2,7 @@
 # Runs the quick report into OUT (emptied first; CHECK_ONLY=1 checks an existing OUT instead) and
 # fails with a message naming the file and the reason when an output is missing, empty, malformed or
 # trivially small, or when the GPU rows (b20) are missing or disagree with the CPU reference.
+include(${CMAKE_CURRENT_LIST_DIR}/csv_rows.cmake)
 if(NOT CHECK_ONLY)
   file(REMOVE_RECURSE "${OUT}")
   execute_process(COMMAND "${BENCH}" report "${OUT}" --quick RESULT_VARIABLE rc)
@@ -52,15 +53,7 @@ foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "sta
              "extreme_cases.csv;7" "traj_meshless_b20_s0.8.csv;1000" "traj_meshless_gpu_b20_s0.8.csv;1000")
   list(GET pair 0 csv)
   list(GET pair 1 minRows)
-  if(NOT EXISTS "${OUT}/${csv}")
-    message(FATAL_ERROR "${OUT}/${csv}: missing")
-  endif()
-  file(STRINGS "${OUT}/${csv}" lines)
-  list(LENGTH lines count)
-  math(EXPR rows "${count} - 1")
-  if(rows LESS minRows)
-    message(FATAL_ERROR "${OUT}/${csv}: ${rows} data rows, expected at least ${minRows}")
-  endif()
+  mfem_csv_rows("${OUT}/${csv}" ${minRows} unused)
 endforeach()
 
 # Sanity of the numbers: the FEM's static b20 sag is REFERENCE.md's 7.31 mm (the baseline's own
