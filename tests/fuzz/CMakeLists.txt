@@ -28,6 +28,8 @@ list(TRANSFORM mesh_sources PREPEND ${mesh_dir}/)
 add_library(mfem_mesh_fuzzing STATIC ${mesh_sources} read_as.cpp)
 target_include_directories(mfem_mesh_fuzzing PUBLIC ${mesh_dir} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mfem_mesh_fuzzing PUBLIC glm::glm PRIVATE TetGen::TetGen ZLIB::ZLIB tinyxml2::tinyxml2)
+get_target_property(mesh_definitions mfem_mesh COMPILE_DEFINITIONS)  # e.g. MFEM_SHARED_DATA_DIR
+target_compile_definitions(mfem_mesh_fuzzing PRIVATE ${mesh_definitions})
 target_compile_options(mfem_mesh_fuzzing PRIVATE ${fuzz_flags})
 target_link_options(mfem_mesh_fuzzing PUBLIC -fsanitize=fuzzer,address,undefined)
 
