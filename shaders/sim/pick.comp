@@ -3,7 +3,8 @@
 //            the origin only; non-negative floats order like their bit patterns);
 //   stage 1: atomicMin of the index among the points whose distance bits equal the minimum
 //            (ties go to the lowest index);
-//   stage 2: one invocation stores the pick depth t = dot(x - origin, direction) and found = 1.
+//   stage 2: one invocation stores the pick depth t = dot(x - origin, direction) and found = 1,
+//            unless that point lies farther than maxDistance from the ray (then nothing is picked).
 // The caller resets the record to {MFEM_PICK_NONE, MFEM_PICK_NONE, 0, 0} (offset and centre 0)
 // before stage 0 and puts a shader-storage barrier between stages. Pass FORCE reads the record as a texture buffer.
 #include "../common/layout.glsl"
@@ -23,12 +24,13 @@ layout(std430, binding = MFEM_SSBO_PICK) buffer PickRecord {
 uniform vec3 rayOrigin;     // world, m
 uniform vec3 rayDirection;  // unit length
 uniform int count;          // #points
+uniform float maxDistance;  // m: a nearest point farther from the ray than this is not picked
 uniform int stage;
 
 void main() {
   int i = int(gl_GlobalInvocationID.x);
   if (stage == 2) {
-    if (i == 0 && record.index != MFEM_PICK_NONE) {
+    if (i == 0 && record.index != MFEM_PICK_NONE && uintBitsToFloat(record.distanceBits) <= maxDistance) {
       vec3 x = texelFetch(positions, int(record.index)).xyz;
       record.depthBits = floatBitsToUint(dot(x - rayOrigin, rayDirection));
       record.found = 1u;

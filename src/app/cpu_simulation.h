@@ -1,7 +1,7 @@
 #pragma once
 // CpuSimulation: Simulation over the double-precision CpuSolver with its watchdog on (the GPU
 // backend's rule, sim::cpu::StateWatchdog after every frame) and its own picking (CpuSolver::
-// setPickRay: the point nearest the ray within sim::cpu::kPickRadius mean edges of it). It uploads
+// setPickRay: the point nearest the ray within sim::kPickRadius mean edges of it). It uploads
 // the state to GL buffers when the renderer asks for them after a frame.
 #include "app/simulation.h"
 #include "gl/handles.h"

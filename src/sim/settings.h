@@ -38,6 +38,10 @@ enum class SubstepRule {
   Geometric,  // C * a / c_p from the smallest neighbour spacing a: the fallback, for comparison
 };
 
+// Grab radius of both solvers' picking around the mouse ray, in mean tet edges: generous, so a
+// click on the silhouette grabs, while a press farther from the body grabs nothing.
+inline constexpr double kPickRadius = 2.0;
+
 // A per-point scalar of the solvers' strain pass that the renderer can show.
 enum class PointScalar {
   StrainEnergy,  // strain energy density incl. the kv term, J/m^3

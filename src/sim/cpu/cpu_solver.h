@@ -26,9 +26,6 @@ namespace mfem::sim::cpu {
 class StateWatchdog;
 class ThreadPool;
 
-// Grab radius of setPickRay around the ray, in mean tet edges: generous, so a click on the
-// silhouette grabs, while a press farther from the body grabs nothing.
-inline constexpr double kPickRadius = 2.0;
 
 class CpuSolver {
  public:

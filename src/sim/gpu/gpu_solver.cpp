@@ -94,7 +94,7 @@ void GpuSolver::step() { step(substepPlan()); }
 
 void GpuSolver::step(const SubstepPlan& plan) {
   watchdog_->poll(ping_, static_.rest);
-  if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_);
+  if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_, float(kPickRadius * data_.meanEdge));
   pickPending_ = false;
   for (int s = 0; s < plan.count; ++s) substep(plan.dt);
   watchdog_->check(ping_, static_);

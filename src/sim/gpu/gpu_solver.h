@@ -77,7 +77,8 @@ class GpuSolver {
   int substepsPerFrame() const; // settings().substeps when > 0, else max(1, ceil(dt / stableDt()))
 
   // Mouse ray (world frame; direction need not be normalised, must be non-zero) and button state.
-  // On the frame the button goes down the GPU picks the point nearest the ray; while it stays down
+  // On the frame the button goes down the GPU picks the point nearest the ray (none when it lies
+  // farther than kPickRadius mean edges from it, as on the CPU); while it stays down
   // FORCE pulls that point and its neighbours towards origin + direction * (pick depth). Ignored
   // unless settings().drag. Only the ray and the state go to the GPU.
   void setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown);

@@ -17,6 +17,7 @@ Picker::Picker()
       direction_(program_.uniform("rayDirection")),
       count_(program_.uniform("count")),
       stage_(program_.uniform("stage")),
+      maxDistance_(program_.uniform("maxDistance")),
       record_(GLsizeiptr(sizeof(Record)), nullptr) {
   record_.label("pick.record");
   view_ = gl::Texture::bufferView(record_, GL_RGBA32UI);
@@ -33,9 +34,11 @@ void Picker::set(std::uint32_t index, float depth, bool newGrab) const {
   glNamedBufferSubData(record_.id(), 0, GLsizeiptr((newGrab ? 8 : 4) * sizeof(std::uint32_t)), r.data());
 }
 
-void Picker::find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction) const {
+void Picker::find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction,
+                  float maxDistance) const {
   clear();
   const GLuint p = program_.id();
+  glProgramUniform1f(p, maxDistance_, maxDistance);
   glProgramUniform3f(p, origin_, origin.x, origin.y, origin.z);
   glProgramUniform3f(p, direction_, direction.x, direction.y, direction.z);
   glProgramUniform1i(p, count_, count);

@@ -16,9 +16,10 @@ namespace mfem::sim::gpu {
 class Picker {
  public:
   Picker();  // throws gl::ShaderError
-  // Three compute dispatches over `read` (no readback): fills the record for the ray.
-  // direction must be unit length (world frame).
-  void find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction) const;
+  // Three compute dispatches over `read` (no readback): fills the record for the ray; a nearest
+  // point farther than maxDistance (m) from the ray is not picked. direction must be unit length.
+  void find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction,
+            float maxDistance) const;
   // Writes the record directly (an upload): `index` at ray depth `depth`, found = 1; newGrab also
   // clears the offset, so the next centroid dispatch takes it anew.
   void set(std::uint32_t index, float depth, bool newGrab) const;
@@ -28,7 +29,7 @@ class Picker {
 
  private:
   gl::Program program_;
-  GLint origin_, direction_, count_, stage_;
+  GLint origin_, direction_, count_, stage_, maxDistance_;
   gl::Buffer record_;
   gl::Texture view_;
 };

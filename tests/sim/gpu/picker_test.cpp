@@ -51,6 +51,28 @@ TEST_F(Picking, FindsTheCpuNearestPoint) {
   }
 }
 
+TEST_F(Picking, RayBesideTheBodyPicksNothing) {
+  // The same radius as the CPU's (sim::kPickRadius mean edges): a ray passing 3 of them beside the
+  // nearest point grabs nothing, one passing 1 of them beside it grabs that point.
+  GpuSolver gpu(mfem::test::beamMesh(), dragSettings());
+  const std::vector<glm::dvec3> x = gpu.readPositions();
+  const double edge = gpu.pointData().meanEdge;
+  double maxX = -1e9;
+  std::uint32_t side = 0;
+  for (std::uint32_t i = 0; i < x.size(); ++i)
+    if (x[i].x > maxX) maxX = x[i].x, side = i;
+  for (const double off : {3.0, 1.0}) {  // along -y, passing beside the +x face
+    const glm::dvec3 origin(maxX + off * edge, 5.0, x[side].z);
+    gpu.setPickRay(origin, {0.0, -1.0, 0.0}, true);
+    gpu.step();
+    const std::uint32_t picked = gpu.readPickedPoint();
+    if (off > mfem::sim::kPickRadius) EXPECT_EQ(picked, mfem::sim::gpu::layout::kPickNone);
+    else EXPECT_EQ(picked, cpuNearest(x, origin, {0.0, -1.0, 0.0}));
+    gpu.setPickRay(origin, {0.0, -1.0, 0.0}, false);
+    gpu.reset();
+  }
+}
+
 TEST_F(Picking, RayMissingEverythingPicksNothing) {
   GpuSolver gpu(mfem::test::beamMesh(), dragSettings());
   gpu.setPickRay({0.0, 5.0, 0.0}, {0.0, 1.0, 0.0}, true);  // looking away: every point behind
