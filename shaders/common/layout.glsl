@@ -14,9 +14,9 @@
 #define MFEM_UNIT_NEIGHBOUR_OFFSET 2  // usamplerBuffer R32UI: forward CSR offsets, #N + 1
 #define MFEM_UNIT_REVERSE 3           // usamplerBuffer RGBA32UI: (bits of d_kp.xyz, k) per reverse pair
 #define MFEM_UNIT_REVERSE_OFFSET 4    // usamplerBuffer R32UI: reverse CSR offsets, #N + 1
-#define MFEM_UNIT_SELF_VECTOR_VOLUME 5           // samplerBuffer RGBA32F: (d_i.xyz 1/m, volume m^3)
-#define MFEM_UNIT_REST_POSITION_MASS 6           // samplerBuffer RGBA32F: (rest position X m, mass kg)
-#define MFEM_UNIT_SUPPORT_FIXED 7           // samplerBuffer RGBA32F: (support h m, fixed 0/1, 0, 0)
+#define MFEM_UNIT_SELF_VECTOR_VOLUME 5  // samplerBuffer RGBA32F: (d_i.xyz 1/m, volume m^3)
+#define MFEM_UNIT_REST_POSITION_MASS 6  // samplerBuffer RGBA32F: (rest position X m, mass kg)
+#define MFEM_UNIT_SUPPORT_FIXED 7       // samplerBuffer RGBA32F: (support h m, fixed 0/1, 0, 0)
 #define MFEM_UNIT_FORCE_MATRIX 8      // samplerBuffer RGBA32F: G, 3 texels per point (see strain.vert)
 #define MFEM_UNIT_PICK 9              // usamplerBuffer RGBA32UI: the pick record (see pick.comp)
 #define MFEM_UNIT_VELOCITY 10         // samplerBuffer RGBA32F: read-set velocities (watchdog)

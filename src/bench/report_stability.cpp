@@ -115,34 +115,30 @@ void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
   p.title = "Exp. 3: largest stable fixed dt of the explicit meshless step (b20 beam)";
   p.xLabel = "Young's modulus E (Pa)";
   p.yLabel = "dt (s)";
-  std::map<double, Series> measured, estimate;
+  std::map<double, Series> measured, automatic, geometric;
   for (const auto& c : cells) {
     auto& m = measured[c.nu];
     m.label = "measured, nu = " + num(c.nu);
     m.x.push_back(c.E);
     m.y.push_back(c.maxDt);
   }
-  std::map<double, Series> automatic;
-  for (auto& [nu, s] : measured) p.series.push_back(s);
+  // The rules' dt as dashed lines, for the smallest and largest nu only (the plot stays readable).
+  const auto addRule = [](Series& s, const std::string& label, double E, double dt) {
+    s.label = label;
+    s.dashed = true;
+    s.markers = false;
+    s.x.push_back(E);
+    s.y.push_back(dt);
+  };
   for (const auto& c : cells)
     if (c.nu == cells.front().nu || c.nu == cells.back().nu) {
-      auto& a = automatic[c.nu];
-      a.label = "automatic (spectral), nu = " + num(c.nu);
-      a.dashed = true;
-      a.markers = false;
-      a.x.push_back(c.E);
-      a.y.push_back(c.autoDt);
-      auto& e = estimate[c.nu];
-      e.label = "geometric 0.3 a / c_p, nu = " + num(c.nu);
-      e.dashed = true;
-      e.markers = false;
-      e.x.push_back(c.E);
-      e.y.push_back(c.geometricDt);
+      addRule(automatic[c.nu], "automatic (spectral), nu = " + num(c.nu), c.E, c.autoDt);
+      addRule(geometric[c.nu], "geometric 0.3 a / c_p, nu = " + num(c.nu), c.E, c.geometricDt);
     }
-  for (auto& [nu, s] : automatic) p.series.push_back(s);
-  for (auto& [nu, s] : estimate) p.series.push_back(s);
-  p.footer = footer(ctx, "b20, normal kernel, h = 2, no damping, perturbed rest, stable = finite and |H - H0| <= 0.5 max(KE + U_el) over " +
-                             num(limits(ctx).duration) + " s or " + num(double(limits(ctx).maxSteps)) + " steps");
+  for (const auto* series : {&measured, &automatic, &geometric})
+    for (const auto& [nu, s] : *series) p.series.push_back(s);
+  p.footer = footer(ctx, "b20, normal kernel, h = 2, no damping, perturbed rest; stable = finite and |H - H0| <= 0.5 "
+                         "max(KE + U_el); trials " + num(double(limits(ctx).maxTrialSteps)) + " steps without gravity");
   writePlot(ctx.outdir / "stability_dt.png", p);
 }
 

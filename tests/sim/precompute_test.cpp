@@ -1,6 +1,6 @@
 #include "sim/cpu/precompute.h"
 
-#include "sim/cpu/elasticity.h"
+#include "sim/cpu/point_response.h"
 #include "lattice.h"
 
 #include <gtest/gtest.h>
@@ -13,12 +13,8 @@ using namespace mfem::sim::cpu;
 
 namespace {
 
-Mat3 gradientAt(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i) {
-  const std::uint32_t b = d.neighbourOffset[i], n = d.neighbourOffset[i + 1] - b;
-  std::vector<Vec3> xj(n);
-  for (std::uint32_t k = 0; k < n; ++k) xj[k] = x[d.neighbours[b + k]];
-  return mlsGradient(x[i], xj.data(), d.dij.data() + b, int(n));
-}
+// The solvers' MLS gradient (point_response.h).
+Mat3 gradientAt(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i) { return deformationGradient(d, x, i); }
 
 }  // namespace
 

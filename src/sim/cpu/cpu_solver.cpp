@@ -75,12 +75,7 @@ void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity)
   measureStretch();
 }
 
-StabilityScale CpuSolver::stabilityScale() const {
-  StabilityScale scale{data_.minSpacing, 0.0};
-  if (settings_.substepRule == SubstepRule::Spectral)
-    scale.restOmegaSquared = spectrum_.omegaSquared(data_, settings_.material, pool_.get());
-  return scale;
-}
+StabilityScale CpuSolver::stabilityScale() const { return spectrum_.scale(data_, settings_, pool_.get()); }
 
 double CpuSolver::stableDt() const { return sim::stableDt(settings_, stabilityScale(), maxStretch_); }
 

@@ -26,7 +26,6 @@ namespace mfem::sim::cpu {
 class StateWatchdog;
 class ThreadPool;
 
-
 class CpuSolver {
  public:
   // threads: 0 = all hardware threads, 1 = serial. watchdog: step() ends with the numerical

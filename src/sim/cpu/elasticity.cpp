@@ -52,12 +52,6 @@ Mat3 mlsGradientTerm(const Vec3& xi, const Vec3& xj, const Vec3& dij) {
   return glm::outerProduct(xj - xi, dij);
 }
 
-Mat3 mlsGradient(const Vec3& xi, const Vec3* xj, const Vec3* dij, int count) {
-  Mat3 F(0.0);
-  for (int k = 0; k < count; ++k) F += mlsGradientTerm(xi, xj[k], dij[k]);
-  return F;
-}
-
 Mat3 greenStrain(const Mat3& F) { return 0.5 * (glm::transpose(F) * F - Mat3(1.0)); }
 
 Mat3 hookeStress(const Mat3& E, Real lambda, Real mu) {

@@ -88,4 +88,10 @@ double RestSpectrum::omegaSquared(const PointData& data, const Material& m, Thre
   return cached_->estimate.omegaSquared * (m.E / c.E) * (c.density / m.density);
 }
 
+StabilityScale RestSpectrum::scale(const PointData& data, const Settings& settings, ThreadPool* pool) {
+  StabilityScale s{data.minSpacing, 0.0};
+  if (settings.substepRule == SubstepRule::Spectral) s.restOmegaSquared = omegaSquared(data, settings.material, pool);
+  return s;
+}
+
 }  // namespace mfem::sim::cpu

@@ -40,6 +40,9 @@ class RestSpectrum {
   void invalidate() { cached_.reset(); }
   // omega_max^2 (1/s^2) at rest for `material`, estimating when needed.
   double omegaSquared(const PointData& data, const Material& material, ThreadPool* pool = nullptr);
+  // What sim::stableDt needs of this discretisation under `settings`: a = data.minSpacing and, under
+  // the spectral rule only, omegaSquared (the geometric rule never estimates). Both solvers' own.
+  StabilityScale scale(const PointData& data, const Settings& settings, ThreadPool* pool = nullptr);
 
  private:
   struct Cached {

@@ -127,11 +127,7 @@ void GpuSolver::reset() {
   watchdog_->forget();
 }
 
-StabilityScale GpuSolver::stabilityScale() const {
-  StabilityScale scale{data_.minSpacing, 0.0};
-  if (settings_.substepRule == SubstepRule::Spectral) scale.restOmegaSquared = spectrum_.omegaSquared(data_, settings_.material);
-  return scale;
-}
+StabilityScale GpuSolver::stabilityScale() const { return spectrum_.scale(data_, settings_); }
 
 double GpuSolver::stableDt() const { return sim::stableDt(settings_, stabilityScale(), maxStretch()); }
 
