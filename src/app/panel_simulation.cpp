@@ -76,14 +76,15 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   if (ImGui::Button("Reset (R)")) state.reset = true;
   precomputeControls(s);
   sliderDouble("E [Pa]", m.E, kMinE, kMaxE, "%.3g", true);
-  static double nu = NAN, kv = NAN;
+  static double nu = NAN, kv = NAN, stabilization = NAN;
   sliderOnRelease("nu", m.nu, 0.0, 0.49, "%.3f", nu);
   sliderDouble("density [kg/m3]", m.density, 10.0, 2e4, "%.0f", true);
   sliderDouble("frame dt [s]", s.dt, 1e-4, 0.05, "%.5f", true);
   substepControls(state, stats);
   sliderDouble("damping [1/s]", m.damping, 0.0, 50.0, "%.2f");
   sliderOnRelease("kv [Pa]", m.kv, 0.0, 1e7, "%.3g", kv);
-  ImGui::TextDisabled("nu and kv apply on release\n(they re-estimate the stable step)");
+  sliderOnRelease("tet stabilisation c", m.stabilization, 0.0, 2.0, "%.3g", stabilization);
+  ImGui::TextDisabled("nu, kv and c apply on release\n(they re-estimate the stable step)");
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
   ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
   sliderDouble("drag stiffness [1/s2]", s.dragStiffness, 10.0, 1e6, "%.3g", true);

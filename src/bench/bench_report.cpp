@@ -83,7 +83,7 @@ int benchReport(const std::vector<std::string>& args) {
   ctx.command = "meshless-bench report " + ctx.outdir.string() + (ctx.quick ? " --quick" : "");
   ctx.machine = describeMachine();
   const Experiment experiments[] = {{1, &staticAccuracy}, {2, &errorVsCost}, {3, &stabilityMap},
-                                    {4, &extremeCases}, {5, &framesAndScaling}};
+                                    {4, &extremeCases}, {5, &framesAndScaling}, {6, &organStatics}};
   std::string body;
   int failures = 0;
   for (const auto& e : experiments) {

@@ -14,5 +14,6 @@ std::string stabilityMap(const Context& ctx);     // 3. largest stable dt over E
 std::string stabilityOnMeshes(const Context& ctx); // 3b. the automatic dt against the truth on real meshes
 std::string extremeCases(const Context& ctx);     // 4. drag, drop, compression, inversion, stiff
 std::string framesAndScaling(const Context& ctx); // 5. seed Table 1 / Figure 7 counterparts
+std::string organStatics(const Context& ctx);     // 6. liver statics vs CalculiX C3D10 NLGEOM
 
 }  // namespace mfem::bench::report

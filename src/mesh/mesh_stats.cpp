@@ -11,6 +11,15 @@ double tetDeterminant(const TetMesh& mesh, const glm::uvec4& t) {
   return glm::determinant(glm::dmat3(mesh.position[t[1]] - a, mesh.position[t[2]] - a, mesh.position[t[3]] - a));
 }
 
+std::size_t invertedTets(const std::vector<glm::uvec4>& tets, const std::vector<glm::dvec3>& x) {
+  std::size_t n = 0;
+  for (const glm::uvec4& t : tets) {
+    const glm::dvec3 a = x[t[0]];
+    if (glm::determinant(glm::dmat3(x[t[1]] - a, x[t[2]] - a, x[t[3]] - a)) < 0.0) ++n;
+  }
+  return n;
+}
+
 double meshVolume(const TetMesh& mesh) {
   double sum = 0.0;
   for (const auto& t : mesh.tets) sum += tetDeterminant(mesh, t) / 6.0;

@@ -6,6 +6,9 @@ namespace mfem::mesh {
 
 // det[b-a, c-a, d-a] of tet t: six times its signed volume (positive for a valid TetMesh).
 double tetDeterminant(const TetMesh& mesh, const glm::uvec4& t);
+// The folded-mesh meter: tets whose deformed volume det[x_b-x_a, x_c-x_a, x_d-x_a] / 6 is negative,
+// for positions x (#V) of the tets' vertices. The GPU's twin is sim/gpu/watchdog.h's inverted count.
+std::size_t invertedTets(const std::vector<glm::uvec4>& tets, const std::vector<glm::dvec3>& x);
 // Sum of tet volumes, file units cubed.
 double meshVolume(const TetMesh& mesh);
 struct Box {

@@ -68,7 +68,8 @@ const Fields& materialFields() {
        }},
       {"density", [](Settings& s, const json& j, const Where& w) { s.material.density = positive(j, w); }},
       {"damping", [](Settings& s, const json& j, const Where& w) { s.material.damping = nonNegative(j, w); }},
-      {"kv", [](Settings& s, const json& j, const Where& w) { s.material.kv = nonNegative(j, w); }}};
+      {"kv", [](Settings& s, const json& j, const Where& w) { s.material.kv = nonNegative(j, w); }},
+      {"stabilization", [](Settings& s, const json& j, const Where& w) { s.material.stabilization = nonNegative(j, w); }}};
   return f;
 }
 const Fields& floorFields() {
@@ -220,7 +221,8 @@ json toJson(const Settings& s) {
   auto v3 = [](const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); };
   json j;
   j["material"] = {{"E", s.material.E}, {"nu", s.material.nu}, {"density", s.material.density},
-                   {"damping", s.material.damping}, {"kv", s.material.kv}};
+                   {"damping", s.material.damping}, {"kv", s.material.kv},
+                   {"stabilization", s.material.stabilization}};
   j["kernel"] = kernels[static_cast<int>(s.kernel)];
   j["support"] = s.support;
   j["dt"] = s.dt;

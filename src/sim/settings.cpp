@@ -22,6 +22,7 @@ void validateSettings(const Settings& s) {
   require(m.density > 0.0 && std::isfinite(m.density), "material.density must be > 0");
   require(m.damping >= 0.0 && std::isfinite(m.damping), "material.damping must be >= 0");
   require(m.kv >= 0.0 && std::isfinite(m.kv), "material.kv must be >= 0");
+  require(m.stabilization >= 0.0 && std::isfinite(m.stabilization), "material.stabilization must be >= 0");
   require(s.support > 0.0 && std::isfinite(s.support), "support must be > 0");
   require(s.dt > 0.0 && std::isfinite(s.dt), "dt must be > 0");
   require(s.substeps >= 0, "substeps must be >= 0 (0 = auto)");

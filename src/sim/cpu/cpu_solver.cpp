@@ -30,6 +30,8 @@ void CpuSolver::rebuild() {
   forceMatrix_.assign(n, Mat3(0.0));
   energyDensity_.assign(n, 0.0);
   stretch_.assign(n, 1.0);
+  gradient_.assign(n, Mat3(1.0));
+  tetForce_.assign(n, Vec3(0.0));
   dragWeight_.assign(n, 0.0);
   dragActive_ = false;
   markFixed();
@@ -90,7 +92,22 @@ SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const {
 void CpuSolver::step() { step(substepPlan()); }
 
 void CpuSolver::step(const SubstepPlan& plan) {
-  for (int s = 0; s < plan.count; ++s) substep(plan.dt);
+  // Under the automatic rule the frame re-plans after every substep: the strain pass has just
+  // measured the stretch, and a hard drag can stretch a soft body from 1 to 3.6 within one frame
+  // (the soak's liver: 7 planned substeps went non-finite, re-planned ones needed 25). The frame
+  // still simulates plan.count * plan.dt; only the split of what is left gets finer, never coarser.
+  const bool replan = settings_.substeps == 0;
+  double left = plan.count * plan.dt, dt = plan.dt;
+  const int budget = kReplanBudget * plan.count;
+  substepsRun_ = 0;
+  while (left > 1e-9 * plan.dt && substepsRun_ < budget) {
+    substep(std::min(dt, left));
+    left -= std::min(dt, left);
+    ++substepsRun_;
+    if (!replan || !std::isfinite(maxStretch_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
+    const double stable = sim::stableDt(settings_, stabilityScale(), maxStretch_);
+    if (stable < dt) dt = left / std::ceil(left / stable);
+  }
   if (watchdog_) watchdog_->check(*this);
 }
 
@@ -173,9 +190,24 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       forceMatrix_[i] = r.forceMatrix;
       energyDensity_[i] = r.energyDensity;
       stretch_[i] = r.stretch;
+      gradient_[i] = r.F;
     }
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
+  const Real k = stabilizationModulus(settings_.material);
+  if (!(k > 0.0)) return;
+  tetDifference_.resize(data_.tets.size());
+  pool_->parallelFor(data_.tets.size(), [&](std::size_t begin, std::size_t end) {
+    for (auto t = std::uint32_t(begin); t < end; ++t) tetDifference_[t] = tetDifference(data_, x, gradient_, t);
+  });
+  pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
+    for (auto p = std::uint32_t(begin); p < end; ++p) {
+      const StabilizationResponse r = stabilizationResponse(data_, tetDifference_, p, k);
+      forceMatrix_[p] += r.forceMatrix;
+      tetForce_[p] = r.tetForce;
+      energyDensity_[p] += r.energy / data_.volume[p];
+    }
+  });
 }
 
 void CpuSolver::measureStretch() {
@@ -189,6 +221,7 @@ void CpuSolver::forcePass(double dt) {
   // The dragged neighbourhood's centroid is read by all of it, so it is taken before any point moves.
   const Vec3 dragPull = dragActive_ ? settings_.dragStiffness * (dragTarget_ + dragOffset_ - dragCentroid()) : Vec3(0.0);
   const Real c = settings_.material.damping;
+  const bool stabilized = stabilizationModulus(settings_.material) > 0.0;
   pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
       if (fixed_[p]) {
@@ -196,7 +229,8 @@ void CpuSolver::forcePass(double dt) {
         velocity_[p] = Vec3(0.0);
         continue;
       }
-      Vec3 a = gatherForce(data_, forceMatrix_, p) / data_.mass[p] + settings_.gravity - c * velocity_[p];
+      const Vec3 f = gatherForce(data_, forceMatrix_, p) + (stabilized ? tetForce_[p] : Vec3(0.0));
+      Vec3 a = f / data_.mass[p] + settings_.gravity - c * velocity_[p];
       if (dragActive_) a += dragWeight_[p] * dragPull;
       velocity_[p] += dt * a;
       position_[p] += dt * velocity_[p];
@@ -239,8 +273,19 @@ double CpuSolver::kineticEnergy() const {
 
 double CpuSolver::elasticEnergy() const {
   double e = 0.0;
-  for (std::uint32_t i = 0; i < data_.size(); ++i)
-    e += data_.volume[i] * pointResponse(data_, position_, i, settings_.material).energyDensity;
+  std::vector<Mat3> F(data_.size());
+  for (std::uint32_t i = 0; i < data_.size(); ++i) {
+    const PointResponse r = pointResponse(data_, position_, i, settings_.material);
+    e += data_.volume[i] * r.energyDensity;
+    F[i] = r.F;
+  }
+  const Real k = stabilizationModulus(settings_.material);
+  if (k > 0.0)
+    for (std::uint32_t t = 0; t < data_.tets.size(); ++t) {
+      if (!(data_.tetVolume[t] > 0.0)) continue;
+      const Mat3 vd = tetDifference(data_, position_, F, t);
+      for (int c = 0; c < 3; ++c) e += 0.5 * k * glm::dot(vd[c], vd[c]) / data_.tetVolume[t];
+    }
   return e;
 }
 

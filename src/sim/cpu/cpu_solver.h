@@ -46,8 +46,14 @@ class CpuSolver {
 
   void step();                            // one frame: substepsPerFrame() substeps of dt / n (+ watchdog)
   void step(const Settings& settings);    // setSettings(settings) then step()
-  void step(const SubstepPlan& plan);     // plan.count substeps of plan.dt (see substepPlan), then the
-                                          // watchdog's check when it is on
+  // plan.count substeps of plan.dt (see substepPlan), then the watchdog's check when it is on. Under
+  // the automatic rule (settings().substeps == 0) the rest of the frame is re-split after any
+  // substep whose strain pass measured a stretch that needs a shorter step (sim::stableDt), up to
+  // kReplanBudget x plan.count substeps (a frame past the budget simulates less time); the frame's
+  // time stays plan.count * plan.dt. substepsRun() says how many ran.
+  void step(const SubstepPlan& plan);
+  static constexpr int kReplanBudget = 16;
+  int substepsRun() const { return substepsRun_; }
   // The frame's plan under a cap on substeps (<= 0: none), sim::planSubsteps of substepsPerFrame().
   SubstepPlan substepPlan(int maxSubsteps = 0) const;
   void substep(double dt);                // one leap-frog substep of dt seconds (> 0)
@@ -118,6 +124,9 @@ class CpuSolver {
   std::vector<Mat3> forceMatrix_;    // G_i of the current substep
   std::vector<double> energyDensity_;
   std::vector<Real> stretch_;        // per point, largest principal stretch of F (last strain pass)
+  std::vector<Mat3> gradient_;       // per point, F of the last strain pass
+  std::vector<Mat3> tetDifference_;  // per tet, V_t (F_t - Fbar_t) (point_response.h), when stabilised
+  std::vector<Vec3> tetForce_;       // per point, the stabilisation's tet force, N
   Real maxStretch_ = 1.0;
   std::vector<std::uint8_t> fixed_;
   std::vector<Real> dragWeight_;     // per point, 0 = not dragged
@@ -126,6 +135,7 @@ class CpuSolver {
   std::uint32_t dragPoint_ = 0;
   bool dragActive_ = false;
   std::size_t restarts_ = 0;
+  int substepsRun_ = 0;               // substeps of the last step(plan)
   Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
   std::optional<std::uint32_t> picked_;  // setPickRay's grab
   double pickDepth_ = 0.0;               // distance along the ray at the grab, m

@@ -27,6 +27,38 @@ Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p
   return f;
 }
 
+double stabilizationModulus(const Material& m) { return 2.0 * m.stabilization * lameMu(m); }
+
+Mat3 tetDifference(const PointData& d, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t) {
+  const glm::uvec4 c = d.tets[t];
+  Mat3 D(1.0);
+  Mat3 mean(0.0);
+  for (int a = 0; a < 4; ++a) {
+    D += glm::outerProduct(x[c[a]] - d.restPosition[c[a]], d.tetGradient[t][a]);
+    mean += F[c[a]];
+  }
+  return d.tetVolume[t] * (D - 0.25 * mean);
+}
+
+StabilizationResponse stabilizationResponse(const PointData& d, const std::vector<Mat3>& VD, std::uint32_t p,
+                                            Real k) {
+  StabilizationResponse r;
+  for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) {
+    const std::uint32_t t = d.pointTets[e] / 4, a = d.pointTets[e] % 4;
+    if (!(d.tetVolume[t] > 0.0)) continue;
+    const Mat3& vd = VD[t];
+    r.forceMatrix += vd;
+    r.tetForce += vd * d.tetGradient[t][a];
+    Real squared = 0.0;
+    for (int c = 0; c < 3; ++c) squared += glm::dot(vd[c], vd[c]);
+    r.energy += squared / d.tetVolume[t];
+  }
+  r.forceMatrix *= 0.25 * k;
+  r.tetForce *= -k;
+  r.energy *= 0.125 * k;  // 1/4 of 1/2 k V |D|^2 = 1/2 k |VD|^2 / V
+  return r;
+}
+
 std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>& x, const Material& material,
                                  ThreadPool* pool) {
   const std::size_t n = data.size();
@@ -36,11 +68,35 @@ std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>&
     if (pool) pool->parallelFor(n, body);
     else body(0, n);
   };
+  const Real k = stabilizationModulus(material);
+  std::vector<Mat3> F(k > 0.0 ? n : 0);
   run([&](std::size_t begin, std::size_t end) {
-    for (auto i = std::uint32_t(begin); i < end; ++i) G[i] = pointResponse(data, x, i, material).forceMatrix;
+    for (auto i = std::uint32_t(begin); i < end; ++i) {
+      const PointResponse r = pointResponse(data, x, i, material);
+      G[i] = r.forceMatrix;
+      if (k > 0.0) F[i] = r.F;
+    }
   });
+  std::vector<Vec3> tetForce(n, Vec3(0.0));
+  if (k > 0.0) {
+    std::vector<Mat3> VD(data.tets.size());
+    const auto runTets = [&](const std::function<void(std::size_t, std::size_t)>& body) {
+      if (pool) pool->parallelFor(VD.size(), body);
+      else body(0, VD.size());
+    };
+    runTets([&](std::size_t begin, std::size_t end) {
+      for (auto t = std::uint32_t(begin); t < end; ++t) VD[t] = tetDifference(data, x, F, t);
+    });
+    run([&](std::size_t begin, std::size_t end) {
+      for (auto p = std::uint32_t(begin); p < end; ++p) {
+        const StabilizationResponse s = stabilizationResponse(data, VD, p, k);
+        G[p] += s.forceMatrix;
+        tetForce[p] = s.tetForce;
+      }
+    });
+  }
   run([&](std::size_t begin, std::size_t end) {
-    for (auto p = std::uint32_t(begin); p < end; ++p) f[p] = gatherForce(data, G, p);
+    for (auto p = std::uint32_t(begin); p < end; ++p) f[p] = gatherForce(data, G, p) + tetForce[p];
   });
   return f;
 }

@@ -30,7 +30,29 @@ PointResponse pointResponse(const PointData& data, const std::vector<Vec3>& x, s
 // G: #N force matrices (N m); result in N.
 Vec3 gatherForce(const PointData& data, const std::vector<Mat3>& G, std::uint32_t p);
 
-// Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i), N, #N.
+// The tet stabilisation (docs/DESIGN.md section 2, Zero-energy modes). Per render tet t, F_t =
+// I + sum_a u_a g_a^T is the tet's own gradient (exact for its linear field) and Fbar_t the mean of
+// the MLS F of its four corners; the energy is 1/2 k sum_t V_t |F_t - Fbar_t|^2 with k =
+// stabilizationModulus(material) = 2 c mu. Both gradients are exact for every linear displacement
+// field, so the rest state, rigid motions and the patch test feel nothing; the energy depends on
+// differences of u only and |Q D| = |D| for a rotation Q, so linear and angular momentum are kept.
+// Its force is -dE/dx in the gather form: Fbar_t depends on F_v, which adds k/4 sum_{t at v} V_t D_t
+// to v's force matrix G_v (gatherForce then spreads it like the elastic stress), and F_t on the
+// corners directly, which gives p the tet force -k sum_{t at p} V_t D_t g_{t,p}.
+double stabilizationModulus(const Material& material);
+// V_t (F_t - Fbar_t) of tet t; F: #N MLS gradients at x.
+Mat3 tetDifference(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t);
+struct StabilizationResponse {
+  Mat3 forceMatrix{0.0};  // k/4 sum_{t at p} V_t D_t, N m (adds to G_p)
+  Vec3 tetForce{0.0};     // -k sum_{t at p} V_t D_t g_{t,p}, N
+  Real energy = 0.0;      // p's quarter of its tets' 1/2 k V_t |D_t|^2, J
+};
+// VD: #T values of tetDifference; k in Pa.
+StabilizationResponse stabilizationResponse(const PointData& data, const std::vector<Mat3>& VD, std::uint32_t p,
+                                            Real k);
+
+// Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i) plus the
+// tet stabilisation when material.stabilization > 0, N, #N.
 // pool: optional, parallel over points (null: serial).
 std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>& x, const Material& material,
                                  ThreadPool* pool = nullptr);

@@ -184,6 +184,36 @@ double meanTetEdge(const mesh::TetMesh& mesh) {
   return mesh.tets.empty() ? 0.0 : sum / (6.0 * double(mesh.tets.size()));
 }
 
+namespace {
+
+// V_t and g_a: with E = [X_b - X_a, X_c - X_a, X_d - X_a], g_b, g_c, g_d are the rows of E^-1 and
+// g_a = -(g_b + g_c + g_d), so sum_a X_a g_a^T = E E^-1 = I.
+void tetShapeData(PointData& d, const mesh::TetMesh& mesh) {
+  const std::size_t T = mesh.tets.size();
+  d.tets = mesh.tets;
+  d.tetVolume.assign(T, 0.0);
+  d.tetGradient.assign(T, {Vec3(0.0), Vec3(0.0), Vec3(0.0), Vec3(0.0)});
+  std::vector<std::uint32_t> count(d.size() + 1, 0);
+  for (std::size_t t = 0; t < T; ++t) {
+    const glm::uvec4 c = mesh.tets[t];
+    const Vec3 a = d.restPosition[c[0]];
+    const Mat3 E(d.restPosition[c[1]] - a, d.restPosition[c[2]] - a, d.restPosition[c[3]] - a);
+    const Real volume = glm::determinant(E) / 6.0;
+    for (int k = 0; k < 4; ++k) ++count[c[k] + 1];
+    if (!(volume > 0.0)) continue;  // degenerate: no gradient, no stabilisation
+    const Mat3 rows = glm::transpose(glm::inverse(E));  // column k = row k of E^-1
+    d.tetVolume[t] = volume;
+    d.tetGradient[t] = {-(rows[0] + rows[1] + rows[2]), rows[0], rows[1], rows[2]};
+  }
+  for (std::size_t p = 0; p < d.size(); ++p) count[p + 1] += count[p];
+  d.pointTetOffset = count;
+  d.pointTets.resize(4 * T);
+  for (std::size_t t = 0; t < T; ++t)
+    for (int k = 0; k < 4; ++k) d.pointTets[count[mesh.tets[t][k]]++] = std::uint32_t(4 * t + k);
+}
+
+}  // namespace
+
 PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double supportFactor,
                         double density, VolumeSource volumes) {
   validate(mesh, supportFactor, density, volumes);
@@ -201,6 +231,7 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
     kernelDensityVolumes(d, kernel, d.meanEdge, density);
   d.mass.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) d.mass[i] = density * d.volume[i];
+  tetShapeData(d, mesh);
   return d;
 }
 

@@ -7,6 +7,7 @@
 #include "sim/cpu/precision.h"
 #include "sim/settings.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -39,6 +40,18 @@ struct PointData {
   std::vector<std::uint32_t> reverseOffset;      // #N + 1
   std::vector<std::uint32_t> reverseNeighbours;  // #pairs
   std::vector<Vec3> dkp;                         // #pairs
+
+  // The render tets for the tet stabilisation (point_response.h, tetDifferences; docs/DESIGN.md
+  // section 2, Zero-energy modes), #T each: corners, rest volume V_t (m^3, 0 for a degenerate tet)
+  // and the rest gradients g_a of the linear shape functions (1/m, sum_a g_a = 0, all 0 when
+  // degenerate), so that F_t = I + sum_a u_a g_a^T.
+  std::vector<glm::uvec4> tets;
+  std::vector<Real> tetVolume;
+  std::vector<std::array<Vec3, 4>> tetGradient;
+  // Point -> tet CSR: pointTets[pointTetOffset[p] .. [p+1]) = 4 t + a for every corner a of a tet t
+  // that is p, sorted.
+  std::vector<std::uint32_t> pointTetOffset;  // #N + 1
+  std::vector<std::uint32_t> pointTets;       // 4 #T
 
   // Diagnostics.
   Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)

@@ -81,7 +81,7 @@ SpectrumEstimate estimateRestSpectrum(const PointData& d, const Material& materi
 }
 
 double RestSpectrum::omegaSquared(const PointData& data, const Material& m, ThreadPool* pool) {
-  const auto sameShape = [&](const Material& c) { return c.nu == m.nu && c.kv * m.E == m.kv * c.E; };
+  const auto sameShape = [&](const Material& c) { return c.nu == m.nu && c.kv * m.E == m.kv * c.E && c.stabilization == m.stabilization; };
   if (!cached_ || !sameShape(cached_->material))
     cached_ = Cached{m, estimateRestSpectrum(data, m, kLanczosSteps, pool)};
   const Material& c = cached_->material;

@@ -1,0 +1,131 @@
+#include "bench/calculix.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace mfem::bench {
+namespace {
+
+// C3D10 node order after the corners 1-4: edges 1-2, 2-3, 3-1, 1-4, 2-4, 3-4 (CalculiX manual).
+constexpr int kEdges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
+
+void writeInput(const mesh::TetMesh& mesh, const sim::Settings& s, const std::vector<std::uint8_t>& fixed,
+                const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out.precision(14);  // ccx reads at most 20 characters a number
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> midNode;  // edge -> node number
+  std::vector<glm::dvec3> nodes = mesh.position;
+  std::vector<std::array<std::size_t, 10>> elements;
+  for (const glm::uvec4& t : mesh.tets) {
+    std::array<std::size_t, 10> e{};
+    for (int k = 0; k < 4; ++k) e[k] = t[k] + 1;
+    for (int k = 0; k < 6; ++k) {
+      const std::uint32_t a = t[kEdges[k][0]], b = t[kEdges[k][1]];
+      const std::pair<std::uint32_t, std::uint32_t> key{std::min(a, b), std::max(a, b)};
+      auto [it, added] = midNode.try_emplace(key, nodes.size() + 1);
+      if (added) nodes.push_back(0.5 * (mesh.position[a] + mesh.position[b]));
+      e[4 + k] = it->second;
+    }
+    elements.push_back(e);
+  }
+  out << "*HEADING\nmeshless-fem static reference\n*NODE, NSET=NALL\n";
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    out << i + 1 << ", " << nodes[i].x << ", " << nodes[i].y << ", " << nodes[i].z << '\n';
+  out << "*ELEMENT, TYPE=C3D10, ELSET=EALL\n";
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    out << i + 1;
+    for (std::size_t k = 0; k < 10; ++k) out << (k == 7 ? ",\n" : ", ") << elements[i][k];
+    out << '\n';
+  }
+  // The mid-edge nodes between two clamped vertices are clamped too (the edge between two fixed
+  // points does not move), and so is any mid-edge node inside a fixed box of the settings.
+  out << "*NSET, NSET=FIX\n";
+  int column = 0;
+  const auto fix = [&](std::size_t node) { out << node << (++column % 8 == 0 ? ",\n" : ", "); };
+  for (std::size_t i = 0; i < fixed.size(); ++i)
+    if (fixed[i]) fix(i + 1);
+  const auto inFixedBox = [&](const glm::dvec3& p) {
+    for (const sim::Box& b : s.fixed)
+      if (glm::all(glm::greaterThanEqual(p, b.min)) && glm::all(glm::lessThanEqual(p, b.max))) return true;
+    return false;
+  };
+  for (const auto& [edge, node] : midNode)
+    if ((fixed[edge.first] && fixed[edge.second]) || inFixedBox(nodes[node - 1])) fix(node);
+  if (column == 0) throw std::runtime_error(file.string() + ": no fixed point (a free body has no static answer)");
+  out << "\n*BOUNDARY\nFIX, 1, 3\n*MATERIAL, NAME=TISSUE\n*ELASTIC\n"
+      << s.material.E << ", " << s.material.nu << "\n*DENSITY\n" << s.material.density
+      << "\n*SOLID SECTION, ELSET=EALL, MATERIAL=TISSUE\n*STEP, NLGEOM, INC=1000\n*STATIC\n0.1, 1.0, 1e-6, 0.25\n";
+  const double g = glm::length(s.gravity);
+  if (g > 0.0) {
+    const glm::dvec3 d = s.gravity / g;
+    out << "*DLOAD\nEALL, GRAV, " << g << ", " << d.x << ", " << d.y << ", " << d.z << '\n';
+  }
+  out << "*NODE PRINT, NSET=NALL\nU\n*END STEP\n";
+}
+
+// The last "displacements (vx,vy,vz) for set NALL" block of the .dat: lines "node ux uy uz".
+std::vector<glm::dvec3> readDisplacements(const std::filesystem::path& file, std::size_t vertices) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": no result (ccx wrote no .dat)");
+  std::vector<glm::dvec3> u;
+  std::string line;
+  bool inBlock = false, any = false;
+  while (std::getline(in, line)) {
+    if (line.find("displacements") != std::string::npos) {
+      u.assign(vertices, glm::dvec3(NAN));
+      inBlock = any = true;
+      continue;
+    }
+    if (!inBlock) continue;
+    std::istringstream fields(line);
+    std::size_t node = 0;
+    glm::dvec3 v;
+    if (!(fields >> node >> v.x >> v.y >> v.z)) {
+      if (line.find_first_not_of(" \t\r") != std::string::npos) inBlock = false;  // a blank line follows the title
+      continue;
+    }
+    if (node >= 1 && node <= vertices) u[node - 1] = v;
+  }
+  if (!any) throw std::runtime_error(file.string() + ": no displacement block");
+  for (std::size_t i = 0; i < vertices; ++i)
+    if (!std::isfinite(u[i].x)) throw std::runtime_error(file.string() + ": node " + std::to_string(i + 1) + " missing");
+  return u;
+}
+
+}  // namespace
+
+bool calculixAvailable() { return std::system("command -v ccx > /dev/null 2>&1") == 0; }
+
+CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& settings,
+                              const std::vector<std::uint8_t>& fixed, const std::filesystem::path& workDir,
+                              const std::string& job) {
+  std::filesystem::create_directories(workDir);
+  const std::filesystem::path input = workDir / (job + ".inp");
+  writeInput(mesh, settings, fixed, input);
+  const std::filesystem::path log = workDir / (job + ".log");
+  const std::string command = "cd '" + workDir.string() + "' && ccx -i '" + job + "' > '" + log.string() + "' 2>&1";
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = std::system(command.c_str());
+  CalculixResult r;
+  r.wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ifstream logIn(log);
+  std::string line, last;
+  while (std::getline(logIn, line))
+    if (!line.empty()) last = line;
+  r.log = input.string() + ": " + last;
+  if (rc != 0) throw std::runtime_error(input.string() + ": ccx failed (exit " + std::to_string(rc) + "): " + last);
+  r.displacement = readDisplacements(workDir / (job + ".dat"), mesh.position.size());
+  return r;
+}
+
+}  // namespace mfem::bench

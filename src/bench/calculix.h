@@ -1,0 +1,33 @@
+#pragma once
+// Ground truth from CalculiX (Debian package calculix-ccx; the bench calls `ccx` when it is on PATH):
+// a static solve of a tet mesh with quadratic tets C3D10 (mid-edge nodes added to the linear mesh),
+// NLGEOM (CalculiX's isotropic elastic material is then St Venant-Kirchhoff, the meshless solver's),
+// self-weight and fixed vertices. Only the report's bench uses it; no test needs ccx.
+#include "mesh/tet_mesh.h"
+#include "sim/settings.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mfem::bench {
+
+struct CalculixResult {
+  std::vector<glm::dvec3> displacement;  // per mesh vertex (the corner nodes), m
+  double wallS = 0.0;                    // ccx's run time
+  std::string log;                       // the .inp path and ccx's last output lines
+};
+
+// Whether `ccx` is on PATH.
+bool calculixAvailable();
+
+// Writes workDir/<job>.inp (material E, nu and density of settings.material, settings.gravity, the
+// points with fixed[i] != 0 clamped), runs ccx there and reads the last displacement block of its
+// .dat. Throws std::runtime_error naming the file on a failed run or an unreadable result.
+CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& settings,
+                              const std::vector<std::uint8_t>& fixed, const std::filesystem::path& workDir,
+                              const std::string& job);
+
+}  // namespace mfem::bench
