@@ -20,6 +20,14 @@
 #define MFEM_UNIT_FORCE_MATRIX 8      // samplerBuffer RGBA32F: G, 3 texels per point (see strain.vert)
 #define MFEM_UNIT_PICK 9              // usamplerBuffer RGBA32UI: the pick record (see pick.comp)
 #define MFEM_UNIT_VELOCITY 10         // samplerBuffer RGBA32F: read-set velocities (watchdog)
+// The tet stabilisation (bound only when it is on; tet_difference.vert, stabilize.vert).
+#define MFEM_UNIT_TET_CORNERS 11          // usamplerBuffer RGBA32UI: #T corner indices
+#define MFEM_UNIT_TET_GRADIENT_VOLUME 12  // samplerBuffer RGBA32F: texel 4t+a = (g_a 1/m, V_t m^3)
+#define MFEM_UNIT_POINT_TET_OFFSET 13     // usamplerBuffer R32UI: point -> tet CSR offsets, #N + 1
+#define MFEM_UNIT_POINT_TETS 14           // usamplerBuffer R32UI: 4 t + a per corner a of tet t at the point
+#define MFEM_UNIT_GRADIENT 15             // samplerBuffer RGBA32F: F_i, 3 texels per point (columns, w 0)
+#define MFEM_UNIT_TET_DIFFERENCE 16       // samplerBuffer RGBA32F: V_t (F_t - Fbar_t), 3 texels per tet
+#define MFEM_UNIT_TET_FORCE 17            // samplerBuffer RGBA32F: (tet force h_p N, 0) per point
 
 // Shader storage bindings (compute passes).
 #define MFEM_SSBO_PICK 0    // PickRecord {uint distanceBits, index, depthBits, found}

@@ -5,7 +5,8 @@
 // out: x_p, v_p of the write set after one leap-frog kick-drift substep of dt:
 //      f_p = G_p d_p + sum_{(k, d_kp) in R(p)} G_k d_kp, a = f/m + g - c v (+ drag),
 //      v += dt a, x += dt v; then fixed points (x = X, v = 0), floor and sphere contacts.
-// Variants (prologue): MFEM_FIXED, MFEM_DRAG, MFEM_FLOOR, MFEM_SPHERE, MFEM_KERNEL_*.
+// Variants (prologue): MFEM_FIXED, MFEM_DRAG, MFEM_FLOOR, MFEM_SPHERE, MFEM_KERNEL_*, and
+// MFEM_STABILIZE, where G is pass STABILIZE's G' and f_p also gets its tet force h_p.
 #include "../common/layout.glsl"
 #include "../common/kernels.glsl"
 
@@ -22,6 +23,9 @@ uniform float dt;       // substep, s
 uniform vec3 gravity;   // m/s^2
 uniform float damping;  // c, 1/s
 
+#ifdef MFEM_STABILIZE
+layout(binding = MFEM_UNIT_TET_FORCE) uniform samplerBuffer tetForces;  // (h_p N, 0)
+#endif
 #if defined(MFEM_DRAG) || defined(MFEM_FIXED)
 layout(binding = MFEM_UNIT_SUPPORT_FIXED) uniform samplerBuffer supportFixed;  // (h, fixed, 0, 0)
 #endif
@@ -78,6 +82,9 @@ void main() {
     }
 #endif
   }
+#ifdef MFEM_STABILIZE
+  f += texelFetch(tetForces, p).xyz;
+#endif
   vec3 v = velocity.xyz;
   vec3 a = f / restMass.w + gravity - damping * v;
 #ifdef MFEM_DRAG

@@ -4,6 +4,8 @@
 // out: G_i = -V_i F S - kv V_i (det F - 1) cof(F) as three columns g0, g1, g2 (captured interleaved,
 //      48 bytes per point), with the 4th components: g0.w strain energy density (J/m^3),
 //      g1.w von Mises of S (Pa), g2.w det F.
+//      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 (w 0),
+//      captured interleaved into the second buffer (after gl_NextBuffer), for pass TET.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
 
@@ -18,6 +20,11 @@ uniform float kv;      // volume stiffness, Pa
 out vec4 g0;
 out vec4 g1;
 out vec4 g2;
+#ifdef MFEM_STABILIZE
+out vec4 gradient0;
+out vec4 gradient1;
+out vec4 gradient2;
+#endif
 
 void main() {
   int i = gl_VertexID;
@@ -26,4 +33,9 @@ void main() {
   g0 = vec4(r.forceMatrix[0], r.energyDensity);
   g1 = vec4(r.forceMatrix[1], r.vonMises);
   g2 = vec4(r.forceMatrix[2], r.detF);
+#ifdef MFEM_STABILIZE
+  gradient0 = vec4(F[0], 0.0);
+  gradient1 = vec4(F[1], 0.0);
+  gradient2 = vec4(F[2], 0.0);
+#endif
 }

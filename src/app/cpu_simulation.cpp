@@ -73,6 +73,7 @@ Summary CpuSimulation::summary() {
   const auto& x = solver_.position();
   const auto& X = solver_.pointData().restPosition;
   for (std::size_t i = 0; i < x.size(); ++i) s.maxDisplacement = std::max(s.maxDisplacement, glm::length(x[i] - X[i]));
+  s.invertedTets = solver_.invertedTets();
   return s;
 }
 

@@ -25,6 +25,7 @@ class CpuSimulation final : public Simulation {
   render::ScalarView scalarBuffer() override;
   void setPointScalar(PointScalar which) override;
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
+  std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }
   std::string stateProblem() const override;
   Summary summary() override;

@@ -63,6 +63,10 @@ void statsPanel(const ViewerStats& stats) {
   std::vector<float> history(stats.frameMs.begin(), stats.frameMs.end());
   ImGui::PlotLines("##ms", history.data(), int(history.size()), 0, "sim + render ms, last 5 s", 0.0f,
                    FLT_MAX, ImVec2(-1, 60));
+  if (stats.invertedTets)
+    ImGui::Text("folded (inverted) tets: %zu of %zu", *stats.invertedTets, stats.tets);
+  else
+    ImGui::TextDisabled("folded (inverted) tets: not measured yet");
   ImGui::Text("watchdog events: %zu", stats.watchdogEvents);
   if (!stats.watchdogCause.empty()) ImGui::TextWrapped("last cause: %s", stats.watchdogCause.c_str());
 }

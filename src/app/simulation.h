@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ using PointScalar = sim::PointScalar;
 struct Summary {
   double kineticEnergy = 0.0;    // J, sum 1/2 m_i |v_i|^2
   double maxDisplacement = 0.0;  // m, max_i |x_i - X_i|
+  std::size_t invertedTets = 0;  // the folded-mesh meter: render tets with negative deformed volume
 };
 
 class Simulation {
@@ -54,6 +56,10 @@ class Simulation {
   // Numerical watchdog (both backends, sim::runawaySpeedLimit): how many times a non-finite or
   // runaway state was restored, and why (last).
   virtual std::size_t watchdogEvents() const { return 0; }
+  // The folded-mesh meter's newest value (render tets with negative deformed volume): the CPU
+  // backend counts after every frame, the GPU one in its watchdog pass, read once it has arrived
+  // (nothing until then). Never waits for the GPU.
+  virtual std::optional<std::size_t> invertedTets() const { return std::nullopt; }
   virtual std::string watchdogCause() const { return {}; }
   // Why the current state is unusable, "" when it is fine. The CPU backend checks that every
   // position and velocity is finite (O(N), host memory; after its watchdog this holds unless a

@@ -6,9 +6,9 @@
 namespace mfem::app {
 
 std::string summaryLine(double time, int frame, int substeps, const Summary& s) {
-  char line[160];
-  std::snprintf(line, sizeof line, "t=%.2f s  frame %d  substeps %d  kinetic %.3e J  max|u| %.3e m", time,
-                frame, substeps, s.kineticEnergy, s.maxDisplacement);
+  char line[200];
+  std::snprintf(line, sizeof line, "t=%.2f s  frame %d  substeps %d  kinetic %.3e J  max|u| %.3e m  inverted tets %zu",
+                time, frame, substeps, s.kineticEnergy, s.maxDisplacement, s.invertedTets);
   return line;
 }
 

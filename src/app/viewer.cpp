@@ -113,6 +113,7 @@ void updateStats(ViewerStats& stats, Session& session, FrameTimer& simulationTim
   if (stats.simulationMs && stats.renderMs) stats.frameMs.push_back(float(*stats.simulationMs + *stats.renderMs));
   while (stats.frameMs.size() > kHistoryFrames) stats.frameMs.pop_front();
   stats.watchdogEvents = sim.watchdogEvents();
+  if (const auto inverted = sim.invertedTets()) stats.invertedTets = inverted;
   stats.watchdogCause = sim.watchdogCause();
   stats.hasDatasetScalar = session.renderer->hasDatasetScalar();
 }

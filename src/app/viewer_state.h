@@ -56,6 +56,7 @@ struct ViewerStats {
   std::optional<double> simulationMs, renderMs;  // GPU timer queries (newest arrived), ms
   std::deque<float> frameMs;                     // history of simulation + rendering, ms
   std::size_t watchdogEvents = 0;
+  std::optional<std::size_t> invertedTets;  // the folded-mesh meter (Simulation::invertedTets)
   std::string watchdogCause;
   bool hasDatasetScalar = false;
   bool needsPrecompute = false;  // kernel/support changed this frame: precompute re-ran

@@ -21,7 +21,7 @@ struct Material {
   double damping = 2.0;     // mass-proportional damping c, 1/s (>= 0): a_damp = -c v
   double kv = 0.0;          // volume-conservation stiffness k_v, Pa (>= 0), Müller et al. 2004 Eq. 11
   // Tet stabilisation coefficient c (>= 0; 0 = the seed's formulation): the energy
-  // c mu sum_t V_t |F_t - mean of the corners' MLS F|^2 over the render tets, which removes the
+  // c (4 mu + lambda) / 6 sum_t V_t |F_t - mean of the corners' MLS F|^2 over the render tets, which removes the
   // near-zero-energy modes of nodal integration (sim/cpu/point_response.h, docs/DESIGN.md section 2).
   double stabilization = 0.0;
   bool operator==(const Material&) const = default;

@@ -17,9 +17,10 @@ TEST(Summary, SixtyFramesOfASixtiethCrossOneSecondOnce) {
 }
 
 TEST(Summary, LineHoldsTimeSubstepsEnergyAndDisplacement) {
-  const std::string line = summaryLine(2.0, 120, 9, {1.5e-4, 2.5e-3});
+  const std::string line = summaryLine(2.0, 120, 9, {1.5e-4, 2.5e-3, 7});
   EXPECT_NE(line.find("t=2.00 s"), std::string::npos) << line;
   EXPECT_NE(line.find("substeps 9"), std::string::npos) << line;
   EXPECT_NE(line.find("1.500e-04 J"), std::string::npos) << line;
   EXPECT_NE(line.find("2.500e-03 m"), std::string::npos) << line;
+  EXPECT_NE(line.find("inverted tets 7"), std::string::npos) << line;
 }

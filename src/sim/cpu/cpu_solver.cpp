@@ -1,5 +1,6 @@
 #include "sim/cpu/cpu_solver.h"
 
+#include "mesh/mesh_stats.h"
 #include "sim/cpu/point_response.h"
 #include "sim/cpu/state_watchdog.h"
 #include "sim/cpu/thread_pool.h"
@@ -264,6 +265,8 @@ void CpuSolver::applyContacts(std::uint32_t p) {
     }
   }
 }
+
+std::size_t CpuSolver::invertedTets() const { return mesh::invertedTets(data_.tets, position_); }
 
 double CpuSolver::kineticEnergy() const {
   double e = 0.0;

@@ -97,6 +97,8 @@ class CpuSolver {
   const std::vector<Vec3>& velocity() const { return velocity_; }
   void setState(std::vector<Vec3> position, std::vector<Vec3> velocity);
   const std::vector<std::uint8_t>& fixed() const { return fixed_; }  // 1 = fixed point
+  // The folded-mesh meter: render tets whose deformed volume is negative (mesh::invertedTets).
+  std::size_t invertedTets() const;
 
   // Energies at the current state, J. elastic = sum_i V_i * strainEnergyDensity_i (incl. the kv term);
   // gravity = -sum_i m_i g . x_i.

@@ -3,6 +3,7 @@
 add_library(mfem_sim_gpu
   static_data.cpp
   passes.cpp
+  stabilization.cpp
   picker.cpp
   watchdog.cpp
   gpu_solver.cpp)

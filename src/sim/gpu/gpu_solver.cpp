@@ -1,5 +1,6 @@
 #include "sim/gpu/gpu_solver.h"
 
+#include "sim/cpu/point_response.h"
 #include "sim/gpu/layout.h"
 
 #include <algorithm>
@@ -50,12 +51,20 @@ void GpuSolver::rebuild() {
     ping_ = makePointState(n, "ping");
     pong_ = makePointState(n, "pong");
     G_ = makeForceMatrices(n);
-    strain_ = std::make_unique<StrainPass>();
     picker_ = std::make_unique<Picker>();
     watchdog_ = std::make_unique<Watchdog>(n, deriveSpeedLimit());
     reset();
   }
+  stabilization_.reset();  // its tet data belong to the old precompute
+  updateStabilization();
   rebuildForcePass();
+}
+
+void GpuSolver::updateStabilization() {
+  const bool on = cpu::stabilizationModulus(settings_.material) > 0.0;
+  if (on && !stabilization_) stabilization_ = std::make_unique<Stabilization>(data_, G_);
+  if (!on) stabilization_.reset();
+  if (!strain_ || strain_->stabilized() != on) strain_ = std::make_unique<StrainPass>(on);
 }
 
 void GpuSolver::rebuildForcePass() { force_ = std::make_unique<ForcePass>(settings_, anyFixed(fixed_)); }
@@ -78,6 +87,7 @@ void GpuSolver::setSettings(const Settings& settings) {
       fixed_ = std::move(fixed);
       updateMassAndFixed(static_, data_, fixed_);
     }
+    updateStabilization();
     const std::vector<gl::Define> after = variantDefines(settings_, anyFixed(fixed_));
     const auto same = [](const gl::Define& a, const gl::Define& b) { return a.name == b.name; };
     if (!std::equal(before.begin(), before.end(), after.begin(), after.end(), same)) rebuildForcePass();
@@ -113,8 +123,15 @@ void GpuSolver::step(const Settings& settings) {
 
 void GpuSolver::substep(double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("GpuSolver::substep: dt must be > 0");
-  strain_->run(ping_, static_, G_, GLsizei(size()), settings_.material);
-  force_->run(ping_, pong_, static_, G_, dragInput(), GLsizei(size()), dt, settings_);
+  const GLsizei n = GLsizei(size());
+  if (stabilization_) {
+    strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material);
+    stabilization_->run(ping_, static_, 0.0);
+  } else {
+    strain_->run(ping_, static_, G_.capture, n, settings_.material);
+  }
+  force_->run(ping_, pong_, static_, G_, stabilization_ ? &stabilization_->tetForce() : nullptr, dragInput(), n, dt,
+              settings_);
   std::swap(ping_, pong_);
 }
 
@@ -165,13 +182,17 @@ DragInput GpuSolver::dragInput() const {
 std::size_t GpuSolver::gpuBytes() const {
   std::size_t bytes = static_.bytes + std::size_t(G_.storage.buffer.size()) + std::size_t(picker_->record().size());
   for (const PointState* s : {&ping_, &pong_}) bytes += std::size_t(s->position.size() + s->velocity.size());
+  if (stabilization_) bytes += stabilization_->bytes();
   return bytes + watchdog_->bytes();
 }
 
 std::size_t GpuSolver::bytesPerSubstep() const {
   constexpr std::size_t kStrainPerPoint = 104, kForcePerPoint = 168, kStrainPerPair = 48, kForcePerPair = 64;
   const std::size_t pairs = data_.neighbours.size();
-  return size() * (kStrainPerPoint + kForcePerPoint) + pairs * (kStrainPerPair + kForcePerPair);
+  const std::size_t bytes = size() * (kStrainPerPoint + kForcePerPoint) + pairs * (kStrainPerPair + kForcePerPair);
+  if (!stabilization_) return bytes;
+  constexpr std::size_t kStabilizedPerPoint = 200, kStabilizedPerTet = 720;
+  return bytes + size() * kStabilizedPerPoint + data_.tets.size() * kStabilizedPerTet;
 }
 
 std::vector<glm::dvec3> GpuSolver::readPositions() const {
@@ -222,6 +243,7 @@ void GpuSolver::poisonOutputs() const {
   fillNaN(G_.storage.buffer);
   fillNaN(pong_.position);
   fillNaN(pong_.velocity);
+  if (stabilization_) stabilization_->poison();
 }
 
 }  // namespace mfem::sim::gpu

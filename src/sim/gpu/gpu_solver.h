@@ -1,6 +1,7 @@
 #pragma once
 // GpuSolver: the meshless FEM step of docs/DESIGN.md sections 2-3 on the GPU in float32, as two
-// transform-feedback vertex passes per substep (STRAIN -> FORCE, then swap ping/pong), with GPU
+// transform-feedback vertex passes per substep (STRAIN -> FORCE, then swap ping/pong; four with the
+// tet stabilisation on: STRAIN -> TET -> STABILIZE -> FORCE, stabilization.h), with GPU
 // picking and a stall-free numerical watchdog. Same precompute (cpu::initPointData), same forces,
 // same order of operations as cpu::CpuSolver, whose method names it shares.
 //
@@ -15,7 +16,9 @@
 //   forceMatrixBuffer(): #N x 3 x vec4, 48 bytes per point, texel 3i+c = (column c of G_i (N m),
 //     scalar_c), with the per-point scalars of the last substep's STRAIN pass (at the positions
 //     before that substep's FORCE): texel 3i+0 .w = strain energy density (J/m^3),
-//     texel 3i+1 .w = von Mises stress of S (Pa), texel 3i+2 .w = det F (1). RGBA32F view:
+//     texel 3i+1 .w = von Mises stress of S (Pa), texel 3i+2 .w = det F (1). With the tet
+//     stabilisation on it holds STABILIZE's G' = G + k/4 sum VD_t, and the energy density includes
+//     the point's share of the stabilisation energy (as CpuSolver::strainEnergyDensity). RGBA32F view:
 //     forceMatrixTexture(). The same buffer object for the solver's whole life. After reset() it
 //     holds zeros until the next substep.
 #include "gl/handles.h"
@@ -25,6 +28,7 @@
 #include "sim/cpu/rest_spectrum.h"
 #include "sim/gpu/passes.h"
 #include "sim/gpu/picker.h"
+#include "sim/gpu/stabilization.h"
 #include "sim/gpu/static_data.h"
 #include "sim/gpu/watchdog.h"
 #include "sim/settings.h"
@@ -109,14 +113,17 @@ class GpuSolver {
   // Bytes one substep moves (STRAIN + FORCE, no drag), every texel fetch and captured output counted
   // once, caches ignored: per point 104 (STRAIN: x_i, offsets, X_i, d_i and V_i, G_i written) + 168
   // (FORCE: x, v, X and m, h and fixed, d_i, G_p, offsets, x and v written); per pair 48 (STRAIN: the
-  // pair texel, x_j, X_j) + 64 (FORCE: the reverse pair texel, G_k). Divided by the device's
-  // bandwidth it is the floor under a substep's time.
+  // pair texel, x_j, X_j) + 64 (FORCE: the reverse pair texel, G_k). Stabilised, also per point 200
+  // (STRAIN: F written 48; STABILIZE: offsets 8, G 48, V_p 16, G' and h written 64; FORCE: h 16) and
+  // per tet 720 (TET: corners 16, 4 (g_a, V_t) 64, 4 x (x, X, F) 320, VD written 48; STABILIZE's 4
+  // entries: 4 x (entry 4, (g_a, V_t) 16, VD 48)). Divided by the device's bandwidth it is the
+  // floor under a substep's time.
   std::size_t bytesPerSubstep() const;
 
   // Readbacks (stall; tests and export only). #N each, world frame.
   std::vector<glm::dvec3> readPositions() const;
   std::vector<glm::dvec3> readVelocities() const;
-  std::vector<glm::dmat3> readForceMatrices() const;  // G_i of the last STRAIN pass
+  std::vector<glm::dmat3> readForceMatrices() const;  // G_i of the last substep (G' when stabilised)
   std::vector<double> readStrainEnergyDensity() const;  // J/m^3
   std::vector<double> readVonMises() const;             // Pa
   std::vector<double> readScalar(PointScalar which) const;  // the last STRAIN pass's, #N
@@ -129,6 +136,7 @@ class GpuSolver {
  private:
   void rebuild();
   void rebuildForcePass();
+  void updateStabilization();  // makes or drops stabilization_ and picks STRAIN's variant to match
   float deriveSpeedLimit() const;
   DragInput dragInput() const;
   mutable cpu::RestSpectrum spectrum_;  // the spectral rule's estimate, made on first use
@@ -141,6 +149,7 @@ class GpuSolver {
   PointState ping_, pong_;  // ping = read set, pong = write set
   ForceMatrices G_;
   std::unique_ptr<StrainPass> strain_;
+  std::unique_ptr<Stabilization> stabilization_;  // only while cpu::stabilizationModulus > 0
   std::unique_ptr<ForcePass> force_;
   std::unique_ptr<Picker> picker_;
   std::unique_ptr<Watchdog> watchdog_;

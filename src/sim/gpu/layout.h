@@ -20,6 +20,13 @@ inline constexpr int kUnitSupportFixed = 7;      // MFEM_UNIT_SUPPORT_FIXED
 inline constexpr int kUnitForceMatrix = 8;      // MFEM_UNIT_FORCE_MATRIX
 inline constexpr int kUnitPick = 9;             // MFEM_UNIT_PICK
 inline constexpr int kUnitVelocity = 10;        // MFEM_UNIT_VELOCITY
+inline constexpr int kUnitTetCorners = 11;         // MFEM_UNIT_TET_CORNERS
+inline constexpr int kUnitTetGradientVolume = 12;  // MFEM_UNIT_TET_GRADIENT_VOLUME
+inline constexpr int kUnitPointTetOffset = 13;     // MFEM_UNIT_POINT_TET_OFFSET
+inline constexpr int kUnitPointTets = 14;          // MFEM_UNIT_POINT_TETS
+inline constexpr int kUnitGradient = 15;           // MFEM_UNIT_GRADIENT
+inline constexpr int kUnitTetDifference = 16;      // MFEM_UNIT_TET_DIFFERENCE
+inline constexpr int kUnitTetForce = 17;           // MFEM_UNIT_TET_FORCE
 
 inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
 inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS

@@ -1,12 +1,21 @@
 #include "sim/gpu/passes.h"
 
 #include "gl/shader.h"
+#include "sim/cpu/point_response.h"
 #include "sim/gpu/layout.h"
 
 #include <string>
 
 namespace mfem::sim::gpu {
 namespace {
+
+gl::Buffer vec4Buffer(std::size_t count, const std::string& label) {
+  gl::Buffer b(GLsizeiptr(count * 4 * sizeof(float)), nullptr);
+  b.label(label);
+  return b;
+}
+
+}  // namespace
 
 void runCapture(const gl::Program& program, const gl::VertexArray& vao, const gl::TransformFeedback& tf,
                 GLsizei count) {
@@ -22,13 +31,12 @@ void runCapture(const gl::Program& program, const gl::VertexArray& vao, const gl
   glBindVertexArray(0);
 }
 
-gl::Buffer vec4Buffer(std::size_t count, const std::string& label) {
-  gl::Buffer b(GLsizeiptr(count * 4 * sizeof(float)), nullptr);
-  b.label(label);
-  return b;
+TextureBuffer makeVec4TextureBuffer(std::size_t count, const std::string& label) {
+  TextureBuffer t;
+  t.buffer = vec4Buffer(count, label);
+  t.view = gl::Texture::bufferView(t.buffer, GL_RGBA32F);
+  return t;
 }
-
-}  // namespace
 
 PointState makePointState(std::size_t count, const char* name) {
   PointState s;
@@ -71,18 +79,23 @@ std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed) 
   if (settings.drag) d.push_back({"MFEM_DRAG"});
   if (settings.floor) d.push_back({"MFEM_FLOOR"});
   if (settings.sphere) d.push_back({"MFEM_SPHERE"});
+  if (cpu::stabilizationModulus(settings.material) > 0.0) d.push_back({"MFEM_STABILIZE"});
   return d;
 }
 
-StrainPass::StrainPass()
-    : program_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {}, {"g0", "g1", "g2"},
-                                GL_INTERLEAVED_ATTRIBS)),
+StrainPass::StrainPass(bool stabilized)
+    : stabilized_(stabilized),
+      program_(stabilized ? gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {{"MFEM_STABILIZE"}},
+                                             {"g0", "g1", "g2", "gl_NextBuffer", "gradient0", "gradient1", "gradient2"},
+                                             GL_INTERLEAVED_ATTRIBS)
+                          : gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {}, {"g0", "g1", "g2"},
+                                             GL_INTERLEAVED_ATTRIBS)),
       lambda_(program_.uniform("lambda")),
       mu_(program_.uniform("mu")),
       kv_(program_.uniform("kv")) {}
 
-void StrainPass::run(const PointState& read, const StaticData& data, const ForceMatrices& out, GLsizei count,
-                     const Material& material) const {
+void StrainPass::run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture,
+                     GLsizei count, const Material& material) const {
   glProgramUniform1f(program_.id(), lambda_, float(lameLambda(material)));
   glProgramUniform1f(program_.id(), mu_, float(lameMu(material)));
   glProgramUniform1f(program_.id(), kv_, float(material.kv));
@@ -92,7 +105,8 @@ void StrainPass::run(const PointState& read, const StaticData& data, const Force
   glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
   glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // G is being captured: keep it off every unit
-  runCapture(program_, read.vao, out.capture, count);
+  glBindTextureUnit(layout::kUnitGradient, 0);     // so is F, when stabilised
+  runCapture(program_, read.vao, capture, count);
 }
 
 ForcePass::ForcePass(const Settings& settings, bool anyFixed)
@@ -150,7 +164,8 @@ void ForcePass::setUniforms(const DragInput& drag, double dt, const Settings& s)
 }
 
 void ForcePass::run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
-                    const DragInput& drag, GLsizei count, double dt, const Settings& settings) const {
+                    const gl::Texture* tetForce, const DragInput& drag, GLsizei count, double dt,
+                    const Settings& settings) const {
   if (drag.active && centroid_) updateDragCentroid(read, data, drag);
   setUniforms(drag, dt, settings);
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());
@@ -161,6 +176,7 @@ void ForcePass::run(const PointState& read, const PointState& write, const Stati
   glBindTextureUnit(layout::kUnitSupportFixed, data.supportFixed.view.id());
   glBindTextureUnit(layout::kUnitPick, drag.pick ? drag.pick->id() : 0);
   glBindTextureUnit(layout::kUnitVelocity, 0);
+  glBindTextureUnit(layout::kUnitTetForce, tetForce ? tetForce->id() : 0);
   runCapture(program_, read.vao, write.capture, count);
 }
 

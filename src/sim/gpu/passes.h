@@ -9,6 +9,7 @@
 #include "sim/settings.h"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace mfem::sim::gpu {
@@ -37,18 +38,32 @@ struct ForceMatrices {
 };
 ForceMatrices makeForceMatrices(std::size_t count);
 
+// A texture buffer of `count` RGBA32F texels (uninitialised), labelled.
+TextureBuffer makeVec4TextureBuffer(std::size_t count, const std::string& label);
+
+// One capture draw: `count` GL_POINTS of `program` from `vao` (an empty one for attribute-less
+// passes) into `tf`, with GL_RASTERIZER_DISCARD on during the draw only.
+void runCapture(const gl::Program& program, const gl::VertexArray& vao, const gl::TransformFeedback& tf,
+                GLsizei count);
+
 // The #define prologue of the settings' variant: MFEM_KERNEL_*, and MFEM_FIXED / MFEM_DRAG /
-// MFEM_FLOOR / MFEM_SPHERE only when the scene has fixed points, drag, a floor, a sphere.
+// MFEM_FLOOR / MFEM_SPHERE / MFEM_STABILIZE only when the scene has fixed points, drag, a floor, a
+// sphere, the tet stabilisation (cpu::stabilizationModulus > 0).
 std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed);
 
 class StrainPass {
  public:
-  StrainPass();  // throws gl::ShaderError
-  // G from the positions of `read`; writes every texel of `out`.
-  void run(const PointState& read, const StaticData& data, const ForceMatrices& out, GLsizei count,
+  // stabilized: the MFEM_STABILIZE variant, which also captures F_i (3 x vec4 per point) into the
+  // capture object's binding 1. Throws gl::ShaderError.
+  explicit StrainPass(bool stabilized = false);
+  bool stabilized() const { return stabilized_; }
+  // G (and F) from the positions of `read`; writes every texel of capture's binding 0 (a
+  // ForceMatrices layout) and, stabilised, of binding 1.
+  void run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture, GLsizei count,
            const Material& material) const;
 
  private:
+  bool stabilized_;
   gl::Program program_;
   GLint lambda_ = -1, mu_ = -1, kv_ = -1;
 };
@@ -65,9 +80,11 @@ class ForcePass {
  public:
   ForcePass(const Settings& settings, bool anyFixed);  // compiles the variant; throws gl::ShaderError
   // One kick-drift substep of dt seconds from `read` into every element of `write`. While a drag
-  // is active it first dispatches drag_centroid.comp (same variant) on `read`.
+  // is active it first dispatches drag_centroid.comp (same variant) on `read`. tetForce: the tet
+  // forces h_p (RGBA32F, #N) of pass STABILIZE, required by the MFEM_STABILIZE variant, else null.
   void run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
-           const DragInput& drag, GLsizei count, double dt, const Settings& settings) const;
+           const gl::Texture* tetForce, const DragInput& drag, GLsizei count, double dt,
+           const Settings& settings) const;
 
  private:
   void setUniforms(const DragInput& drag, double dt, const Settings& settings) const;

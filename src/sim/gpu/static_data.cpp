@@ -41,6 +41,12 @@ std::vector<glm::vec4> supportFixedTexels(const cpu::PointData& data, const std:
   return c;
 }
 
+GLint maxTextureBufferTexels() {
+  GLint maxTexels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  return maxTexels;
+}
+
 }  // namespace
 
 StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
@@ -48,8 +54,7 @@ StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::u
   if (fixed.size() != n)
     throw std::invalid_argument("uploadStaticData: " + std::to_string(fixed.size()) + " fixed flags for " +
                                 std::to_string(n) + " points");
-  GLint maxTexels = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  const GLint maxTexels = maxTextureBufferTexels();
   if (data.neighbours.size() > std::size_t(maxTexels) || 3 * n > std::size_t(maxTexels))
     throw std::invalid_argument("uploadStaticData: " + std::to_string(data.neighbours.size()) +
                                 " pairs exceed GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(maxTexels));
@@ -73,6 +78,26 @@ StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::u
     s.bytes += std::size_t(t->buffer.size());
   s.bytes += std::size_t(s.rest.size());
   return s;
+}
+
+TetData uploadTetData(const cpu::PointData& data) {
+  const std::size_t tets = data.tets.size();
+  const GLint maxTexels = maxTextureBufferTexels();
+  if (4 * tets > std::size_t(maxTexels))
+    throw std::invalid_argument("uploadTetData: 4 x " + std::to_string(tets) + " tets exceed GL_MAX_TEXTURE_BUFFER_SIZE " +
+                                std::to_string(maxTexels));
+  std::vector<glm::vec4> gradientVolume(4 * tets);
+  for (std::size_t t = 0; t < tets; ++t)
+    for (std::size_t a = 0; a < 4; ++a)
+      gradientVolume[4 * t + a] = glm::vec4(glm::vec3(data.tetGradient[t][a]), float(data.tetVolume[t]));
+  TetData d;
+  d.corners = makeTextureBuffer(data.tets, GL_RGBA32UI, "static.tetCorners");
+  d.gradientVolume = makeTextureBuffer(gradientVolume, GL_RGBA32F, "static.tetGradientVolume");
+  d.pointTetOffset = makeTextureBuffer(data.pointTetOffset, GL_R32UI, "static.pointTetOffset");
+  d.pointTets = makeTextureBuffer(data.pointTets, GL_R32UI, "static.pointTets");
+  for (const TextureBuffer* t : {&d.corners, &d.gradientVolume, &d.pointTetOffset, &d.pointTets})
+    d.bytes += std::size_t(t->buffer.size());
+  return d;
 }
 
 void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {

@@ -9,6 +9,11 @@
 //   restPositionMass          RGBA32F,  #N:      (rest position m, mass kg)
 //   supportFixed          RGBA32F,  #N:      (support h_i m, fixed 0/1, 0, 0)
 //   rest            RGBA32F,  #N:      (rest position m, 0): the source of reset and of fixed points
+// and, only while the tet stabilisation is on (TetData, uploadTetData):
+//   corners         RGBA32UI, #T:      the tet's corner indices
+//   gradientVolume  RGBA32F,  4 #T:    texel 4t+a = (rest gradient g_a 1/m, V_t m^3)
+//   pointTetOffset  R32UI,    #N + 1   point -> tet CSR
+//   pointTets       R32UI,    4 #T:    4 t + a for every corner a of tet t at the point, sorted
 // Needs a current GL 4.5 context.
 #include "gl/handles.h"
 #include "sim/cpu/precompute.h"
@@ -30,9 +35,18 @@ struct StaticData {
   std::size_t bytes = 0;  // total GPU storage of the above
 };
 
+struct TetData {
+  TextureBuffer corners, gradientVolume, pointTetOffset, pointTets;
+  std::size_t bytes = 0;  // total GPU storage of the above
+};
+
 // fixed: #N flags (1 = fixed), as from cpu::fixedPoints(). Throws std::invalid_argument on a size mismatch
 // or more pairs than GL_MAX_TEXTURE_BUFFER_SIZE texels.
 StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
+
+// data's render tets (PointData::tets, tetVolume, tetGradient, pointTetOffset, pointTets). Throws
+// std::invalid_argument for more than GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T).
+TetData uploadTetData(const cpu::PointData& data);
 
 // Updates restPositionMass's masses and supportFixed's fixed flags in place (density or fixed-set change, same mesh).
 void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);

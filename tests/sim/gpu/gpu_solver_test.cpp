@@ -37,6 +37,18 @@ double relativeDivergence(const mfem::mesh::TetMesh& mesh, const Settings& setti
 // damped, non-chaotic motion, stays orders of magnitude below this.
 constexpr double kTrajectoryTolerance = 1e-4;  // of the bounding-box diagonal
 
+// Soft tissue defaults, falling onto a floor just below the liver.
+Settings liverSettings(const mfem::mesh::TetMesh& mesh) {
+  Settings settings;
+  double lowest = mesh.position[0].y;
+  for (const glm::dvec3& p : mesh.position) lowest = std::min(lowest, p.y);
+  settings.floor = mfem::sim::Floor{lowest - 0.002 * mfem::test::bboxDiagonal(mesh.position), 0.5};
+  return settings;
+}
+
+// The tet stabilisation factors c the stabilised tests run (k = 2 c mu).
+constexpr double kStabilizations[] = {0.7, 0.3};
+
 }  // namespace
 
 class GpuSolverTest : public mfem::test::GlTest {};
@@ -50,13 +62,54 @@ TEST_F(GpuSolverTest, BeamFollowsCpuFor500Substeps) {
 TEST_F(GpuSolverTest, LiverFollowsCpuFor500Substeps) {
   MFEM_REQUIRE_SHARED("liver/liver.msh", path);
   const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(path);
-  Settings settings;  // soft tissue defaults, falling onto a floor just below the liver
-  double lowest = mesh.position[0].y;
-  for (const glm::dvec3& p : mesh.position) lowest = std::min(lowest, p.y);
-  settings.floor = mfem::sim::Floor{lowest - 0.002 * mfem::test::bboxDiagonal(mesh.position), 0.5};
-  const double d = relativeDivergence(mesh, settings, 500);
+  const double d = relativeDivergence(mesh, liverSettings(mesh), 500);
   EXPECT_LT(d, kTrajectoryTolerance);
   RecordProperty("liver_relative_difference", mfem::test::scientific(d));
+}
+
+TEST_F(GpuSolverTest, StabilizedBeamFollowsCpuFor500Substeps) {
+  for (double c : kStabilizations) {
+    Settings settings = mfem::test::cantileverSettings();
+    settings.material.stabilization = c;
+    const double d = relativeDivergence(mfem::test::beamMesh(), settings, 500);
+    EXPECT_LT(d, kTrajectoryTolerance) << "c = " << c;
+    RecordProperty("beam_relative_difference_c" + std::to_string(int(10 * c)), mfem::test::scientific(d));
+  }
+}
+
+TEST_F(GpuSolverTest, StabilizedLiverFollowsCpuFor500Substeps) {
+  MFEM_REQUIRE_SHARED("liver/liver.msh", path);
+  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(path);
+  for (double c : kStabilizations) {
+    Settings settings = liverSettings(mesh);
+    settings.material.stabilization = c;
+    const double d = relativeDivergence(mesh, settings, 500);
+    EXPECT_LT(d, kTrajectoryTolerance) << "c = " << c;
+    RecordProperty("liver_relative_difference_c" + std::to_string(int(10 * c)), mfem::test::scientific(d));
+  }
+}
+
+TEST_F(GpuSolverTest, StabilizationSwitchedOnAndOffMatchesCpu) {
+  Settings settings = mfem::test::cantileverSettings();
+  settings.material.stabilization = 0.7;  // the stiffest stage below
+  cpu::CpuSolver reference(mfem::test::beamMesh(), settings);
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  // Half the rest state's stable step: the bent beam's stretch (~1.14) lowers the stable step by ~10%.
+  const double dt = 0.5 * reference.stableDt();
+  for (double c : {0.0, 0.7, 0.3, 0.0}) {  // off, on (new passes), a new k only, off again
+    settings.material.stabilization = c;
+    reference.setSettings(settings);
+    gpu.setSettings(settings);
+    for (int s = 0; s < 200; ++s) {
+      reference.substep(dt);
+      gpu.substep(dt);
+    }
+    const std::vector<glm::dvec3> x = gpu.readPositions();
+    ASSERT_TRUE(mfem::test::allFinite(x) && mfem::test::allFinite(reference.position())) << "c = " << c;
+    const double d = mfem::test::maxDifference(x, reference.position()) /
+                     mfem::test::bboxDiagonal(reference.pointData().restPosition);
+    EXPECT_LT(d, kTrajectoryTolerance) << "c = " << c;
+  }
 }
 
 TEST_F(GpuSolverTest, FloorVariantMatchesCpu) {
@@ -175,15 +228,19 @@ TEST_F(GpuSolverTest, BodyAtRestStaysAtRest) {
   // or constraints. With F from positions (sum (x_j - x_i) d_ij^T) float32 rounding made F != I at
   // rest: kinetic energy grew from 9.6e-8 J at 1 s to 3.0e-5 J at 100 s. F = I + grad u gives F = I
   // exactly, so nothing may move at all: not a bit.
-  Settings settings;
-  settings.material = {1e6, 0.4, 1000.0, 0.0, 0.0};
-  settings.gravity = glm::dvec3(0.0);
-  const mfem::mesh::TetMesh mesh = mfem::test::latticeMesh({21, 5, 5}, {0.5, 0.1, 0.1});
-  GpuSolver gpu(mesh, settings);
-  for (int frame = 0; frame < 120; ++frame) gpu.step();  // 2 s (100 s: also exactly 0, README)
-  const std::vector<glm::dvec3> x = gpu.readPositions(), v = gpu.readVelocities();
-  std::vector<glm::dvec3> rest;  // what the GPU starts from: the float32 rest positions
-  for (const glm::dvec3& X : gpu.pointData().restPosition) rest.push_back(glm::dvec3(glm::vec3(X)));
-  EXPECT_EQ(mfem::test::maxDisplacement(x, rest), 0.0);
-  EXPECT_EQ(mfem::test::maxDisplacement(v, std::vector<glm::dvec3>(v.size(), glm::dvec3(0.0))), 0.0);
+  // The tet stabilisation's F_t and Fbar_t are exactly I at rest too (u = 0).
+  for (double c : {0.0, 0.7}) {
+    Settings settings;
+    settings.material = {1e6, 0.4, 1000.0, 0.0, 0.0};
+    settings.material.stabilization = c;
+    settings.gravity = glm::dvec3(0.0);
+    const mfem::mesh::TetMesh mesh = mfem::test::latticeMesh({21, 5, 5}, {0.5, 0.1, 0.1});
+    GpuSolver gpu(mesh, settings);
+    for (int frame = 0; frame < 120; ++frame) gpu.step();  // 2 s (100 s: also exactly 0, README)
+    const std::vector<glm::dvec3> x = gpu.readPositions(), v = gpu.readVelocities();
+    std::vector<glm::dvec3> rest;  // what the GPU starts from: the float32 rest positions
+    for (const glm::dvec3& X : gpu.pointData().restPosition) rest.push_back(glm::dvec3(glm::vec3(X)));
+    EXPECT_EQ(mfem::test::maxDisplacement(x, rest), 0.0) << "c = " << c;
+    EXPECT_EQ(mfem::test::maxDisplacement(v, std::vector<glm::dvec3>(v.size(), glm::dvec3(0.0))), 0.0) << "c = " << c;
+  }
 }

@@ -26,6 +26,13 @@ TEST(Layout, GlslDefinesMatchTheConstexprs) {
       {"MFEM_UNIT_FORCE_MATRIX", layout::kUnitForceMatrix},
       {"MFEM_UNIT_PICK", layout::kUnitPick},
       {"MFEM_UNIT_VELOCITY", layout::kUnitVelocity},
+      {"MFEM_UNIT_TET_CORNERS", layout::kUnitTetCorners},
+      {"MFEM_UNIT_TET_GRADIENT_VOLUME", layout::kUnitTetGradientVolume},
+      {"MFEM_UNIT_POINT_TET_OFFSET", layout::kUnitPointTetOffset},
+      {"MFEM_UNIT_POINT_TETS", layout::kUnitPointTets},
+      {"MFEM_UNIT_GRADIENT", layout::kUnitGradient},
+      {"MFEM_UNIT_TET_DIFFERENCE", layout::kUnitTetDifference},
+      {"MFEM_UNIT_TET_FORCE", layout::kUnitTetForce},
       {"MFEM_SSBO_PICK", layout::kSsboPick},
       {"MFEM_SSBO_STATUS", layout::kSsboStatus},
       {"MFEM_STATUS_NONFINITE", layout::kStatusNonFinite},
@@ -69,6 +76,25 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                        {"neighbourOffset", layout::kUnitNeighbourOffset},
                        {"restPositionMass", layout::kUnitRestPositionMass},
                        {"selfVectorVolume", layout::kUnitSelfVectorVolume}});
+  const mfem::gl::Program stabilizedForce = mfem::gl::buildProgram(
+      {{GL_VERTEX_SHADER, "sim/force.vert"}}, {{"MFEM_STABILIZE"}}, {"outPosition", "outVelocity"});
+  expectUnits(stabilizedForce, {{"forceMatrices", layout::kUnitForceMatrix}, {"tetForces", layout::kUnitTetForce}});
+  const mfem::gl::Program tet = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/tet_difference.vert"}}, {},
+                                                       {"vd0", "vd1", "vd2"}, GL_INTERLEAVED_ATTRIBS);
+  expectUnits(tet, {{"positions", layout::kUnitPosition},
+                    {"restPositionMass", layout::kUnitRestPositionMass},
+                    {"tetCorners", layout::kUnitTetCorners},
+                    {"tetGradientVolume", layout::kUnitTetGradientVolume},
+                    {"gradients", layout::kUnitGradient}});
+  const mfem::gl::Program stabilize = mfem::gl::buildProgram(
+      {{GL_VERTEX_SHADER, "sim/stabilize.vert"}}, {}, {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"},
+      GL_INTERLEAVED_ATTRIBS);
+  expectUnits(stabilize, {{"forceMatrices", layout::kUnitForceMatrix},
+                          {"selfVectorVolume", layout::kUnitSelfVectorVolume},
+                          {"pointTetOffset", layout::kUnitPointTetOffset},
+                          {"pointTets", layout::kUnitPointTets},
+                          {"tetGradientVolume", layout::kUnitTetGradientVolume},
+                          {"tetDifferences", layout::kUnitTetDifference}});
   const mfem::gl::Program watchdog = mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}});
   expectUnits(watchdog, {{"positions", layout::kUnitPosition},
                          {"velocities", layout::kUnitVelocity},

@@ -95,20 +95,83 @@ TEST_F(Passes, ForceMatchesOneCpuSubstep) {
   EXPECT_LT(mfem::test::maxDifference(gpu.readPositions(), cpuSolver.position()), kPositionTolerance);
 }
 
-TEST_F(Passes, EveryOutputElementIsWritten) {
+TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   mfem::sim::Settings settings = mfem::test::cantileverSettings();
-  settings.floor = mfem::sim::Floor{-0.5, 0.5};
-  settings.drag = true;
+  settings.material.stabilization = 0.7;
+  cpu::CpuSolver cpuSolver(mfem::test::beamMesh(), settings);
   GpuSolver gpu(mfem::test::beamMesh(), settings);
-  gpu.poisonOutputs();
-  gpu.substep(1e-4);
-  // After the swap the freshly written set is the read set.
-  for (const mfem::gl::Buffer* b : {&gpu.forceMatrixBuffer(), &gpu.positionBuffer(), &gpu.velocityBuffer()}) {
-    const std::vector<float> values = readRaw(*b);
-    std::size_t nonFinite = 0;
-    for (float f : values) nonFinite += std::isfinite(f) ? 0 : 1;
-    EXPECT_EQ(values.size() % gpu.size(), 0u);
-    EXPECT_EQ(nonFinite, 0u) << "elements left unwritten (NaN) of " << values.size();
+  const cpu::PointData& d = gpu.pointData();
+  const std::vector<glm::dvec3> x = deformed(d.restPosition);
+  std::vector<glm::dvec3> v(x.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = glm::dvec3(0.1 * std::sin(double(i)), 0.05, -0.02 * double(i % 5));
+  cpuSolver.setState(x, v);
+  gpu.setState(x, v);
+  const double dt = cpuSolver.stableDt();
+  cpuSolver.substep(dt);
+  gpu.substep(dt);
+
+  // G' = G + k/4 sum VD_t of STABILIZE against the reference functions, at x.
+  const double k = cpu::stabilizationModulus(settings.material);
+  std::vector<glm::dmat3> expected(d.size()), F(d.size());
+  for (std::uint32_t i = 0; i < d.size(); ++i) {
+    const cpu::PointResponse r = cpu::pointResponse(d, x, i, settings.material);
+    expected[i] = r.forceMatrix;
+    F[i] = r.F;
+  }
+  std::vector<glm::dmat3> VD(d.tets.size());
+  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = cpu::tetDifference(d, x, F, t);
+  double stabilizationScale = 0.0;
+  for (std::uint32_t p = 0; p < d.size(); ++p) {
+    const glm::dmat3 s = cpu::stabilizationResponse(d, VD, p, k).forceMatrix;
+    stabilizationScale = std::max(stabilizationScale, maxEntry(s));
+    expected[p] += s;
+  }
+  ASSERT_GT(stabilizationScale, 0.0) << "the deformation should excite the stabilisation";
+  const std::vector<glm::dmat3> G = gpu.readForceMatrices();
+  double scale = 0.0, worst = 0.0;
+  for (const glm::dmat3& g : expected) scale = std::max(scale, maxEntry(g));
+  for (std::size_t i = 0; i < G.size(); ++i) worst = std::max(worst, maxEntry(G[i] - expected[i]));
+  constexpr double kRelativeTolerance = 1e-4;  // as StrainMatchesCpuForceMatrices
+  EXPECT_LT(worst, kRelativeTolerance * scale) << "max |G'_gpu - G'_cpu| = " << worst << " of max |G'| " << scale;
+  RecordProperty("stabilized_max_relative_difference", mfem::test::scientific(worst / scale));
+
+  // The energy density includes the stabilisation's share (CpuSolver's strain pass at x).
+  const std::vector<double> psi = gpu.readStrainEnergyDensity();
+  const std::vector<double>& psiCpu = cpuSolver.strainEnergyDensity();
+  double psiScale = 0.0, psiWorst = 0.0;
+  for (std::size_t i = 0; i < psi.size(); ++i) {
+    psiScale = std::max(psiScale, std::abs(psiCpu[i]));
+    psiWorst = std::max(psiWorst, std::abs(psi[i] - psiCpu[i]));
+  }
+  EXPECT_LT(psiWorst, kRelativeTolerance * psiScale) << "max |psi_gpu - psi_cpu| = " << psiWorst;
+
+  // The substep itself, with the tet forces h_p (as ForceMatchesOneCpuSubstep).
+  const double dv = mfem::test::maxDifference(gpu.readVelocities(), cpuSolver.velocity());
+  double vScale = 0.0;
+  for (const glm::dvec3& w : cpuSolver.velocity()) vScale = std::max(vScale, glm::length(w));
+  constexpr double kVelocityTolerance = 1e-4;
+  EXPECT_LT(dv, kVelocityTolerance * vScale) << "max |v_gpu - v_cpu| = " << dv;
+  constexpr double kPositionTolerance = 1e-6;
+  EXPECT_LT(mfem::test::maxDifference(gpu.readPositions(), cpuSolver.position()), kPositionTolerance);
+}
+
+TEST_F(Passes, EveryOutputElementIsWritten) {
+  for (double c : {0.0, 0.7}) {  // without and with the tet stabilisation
+    mfem::sim::Settings settings = mfem::test::cantileverSettings();
+    settings.floor = mfem::sim::Floor{-0.5, 0.5};
+    settings.drag = true;
+    settings.material.stabilization = c;
+    GpuSolver gpu(mfem::test::beamMesh(), settings);
+    gpu.poisonOutputs();
+    gpu.substep(1e-4);
+    // After the swap the freshly written set is the read set.
+    for (const mfem::gl::Buffer* b : {&gpu.forceMatrixBuffer(), &gpu.positionBuffer(), &gpu.velocityBuffer()}) {
+      const std::vector<float> values = readRaw(*b);
+      std::size_t nonFinite = 0;
+      for (float f : values) nonFinite += std::isfinite(f) ? 0 : 1;
+      EXPECT_EQ(values.size() % gpu.size(), 0u);
+      EXPECT_EQ(nonFinite, 0u) << "elements left unwritten (NaN) of " << values.size() << ", c = " << c;
+    }
   }
 }
 
@@ -121,6 +184,8 @@ TEST_F(Passes, VariantWithoutFloorCompilesNoFloorCode) {
   settings.kernel = mfem::sim::Kernel::Blobby;
   const std::vector<mfem::gl::Define> floor = mfem::sim::gpu::variantDefines(settings, true);
   EXPECT_EQ(floor.size(), 3u);
+  settings.material.stabilization = 0.5;
+  EXPECT_EQ(mfem::sim::gpu::variantDefines(settings, true).back().name, "MFEM_STABILIZE");
   const mfem::gl::Program without = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}}, none,
                                                            {"outPosition", "outVelocity"});
   const mfem::gl::Program with = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}}, floor,

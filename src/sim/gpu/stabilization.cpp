@@ -1,0 +1,69 @@
+#include "sim/gpu/stabilization.h"
+
+#include "gl/shader.h"
+#include "sim/gpu/layout.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace mfem::sim::gpu {
+
+Stabilization::Stabilization(const cpu::PointData& data, const ForceMatrices& out)
+    : tets_(uploadTetData(data)),
+      points_(GLsizei(data.size())),
+      tetCount_(GLsizei(data.tets.size())),
+      strainForceMatrices_(makeVec4TextureBuffer(3 * data.size(), "stabilization.strainForceMatrices")),
+      gradient_(makeVec4TextureBuffer(3 * data.size(), "stabilization.gradient")),
+      tetDifference_(makeVec4TextureBuffer(3 * std::max<std::size_t>(data.tets.size(), 1), "stabilization.tetDifference")),
+      tetForce_(makeVec4TextureBuffer(data.size(), "stabilization.tetForce")),
+      strainCapture_(gl::TransformFeedback::create()),
+      tetCapture_(gl::TransformFeedback::create()),
+      stabilizeCapture_(gl::TransformFeedback::create()),
+      noAttributes_(gl::VertexArray::create()),
+      tetPass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/tet_difference.vert"}}, {}, {"vd0", "vd1", "vd2"},
+                                GL_INTERLEAVED_ATTRIBS)),
+      stabilizePass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/stabilize.vert"}}, {},
+                                      {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"}, GL_INTERLEAVED_ATTRIBS)),
+      stiffness_(stabilizePass_.uniform("stiffness")) {
+  glTransformFeedbackBufferBase(strainCapture_.id(), 0, strainForceMatrices_.buffer.id());
+  glTransformFeedbackBufferBase(strainCapture_.id(), 1, gradient_.buffer.id());
+  glTransformFeedbackBufferBase(tetCapture_.id(), 0, tetDifference_.buffer.id());
+  glTransformFeedbackBufferBase(stabilizeCapture_.id(), 0, out.storage.buffer.id());
+  glTransformFeedbackBufferBase(stabilizeCapture_.id(), 1, tetForce_.buffer.id());
+}
+
+void Stabilization::run(const PointState& read, const StaticData& data, double k) const {
+  glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
+  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
+  glBindTextureUnit(layout::kUnitTetCorners, tets_.corners.view.id());
+  glBindTextureUnit(layout::kUnitTetGradientVolume, tets_.gradientVolume.view.id());
+  glBindTextureUnit(layout::kUnitGradient, gradient_.view.id());
+  glBindTextureUnit(layout::kUnitTetDifference, 0);  // VD is being captured
+  runCapture(tetPass_, noAttributes_, tetCapture_, tetCount_);
+
+  glProgramUniform1f(stabilizePass_.id(), stiffness_, float(k));
+  glBindTextureUnit(layout::kUnitForceMatrix, strainForceMatrices_.view.id());
+  glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
+  glBindTextureUnit(layout::kUnitPointTetOffset, tets_.pointTetOffset.view.id());
+  glBindTextureUnit(layout::kUnitPointTets, tets_.pointTets.view.id());
+  glBindTextureUnit(layout::kUnitTetDifference, tetDifference_.view.id());
+  glBindTextureUnit(layout::kUnitTetForce, 0);  // h is being captured
+  runCapture(stabilizePass_, noAttributes_, stabilizeCapture_, points_);
+  glBindTextureUnit(layout::kUnitForceMatrix, 0);  // FORCE binds G' there
+}
+
+std::size_t Stabilization::bytes() const {
+  std::size_t b = tets_.bytes;
+  for (const TextureBuffer* t : {&strainForceMatrices_, &gradient_, &tetDifference_, &tetForce_})
+    b += std::size_t(t->buffer.size());
+  return b;
+}
+
+void Stabilization::poison() const {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float texel[4] = {nan, nan, nan, nan};
+  for (const TextureBuffer* t : {&strainForceMatrices_, &gradient_, &tetDifference_, &tetForce_})
+    glClearNamedBufferData(t->buffer.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, texel);
+}
+
+}  // namespace mfem::sim::gpu

@@ -1,0 +1,52 @@
+#pragma once
+// The tet stabilisation on the GPU (docs/DESIGN.md sections 2-3), the twin of cpu::tetDifference and
+// cpu::stabilizationResponse: its tet data, buffers and the two passes that run between STRAIN and
+// FORCE while cpu::stabilizationModulus(material) > 0. A stabilised substep is
+//   STRAIN    (G -> strainForceMatrices, F -> gradient; capture strainCapture())
+//   TET       one vertex per tet: VD_t = V_t (F_t - Fbar_t) -> tetDifference
+//   STABILIZE one vertex per point: G' = G + k/4 sum VD_t -> the solver's ForceMatrices, and the tet
+//             force h_p = -k sum VD_t g_{t,p} -> tetForce
+//   FORCE     (MFEM_STABILIZE) gathers G' and adds h_p.
+// Needs a current GL 4.5 context for its whole life.
+#include "gl/handles.h"
+#include "sim/cpu/precompute.h"
+#include "sim/gpu/passes.h"
+#include "sim/gpu/static_data.h"
+
+#include <cstddef>
+
+namespace mfem::sim::gpu {
+
+class Stabilization {
+ public:
+  // Uploads data's tets (uploadTetData) and makes the buffers for #N = data.size() points and #T
+  // tets. `out` is where STABILIZE writes G' (the solver's force matrices, which FORCE, the renderer
+  // and the readbacks read); it must outlive this object. Throws gl::ShaderError, or
+  // std::invalid_argument when 4 #T exceeds GL_MAX_TEXTURE_BUFFER_SIZE.
+  Stabilization(const cpu::PointData& data, const ForceMatrices& out);
+
+  // STRAIN's capture while stabilised: binding 0 = G (3 #N texels), binding 1 = F (3 #N texels).
+  const gl::TransformFeedback& strainCapture() const { return strainCapture_; }
+  // TET then STABILIZE from the read set `read`, after STRAIN has filled strainCapture(); k =
+  // cpu::stabilizationModulus(material) in Pa.
+  void run(const PointState& read, const StaticData& data, double k) const;
+  // h_p of the last run: RGBA32F, #N texels (h N, 0), for FORCE.
+  const gl::Texture& tetForce() const { return tetForce_.view; }
+
+  std::size_t bytes() const;  // GPU storage owned (tet data and the four buffers)
+  void poison() const;        // fills every output buffer with NaN (test hook)
+
+ private:
+  TetData tets_;
+  GLsizei points_ = 0, tetCount_ = 0;
+  TextureBuffer strainForceMatrices_;  // STRAIN's G, 3 #N texels in the ForceMatrices layout
+  TextureBuffer gradient_;             // F_i, 3 #N texels (columns, w 0)
+  TextureBuffer tetDifference_;        // VD_t, 3 #T texels (columns, w 0)
+  TextureBuffer tetForce_;             // h_p, #N texels
+  gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_;
+  gl::VertexArray noAttributes_;       // TET and STABILIZE read everything through texture buffers
+  gl::Program tetPass_, stabilizePass_;
+  GLint stiffness_ = -1;
+};
+
+}  // namespace mfem::sim::gpu
