@@ -149,8 +149,8 @@ Row femRow(const Organ& o, const std::optional<std::vector<glm::dvec3>>& ref) {
 
 std::string organStatics(const Context& ctx) {
   const std::vector<double> stabilizations = ctx.quick ? std::vector<double>{0.0, sim::Material{}.stabilization}
-                                                       : std::vector<double>{0.5, 0.7, 0.85};
-  const std::vector<double> supports = ctx.quick ? std::vector<double>{2.0} : std::vector<double>{2.0};
+                                                       : std::vector<double>{0.0, 0.1, 0.3, 0.5, 1.0};
+  const std::vector<double> supports = ctx.quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 3.0};
   const bool ccx = calculixAvailable();
   std::vector<Row> rows;
   std::ostringstream refs;

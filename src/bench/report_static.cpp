@@ -33,16 +33,19 @@ sim::Settings settleSettings(const Beam& beam, sim::Kernel kernel, double suppor
   return beamSettings(beam, kernel, support, 2.0 * 2.0 * kPi * beam.calculixF1Hz);
 }
 
-Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu) {
+// seed: the seed's formulation (no tet stabilisation, material.stabilization = 0) instead of the default.
+Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, bool seed = false) {
   Settled s;
+  sim::Settings settings = settleSettings(beam, kernel, support);
+  if (seed) settings.material.stabilization = 0.0;
   if (gpu) {
-    sim::gpu::GpuSolver solver(beam.mesh, settleSettings(beam, kernel, support));
+    sim::gpu::GpuSolver solver(beam.mesh, settings);
     s = settleMeshlessGpu(solver, beam.tip, kRestTolerance, kMaxSettleTime);
   } else {
-    sim::cpu::CpuSolver solver(beam.mesh, settleSettings(beam, kernel, support), 0);
+    sim::cpu::CpuSolver solver(beam.mesh, settings, 0);
     s = settleMeshless(solver, beam.tip, kRestTolerance, kMaxSettleTime);
   }
-  Row r{gpu ? "meshless GPU" : "meshless CPU", kernelName(kernel), beam.name, support,
+  Row r{std::string(gpu ? "meshless GPU" : "meshless CPU") + (seed ? " (seed, c = 0)" : ""), kernelName(kernel), beam.name, support,
         double(beam.mesh.position.size()), -1e3 * s.u.z, 0, s.time, s.wallS, s.substepsPerFrame,
         s.converged && s.finite};
   r.errorPct = 100.0 * (r.sagMm - beam.calculixSagMm) / beam.calculixSagMm;
@@ -103,8 +106,8 @@ void plotSupports(const Context& ctx, const std::vector<Row>& rows) {
   p.logX = p.logY = false;
   std::map<std::string, Series> series;
   for (const auto& r : rows) {
-    if (r.method != "meshless CPU") continue;
-    const std::string label = r.mesh + ", " + r.kernel + " kernel";
+    if (r.method.rfind("meshless CPU", 0) != 0) continue;
+    const std::string label = r.mesh + ", " + r.kernel + " kernel" + r.method.substr(std::string("meshless CPU").size());
     series[label].label = label;
     series[label].x.push_back(r.support);
     series[label].y.push_back(r.errorPct);
@@ -183,6 +186,10 @@ std::string staticAccuracy(const Context& ctx) {
           progress(ctx, "exp1 " + name + " " + rows.back().method + " " + kernelName(k) + " h=" + num(h) + ": sag " +
                             fixed(rows.back().sagMm, 4) + " mm, " + fixed(rows.back().wallS, 1) + " s");
         }
+        if (k == sim::Kernel::Normal && (std::abs(h - 2.0) < 1e-9 || !ctx.quick) && included(ctx, name, k, h)) {
+          rows.push_back(meshlessRow(beam, k, h, false, true));
+          progress(ctx, "exp1 " + name + " " + rows.back().method + " h=" + num(h) + ": sag " + fixed(rows.back().sagMm, 4) + " mm");
+        }
       }
   }
   writeRows(ctx, rows);
@@ -198,7 +205,8 @@ std::string staticAccuracy(const Context& ctx) {
         "equilibrium unchanged) frame by frame (1/60 s) until the tip u_z changes by less than "
         << num(kRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kMaxSettleTime)
         << " s simulated). The FEM baseline is the corotated linear-tet static solve (re-rotation until the "
-        "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference "
+        "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference at the defaults (tet stabilisation c = "
+     << num(sim::Material{}.stabilization) << "; the '(seed, c = 0)' rows are the seed's formulation without it) "
         "(`sim::cpu::CpuSolver`, both threads), 'meshless GPU' the float32 transform-feedback solver "
         "(`sim::gpu::GpuSolver`) on "
      << device << (gpuIsSoftware() ? ", i.e. on the same CPU cores through a software GL driver" : "")

@@ -148,7 +148,7 @@ void CpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool acti
     dragHood_.push_back(j);
     dragWeight_[j] = dragWeight(settings_.kernel, glm::length(data_.restPosition[j] - data_.restPosition[point]), h);
   }
-  if (newGrab) dragOffset_ = dragCentroid() - position_[point];
+  if (newGrab) dragOffset_ = dragCentroid() - target;  // the spring starts unstretched, wherever the target is
 }
 
 void CpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown) {

@@ -126,7 +126,7 @@ void GpuSolver::substep(double dt) {
   const GLsizei n = GLsizei(size());
   if (stabilization_) {
     strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material);
-    stabilization_->run(ping_, static_, 0.0);
+    stabilization_->run(ping_, static_, cpu::stabilizationModulus(settings_.material));
   } else {
     strain_->run(ping_, static_, G_.capture, n, settings_.material);
   }
