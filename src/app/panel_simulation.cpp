@@ -84,7 +84,7 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   sliderDouble("damping [1/s]", m.damping, 0.0, 50.0, "%.2f");
   sliderOnRelease("kv [Pa]", m.kv, 0.0, 1e7, "%.3g", kv);
   sliderOnRelease("tet stabilisation c", m.stabilization, 0.0, 2.0, "%.3g", stabilization);
-  ImGui::TextDisabled("nu, kv and c apply on release\n(they re-estimate the stable step)");
+  ImGui::TextDisabled("nu, kv and c apply on release (they re-estimate\nthe stable step); c restarts the body from rest");
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
   ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
   sliderDouble("drag stiffness [1/s2]", s.dragStiffness, 10.0, 1e6, "%.3g", true);

@@ -75,6 +75,10 @@ bool needsPrecompute(const Settings& before, const Settings& after) {
   return before.kernel != after.kernel || before.support != after.support;
 }
 
+bool needsRestart(const Settings& before, const Settings& after) {
+  return needsPrecompute(before, after) || before.material.stabilization != after.material.stabilization;
+}
+
 double runawaySpeedLimit(const Settings& s, double restDiagonal) {
   const double fall = std::sqrt(2.0 * glm::length(s.gravity) * restDiagonal);
   const double drag = std::sqrt(s.dragStiffness) * restDiagonal;

@@ -23,7 +23,9 @@ struct Material {
   // Tet stabilisation coefficient c (>= 0; 0 = the seed's formulation): the energy
   // c (4 mu + lambda) / 6 sum_t V_t |F_t - mean of the corners' MLS F|^2 over the render tets, which removes the
   // near-zero-energy modes of nodal integration (sim/cpu/point_response.h, docs/DESIGN.md section 2).
-  double stabilization = 0.0;
+  // 0.3: the liver scene's static sag within 6.5 % of CalculiX (L2 0.147; +51 % at 0), b40 +1.1 %,
+  // b80 +0.7 % (README, Tet stabilisation).
+  double stabilization = 0.3;
   bool operator==(const Material&) const = default;
 };
 
@@ -159,6 +161,11 @@ int substepsPerFrame(const Settings& settings, const StabilityScale& scale, doub
 // to 100x higher on a tangled liver (measured in the soak, tests/robustness/soak.h), which kept the
 // body flailing at runaway speeds.
 bool needsPrecompute(const Settings& before, const Settings& after);
+// Whether the change restarts the body from rest: a precompute, or a new tet stabilisation
+// coefficient. The state of one c is not a state of another either: after 200 substeps of a beam
+// at c = 0 its tets' differences held ~400x its elastic energy under c = 0.7 (25 J -> 11 kJ the
+// moment c came on, stretch 1.4-1.9, the planned step unstable).
+bool needsRestart(const Settings& before, const Settings& after);
 
 // The numerical watchdog's runaway rule, shared by the GPU watchdog (sim/gpu/watchdog.h) and the CPU
 // soak: a state is exploding when any speed exceeds ten times the fastest physical speed of the

@@ -66,18 +66,19 @@ int cflSubsteps(const SoakBody& body) {
 // Tries a random slider change; keeps it unless it needs more than the substep budget. A manual
 // count is drawn at or above the CFL count, and a change that leaves a manual count below the CFL
 // count (e.g. E raised in manual mode) is rejected too.
-void maybeChangeSettings(SoakBody& body, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
+// Returns whether the change (accepted or tried) restarted the body from rest (sim::needsRestart).
+bool maybeChangeSettings(SoakBody& body, Rng& rng, const SoakOptions& o, SoakResult& r, int frame) {
   sim::Settings next = body.settings();
   const std::string what = moveOneSlider(next, rng, cflSubsteps(body));
   next.material.kv = std::max(std::min(next.material.kv, o.maxKvOverE * next.material.E), o.minKvOverE * next.material.E);
   const sim::Settings before = body.settings();
-  const bool rebuilds = sim::needsPrecompute(before, next);
+  const bool rebuilds = sim::needsPrecompute(before, next), restarts = sim::needsRestart(before, next);
   const std::string energyBefore = o.trace ? body.energies() : std::string();
   body.setSettings(next);
   if (body.substepsPerFrame() > o.maxSubstepsPerFrame || body.substepsPerFrame() < cflSubsteps(body)) {
     body.setSettings(before);
     ++r.rejectedChanges;
-    return;
+    return restarts;  // the trial restarted the body all the same
   }
   r.precomputes += rebuilds ? 1 : 0;
   ++r.settingsChanges;
@@ -86,6 +87,7 @@ void maybeChangeSettings(SoakBody& body, Rng& rng, const SoakOptions& o, SoakRes
     *o.trace << "frame " << frame << ": " << what << " -> " << body.substepsPerFrame() << " substeps (the automatic rule needs "
              << cflSubsteps(body) << ", max stretch " << body.maxStretch() << "; before: " << energyBefore
              << ", after: " << body.energies() << ")\n";
+  return restarts;
 }
 
 // A manual count the CFL count has overtaken since (the state stretched) goes back to automatic.
@@ -156,7 +158,11 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
   std::uint32_t dragPoint = 0;
   glm::dvec3 target(0.0);
   for (int frame = 0; frame < o.frames; ++frame) {
-    if (rng.chance(1.0 / 20.0)) maybeChangeSettings(body, rng, o, r, frame);
+    // A restart from rest releases the grab (both solvers' reset(); in the viewer the held mouse then
+    // grabs the point under it afresh). Renewing the old drag instead would pull the rested point
+    // toward a target up to half a diagonal away in one frame: with k_drag = 20,000 s^-2 on a
+    // 722 Pa liver that tore it apart (the soak's first watchdog restores, frame 3753 of seed 1).
+    if (rng.chance(1.0 / 20.0) && maybeChangeSettings(body, rng, o, r, frame)) dragFrames = 0;
     if (dragFrames == 0 && rng.chance(1.0 / 30.0)) {
       dragPoint = static_cast<std::uint32_t>(rng.integer(0, points - 1));
       target = x.empty() ? rest[dragPoint] : x[dragPoint];  // the grab starts where the point is, as in the viewer

@@ -42,7 +42,7 @@ void CpuSolver::markFixed() { fixed_ = fixedPoints(data_, settings_); }
 
 void CpuSolver::setSettings(const Settings& settings) {
   validateSettings(settings);
-  const bool precompute = needsPrecompute(settings_, settings);
+  const bool precompute = needsPrecompute(settings_, settings), restart = needsRestart(settings_, settings);
   const bool density = settings.material.density != settings_.material.density;
   settings_ = settings;
   if (precompute) {  // reset() puts the state at rest, whose stretch is 1
@@ -52,6 +52,7 @@ void CpuSolver::setSettings(const Settings& settings) {
     if (density)
       for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
     markFixed();
+    if (restart) reset();  // a new stabilisation coefficient (sim::needsRestart)
   }
   if (!settings_.drag) {
     dragActive_ = false;
@@ -67,6 +68,7 @@ void CpuSolver::reset() {
   maxStretch_ = 1.0;
   dragActive_ = false;
   picked_.reset();
+  buttonDown_ = false;  // a button still held grabs afresh, from the rested body (as GpuSolver::reset)
   ++restarts_;
 }
 
@@ -148,7 +150,7 @@ void CpuSolver::setDrag(std::uint32_t point, const glm::dvec3& target, bool acti
     dragHood_.push_back(j);
     dragWeight_[j] = dragWeight(settings_.kernel, glm::length(data_.restPosition[j] - data_.restPosition[point]), h);
   }
-  if (newGrab) dragOffset_ = dragCentroid() - target;  // the spring starts unstretched, wherever the target is
+  if (newGrab) dragOffset_ = dragCentroid() - position_[point];
 }
 
 void CpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown) {

@@ -38,7 +38,8 @@ class CpuSolver {
   CpuSolver& operator=(const CpuSolver&) = delete;
 
   // Apply new settings: kernel or support changes redo the precompute and restart from rest
-  // (reset(); see sim::needsPrecompute), density rescales masses, fixed boxes/indices are
+  // (reset(); see sim::needsPrecompute), a new material.stabilization restarts from rest
+  // (sim::needsRestart), density rescales masses, fixed boxes/indices are
   // re-evaluated. Otherwise positions and velocities are kept.
   void setSettings(const Settings& settings);
   const Settings& settings() const { return settings_; }

@@ -73,7 +73,7 @@ float GpuSolver::deriveSpeedLimit() const { return float(runawaySpeedLimit(setti
 
 void GpuSolver::setSettings(const Settings& settings) {
   validateSettings(settings);
-  const bool precompute = needsPrecompute(settings_, settings);
+  const bool precompute = needsPrecompute(settings_, settings), restart = needsRestart(settings_, settings);
   const std::vector<gl::Define> before = variantDefines(settings_, anyFixed(fixed_));
   const bool density = settings.material.density != settings_.material.density;
   settings_ = settings;
@@ -91,6 +91,7 @@ void GpuSolver::setSettings(const Settings& settings) {
     const std::vector<gl::Define> after = variantDefines(settings_, anyFixed(fixed_));
     const auto same = [](const gl::Define& a, const gl::Define& b) { return a.name == b.name; };
     if (!std::equal(before.begin(), before.end(), after.begin(), after.end(), same)) rebuildForcePass();
+    if (restart) reset();  // a new stabilisation coefficient (sim::needsRestart)
   }
   watchdog_->setSpeedLimit(deriveSpeedLimit());
   if (!settings_.drag) dragActive_ = pickPending_ = false;
@@ -140,7 +141,10 @@ void GpuSolver::reset() {
   const float zero[4] = {0, 0, 0, 0};
   glClearNamedBufferData(ping_.velocity.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
   glClearNamedBufferData(G_.storage.buffer.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
-  dragActive_ = pickPending_ = false;
+  // A button still held grabs afresh on the next setPickRay (a press), from the rested body: the old
+  // grab's offset and depth belong to the deformed state, and renewing them yanked the rested point
+  // toward a target up to half a diagonal away.
+  dragActive_ = pickPending_ = buttonDown_ = false;
   watchdog_->forget();
 }
 

@@ -50,7 +50,7 @@ class GpuSolver {
   GpuSolver& operator=(const GpuSolver&) = delete;
 
   // Kernel or support changes redo the precompute and upload and restart from rest (reset(); see
-  // sim::needsPrecompute); a changed variant (kernel, floor, sphere, drag, any fixed points)
+  // sim::needsPrecompute), a new material.stabilization restarts from rest (sim::needsRestart); a changed variant (kernel, floor, sphere, drag, any fixed points)
   // rebuilds FORCE; density / fixed sets update the static data. Otherwise positions and
   // velocities are kept.
   void setSettings(const Settings& settings);

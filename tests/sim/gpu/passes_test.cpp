@@ -58,6 +58,7 @@ class Passes : public mfem::test::GlTest {};
 TEST_F(Passes, StrainMatchesCpuForceMatrices) {
   mfem::sim::Settings settings = mfem::test::cantileverSettings();
   settings.material.kv = 1.0e5;  // exercise the volume term too
+  settings.material.stabilization = 0.0;  // STRAIN's G alone (StabilizedSubstepMatchesCpu checks G')
   GpuSolver gpu(mfem::test::beamMesh(), settings);
   const std::vector<glm::dvec3> x = deformed(gpu.pointData().restPosition);
   gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
@@ -177,6 +178,7 @@ TEST_F(Passes, EveryOutputElementIsWritten) {
 
 TEST_F(Passes, VariantWithoutFloorCompilesNoFloorCode) {
   mfem::sim::Settings settings;
+  settings.material.stabilization = 0.0;  // the seed's formulation: no MFEM_STABILIZE
   const std::vector<mfem::gl::Define> none = mfem::sim::gpu::variantDefines(settings, false);
   ASSERT_EQ(none.size(), 1u);
   EXPECT_EQ(none[0].name, "MFEM_KERNEL_NORMAL");
