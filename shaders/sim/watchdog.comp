@@ -12,6 +12,7 @@ layout(binding = MFEM_UNIT_VELOCITY) uniform samplerBuffer velocities;
 layout(std430, binding = MFEM_SSBO_STATUS) buffer Status {
   uint status;
   uint stretchBits;  // largest principal stretch, float bits
+  uint inverted;     // written by inverted.comp (the folded-mesh meter)
 };
 
 uniform int count;         // #points

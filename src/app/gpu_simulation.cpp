@@ -1,5 +1,7 @@
 #include "app/gpu_simulation.h"
 
+#include "mesh/mesh_stats.h"
+
 #include <algorithm>
 
 namespace mfem::app {
@@ -15,6 +17,9 @@ Summary GpuSimulation::summary() {
     s.kineticEnergy += 0.5 * d.mass[i] * glm::dot(v[i], v[i]);
     s.maxDisplacement = std::max(s.maxDisplacement, glm::length(x[i] - d.restPosition[i]));
   }
+  // The GPU meter's count of the settled check; after a restore it has none yet, and the read-back
+  // state is counted here instead.
+  s.invertedTets = solver_.invertedTets().value_or(mesh::invertedTets(d.tets, x));
   return s;
 }
 

@@ -26,6 +26,7 @@ class GpuSimulation final : public Simulation {
   void setPointScalar(PointScalar which) override { scalar_ = which; }
   render::ScalarView scalarBuffer() override { return solver_.scalarView(scalar_); }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
+  std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }
   void settleWatchdog() override { solver_.settleWatchdog(); }
   Summary summary() override;

@@ -52,7 +52,7 @@ void GpuSolver::rebuild() {
     pong_ = makePointState(n, "pong");
     G_ = makeForceMatrices(n);
     picker_ = std::make_unique<Picker>();
-    watchdog_ = std::make_unique<Watchdog>(n, deriveSpeedLimit());
+    watchdog_ = std::make_unique<Watchdog>(n, data_.tets.size(), deriveSpeedLimit());
     reset();
   }
   stabilization_.reset();  // its tet data belong to the old precompute
@@ -157,6 +157,8 @@ int GpuSolver::substepsPerFrame() const {
 }
 
 double GpuSolver::maxStretch() const { return watchdog_->measuredStretch(); }
+
+std::optional<std::size_t> GpuSolver::invertedTets() const { return watchdog_->invertedTets(); }
 
 void GpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown) {
   if (!settings_.drag) return;

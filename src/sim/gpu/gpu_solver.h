@@ -36,6 +36,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,9 @@ class GpuSolver {
   // GPU readback), so both backends count the same substeps for the same state.
   StabilityScale stabilityScale() const;
   double maxStretch() const;    // largest principal stretch of the last checked state (1 = rest)
+  // The folded-mesh meter of the last clean watchdog check (render tets with negative deformed
+  // volume, counted on the GPU; a frame or two old, nothing before the first check arrives).
+  std::optional<std::size_t> invertedTets() const;
   int substepsPerFrame() const; // settings().substeps when > 0, else max(1, ceil(dt / stableDt()))
 
   // Mouse ray (world frame; direction need not be normalised, must be non-zero) and button state.

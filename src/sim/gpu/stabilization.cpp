@@ -35,7 +35,7 @@ Stabilization::Stabilization(const cpu::PointData& data, const ForceMatrices& ou
 void Stabilization::run(const PointState& read, const StaticData& data, double k) const {
   glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
   glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
-  glBindTextureUnit(layout::kUnitTetCorners, tets_.corners.view.id());
+  glBindTextureUnit(layout::kUnitTetCorners, data.tetCorners.view.id());
   glBindTextureUnit(layout::kUnitTetGradientVolume, tets_.gradientVolume.view.id());
   glBindTextureUnit(layout::kUnitGradient, gradient_.view.id());
   glBindTextureUnit(layout::kUnitTetDifference, 0);  // VD is being captured

@@ -71,10 +71,11 @@ StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::u
   s.selfVectorVolume = makeTextureBuffer(a, GL_RGBA32F, "static.selfVectorVolume");
   s.restPositionMass = makeTextureBuffer(restPositionMassTexels(data), GL_RGBA32F, "static.restPositionMass");
   s.supportFixed = makeTextureBuffer(supportFixedTexels(data, fixed), GL_RGBA32F, "static.supportFixed");
+  s.tetCorners = makeTextureBuffer(data.tets, GL_RGBA32UI, "static.tetCorners");
   s.rest = gl::Buffer(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data());
   s.rest.label("static.rest");
   for (const TextureBuffer* t : {&s.neighbours, &s.neighbourOffset, &s.reverse, &s.reverseOffset, &s.selfVectorVolume,
-                                 &s.restPositionMass, &s.supportFixed})
+                                 &s.restPositionMass, &s.supportFixed, &s.tetCorners})
     s.bytes += std::size_t(t->buffer.size());
   s.bytes += std::size_t(s.rest.size());
   return s;
@@ -91,11 +92,10 @@ TetData uploadTetData(const cpu::PointData& data) {
     for (std::size_t a = 0; a < 4; ++a)
       gradientVolume[4 * t + a] = glm::vec4(glm::vec3(data.tetGradient[t][a]), float(data.tetVolume[t]));
   TetData d;
-  d.corners = makeTextureBuffer(data.tets, GL_RGBA32UI, "static.tetCorners");
   d.gradientVolume = makeTextureBuffer(gradientVolume, GL_RGBA32F, "static.tetGradientVolume");
   d.pointTetOffset = makeTextureBuffer(data.pointTetOffset, GL_R32UI, "static.pointTetOffset");
   d.pointTets = makeTextureBuffer(data.pointTets, GL_R32UI, "static.pointTets");
-  for (const TextureBuffer* t : {&d.corners, &d.gradientVolume, &d.pointTetOffset, &d.pointTets})
+  for (const TextureBuffer* t : {&d.gradientVolume, &d.pointTetOffset, &d.pointTets})
     d.bytes += std::size_t(t->buffer.size());
   return d;
 }

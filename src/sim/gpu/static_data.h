@@ -9,8 +9,8 @@
 //   restPositionMass          RGBA32F,  #N:      (rest position m, mass kg)
 //   supportFixed          RGBA32F,  #N:      (support h_i m, fixed 0/1, 0, 0)
 //   rest            RGBA32F,  #N:      (rest position m, 0): the source of reset and of fixed points
+//   tetCorners      RGBA32UI, #T:      the render tets' corner indices (the folded-mesh meter, TET)
 // and, only while the tet stabilisation is on (TetData, uploadTetData):
-//   corners         RGBA32UI, #T:      the tet's corner indices
 //   gradientVolume  RGBA32F,  4 #T:    texel 4t+a = (rest gradient g_a 1/m, V_t m^3)
 //   pointTetOffset  R32UI,    #N + 1   point -> tet CSR
 //   pointTets       R32UI,    4 #T:    4 t + a for every corner a of tet t at the point, sorted
@@ -30,13 +30,14 @@ struct TextureBuffer {
 };
 
 struct StaticData {
-  TextureBuffer neighbours, neighbourOffset, reverse, reverseOffset, selfVectorVolume, restPositionMass, supportFixed;
+  TextureBuffer neighbours, neighbourOffset, reverse, reverseOffset, selfVectorVolume, restPositionMass, supportFixed,
+      tetCorners;
   gl::Buffer rest;
   std::size_t bytes = 0;  // total GPU storage of the above
 };
 
 struct TetData {
-  TextureBuffer corners, gradientVolume, pointTetOffset, pointTets;
+  TextureBuffer gradientVolume, pointTetOffset, pointTets;
   std::size_t bytes = 0;  // total GPU storage of the above
 };
 

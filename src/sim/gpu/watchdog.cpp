@@ -10,6 +10,8 @@
 namespace mfem::sim::gpu {
 namespace {
 
+constexpr std::size_t kStatusWords = 3;  // status bits, stretch bits, inverted tets
+
 gl::Buffer snapshotBuffer(std::size_t count, const char* label) {
   gl::Buffer b(GLsizeiptr(count * 4 * sizeof(float)), nullptr, 0);
   b.label(label);
@@ -26,14 +28,17 @@ std::string describeStatus(std::uint32_t status, float speedLimit) {
   return describeRunaway((status & layout::kStatusNonFinite) != 0, (status & layout::kStatusTooFast) != 0, speedLimit);
 }
 
-Watchdog::Watchdog(std::size_t count, float speedLimit)
+Watchdog::Watchdog(std::size_t count, std::size_t tets, float speedLimit)
     : count_(count),
       speedLimit_(speedLimit),
+      tets_(tets),
       program_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}})),
+      inverted_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/inverted.comp"}})),
       countLocation_(program_.uniform("count")),
       speedLimitLocation_(program_.uniform("speedLimit")),
-      status_(2 * sizeof(std::uint32_t), nullptr),
-      staging_(2 * sizeof(std::uint32_t), nullptr, GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT),
+      tetCountLocation_(inverted_.uniform("tetCount")),
+      status_(kStatusWords * sizeof(std::uint32_t), nullptr),
+      staging_(kStatusWords * sizeof(std::uint32_t), nullptr, GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT),
       candidatePosition_(snapshotBuffer(count, "snapshot.candidate.position")),
       candidateVelocity_(snapshotBuffer(count, "snapshot.candidate.velocity")),
       goodPosition_(snapshotBuffer(count, "snapshot.good.position")),
@@ -41,7 +46,7 @@ Watchdog::Watchdog(std::size_t count, float speedLimit)
   status_.label("watchdog.status");
   staging_.label("watchdog.staging");
   mapped_ = static_cast<const std::uint32_t*>(glMapNamedBufferRange(
-      staging_.id(), 0, 2 * sizeof(std::uint32_t), GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT));
+      staging_.id(), 0, kStatusWords * sizeof(std::uint32_t), GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT));
 }
 
 Watchdog::~Watchdog() {
@@ -63,6 +68,13 @@ void Watchdog::check(const PointState& state, const StaticData& data) {
   glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, status_.id());
   glDispatchCompute(GLuint((count_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
+  if (tets_ > 0) {
+    glProgramUniform1i(inverted_.id(), tetCountLocation_, GLint(tets_));
+    glUseProgram(inverted_.id());
+    glBindTextureUnit(layout::kUnitTetCorners, data.tetCorners.view.id());
+    glDispatchCompute(GLuint((tets_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
+    glBindTextureUnit(layout::kUnitTetCorners, 0);
+  }
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, 0);
   glBindTextureUnit(layout::kUnitVelocity, 0);
@@ -86,6 +98,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
   const std::uint32_t status = mapped_[0];
   if (status == 0) {
     measuredStretch_ = std::max(1.0f, std::bit_cast<float>(mapped_[1]));
+    invertedTets_ = mapped_[2];
     if (candidateInFlight_) {
       std::swap(candidatePosition_, goodPosition_);
       std::swap(candidateVelocity_, goodVelocity_);
@@ -95,6 +108,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
   }
   lastCause_ = describeStatus(status, speedLimit_);
   measuredStretch_ = 1.0f;  // of the restored state: unknown until its check
+  invertedTets_.reset();
   restore(state, rest, policy_.flagged());
   return true;
 }
@@ -122,6 +136,7 @@ void Watchdog::forget() {
   if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
   candidateInFlight_ = false;
   measuredStretch_ = 1.0f;
+  invertedTets_.reset();
   policy_.forget();
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // Numerical watchdog of the GPU state, with no stalls: once per frame (when the previous check has
 // been read) a compute pass ORs status bits into a GPU word (non-finite x or v; a speed above the
-// limit) and atomicMax-es the largest principal stretch (float bits) into a second; both are copied
-// into a persistently mapped 8-byte staging buffer and a fence is set. poll() reads them only when
+// limit) and atomicMax-es the largest principal stretch (float bits) into a second, and a second pass
+// (inverted.comp) counts the render tets with negative deformed volume into a third (the
+// folded-mesh meter); the words are copied into a persistently mapped 12-byte staging buffer and a
+// fence is set. poll() reads them only when
 // glClientWaitSync(fence, 0, 0) says it is already signalled, never waits. Every
 // WatchdogPolicy::kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into a
 // candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
@@ -14,19 +16,21 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace mfem::sim::gpu {
 
 class Watchdog {
  public:
-  // count points; speedLimit in m/s (> 0). Throws gl::ShaderError.
-  Watchdog(std::size_t count, float speedLimit);
+  // count points, tets render tets; speedLimit in m/s (> 0). Throws gl::ShaderError.
+  Watchdog(std::size_t count, std::size_t tets, float speedLimit);
   ~Watchdog();
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
 
-  // Issues a check of `state` unless one is still in flight (data: its neighbour lists, for F).
+  // Issues a check of `state` unless one is still in flight (data: its neighbour lists, for F, and
+  // its tet corners, for the meter).
   void check(const PointState& state, const StaticData& data);
   // Reads a signalled check; on a flagged one copies the last good snapshot (or `rest` positions and
   // zero velocities) into `state` and returns true. Returns false when clean or not yet signalled.
@@ -42,14 +46,18 @@ class Watchdog {
   // forget() and after a restore): the GPU solver's substep rule reads it, as the CPU one reads its
   // own strain pass's. A frame or two old, like every status word.
   float measuredStretch() const { return measuredStretch_; }
+  // The folded-mesh meter of the last clean check: render tets with negative deformed volume
+  // (nothing before the first, after forget() and after a restore).
+  std::optional<std::size_t> invertedTets() const { return invertedTets_; }
   std::size_t bytes() const;  // GPU storage it owns: status words, staging, the four snapshot buffers
 
  private:
   void restore(const PointState& state, const gl::Buffer& rest, WatchdogPolicy::Restore what) const;
   std::size_t count_;
   float speedLimit_;
-  gl::Program program_;
-  GLint countLocation_, speedLimitLocation_;
+  std::size_t tets_;
+  gl::Program program_, inverted_;
+  GLint countLocation_, speedLimitLocation_, tetCountLocation_;
   gl::Buffer status_, staging_;
   const std::uint32_t* mapped_ = nullptr;
   GLsync fence_ = nullptr;
@@ -58,6 +66,7 @@ class Watchdog {
   gl::Buffer candidatePosition_, candidateVelocity_, goodPosition_, goodVelocity_;
   std::string lastCause_;
   float measuredStretch_ = 1.0f;
+  std::optional<std::size_t> invertedTets_;
 };
 
 // Human-readable cause of a status word ("non-finite position or velocity", "speed above 12 m/s").

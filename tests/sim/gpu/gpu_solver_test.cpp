@@ -7,6 +7,7 @@
 #include "gpu_test_support.h"
 #include "sim/cpu/cpu_solver.h"
 #include "mesh/load_mesh.h"
+#include "sim/scene.h"
 
 #include <string>
 
@@ -247,5 +248,33 @@ TEST_F(GpuSolverTest, BodyAtRestStaysAtRest) {
     for (const glm::dvec3& X : gpu.pointData().restPosition) rest.push_back(glm::dvec3(glm::vec3(X)));
     EXPECT_EQ(mfem::test::maxDisplacement(x, rest), 0.0) << "c = " << c;
     EXPECT_EQ(mfem::test::maxDisplacement(v, std::vector<glm::dvec3>(v.size(), glm::dvec3(0.0))), 0.0) << "c = " << c;
+  }
+}
+
+TEST_F(GpuSolverTest, ShippedScenesDoNotFoldAtTheDefaults) {
+  // The folded-mesh meter after 2 s (120 frames) of beam.json and liver.json as shipped, on both
+  // backends: 0 render tets inverted. The seed's formulation (c = 0) on the CPU is the control that
+  // shows the meter can fail: the beam's saw-tooth folds dozens of tets by then.
+  for (const char* name : {"beam.json", "liver.json"}) {
+    const mfem::sim::Scene scene = mfem::sim::loadScene(mfem::test::projectDataDir() / "scenes" / name);
+    const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
+    cpu::CpuSolver reference(mesh, scene.settings, 0);
+    GpuSolver gpu(mesh, scene.settings);
+    for (int f = 0; f < 120; ++f) {
+      reference.step();
+      gpu.step();
+    }
+    gpu.settleWatchdog();
+    EXPECT_EQ(reference.invertedTets(), 0u) << name;
+    ASSERT_TRUE(gpu.invertedTets().has_value()) << name;
+    EXPECT_EQ(*gpu.invertedTets(), 0u) << name;
+    EXPECT_EQ(gpu.watchdogEvents(), 0u) << name << ": " << gpu.watchdogCause();
+    if (std::string(name) == "beam.json") {
+      Settings seed = scene.settings;
+      seed.material.stabilization = 0.0;
+      cpu::CpuSolver control(mesh, seed, 0);
+      for (int f = 0; f < 120; ++f) control.step();
+      EXPECT_GT(control.invertedTets(), 10u) << "the seed's formulation folds the beam (67 of 450 measured)";
+    }
   }
 }

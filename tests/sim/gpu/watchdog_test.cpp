@@ -5,9 +5,11 @@
 #include "gpu_test_support.h"
 #include "sim/gpu/gpu_solver.h"
 #include "sim/cpu/cpu_solver.h"
+#include "mesh/mesh_stats.h"
 #include "sim/gpu/layout.h"
 
 #include <limits>
+#include <random>
 
 using mfem::sim::gpu::GpuSolver;
 
@@ -108,4 +110,24 @@ TEST_F(WatchdogTest, MeasuresTheStretchTheCpuSolverMeasures) {
   EXPECT_GT(gpu.substepsPerFrame(), mfem::sim::substepsPerFrame(settings, gpu.stabilityScale()));
   gpu.reset();
   EXPECT_EQ(gpu.maxStretch(), 1.0) << "reset forgets the measurement";
+}
+
+TEST_F(WatchdogTest, FoldedMeshMeterCountsAsTheCpuDoes) {
+  // A scrambled state (every point moved up to 0.4 mean edges at random): the GPU's count
+  // (inverted.comp, with the watchdog's check) equals mesh::invertedTets of the same positions, and
+  // is neither 0 nor all the tets. (A mirrored half is a bad probe: its tets at the mirror plane are
+  // exactly flat in double and +-1 ulp in float.)
+  GpuSolver gpu(mfem::test::beamMesh(), mfem::test::cantileverSettings());
+  EXPECT_FALSE(gpu.invertedTets().has_value()) << "nothing is measured before the first check";
+  std::vector<glm::dvec3> x = gpu.pointData().restPosition;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.4, 0.4);
+  for (glm::dvec3& p : x) p += gpu.pointData().meanEdge * glm::dvec3(jitter(rng), jitter(rng), jitter(rng));
+  gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  gpu.settleWatchdog();
+  const std::size_t cpu = mfem::mesh::invertedTets(gpu.pointData().tets, x);
+  ASSERT_GT(cpu, 0u);
+  ASSERT_LT(cpu, gpu.pointData().tets.size());
+  ASSERT_TRUE(gpu.invertedTets().has_value());
+  EXPECT_EQ(*gpu.invertedTets(), cpu);
 }
