@@ -4,8 +4,11 @@
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
 #include "mesh/generate_beam.h"
+#include "mesh/load_mesh.h"
+#include "sim/scene.h"
 #include "sim/cpu/point_response.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -25,6 +28,7 @@ struct Outcome {
   bool timed = true;  // false: no disturbance to recover from (recovery not applicable)
   int substeps = 0;
   std::size_t unrecovered = 0, inverted = 0, points = 0;  // at the end of the run
+  std::size_t foldedTets = 0, maxFoldedTets = 0, tets = 0;   // the folded-mesh meter: at the end, worst frame
   double simS = 0, wallS = 0;
   std::string note;
 };
@@ -54,6 +58,7 @@ Outcome simulate(sim::cpu::CpuSolver& solver, int frames, int releaseFrame,
   o.timed = releaseFrame >= 0;
   o.substeps = solver.substepsPerFrame();
   o.points = solver.pointData().size();
+  o.tets = solver.pointData().tets.size();
   const auto t0 = std::chrono::steady_clock::now();
   o.maxDev = maxDetDeviation(solver);
   for (int f = 0; f < frames; ++f) {
@@ -63,6 +68,8 @@ Outcome simulate(sim::cpu::CpuSolver& solver, int frames, int releaseFrame,
     o.unrecovered = o.inverted = 0;
     o.finalDev = maxDetDeviation(solver, &o.unrecovered, &o.inverted);
     o.maxDev = std::max(o.maxDev, o.finalDev);
+    o.foldedTets = solver.invertedTets();
+    o.maxFoldedTets = std::max(o.maxFoldedTets, o.foldedTets);
     if (!std::isfinite(o.finalDev)) {
       o.finite = false;
       break;
@@ -131,6 +138,23 @@ Outcome dragCase(const Beam& beam, int frames, int holdFrames) {
   return o;
 }
 
+// The liver scene as shipped (defaults, c = material.stabilization), its lowest point grabbed and the
+// target put 10 cm down and 10 cm sideways (0.43 of the body's diagonal) in one frame, held, released.
+Outcome liverDragCase(int frames, int holdFrames, double stabilization) {
+  const sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
+  sim::Settings s = scene.settings;
+  s.material.stabilization = stabilization;
+  sim::cpu::CpuSolver solver(mesh::loadMesh(scene.mesh), s, 0);
+  const auto& X = solver.pointData().restPosition;
+  const std::uint32_t p = std::uint32_t(std::min_element(X.begin(), X.end(), [](auto& a, auto& b) { return a.y < b.y; }) - X.begin());
+  const sim::cpu::Vec3 target = X[p] + sim::cpu::Vec3(0.1, -0.1, 0.0);
+  Outcome o = simulate(solver, frames, holdFrames, [&](int f) { solver.setDrag(p, f == 0 ? X[p] : target, f < holdFrames); });
+  o.name = "liver scene dragged hard (c = " + num(stabilization) + ")";
+  o.setup = "liver.json (E = 30 kPa, nu = 0.45, k_drag = 20,000 1/s^2); its lowest point grabbed, the target 10 cm down and 10 cm "
+            "sideways in one frame, held " + num(holdFrames / 60.0) + " s, released";
+  return o;
+}
+
 Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu, int frames) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
   s.material.E = E;
@@ -146,11 +170,13 @@ Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu
 
 std::string table(const std::vector<Outcome>& cases) {
   std::ostringstream md;
-  md << "| case | setup | finite | max abs(det F - 1) | final abs(det F - 1) | points not recovered at the end | of them inverted | recovery (s) | substeps / frame | "
-        "simulated (s) | wall (s) | note |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  md << "| case | setup | finite | max abs(det F - 1) | final abs(det F - 1) | points not recovered at the end | of them inverted | "
+        "folded render tets (worst frame / end) | recovery (s) | substeps / frame | "
+        "simulated (s) | wall (s) | note |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& o : cases)
     md << "| " << o.name << " | " << o.setup << " | " << (o.finite ? "yes" : "**no**") << " | " << num(o.maxDev, 3)
        << " | " << num(o.finalDev, 3) << " | " << o.unrecovered << " / " << o.points << " | " << o.inverted << " | "
+       << o.maxFoldedTets << " / " << o.foldedTets << " of " << o.tets << " | "
        << (!o.timed ? std::string("n/a") : std::isnan(o.recoveryS) ? std::string("not within the run") : fixed(o.recoveryS, 3)) << " | " << o.substeps
        << " | " << fixed(o.simS, 2) << " | " << fixed(o.wallS, 1) << " | " << o.note << " |\n";
   return md.str();
@@ -168,6 +194,7 @@ std::string extremeCases(const Context& ctx) {
     cases.push_back(std::move(o));
   };
   add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30));
+  for (double c : {sim::Material{}.stabilization, 0.0}) add(liverDragCase(ctx.quick ? 40 : 180, ctx.quick ? 20 : 60, c));
   add(dropCase(frames, 0.0));
   add(dropCase(frames, kBlockE));
   const std::string blockSetup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, no gravity, ";
@@ -185,10 +212,12 @@ std::string extremeCases(const Context& ctx) {
   add(stiffCase(beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames));
   std::vector<std::vector<std::string>> rows;
   for (const auto& o : cases)
-    rows.push_back({o.name, o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev), std::to_string(o.unrecovered), std::to_string(o.inverted), num(o.recoveryS),
+    rows.push_back({o.name, o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev), std::to_string(o.unrecovered), std::to_string(o.inverted),
+                    std::to_string(o.maxFoldedTets), std::to_string(o.foldedTets), num(o.recoveryS),
                     std::to_string(o.substeps), num(o.simS), num(o.wallS)});
   writeCsv(ctx.outdir / "extreme_cases.csv",
-           {"case", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "unrecovered_points", "inverted_points", "recovery_s", "substeps_per_frame",
+           {"case", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "unrecovered_points", "inverted_points",
+            "max_folded_tets", "final_folded_tets", "recovery_s", "substeps_per_frame",
             "simulated_s", "wall_s"},
            rows);
   std::ostringstream md;

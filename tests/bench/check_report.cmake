@@ -50,11 +50,26 @@ endforeach()
 
 # CSV files: header plus at least the rows the quick plan produces.
 foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "stability_meshes.csv;4"
-             "extreme_cases.csv;7" "traj_meshless_b20_s0.8.csv;1000" "traj_meshless_gpu_b20_s0.8.csv;1000")
+             "extreme_cases.csv;7" "traj_meshless_b20_s0.8.csv;1000" "traj_meshless_gpu_b20_s0.8.csv;1000"
+             "organ_static.csv;3")
   list(GET pair 0 csv)
   list(GET pair 1 minRows)
   mfem_csv_rows("${OUT}/${csv}" ${minRows} unused)
 endforeach()
+
+# The organ statics (experiment 6): the default formulation (c = 0.3, h = 2) leaves the hanging liver
+# scene with no folded render tet and a sag of the right size (CalculiX: 15.75 mm; the seed's c = 0
+# gives 23.8, the default 14.7). The error columns need ccx, which the tests do not.
+file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.3,2,")
+if(NOT organRow)
+  message(FATAL_ERROR "${OUT}/organ_static.csv: no default row (liver scene, c = 0.3, h = 2)")
+endif()
+string(REPLACE "," ";" organCells "${organRow}")
+list(GET organCells 4 organMaxU)
+list(GET organCells 7 organInverted)
+if(NOT organInverted EQUAL 0 OR organMaxU LESS 12 OR organMaxU GREATER 19)
+  message(FATAL_ERROR "${OUT}/organ_static.csv: default liver row '${organRow}': expected 0 inverted tets, max |u| 12-19 mm")
+endif()
 
 # Sanity of the numbers: the FEM's static b20 sag is REFERENCE.md's 7.31 mm (the baseline's own
 # tests pin it to 1e-3; 0.05 mm here only guards against the report reading the wrong column or mesh).

@@ -74,6 +74,8 @@ TEST(Scene, ErrorsNameFileAndKeyPath) {
             "beam.json: substepRule: expected \"spectral\" or \"geometric\", got \"fast\"");
   EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "spectralSafety": 1.5})"),
             "beam.json: spectralSafety: must be <= 1 (a fraction of the stability limit), got 1.5");
+  EXPECT_NE(errorOf(R"({"mesh": "b.tet", "material": {"stabilization": -0.1}})").find("beam.json: material.stabilization:"),
+            std::string::npos);
   EXPECT_EQ(errorOf(R"({"material": {}})"), "beam.json: mesh: required: the mesh file, relative to the scene file");
   EXPECT_NE(errorOf(R"({"mesh": )").find("beam.json: invalid JSON"), std::string::npos);
 }
@@ -110,7 +112,8 @@ TEST(Scene, SaveRoundTripsAndRefusesOverwrite) {
   const auto file = dir / "saved.json";
   std::filesystem::remove(file);
   Scene scene = parseScene(R"({"mesh": "m.tet", "kernel": "spiky", "substeps": 7, "substepRule": "geometric",
-    "spectralSafety": 0.5, "sphere": {"center": [1, 2, 3], "radius": 0.4}, "fixedIndices": [1]})", "in.json", dir);
+    "spectralSafety": 0.5, "material": {"stabilization": 0.7}, "sphere": {"center": [1, 2, 3], "radius": 0.4},
+    "fixedIndices": [1]})", "in.json", dir);
   saveScene(file, scene);
   EXPECT_THROW(saveScene(file, scene), SceneError);
   EXPECT_NO_THROW(saveScene(file, scene, true));
@@ -120,6 +123,7 @@ TEST(Scene, SaveRoundTripsAndRefusesOverwrite) {
   EXPECT_EQ(back.settings.substeps, 7);
   EXPECT_EQ(back.settings.substepRule, SubstepRule::Geometric);
   EXPECT_EQ(back.settings.spectralSafety, 0.5);
+  EXPECT_EQ(back.settings.material.stabilization, 0.7);
   ASSERT_TRUE(back.settings.sphere);
   EXPECT_EQ(back.settings.sphere->radius, 0.4);
   EXPECT_EQ(back.settings.fixedIndices, std::vector<std::uint32_t>{1});
