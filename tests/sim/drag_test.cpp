@@ -2,12 +2,15 @@
 // is pulled, so a grab starts without a jump and the spring is conservative.
 #include "sim/cpu/cpu_solver.h"
 #include "sim/cpu/elasticity.h"
+#include "mesh/load_mesh.h"
+#include "sim/scene.h"
 
 #include "lattice.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace mfem::sim;
 using namespace mfem::sim::cpu;
@@ -110,4 +113,56 @@ TEST(Drag, PickRayGrabsTheNearestPointNearTheRay) {
   const double far = 10.0 * kPickRadius * solver.pointData().meanEdge;
   solver.setPickRay(origin + Vec3(far, 0.0, 0.0), down, true);  // a press beside the body grabs nothing
   EXPECT_FALSE(solver.pickedPoint().has_value());
+}
+
+TEST(Drag, ResetReleasesTheGrabAndAHeldButtonGrabsAfresh) {
+  // After a restart from rest the old grab's offset belongs to the deformed body: renewing it pulled
+  // the rested point toward a target far away in one frame. reset() releases the grab; the button
+  // still held grabs again from the rested body, and that grab starts without a jump.
+  Settings s = freeBeam();
+  CpuSolver solver(mfem::test::beamMesh(), s);
+  const auto& X = solver.pointData().restPosition;
+  const std::uint32_t tip = std::uint32_t(X.size() - 1);
+  const Vec3 origin = X[tip] + Vec3(0.0, 5.0, 0.0), down(0.0, -1.0, 0.0);
+  solver.setPickRay(origin, down, true);
+  ASSERT_TRUE(solver.pickedPoint().has_value());
+  for (int f = 0; f < 20; ++f) solver.setPickRay(origin + Vec3(0.1, 0.0, 0.0), down, true), solver.step();
+  ASSERT_GT(glm::length(solver.position()[*solver.pickedPoint()] - X[*solver.pickedPoint()]), 0.02);
+  solver.reset();
+  EXPECT_FALSE(solver.pickedPoint().has_value());
+  solver.setPickRay(origin, down, true);  // still held, through the rested tip: a fresh grab
+  ASSERT_TRUE(solver.pickedPoint().has_value());  // a point on the ray (distance 0): its target is itself
+  solver.step();
+  for (std::size_t i = 0; i < X.size(); ++i)
+    EXPECT_LT(glm::length(solver.velocity()[i]), 1e-9) << "point " << i << ": the fresh grab must not pull";
+}
+
+TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
+  // The soak's liver (spiky kernel, support 2.72, E = 722 Pa, k_drag = 20,000 s^-2, frame 0.05 s),
+  // pulled 5 cm from rest: the stretch reaches 3 within the frame, and the 7 substeps planned at
+  // rest go non-finite (the control, with those 7 fixed). Re-planned after every substep it stays
+  // finite and runs more of them.
+  const auto scene = mfem::sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
+  Settings s = scene.settings;
+  s.kernel = Kernel::Spiky;
+  s.support = 2.72334;
+  s.material = {721.544, 0.203244, 1280.76, 16.7646, 0.0, 0.0};
+  s.dt = 0.0499684;
+  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
+  const auto pull = [&](CpuSolver& solver, const SubstepPlan& plan) {
+    solver.setDrag(10, solver.position()[10] + Vec3(0.05, 0.0, 0.0), true);
+    solver.step(plan);
+    double fastest = 0.0;
+    for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, glm::length(v));
+    return fastest;
+  };
+  CpuSolver adaptive(mesh, s, 0);
+  const SubstepPlan plan = adaptive.substepPlan();
+  EXPECT_LT(pull(adaptive, plan), 100.0);  // m/s; measured 8
+  EXPECT_GT(adaptive.substepsRun(), plan.count);
+  Settings fixedCount = s;
+  fixedCount.substeps = plan.count;  // the same plan, not re-planned (manual counts never are)
+  CpuSolver control(mesh, fixedCount, 0);
+  const double controlSpeed = pull(control, control.substepPlan());
+  EXPECT_FALSE(controlSpeed < 100.0) << "the control must blow up, else the case tests nothing: " << controlSpeed;
 }

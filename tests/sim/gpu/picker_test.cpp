@@ -128,3 +128,29 @@ TEST_F(Picking, DragForceMatchesCpu) {
         << "kernel " << int(k);
   }
 }
+
+TEST_F(Picking, ResetReleasesTheGrabAndAHeldButtonGrabsAfresh) {
+  // The viewer's case: the body restarts from rest (a kernel, support or c change) while the mouse
+  // is held far from where the body rests. Renewing the old grab's offset and depth yanked the
+  // rested point toward that ray; now the held button grabs afresh from the rested body, and a ray
+  // that passes nowhere near it grabs nothing.
+  mfem::sim::Settings settings = dragSettings();
+  settings.gravity = glm::dvec3(0.0);
+  settings.material.E = 2e4;  // soft enough for the drag to move it centimetres in 20 frames
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  const std::vector<glm::dvec3> rest = gpu.readPositions();
+  const glm::dvec3 eye(0.3, 0.3, 3.0), down(0.0, 0.0, -1.0), away(0.0, 1.0, 0.0);  // the mouse moves 1 m
+  gpu.setPickRay(eye, down, true);
+  gpu.step();  // the pick runs in the frame the button goes down
+  for (int f = 0; f < 20; ++f) {
+    gpu.setPickRay(eye + away, down, true);
+    gpu.step();
+  }
+  ASSERT_GT(mfem::test::maxDisplacement(gpu.readPositions(), rest), 0.01);
+  gpu.reset();
+  gpu.setPickRay(eye + away, down, true);  // still held, 1 m from the rested body
+  gpu.step();
+  double fastest = 0.0;
+  for (const glm::dvec3& v : gpu.readVelocities()) fastest = std::max(fastest, glm::length(v));
+  EXPECT_LT(fastest, 1e-6) << "m/s after one frame: nothing is within the pick radius of the ray";
+}
