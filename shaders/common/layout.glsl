@@ -29,9 +29,12 @@
 #define MFEM_UNIT_TET_DIFFERENCE 16       // samplerBuffer RGBA32F: V_t (F_t - Fbar_t), 3 texels per tet
 #define MFEM_UNIT_TET_FORCE 17            // samplerBuffer RGBA32F: (tet force h_p N, 0) per point
 
-// Shader storage bindings (compute passes).
+// Shader storage bindings (compute passes; the clock also STRAIN and FORCE).
 #define MFEM_SSBO_PICK 0    // PickRecord {uint distanceBits, index, depthBits, found}
 #define MFEM_SSBO_STATUS 1  // uint status word of the watchdog
+// The substep clock (clock.comp): SubstepClock {uint stretchBits, float dt, elapsed, fraction}, also
+// written by STRAIN (vertex-shader atomics) and read by FORCE.
+#define MFEM_SSBO_CLOCK 2
 
 // Watchdog status bits.
 #define MFEM_STATUS_NONFINITE 1u

@@ -5,10 +5,12 @@
 // out: x_p, v_p of the write set after one leap-frog kick-drift substep of dt:
 //      f_p = G_p d_p + sum_{(k, d_kp) in R(p)} G_k d_kp, a = f/m + g - c v (+ drag),
 //      v += dt a, x += dt v; then fixed points (x = X, v = 0), floor and sphere contacts.
+//      dt is the substep clock's (clock.comp) when `clocked`, else the uniform.
 // Variants (prologue): MFEM_FIXED, MFEM_DRAG, MFEM_FLOOR, MFEM_SPHERE, MFEM_KERNEL_*, and
 // MFEM_STABILIZE, where G is pass STABILIZE's G' and f_p also gets its tet force h_p.
 #include "../common/layout.glsl"
 #include "../common/kernels.glsl"
+#include "../common/substep_clock.glsl"
 
 layout(location = MFEM_LOC_POSITION) in vec4 position;
 layout(location = MFEM_LOC_VELOCITY) in vec4 velocity;
@@ -19,7 +21,8 @@ layout(binding = MFEM_UNIT_REVERSE_OFFSET) uniform usamplerBuffer reverseOffset;
 layout(binding = MFEM_UNIT_SELF_VECTOR_VOLUME) uniform samplerBuffer selfVectorVolume;
 layout(binding = MFEM_UNIT_REST_POSITION_MASS) uniform samplerBuffer restPositionMass;
 
-uniform float dt;       // substep, s
+uniform float dt;       // substep, s (unless clocked)
+uniform bool clocked;   // take the substep from the clock (the automatic rule within a frame)
 uniform vec3 gravity;   // m/s^2
 uniform float damping;  // c, 1/s
 
@@ -96,8 +99,9 @@ void main() {
     a += weight * dragStiffness * (target + offset - centre);
   }
 #endif
-  v += dt * a;
-  vec3 x = position.xyz + dt * v;
+  float h = clocked ? clockDt : dt;
+  v += h * a;
+  vec3 x = position.xyz + h * v;
 #ifdef MFEM_FLOOR
   if (x.y < floorY) {
     x.y = floorY;

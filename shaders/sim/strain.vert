@@ -6,8 +6,11 @@
 //      g1.w von Mises of S (Pa), g2.w det F.
 //      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 (w 0),
 //      captured interleaved into the second buffer (after gl_NextBuffer), for pass TET.
+//      clocked (the automatic substep rule): also atomicMax-es equivalentStretch(F) (float bits:
+//      non-negative floats order like their bits) into the substep clock, for clock.comp.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
+#include "../common/substep_clock.glsl"
 
 layout(location = MFEM_LOC_POSITION) in vec4 position;
 
@@ -16,6 +19,7 @@ layout(binding = MFEM_UNIT_SELF_VECTOR_VOLUME) uniform samplerBuffer selfVectorV
 uniform float lambda;  // Lamé lambda, Pa
 uniform float mu;      // Lamé mu, Pa
 uniform float kv;      // volume stiffness, Pa
+uniform bool clocked;  // measure the stretch for the substep clock (false: the clock is not used)
 
 out vec4 g0;
 out vec4 g1;
@@ -33,6 +37,10 @@ void main() {
   g0 = vec4(r.forceMatrix[0], r.energyDensity);
   g1 = vec4(r.forceMatrix[1], r.vonMises);
   g2 = vec4(r.forceMatrix[2], r.detF);
+  if (clocked && r.stretch >= 0.0 && !isinf(r.stretch)) {  // a non-finite state is the watchdog's
+    uint bits = floatBitsToUint(r.stretch);
+    if (bits > clockStretchBits) atomicMax(clockStretchBits, bits);  // the word only grows: most skip the atomic
+  }
 #ifdef MFEM_STABILIZE
   gradient0 = vec4(F[0], 0.0);
   gradient1 = vec4(F[1], 0.0);

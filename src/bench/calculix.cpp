@@ -110,10 +110,11 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
                               const std::vector<std::uint8_t>& fixed, const std::filesystem::path& workDir,
                               const std::string& job) {
   std::filesystem::create_directories(workDir);
-  const std::filesystem::path input = workDir / (job + ".inp");
+  const std::filesystem::path dir = std::filesystem::absolute(workDir);  // the command cds into it
+  const std::filesystem::path input = dir / (job + ".inp");
   writeInput(mesh, settings, fixed, input);
-  const std::filesystem::path log = workDir / (job + ".log");
-  const std::string command = "cd '" + workDir.string() + "' && ccx -i '" + job + "' > '" + log.string() + "' 2>&1";
+  const std::filesystem::path log = dir / (job + ".log");
+  const std::string command = "cd '" + dir.string() + "' && ccx -i '" + job + "' > '" + log.string() + "' 2>&1";
   const auto start = std::chrono::steady_clock::now();
   const int rc = std::system(command.c_str());
   CalculixResult r;
@@ -124,7 +125,7 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
     if (!line.empty()) last = line;
   r.log = input.string() + ": " + last;
   if (rc != 0) throw std::runtime_error(input.string() + ": ccx failed (exit " + std::to_string(rc) + "): " + last);
-  r.displacement = readDisplacements(workDir / (job + ".dat"), mesh.position.size());
+  r.displacement = readDisplacements(dir / (job + ".dat"), mesh.position.size());
   return r;
 }
 

@@ -6,6 +6,7 @@ add_library(mfem_sim_gpu
   stabilization.cpp
   picker.cpp
   watchdog.cpp
+  substep_clock.cpp
   gpu_solver.cpp)
 add_library(mfem::sim_gpu ALIAS mfem_sim_gpu)
 target_link_libraries(mfem_sim_gpu PUBLIC mfem::sim mfem::gl)

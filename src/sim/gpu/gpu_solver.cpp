@@ -53,6 +53,7 @@ void GpuSolver::rebuild() {
     G_ = makeForceMatrices(n);
     picker_ = std::make_unique<Picker>();
     watchdog_ = std::make_unique<Watchdog>(n, data_.tets.size(), deriveSpeedLimit());
+    clock_ = std::make_unique<SubstepClock>();
     reset();
   }
   stabilization_.reset();  // its tet data belong to the old precompute
@@ -107,13 +108,16 @@ void GpuSolver::step(const SubstepPlan& plan) {
   watchdog_->poll(ping_, static_.rest);
   if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_, float(kPickRadius * data_.meanEdge));
   pickPending_ = false;
-  for (int s = 0; s < plan.count; ++s) substep(plan.dt);
-  watchdog_->check(ping_, static_);
+  if (!(plan.dt > 0.0)) throw std::invalid_argument("GpuSolver::step: plan.dt must be > 0");
+  const bool clocked = settings_.substeps == 0;  // the automatic rule; manual counts are never re-planned
+  clock_->beginFrame(plan, settings_, clocked ? stabilityScale() : StabilityScale{});
+  for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? &clock_->buffer() : nullptr);
+  watchdog_->check(ping_, static_, &clock_->buffer());
 }
 
 void GpuSolver::settleWatchdog() {
   watchdog_->poll(ping_, static_.rest, true);  // the check in flight may be of an older state
-  watchdog_->check(ping_, static_);
+  watchdog_->check(ping_, static_, &clock_->buffer());  // the clock still holds the last frame's
   watchdog_->poll(ping_, static_.rest, true);
 }
 
@@ -124,15 +128,20 @@ void GpuSolver::step(const Settings& settings) {
 
 void GpuSolver::substep(double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("GpuSolver::substep: dt must be > 0");
+  runSubstep(dt, nullptr);
+}
+
+void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
   const GLsizei n = GLsizei(size());
   if (stabilization_) {
-    strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material);
+    strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material, clock);
     stabilization_->run(ping_, static_, cpu::stabilizationModulus(settings_.material));
   } else {
-    strain_->run(ping_, static_, G_.capture, n, settings_.material);
+    strain_->run(ping_, static_, G_.capture, n, settings_.material, clock);
   }
+  if (clock) clock_->tick();
   force_->run(ping_, pong_, static_, G_, stabilization_ ? &stabilization_->tetForce() : nullptr, dragInput(), n, dt,
-              settings_);
+              settings_, clock);
   std::swap(ping_, pong_);
 }
 
@@ -189,7 +198,7 @@ std::size_t GpuSolver::gpuBytes() const {
   std::size_t bytes = static_.bytes + std::size_t(G_.storage.buffer.size()) + std::size_t(picker_->record().size());
   for (const PointState* s : {&ping_, &pong_}) bytes += std::size_t(s->position.size() + s->velocity.size());
   if (stabilization_) bytes += stabilization_->bytes();
-  return bytes + watchdog_->bytes();
+  return bytes + watchdog_->bytes() + clock_->bytes();
 }
 
 std::size_t GpuSolver::bytesPerSubstep() const {

@@ -30,6 +30,7 @@
 #include "sim/gpu/picker.h"
 #include "sim/gpu/stabilization.h"
 #include "sim/gpu/static_data.h"
+#include "sim/gpu/substep_clock.h"
 #include "sim/gpu/watchdog.h"
 #include "sim/settings.h"
 
@@ -61,12 +62,16 @@ class GpuSolver {
 
   // One frame: the watchdog's signalled check (maybe a restore), the pick passes when the button
   // went down, substepsPerFrame() substeps of dt / n, then the next watchdog check.
+  // Under the automatic rule (settings().substeps == 0) each substep's dt is the substep clock's
+  // (substep_clock.h): min(plan dt, sim::stableDt at the stretch its own STRAIN measured), so a
+  // body that stiffens within the frame runs shorter substeps (the frame then simulates less than
+  // its time) instead of an unstable one. Manual counts run plan.dt as planned, as on the CPU.
   void step();
   void step(const Settings& settings);  // setSettings(settings) then step()
-  void step(const SubstepPlan& plan);   // as step(), with plan.count substeps of plan.dt
+  void step(const SubstepPlan& plan);   // as step(), with plan.count substeps of at most plan.dt
   // The frame's plan under a cap on substeps (<= 0: none), sim::planSubsteps of substepsPerFrame().
   SubstepPlan substepPlan(int maxSubsteps = 0) const;
-  void substep(double dt);              // STRAIN, FORCE, swap; dt > 0 s (throws otherwise)
+  void substep(double dt);              // STRAIN, FORCE, swap; dt > 0 s (throws otherwise); no clock
   void reset();                         // rest positions, zero velocity, drag released
 
   // sim::stableDt / sim::substepsPerFrame with maxStretch(), as CpuSolver's rule. The stretch
@@ -83,6 +88,10 @@ class GpuSolver {
   // volume, counted on the GPU; a frame or two old, nothing before the first check arrives).
   std::optional<std::size_t> invertedTets() const;
   int substepsPerFrame() const; // settings().substeps when > 0, else max(1, ceil(dt / stableDt()))
+  // Of the last checked frame (a frame or two old, as maxStretch()): the fraction of its planned time
+  // plan.count * plan.dt that it simulated, < 1 when the substep clock shortened its substeps; 1
+  // before the first check and after a reset or a restore.
+  double lastSimulatedFraction() const { return watchdog_->simulatedFraction(); }
 
   // Mouse ray (world frame; direction need not be normalised, must be non-zero) and button state.
   // On the frame the button goes down the GPU picks the point nearest the ray (none when it lies
@@ -141,6 +150,7 @@ class GpuSolver {
   void rebuild();
   void rebuildForcePass();
   void updateStabilization();  // makes or drops stabilization_ and picks STRAIN's variant to match
+  void runSubstep(double dt, const gl::Buffer* clock);  // substep(); clock: dt is the clock's instead
   float deriveSpeedLimit() const;
   DragInput dragInput() const;
   mutable cpu::RestSpectrum spectrum_;  // the spectral rule's estimate, made on first use
@@ -157,6 +167,7 @@ class GpuSolver {
   std::unique_ptr<ForcePass> force_;
   std::unique_ptr<Picker> picker_;
   std::unique_ptr<Watchdog> watchdog_;
+  std::unique_ptr<SubstepClock> clock_;
   glm::vec3 rayOrigin_{0.0f}, rayDirection_{0.0f, 0.0f, -1.0f};
   bool buttonDown_ = false, pickPending_ = false, dragActive_ = false;
   std::uint32_t dragPoint_ = 0;  // setDrag's point (a new one is a new grab)

@@ -30,6 +30,7 @@ inline constexpr int kUnitTetForce = 17;           // MFEM_UNIT_TET_FORCE
 
 inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
 inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS
+inline constexpr int kSsboClock = 2;   // MFEM_SSBO_CLOCK (substep_clock.h)
 
 inline constexpr std::uint32_t kStatusNonFinite = 1u;  // MFEM_STATUS_NONFINITE
 inline constexpr std::uint32_t kStatusTooFast = 2u;    // MFEM_STATUS_TOO_FAST

@@ -92,11 +92,14 @@ StrainPass::StrainPass(bool stabilized)
                                              GL_INTERLEAVED_ATTRIBS)),
       lambda_(program_.uniform("lambda")),
       mu_(program_.uniform("mu")),
-      kv_(program_.uniform("kv")) {}
+      kv_(program_.uniform("kv")),
+      clocked_(program_.uniform("clocked")) {}
 
 void StrainPass::run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture,
-                     GLsizei count, const Material& material) const {
+                     GLsizei count, const Material& material, const gl::Buffer* clock) const {
   glProgramUniform1f(program_.id(), lambda_, float(lameLambda(material)));
+  glProgramUniform1i(program_.id(), clocked_, clock ? 1 : 0);
+  if (clock) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->id());
   glProgramUniform1f(program_.id(), mu_, float(lameMu(material)));
   glProgramUniform1f(program_.id(), kv_, float(material.kv));
   glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
@@ -107,12 +110,14 @@ void StrainPass::run(const PointState& read, const StaticData& data, const gl::T
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // G is being captured: keep it off every unit
   glBindTextureUnit(layout::kUnitGradient, 0);     // so is F, when stabilised
   runCapture(program_, read.vao, capture, count);
+  if (clock) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, 0);
 }
 
 ForcePass::ForcePass(const Settings& settings, bool anyFixed)
     : program_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}}, variantDefines(settings, anyFixed),
                                 {"outPosition", "outVelocity"}, GL_SEPARATE_ATTRIBS)),
       dt_(program_.uniform("dt")),
+      clocked_(program_.uniform("clocked")),
       gravity_(program_.uniform("gravity")),
       damping_(program_.uniform("damping")),
       dragActive_(program_.uniform("dragActive")),
@@ -165,9 +170,11 @@ void ForcePass::setUniforms(const DragInput& drag, double dt, const Settings& s)
 
 void ForcePass::run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
                     const gl::Texture* tetForce, const DragInput& drag, GLsizei count, double dt,
-                    const Settings& settings) const {
+                    const Settings& settings, const gl::Buffer* clock) const {
   if (drag.active && centroid_) updateDragCentroid(read, data, drag);
   setUniforms(drag, dt, settings);
+  glProgramUniform1i(program_.id(), clocked_, clock ? 1 : 0);
+  if (clock) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->id());
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());
   glBindTextureUnit(layout::kUnitReverse, data.reverse.view.id());
   glBindTextureUnit(layout::kUnitReverseOffset, data.reverseOffset.view.id());
@@ -178,6 +185,7 @@ void ForcePass::run(const PointState& read, const PointState& write, const Stati
   glBindTextureUnit(layout::kUnitVelocity, 0);
   glBindTextureUnit(layout::kUnitTetForce, tetForce ? tetForce->id() : 0);
   runCapture(program_, read.vao, write.capture, count);
+  if (clock) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, 0);
 }
 
 }  // namespace mfem::sim::gpu

@@ -58,14 +58,15 @@ class StrainPass {
   explicit StrainPass(bool stabilized = false);
   bool stabilized() const { return stabilized_; }
   // G (and F) from the positions of `read`; writes every texel of capture's binding 0 (a
-  // ForceMatrices layout) and, stabilised, of binding 1.
+  // ForceMatrices layout) and, stabilised, of binding 1. clock: the substep clock's buffer
+  // (substep_clock.h), which it then also gives the largest stretch; null when the clock is off.
   void run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture, GLsizei count,
-           const Material& material) const;
+           const Material& material, const gl::Buffer* clock = nullptr) const;
 
  private:
   bool stabilized_;
   gl::Program program_;
-  GLint lambda_ = -1, mu_ = -1, kv_ = -1;
+  GLint lambda_ = -1, mu_ = -1, kv_ = -1, clocked_ = -1;
 };
 
 // The drag input of FORCE: the pick record (a texture-buffer view of Picker's record) and the ray.
@@ -82,16 +83,17 @@ class ForcePass {
   // One kick-drift substep of dt seconds from `read` into every element of `write`. While a drag
   // is active it first dispatches drag_centroid.comp (same variant) on `read`. tetForce: the tet
   // forces h_p (RGBA32F, #N) of pass STABILIZE, required by the MFEM_STABILIZE variant, else null.
+  // clock: the substep clock's buffer (substep_clock.h), whose dt then replaces `dt`; null: `dt`.
   void run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
            const gl::Texture* tetForce, const DragInput& drag, GLsizei count, double dt,
-           const Settings& settings) const;
+           const Settings& settings, const gl::Buffer* clock = nullptr) const;
 
  private:
   void setUniforms(const DragInput& drag, double dt, const Settings& settings) const;
   void updateDragCentroid(const PointState& read, const StaticData& data, const DragInput& drag) const;
   gl::Program program_;
   gl::Program centroid_;  // drag_centroid.comp, only in the MFEM_DRAG variant
-  GLint dt_, gravity_, damping_, dragActive_, dragOrigin_, dragDirection_, dragStiffness_;
+  GLint dt_, clocked_, gravity_, damping_, dragActive_, dragOrigin_, dragDirection_, dragStiffness_;
   GLint floorY_, floorFriction_, sphereCenter_, sphereRadius_;
 };
 

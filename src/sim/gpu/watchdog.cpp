@@ -2,6 +2,7 @@
 
 #include "gl/shader.h"
 #include "sim/gpu/layout.h"
+#include "sim/gpu/substep_clock.h"
 
 #include <algorithm>
 #include <bit>
@@ -10,7 +11,8 @@
 namespace mfem::sim::gpu {
 namespace {
 
-constexpr std::size_t kStatusWords = 3;  // status bits, stretch bits, inverted tets
+constexpr std::size_t kStatusWords = 4;  // status bits, stretch bits, inverted tets, simulated fraction bits
+constexpr std::size_t kFractionWord = 3;
 
 gl::Buffer snapshotBuffer(std::size_t count, const char* label) {
   gl::Buffer b(GLsizeiptr(count * 4 * sizeof(float)), nullptr, 0);
@@ -54,7 +56,7 @@ Watchdog::~Watchdog() {
   if (staging_) glUnmapNamedBuffer(staging_.id());
 }
 
-void Watchdog::check(const PointState& state, const StaticData& data) {
+void Watchdog::check(const PointState& state, const StaticData& data, const gl::Buffer* clock) {
   if (fence_) return;
   const std::uint32_t zero = 0;
   glClearNamedBufferData(status_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
@@ -75,8 +77,15 @@ void Watchdog::check(const PointState& state, const StaticData& data) {
     glDispatchCompute(GLuint((tets_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
     glBindTextureUnit(layout::kUnitTetCorners, 0);
   }
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // also orders the clock's writes before its copy
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, 0);
+  constexpr GLintptr kFractionBytes = kFractionWord * sizeof(std::uint32_t);
+  if (clock) {
+    glCopyNamedBufferSubData(clock->id(), status_.id(), SubstepClock::kFractionOffset, kFractionBytes, sizeof(float));
+  } else {
+    const float whole = 1.0f;
+    glNamedBufferSubData(status_.id(), kFractionBytes, sizeof(float), &whole);
+  }
   glBindTextureUnit(layout::kUnitVelocity, 0);
   copyBuffer(status_, staging_);
   candidateInFlight_ = policy_.beginCheck();
@@ -99,6 +108,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
   if (status == 0) {
     measuredStretch_ = std::max(1.0f, std::bit_cast<float>(mapped_[1]));
     invertedTets_ = mapped_[2];
+    simulatedFraction_ = std::bit_cast<float>(mapped_[kFractionWord]);
     if (candidateInFlight_) {
       std::swap(candidatePosition_, goodPosition_);
       std::swap(candidateVelocity_, goodVelocity_);
@@ -108,6 +118,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
   }
   lastCause_ = describeStatus(status, speedLimit_);
   measuredStretch_ = 1.0f;  // of the restored state: unknown until its check
+  simulatedFraction_ = 1.0f;
   invertedTets_.reset();
   restore(state, rest, policy_.flagged());
   return true;
@@ -136,6 +147,7 @@ void Watchdog::forget() {
   if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
   candidateInFlight_ = false;
   measuredStretch_ = 1.0f;
+  simulatedFraction_ = 1.0f;
   invertedTets_.reset();
   policy_.forget();
 }

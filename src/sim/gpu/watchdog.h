@@ -3,8 +3,8 @@
 // been read) a compute pass ORs status bits into a GPU word (non-finite x or v; a speed above the
 // limit) and atomicMax-es the largest principal stretch (float bits) into a second, and a second pass
 // (inverted.comp) counts the render tets with negative deformed volume into a third (the
-// folded-mesh meter); the words are copied into a persistently mapped 12-byte staging buffer and a
-// fence is set. poll() reads them only when
+// folded-mesh meter), a fourth word is copied from the substep clock (the simulated fraction of the
+// frame); the words are copied into a persistently mapped 16-byte staging buffer and a fence is set. poll() reads them only when
 // glClientWaitSync(fence, 0, 0) says it is already signalled, never waits. Every
 // WatchdogPolicy::kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into a
 // candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
@@ -30,8 +30,9 @@ class Watchdog {
   Watchdog& operator=(const Watchdog&) = delete;
 
   // Issues a check of `state` unless one is still in flight (data: its neighbour lists, for F, and
-  // its tet corners, for the meter).
-  void check(const PointState& state, const StaticData& data);
+  // its tet corners, for the meter). clock: the substep clock's buffer (substep_clock.h), whose
+  // simulated fraction of the frame just run is copied with the status words; null: 1.
+  void check(const PointState& state, const StaticData& data, const gl::Buffer* clock = nullptr);
   // Reads a signalled check; on a flagged one copies the last good snapshot (or `rest` positions and
   // zero velocities) into `state` and returns true. Returns false when clean or not yet signalled.
   // wait = true blocks until the check in flight has signalled (a stall: for summaries only).
@@ -49,6 +50,9 @@ class Watchdog {
   // The folded-mesh meter of the last clean check: render tets with negative deformed volume
   // (nothing before the first, after forget() and after a restore).
   std::optional<std::size_t> invertedTets() const { return invertedTets_; }
+  // Of the last clean check: the fraction of its frame's planned time (plan.count * plan.dt) the
+  // substep clock let it simulate, in (0, 1]; 1 before any check, after forget() and a restore.
+  float simulatedFraction() const { return simulatedFraction_; }
   std::size_t bytes() const;  // GPU storage it owns: status words, staging, the four snapshot buffers
 
  private:
@@ -66,6 +70,7 @@ class Watchdog {
   gl::Buffer candidatePosition_, candidateVelocity_, goodPosition_, goodVelocity_;
   std::string lastCause_;
   float measuredStretch_ = 1.0f;
+  float simulatedFraction_ = 1.0f;
   std::optional<std::size_t> invertedTets_;
 };
 

@@ -278,3 +278,65 @@ TEST_F(GpuSolverTest, ShippedScenesDoNotFoldAtTheDefaults) {
     }
   }
 }
+
+namespace {
+
+// Drag.HardPullOnASoftBodyRePlansWithinTheFrame's case (tests/sim/drag_test.cpp): the soak's liver
+// (spiky kernel, support 2.72, E = 722 Pa, k_drag = 20,000 s^-2, frame 0.05 s) pulled 5 cm from rest.
+Settings hardPullSettings(const mfem::sim::Scene& scene) {
+  Settings s = scene.settings;
+  s.kernel = mfem::sim::Kernel::Spiky;
+  s.support = 2.72334;
+  s.material = {721.544, 0.203244, 1280.76, 16.7646, 0.0, 0.0};
+  s.dt = 0.0499684;
+  return s;
+}
+
+double fastest(const std::vector<glm::dvec3>& v) {
+  double speed = 0.0;
+  for (const glm::dvec3& u : v) speed = std::max(speed, glm::length(u));
+  return speed;
+}
+
+}  // namespace
+
+TEST_F(GpuSolverTest, HardPullOnASoftBodyStaysStableUnderTheSubstepClock) {
+  // The stretch goes from 1 to ~3 within the first frame, so the plan made at rest is unstable by
+  // its end. The substep clock shortens each substep to the stable step at its own STRAIN's stretch:
+  // finite, slow, no watchdog event, and the frame simulates less than its time. The control, the
+  // same plan as a manual count (never clocked), blows up within that frame.
+  const mfem::sim::Scene scene = mfem::sim::loadScene(mfem::test::projectDataDir() / "scenes" / "liver.json");
+  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
+  const Settings s = hardPullSettings(scene);
+  GpuSolver gpu(mesh, s);
+  const glm::dvec3 target = gpu.readPositions()[10] + glm::dvec3(0.05, 0.0, 0.0);
+  gpu.setDrag(10, target, true);
+  const mfem::sim::SubstepPlan plan = gpu.substepPlan();
+  gpu.step(plan);
+  gpu.settleWatchdog();
+  EXPECT_LT(gpu.lastSimulatedFraction(), 1.0) << "the clock must have shortened substeps, else the case tests nothing";
+  EXPECT_GT(gpu.lastSimulatedFraction(), 0.0);
+  RecordProperty("hard_pull_first_frame_fraction", mfem::test::scientific(gpu.lastSimulatedFraction()));
+  double speed = fastest(gpu.readVelocities());
+  for (int frame = 1; frame < 4; ++frame) {
+    gpu.step(gpu.substepPlan());
+    const std::vector<glm::dvec3> v = gpu.readVelocities();
+    EXPECT_TRUE(mfem::test::allFinite(gpu.readPositions()) && mfem::test::allFinite(v)) << "frame " << frame;
+    speed = std::max(speed, fastest(v));
+  }
+  gpu.settleWatchdog();
+  EXPECT_LT(speed, 100.0);  // m/s
+  EXPECT_EQ(gpu.watchdogEvents(), 0u) << gpu.watchdogCause();
+  RecordProperty("hard_pull_fastest", mfem::test::scientific(speed));
+
+  Settings fixedCount = s;
+  fixedCount.substeps = plan.count;  // the same plan, not clocked (manual counts never are)
+  GpuSolver control(mesh, fixedCount);
+  control.setDrag(10, target, true);
+  control.step(control.substepPlan());
+  const std::vector<glm::dvec3> v = control.readVelocities();
+  const bool blownUp = !mfem::test::allFinite(v) || !(fastest(v) < 100.0);
+  control.settleWatchdog();
+  EXPECT_TRUE(blownUp || control.watchdogEvents() > 0)
+      << "the control must blow up, else the case tests nothing: " << fastest(v) << " m/s";
+}

@@ -35,6 +35,7 @@ TEST(Layout, GlslDefinesMatchTheConstexprs) {
       {"MFEM_UNIT_TET_FORCE", layout::kUnitTetForce},
       {"MFEM_SSBO_PICK", layout::kSsboPick},
       {"MFEM_SSBO_STATUS", layout::kSsboStatus},
+      {"MFEM_SSBO_CLOCK", layout::kSsboClock},
       {"MFEM_STATUS_NONFINITE", layout::kStatusNonFinite},
       {"MFEM_STATUS_TOO_FAST", layout::kStatusTooFast},
       {"MFEM_PICK_NONE", layout::kPickNone},

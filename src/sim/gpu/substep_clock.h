@@ -1,0 +1,43 @@
+#pragma once
+// SubstepClock: the automatic substep rule re-applied inside a frame, on the GPU, with no readback
+// (docs/DESIGN.md section 3). The frame's plan comes from a stretch a frame or two old (the
+// watchdog's); a hard pull on a soft body can stiffen it past that plan within the frame. So under
+// the automatic rule (settings.substeps == 0) every substep's STRAIN atomicMax-es the largest
+// equivalentStretch of any point into the clock buffer, and clock.comp (one invocation, after STRAIN
+// and the stabilisation passes) turns it into that substep's
+//   dt = min(plan.dt, sim::stableDt at that stretch, frame time left),
+// which FORCE reads instead of its dt uniform; it clears the stretch for the next substep. The
+// frame still runs plan.count substeps: when they had to be shorter it simulates less than its time
+// (slow motion for that frame) but takes no unstable step, and the next plan follows the stretch.
+#include "gl/handles.h"
+#include "gl/shader.h"
+#include "sim/settings.h"
+
+#include <cstddef>
+
+namespace mfem::sim::gpu {
+
+class SubstepClock {
+ public:
+  // Throws std::runtime_error when vertex shaders have no storage blocks (STRAIN and FORCE use one),
+  // gl::ShaderError when clock.comp does not build.
+  SubstepClock();
+
+  // Starts a frame of plan.count substeps of at most plan.dt under `settings`' rule and `scale`:
+  // writes (glNamedBufferSubData) stretch 0, dt plan.dt, elapsed 0, fraction 1, and sets the rule's
+  // uniforms. Called for every frame; FORCE only reads the clock when told to (ForcePass::run).
+  void beginFrame(const SubstepPlan& plan, const Settings& settings, const StabilityScale& scale) const;
+  // After STRAIN (and the stabilisation): this substep's dt from the stretch STRAIN measured.
+  void tick() const;
+
+  // std430 {uint stretchBits; float dt; float elapsed; float fraction} (shaders/common/substep_clock.glsl).
+  const gl::Buffer& buffer() const { return buffer_; }
+  static constexpr std::size_t kFractionOffset = 12;  // bytes: the simulated fraction of the frame's time
+  std::size_t bytes() const { return std::size_t(buffer_.size()); }
+
+ private:
+  gl::Program program_;
+  gl::Buffer buffer_;
+};
+
+}  // namespace mfem::sim::gpu
