@@ -65,6 +65,12 @@ double stableDt(const Settings& s, const StabilityScale& scale, double maxStretc
   return s.spectralSafety * (std::sqrt(c * c + 4.0 * omega2) - c) / omega2;
 }
 
+double inFrameStableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {
+  Settings limit = s;
+  limit.spectralSafety = kInFrameSpectralSafety;
+  return stableDt(limit, scale, maxStretch);
+}
+
 int substepsPerFrame(const Settings& s, const StabilityScale& scale, double maxStretch) {
   if (s.substeps > 0) return s.substeps;
   constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion

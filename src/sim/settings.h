@@ -154,6 +154,14 @@ struct StabilityScale {
 // blown-up state has no meaningful stable step, and counting one from it gave 2^30 substeps.
 double stableDt(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
 int substepsPerFrame(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
+// The in-frame guard both solvers apply after each substep's stretch measurement (the CPU re-splits
+// the rest of the frame, the GPU's substep clock caps the step): the stability limit itself, i.e.
+// stableDt with spectralSafety = kInFrameSpectralSafety (1) under the spectral rule, stableDt under the
+// geometric one. The plan keeps spectralSafety's margin for the stretch a frame-old measurement
+// misses; guarding at the margin instead made every sagging frame re-plan (the liver scene's GPU run
+// fell 15 % behind the CPU's in kinetic energy after 1 s, simulating less than real time).
+inline constexpr double kInFrameSpectralSafety = 1.0;
+double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double maxStretch);
 
 // Whether going from `before` to `after` redoes the precompute (kernel or support changed). Both
 // solvers then restart the body from rest: a deformed state of one discretisation is not a state of

@@ -108,7 +108,7 @@ void CpuSolver::step(const SubstepPlan& plan) {
     left -= std::min(dt, left);
     ++substepsRun_;
     if (!replan || !std::isfinite(maxStretch_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
-    const double stable = sim::stableDt(settings_, stabilityScale(), maxStretch_);
+    const double stable = sim::inFrameStableDt(settings_, stabilityScale(), maxStretch_);
     if (stable < dt) dt = left / std::ceil(left / stable);
   }
   if (watchdog_) watchdog_->check(*this);

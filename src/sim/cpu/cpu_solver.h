@@ -49,7 +49,7 @@ class CpuSolver {
   void step(const Settings& settings);    // setSettings(settings) then step()
   // plan.count substeps of plan.dt (see substepPlan), then the watchdog's check when it is on. Under
   // the automatic rule (settings().substeps == 0) the rest of the frame is re-split after any
-  // substep whose strain pass measured a stretch that needs a shorter step (sim::stableDt), up to
+  // substep whose strain pass measured a stretch that needs a shorter step (sim::inFrameStableDt), up to
   // kReplanBudget x plan.count substeps (a frame past the budget simulates less time); the frame's
   // time stays plan.count * plan.dt. substepsRun() says how many ran.
   void step(const SubstepPlan& plan);

@@ -49,7 +49,7 @@ void SubstepClock::beginFrame(const SubstepPlan& plan, const Settings& s, const 
   set("restOmegaSquared", scale.restOmegaSquared);
   set("dragOmegaSquared", s.drag ? s.dragStiffness : 0.0);
   set("damping", s.material.damping);
-  set("spectralSafety", s.spectralSafety);
+  set("spectralSafety", kInFrameSpectralSafety);  // the guard is the limit itself (sim::inFrameStableDt)
   set("cflSafety", s.cflSafety);
   set("minSpacing", scale.minSpacing);
   set("pWaveSpeed", pWaveSpeed(s.material));
