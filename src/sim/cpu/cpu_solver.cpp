@@ -197,20 +197,8 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
     }
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
-  const Real k = stabilizationModulus(settings_.material);
-  if (!(k > 0.0)) return;
-  tetDifference_.resize(data_.tets.size());
-  pool_->parallelFor(data_.tets.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto t = std::uint32_t(begin); t < end; ++t) tetDifference_[t] = tetDifference(data_, x, gradient_, t);
-  });
-  pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto p = std::uint32_t(begin); p < end; ++p) {
-      const StabilizationResponse r = stabilizationResponse(data_, tetDifference_, p, k);
-      forceMatrix_[p] += r.forceMatrix;
-      tetForce_[p] = r.tetForce;
-      energyDensity_[p] += r.energy / data_.volume[p];
-    }
-  });
+  if (const Real k = stabilizationModulus(settings_.material); k > 0.0)
+    addStabilization(data_, x, gradient_, k, tetDifference_, forceMatrix_, tetForce_, &energyDensity_, pool_.get());
 }
 
 void CpuSolver::measureStretch() {
@@ -277,20 +265,20 @@ double CpuSolver::kineticEnergy() const {
 }
 
 double CpuSolver::elasticEnergy() const {
-  double e = 0.0;
-  std::vector<Mat3> F(data_.size());
-  for (std::uint32_t i = 0; i < data_.size(); ++i) {
+  const std::size_t n = data_.size();
+  std::vector<Mat3> F(n), G(n), VD;
+  std::vector<double> density(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
     const PointResponse r = pointResponse(data_, position_, i, settings_.material);
-    e += data_.volume[i] * r.energyDensity;
+    density[i] = r.energyDensity;
     F[i] = r.F;
   }
-  const Real k = stabilizationModulus(settings_.material);
-  if (k > 0.0)
-    for (std::uint32_t t = 0; t < data_.tets.size(); ++t) {
-      if (!(data_.tetVolume[t] > 0.0)) continue;
-      const Mat3 vd = tetDifference(data_, position_, F, t);
-      for (int c = 0; c < 3; ++c) e += 0.5 * k * glm::dot(vd[c], vd[c]) / data_.tetVolume[t];
-    }
+  if (const Real k = stabilizationModulus(settings_.material); k > 0.0) {
+    std::vector<Vec3> tetForce(n);
+    addStabilization(data_, position_, F, k, VD, G, tetForce, &density, nullptr);
+  }
+  double e = 0.0;
+  for (std::uint32_t i = 0; i < n; ++i) e += data_.volume[i] * density[i];
   return e;
 }
 

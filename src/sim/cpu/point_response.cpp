@@ -3,6 +3,15 @@
 #include "sim/cpu/thread_pool.h"
 
 namespace mfem::sim::cpu {
+namespace {
+
+// body(begin, end) over [0, n): on the pool when there is one, else serially.
+void forEach(ThreadPool* pool, std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
+  if (pool) pool->parallelFor(n, body);
+  else body(0, n);
+}
+
+}  // namespace
 
 Mat3 deformationGradient(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i) {
   const Vec3 ui = x[i] - d.restPosition[i];
@@ -59,43 +68,40 @@ StabilizationResponse stabilizationResponse(const PointData& d, const std::vecto
   return r;
 }
 
+void addStabilization(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+                      std::vector<Mat3>& VD, std::vector<Mat3>& G, std::vector<Vec3>& tetForce,
+                      std::vector<double>* energyDensity, ThreadPool* pool) {
+  VD.resize(data.tets.size());
+  forEach(pool, VD.size(), [&](std::size_t begin, std::size_t end) {
+    for (auto t = std::uint32_t(begin); t < end; ++t) VD[t] = tetDifference(data, x, F, t);
+  });
+  forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
+    for (auto p = std::uint32_t(begin); p < end; ++p) {
+      const StabilizationResponse r = stabilizationResponse(data, VD, p, k);
+      G[p] += r.forceMatrix;
+      tetForce[p] = r.tetForce;
+      if (energyDensity) (*energyDensity)[p] += r.energy / data.volume[p];
+    }
+  });
+}
+
 std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>& x, const Material& material,
                                  ThreadPool* pool) {
   const std::size_t n = data.size();
-  std::vector<Mat3> G(n);
-  std::vector<Vec3> f(n);
-  const auto run = [&](const std::function<void(std::size_t, std::size_t)>& body) {
-    if (pool) pool->parallelFor(n, body);
-    else body(0, n);
-  };
-  const Real k = stabilizationModulus(material);
-  std::vector<Mat3> F(k > 0.0 ? n : 0);
-  run([&](std::size_t begin, std::size_t end) {
+  std::vector<Mat3> G(n), F(n);
+  forEach(pool, n, [&](std::size_t begin, std::size_t end) {
     for (auto i = std::uint32_t(begin); i < end; ++i) {
       const PointResponse r = pointResponse(data, x, i, material);
       G[i] = r.forceMatrix;
-      if (k > 0.0) F[i] = r.F;
+      F[i] = r.F;
     }
   });
-  std::vector<Vec3> tetForce(n, Vec3(0.0));
-  if (k > 0.0) {
-    std::vector<Mat3> VD(data.tets.size());
-    const auto runTets = [&](const std::function<void(std::size_t, std::size_t)>& body) {
-      if (pool) pool->parallelFor(VD.size(), body);
-      else body(0, VD.size());
-    };
-    runTets([&](std::size_t begin, std::size_t end) {
-      for (auto t = std::uint32_t(begin); t < end; ++t) VD[t] = tetDifference(data, x, F, t);
-    });
-    run([&](std::size_t begin, std::size_t end) {
-      for (auto p = std::uint32_t(begin); p < end; ++p) {
-        const StabilizationResponse s = stabilizationResponse(data, VD, p, k);
-        G[p] += s.forceMatrix;
-        tetForce[p] = s.tetForce;
-      }
-    });
+  std::vector<Vec3> tetForce(n, Vec3(0.0)), f(n);
+  if (const Real k = stabilizationModulus(material); k > 0.0) {
+    std::vector<Mat3> VD;
+    addStabilization(data, x, F, k, VD, G, tetForce, nullptr, pool);
   }
-  run([&](std::size_t begin, std::size_t end) {
+  forEach(pool, n, [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) f[p] = gatherForce(data, G, p) + tetForce[p];
   });
   return f;

@@ -53,6 +53,14 @@ struct StabilizationResponse {
 // VD: #T values of tetDifference; k in Pa.
 StabilizationResponse stabilizationResponse(const PointData& data, const std::vector<Mat3>& VD, std::uint32_t p,
                                             Real k);
+// The stabilisation of a whole state, the one place the two functions above are run over the mesh
+// (the CPU solver's strain pass, internalForces, the energies): VD_t of every tet into VD (resized to
+// #T), then for every point p G[p] += its force matrix, tetForce[p] = its tet force and, when
+// energyDensity is given, energyDensity[p] += its share of the energy / V_p (J/m^3). F: #N MLS
+// gradients at x; k = stabilizationModulus(material). pool: optional (null: serial).
+void addStabilization(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+                      std::vector<Mat3>& VD, std::vector<Mat3>& G, std::vector<Vec3>& tetForce,
+                      std::vector<double>* energyDensity, ThreadPool* pool);
 
 // Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i) plus the
 // tet stabilisation when material.stabilization > 0, N, #N.
