@@ -19,7 +19,8 @@ Summary GpuSimulation::summary() {
   }
   // The GPU meter's count of the settled check; after a restore it has none yet, and the read-back
   // state is counted here instead.
-  s.invertedTets = solver_.invertedTets().value_or(mesh::invertedTets(d.tets, x));
+  const std::optional<std::size_t> gpuCount = solver_.invertedTets();
+  s.invertedTets = gpuCount ? *gpuCount : mesh::invertedTets(d.tets, x);
   return s;
 }
 

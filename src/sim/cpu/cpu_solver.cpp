@@ -104,8 +104,9 @@ void CpuSolver::step(const SubstepPlan& plan) {
   const int budget = kReplanBudget * plan.count;
   substepsRun_ = 0;
   while (left > 1e-9 * plan.dt && substepsRun_ < budget) {
-    substep(std::min(dt, left));
-    left -= std::min(dt, left);
+    const double h = std::min(dt, left);
+    substep(h);
+    left -= h;
     ++substepsRun_;
     if (!replan || !std::isfinite(maxStretch_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
     const double stable = sim::inFrameStableDt(settings_, stabilityScale(), maxStretch_);

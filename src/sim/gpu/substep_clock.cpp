@@ -30,7 +30,14 @@ void requireVertexStorageBlocks() {
 
 SubstepClock::SubstepClock()
     : program_((requireVertexStorageBlocks(), gl::buildProgram({{GL_COMPUTE_SHADER, "sim/clock.comp"}}))),
-      buffer_(sizeof(ClockWords), nullptr) {
+      buffer_(sizeof(ClockWords), nullptr),
+      uniforms_{program_.uniform("planDt"),           program_.uniform("frameTime"),
+                program_.uniform("geometric"),        program_.uniform("lambda"),
+                program_.uniform("mu"),               program_.uniform("kv"),
+                program_.uniform("restOmegaSquared"), program_.uniform("dragOmegaSquared"),
+                program_.uniform("damping"),          program_.uniform("spectralSafety"),
+                program_.uniform("cflSafety"),        program_.uniform("minSpacing"),
+                program_.uniform("pWaveSpeed")} {
   buffer_.label("substepClock");
 }
 
@@ -39,20 +46,21 @@ void SubstepClock::beginFrame(const SubstepPlan& plan, const Settings& s, const 
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // after the last frame's clock.comp writes
   glNamedBufferSubData(buffer_.id(), 0, sizeof(words), &words);
   const GLuint p = program_.id();
-  const auto set = [&](const char* name, double value) { glProgramUniform1f(p, program_.uniform(name), float(value)); };
-  set("planDt", plan.dt);
-  set("frameTime", plan.count * plan.dt);
-  glProgramUniform1i(p, program_.uniform("geometric"), s.substepRule == SubstepRule::Geometric ? 1 : 0);
-  set("lambda", lameLambda(s.material));
-  set("mu", lameMu(s.material));
-  set("kv", s.material.kv);
-  set("restOmegaSquared", scale.restOmegaSquared);
-  set("dragOmegaSquared", s.drag ? s.dragStiffness : 0.0);
-  set("damping", s.material.damping);
-  set("spectralSafety", kInFrameSpectralSafety);  // the guard is the limit itself (sim::inFrameStableDt)
-  set("cflSafety", s.cflSafety);
-  set("minSpacing", scale.minSpacing);
-  set("pWaveSpeed", pWaveSpeed(s.material));
+  const Uniforms& u = uniforms_;
+  const auto set = [&](GLint location, double value) { glProgramUniform1f(p, location, float(value)); };
+  set(u.planDt, plan.dt);
+  set(u.frameTime, plan.count * plan.dt);
+  glProgramUniform1i(p, u.geometric, s.substepRule == SubstepRule::Geometric ? 1 : 0);
+  set(u.lambda, lameLambda(s.material));
+  set(u.mu, lameMu(s.material));
+  set(u.kv, s.material.kv);
+  set(u.restOmegaSquared, scale.restOmegaSquared);
+  set(u.dragOmegaSquared, s.drag ? s.dragStiffness : 0.0);
+  set(u.damping, s.material.damping);
+  set(u.spectralSafety, kInFrameSpectralSafety);  // the guard is the limit itself (sim::inFrameStableDt)
+  set(u.cflSafety, s.cflSafety);
+  set(u.minSpacing, scale.minSpacing);
+  set(u.pWaveSpeed, pWaveSpeed(s.material));
 }
 
 void SubstepClock::tick() const {

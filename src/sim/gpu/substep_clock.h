@@ -5,7 +5,7 @@
 // the automatic rule (settings.substeps == 0) every substep's STRAIN atomicMax-es the largest
 // equivalentStretch of any point into the clock buffer, and clock.comp (one invocation, after STRAIN
 // and the stabilisation passes) turns it into that substep's
-//   dt = min(plan.dt, sim::stableDt at that stretch, frame time left),
+//   dt = min(plan.dt, sim::inFrameStableDt at that stretch, frame time left),
 // which FORCE reads instead of its dt uniform; it clears the stretch for the next substep. The
 // frame still runs plan.count substeps: when they had to be shorter it simulates less than its time
 // (slow motion for that frame) but takes no unstable step, and the next plan follows the stretch.
@@ -38,6 +38,10 @@ class SubstepClock {
  private:
   gl::Program program_;
   gl::Buffer buffer_;
+  struct Uniforms {  // clock.comp's locations, looked up once
+    GLint planDt, frameTime, geometric, lambda, mu, kv, restOmegaSquared, dragOmegaSquared, damping,
+        spectralSafety, cflSafety, minSpacing, pWaveSpeed;
+  } uniforms_;
 };
 
 }  // namespace mfem::sim::gpu
