@@ -24,14 +24,7 @@ Settings freeSettings(double c) {
 }
 
 std::vector<Vec3> jittered(const PointData& d, double amp, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<Vec3> x(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Vec3 X = d.restPosition[i];
-    x[i] = X + amp * Vec3(std::sin(7 * X.y), X.x * X.z * 3, std::cos(5 * X.x) - 1) + 0.3 * amp * Vec3(u(rng), u(rng), u(rng));
-  }
-  return x;
+  return mfem::test::deformedLattice(d, amp, seed, 0.3);
 }
 
 double sumNorm(const std::vector<Vec3>& f) {

@@ -51,6 +51,19 @@ std::vector<float> readRaw(const mfem::gl::Buffer& b) {
   return v;
 }
 
+// The state after the same substep on both solvers: velocities within 1e-4 of the largest (float32
+// forces are ~1e-5 relative, see StrainMatchesCpuForceMatrices, on velocities of ~1 m/s) and
+// positions within 1e-6 m (float32 rounding of ~1 m coordinates, 6e-8, plus dt times the velocity error).
+void expectSameSubstep(const GpuSolver& gpu, const mfem::sim::cpu::CpuSolver& cpuSolver) {
+  const double dv = mfem::test::maxDifference(gpu.readVelocities(), cpuSolver.velocity());
+  double vScale = 0.0;
+  for (const glm::dvec3& w : cpuSolver.velocity()) vScale = std::max(vScale, glm::length(w));
+  constexpr double kVelocityTolerance = 1e-4;
+  EXPECT_LT(dv, kVelocityTolerance * vScale) << "max |v_gpu - v_cpu| = " << dv;
+  constexpr double kPositionTolerance = 1e-6;
+  EXPECT_LT(mfem::test::maxDifference(gpu.readPositions(), cpuSolver.position()), kPositionTolerance);
+}
+
 }  // namespace
 
 class Passes : public mfem::test::GlTest {};
@@ -85,15 +98,7 @@ TEST_F(Passes, ForceMatchesOneCpuSubstep) {
   const double dt = cpuSolver.stableDt();
   cpuSolver.substep(dt);
   gpu.substep(dt);
-  const double dv = mfem::test::maxDifference(gpu.readVelocities(), cpuSolver.velocity());
-  double vScale = 0.0;
-  for (const glm::dvec3& w : cpuSolver.velocity()) vScale = std::max(vScale, glm::length(w));
-  // float32 forces relative ~1e-5 (see StrainMatchesCpuForceMatrices) on velocities of ~1 m/s.
-  constexpr double kVelocityTolerance = 1e-4;
-  EXPECT_LT(dv, kVelocityTolerance * vScale) << "max |v_gpu - v_cpu| = " << dv;
-  // Positions: float32 rounding of ~1 m coordinates (6e-8) plus dt times the velocity error.
-  constexpr double kPositionTolerance = 1e-6;
-  EXPECT_LT(mfem::test::maxDifference(gpu.readPositions(), cpuSolver.position()), kPositionTolerance);
+  expectSameSubstep(gpu, cpuSolver);
 }
 
 TEST_F(Passes, StabilizedSubstepMatchesCpu) {
@@ -147,13 +152,7 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   EXPECT_LT(psiWorst, kRelativeTolerance * psiScale) << "max |psi_gpu - psi_cpu| = " << psiWorst;
 
   // The substep itself, with the tet forces h_p (as ForceMatchesOneCpuSubstep).
-  const double dv = mfem::test::maxDifference(gpu.readVelocities(), cpuSolver.velocity());
-  double vScale = 0.0;
-  for (const glm::dvec3& w : cpuSolver.velocity()) vScale = std::max(vScale, glm::length(w));
-  constexpr double kVelocityTolerance = 1e-4;
-  EXPECT_LT(dv, kVelocityTolerance * vScale) << "max |v_gpu - v_cpu| = " << dv;
-  constexpr double kPositionTolerance = 1e-6;
-  EXPECT_LT(mfem::test::maxDifference(gpu.readPositions(), cpuSolver.position()), kPositionTolerance);
+  expectSameSubstep(gpu, cpuSolver);
 }
 
 TEST_F(Passes, EveryOutputElementIsWritten) {
