@@ -10,16 +10,30 @@
 namespace mfem::mesh {
 namespace {
 
-struct Lobe {
-  glm::dvec3 centre, radii;
-};
-// Metres; x = width (patient's right lobe at +x), y = up, z = front-back.
-constexpr Lobe kLobes[] = {
-    {{0.035, 0.000, 0.000}, {0.085, 0.070, 0.080}},   // right lobe: the bulk
-    {{-0.060, 0.015, 0.010}, {0.070, 0.030, 0.055}},  // left lobe: thinner, tapering to the left
-    {{0.005, -0.030, -0.045}, {0.040, 0.030, 0.030}}, // caudate lobe, low at the back
-};
-constexpr double kBlend = 3.0;                     // softness of the union (larger = sharper)
+// Metres; x = width (the patient's right lobe at +x), y = up, z = front (+z) to back. The organ is
+// the smooth intersection (soft minimum, rounding radius kRounding) of three convex regions, each
+// written as a height-like function that is positive inside:
+//   dome   y below T(x, z) = kDomeHeight (1 - ((x - kDomePeak.x) / kDomeRadii.x)^2
+//                                           - ((z - kDomePeak.y) / kDomeRadii.y)^2),
+//          the diaphragmatic surface, highest over the right lobe and towards the back;
+//   floor  y above B(x, z) = kFloor + kFloorSlope.x x + kFloorSlope.y z, the flat inferior
+//          (visceral) face, rising towards the left lobe and the front, so the left lobe thins to
+//          a sharp edge and the anterior border is thin;
+//   taper  |z - kTaperCentre| below D(x) = kTaper.x + kTaper.y x, two planes that narrow the organ
+//          from front to back towards the left lobe (seen from above, a rounded triangle);
+//   bound  inside the ellipsoid kBoundRadii about the origin, which rounds the right lobe.
+// Each region is convex and the soft minimum of concave functions is concave, so the organ is
+// convex and every ray from kCentre crosses its surface once.
+constexpr double kDomeHeight = 0.075;
+constexpr glm::dvec2 kDomePeak{0.05, -0.02}, kDomeRadii{0.17, 0.09};
+constexpr double kFloor = -0.045;
+constexpr glm::dvec2 kFloorSlope{-0.35, 0.15};
+constexpr double kTaperCentre = -0.01;
+constexpr glm::dvec2 kTaper{0.055, 0.22};
+constexpr glm::dvec3 kBoundRadii{0.13, 0.14, 0.09};
+constexpr double kBoundScale = 0.05;   // m: the ellipsoid's 1 - |q|^2 to a length
+constexpr double kRounding = 0.006;    // m: soft-minimum width (rounds the rims)
+constexpr double kFieldSlope = 200.0;  // 1/m: field = exp(kFieldSlope * soft minimum)
 constexpr glm::dvec3 kCentre{0.01, 0.0, 0.0};      // rays start here; inside every lobe's reach
 constexpr double kMaxRadius = 0.3;                 // well outside the organ
 
@@ -70,12 +84,18 @@ SurfaceMesh icosphere(int subdivisions) {
 }  // namespace
 
 double liverField(const glm::dvec3& p) {
-  double f = 0.0;
-  for (const Lobe& l : kLobes) {
-    const glm::dvec3 q = (p - l.centre) / l.radii;
-    f += std::exp(-kBlend * (glm::dot(q, q) - 1.0));
-  }
-  return f;
+  const double dx = (p.x - kDomePeak.x) / kDomeRadii.x, dz = (p.z - kDomePeak.y) / kDomeRadii.y;
+  const glm::dvec3 q = p / kBoundRadii;
+  const double taper = kTaper.x + kTaper.y * p.x;
+  const double regions[] = {kDomeHeight * (1.0 - dx * dx - dz * dz) - p.y,
+                            p.y - (kFloor + kFloorSlope.x * p.x + kFloorSlope.y * p.z),
+                            taper - (p.z - kTaperCentre), taper + (p.z - kTaperCentre),
+                            kBoundScale * (1.0 - glm::dot(q, q))};
+  double sum = 0.0;  // soft minimum -w log sum exp(-g / w), shifted by the hard minimum for range
+  const double hardMin = *std::min_element(std::begin(regions), std::end(regions));
+  for (double g : regions) sum += std::exp(-(g - hardMin) / kRounding);
+  const double softMin = hardMin - kRounding * std::log(sum);
+  return std::exp(kFieldSlope * softMin);
 }
 
 SurfaceMesh liverSurface(int subdivisions) {

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <vector>
 
 using namespace mfem;
 
@@ -66,4 +68,39 @@ TEST(GenerateLiver, IsDeterministic) {
   const mesh::TetMesh a = mesh::generateLiver(), b = mesh::generateLiver();
   EXPECT_EQ(a.position, b.position);
   EXPECT_EQ(a.tets, b.tets);
+}
+
+// What makes it read as a liver: the right lobe is a tall wedge, the left lobe thin, the inferior
+// face flat. Heights are the y extent of the surface in a 2 cm slab of x.
+TEST(GenerateLiver, HasAWedgeRightLobeAThinLeftLobeAndAFlatInferiorFace) {
+  const mesh::SurfaceMesh s = mesh::liverSurface(3);
+  const mesh::Box b = mesh::boundingBox(s.position);
+  auto heightNear = [&](double x) {
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : s.position)
+      if (std::abs(p.x - x) < 0.01) lo = std::min(lo, p.y), hi = std::max(hi, p.y);
+    return hi - lo;
+  };
+  const double right = heightNear(b.max.x - 0.06), left = heightNear(b.min.x + 0.02);
+  EXPECT_GT(right, 0.12);        // m: the right lobe stands ~15 cm
+  EXPECT_LT(left, 0.3 * right);  // the left lobe thins to an edge
+  // Inferior face: of the surface facing down (normal within 60 degrees of -y), most of the area
+  // faces one way (within 12 degrees of its mean normal): 65 % measured, a sphere's underside ~5 %.
+  glm::dvec3 meanDown(0.0);
+  std::vector<std::pair<glm::dvec3, double>> down;  // unit normal, area
+  for (const auto& t : s.triangles) {
+    const glm::dvec3 n = glm::cross(s.position[t[1]] - s.position[t[0]], s.position[t[2]] - s.position[t[0]]);
+    const double area = 0.5 * glm::length(n);
+    if (area == 0.0 || n.y / (2.0 * area) > -0.5) continue;
+    down.emplace_back(n / (2.0 * area), area);
+    meanDown += n;
+  }
+  meanDown = glm::normalize(meanDown);
+  double total = 0.0, flat = 0.0;
+  for (const auto& [n, area] : down) {
+    total += area;
+    if (glm::dot(n, meanDown) > std::cos(glm::radians(12.0))) flat += area;
+  }
+  EXPECT_GT(flat, 0.5 * total);
+  EXPECT_LT(meanDown.x, -0.2);  // a face rising towards the left lobe (-x) has its normal tilted to -x
 }

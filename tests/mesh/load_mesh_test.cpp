@@ -100,8 +100,8 @@ TEST(LoadMesh, PostPressureFieldIsTheScalar) {
 
 TEST(LoadMesh, ProjectDataLoads) {
   const mesh::TetMesh liver = mesh::loadMesh(test::projectDataDir() / "liver.tet");
-  EXPECT_EQ(liver.position.size(), 1112u);
-  EXPECT_EQ(liver.tets.size(), 3924u);
+  EXPECT_EQ(liver.position.size(), 1207u);
+  EXPECT_EQ(liver.tets.size(), 4331u);
   EXPECT_FALSE(liver.scalar.empty());
   const mesh::TetMesh beam = mesh::loadMesh(test::projectDataDir() / "beam.tet");
   EXPECT_EQ(beam.position.size(), 176u);
