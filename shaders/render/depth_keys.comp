@@ -7,12 +7,6 @@ uniform mat4 view;
 uniform uint tetCount;
 uniform int perspective;
 
-// Float -> uint with the same order (negative floats reversed, positives above them).
-uint orderedBits(float x) {
-  const uint b = floatBitsToUint(x);
-  return (b & 0x80000000u) != 0u ? ~b : b | 0x80000000u;
-}
-
 void main() {
   const uint t = gl_GlobalInvocationID.x;
   if (t >= tetCount) return;

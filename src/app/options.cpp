@@ -128,7 +128,8 @@ Opens a scene (.json) or a mesh file (.tet .off .node/.ele .msh .vtk .vtu .mesh,
   --export OUT.tet|OUT.vtu
                         write the final state (repeatable); .vtu holds positions, displacement,
                         strain energy density, von Mises stress and det F per point
-  --render MODE         volume | surface | wireframe | points (default volume)
+  --render MODE         volume | surface | wireframe | points (default: the scene's render.mode,
+                        else volume)
   --size WxH            window or offscreen image size (default 1280x800)
   --screenshot OUT.png  write the last frame as PNG
   --vsync on|off        swap interval of the window (default on)

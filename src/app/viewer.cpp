@@ -2,6 +2,7 @@
 
 #include "app/export_state.h"
 #include "app/screenshot.h"
+#include "render/mesh_features.h"
 
 #include <algorithm>
 
@@ -17,19 +18,41 @@ render::Mode toRenderMode(RenderMode mode) {
   return render::Mode::Volume;
 }
 
+namespace {
+
+RenderMode renderModeFrom(const std::string& name) {
+  return parseRenderMode(name).value_or(RenderMode::Volume);  // the scene parser checked the name
+}
+
+ScalarChoice scalarFrom(const std::string& name, bool hasDataset) {
+  if (name == "dataset") return ScalarChoice::Dataset;
+  if (name == "distance") return ScalarChoice::Distance;
+  if (name == "strainEnergy") return ScalarChoice::StrainEnergy;
+  if (name == "vonMises") return ScalarChoice::VonMises;
+  return hasDataset ? ScalarChoice::Dataset : ScalarChoice::Distance;  // auto
+}
+
+}  // namespace
+
 ViewerState initialState(const Session& session, const Options& options) {
+  const sim::ViewDefaults& view = session.input.scene.view;
   ViewerState state;
   state.settings = session.input.scene.settings;
   state.maxSubstepsPerFrame = options.maxSubsteps.value_or(kViewerMaxSubsteps);
-  state.render.mode = toRenderMode(options.render);
-  state.render.background = {0.12f, 0.13f, 0.16f, 1.0f};
+  state.render.mode = toRenderMode(options.render.value_or(renderModeFrom(view.mode)));
+  state.render.background = glm::vec4(glm::vec3(view.background), 1.0f);
   state.render.simulationRange = {0.0f, float(1e-3 * state.settings.material.E)};  // SED at ~3 % strain
-  state.transferPoints = presetPoints(render::TransferPreset::Tissue);
-  // About kOpticalDepth units of optical depth across the body, whatever its size.
-  constexpr float kOpticalDepth = 6.0f;
-  const auto [lo, hi] = sceneBounds(session);
-  state.render.opacityScale = kOpticalDepth / std::max(glm::length(hi - lo), 1e-6f);
-  state.scalar = session.renderer->hasDatasetScalar() ? ScalarChoice::Dataset : ScalarChoice::Distance;
+  state.render.autoRange = true;  // stress colours span what the body holds now (GPU reduction)
+  chooseScalar(state, scalarFrom(view.scalar, session.renderer->hasDatasetScalar()));
+  for (int p = 0; p < render::kTransferPresetCount; ++p)
+    if (view.transfer == render::presetName(render::TransferPreset(p))) {
+      state.transferPreset = p;
+      state.transferPoints = presetPoints(render::TransferPreset(p));
+    }
+  state.opticalDepth = float(view.opticalDepth);
+  state.meanChord = render::meanChord(session.input.mesh, render::boundaryFaces(session.input.mesh));
+  state.lighting = view.lighting;
+  applyRenderChoices(state);
   return state;
 }
 
@@ -47,14 +70,24 @@ bool applyCommands(const Commands& c, ViewerState& state, OrbitCamera& camera, c
 
 namespace {
 
+// A newly opened file brings its own rendering defaults; a reload keeps the panels' choices (only
+// the body's mean chord is taken anew).
 void replaceSession(ViewerState& state, Session& session, OrbitCamera& camera, const Options& options,
-                    const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+                    const std::filesystem::path& file, const std::vector<std::string>& overrides, bool keepView) {
   try {
     Session next = openSession(file, options.backend, overrides);
     session = std::move(next);
     const ViewerState fresh = initialState(session, options);
     state.settings = fresh.settings;
-    state.scalar = fresh.scalar;
+    state.meanChord = fresh.meanChord;
+    if (!keepView) {
+      state.render = fresh.render;
+      state.scalar = fresh.scalar;
+      state.transferPreset = fresh.transferPreset;
+      state.transferPoints = fresh.transferPoints;
+      state.opticalDepth = fresh.opticalDepth;
+      state.lighting = fresh.lighting;
+    }
     const auto [lo, hi] = sceneBounds(session);
     camera.fit(lo, hi);
     state.message = "opened " + file.string();
@@ -65,7 +98,7 @@ void replaceSession(ViewerState& state, Session& session, OrbitCamera& camera, c
 
 void saveRequested(ViewerState& state, const Session& session) {
   try {
-    sim::Scene scene{session.input.scene.mesh, state.settings};
+    sim::Scene scene{session.input.scene.mesh, state.settings, viewDefaults(state)};
     sim::saveScene(*state.saveScene, scene, state.overwriteConfirmed);
     state.message = "saved " + state.saveScene->string();
   } catch (const std::exception& e) {
@@ -85,8 +118,8 @@ void exportRequested(ViewerState& state, Session& session) {
 }  // namespace
 
 void handleRequests(ViewerState& state, Session& session, OrbitCamera& camera, const Options& options) {
-  if (state.open) replaceSession(state, session, camera, options, *state.open, {});
-  if (state.reload) replaceSession(state, session, camera, options, session.input.source, options.overrides);
+  if (state.open) replaceSession(state, session, camera, options, *state.open, {}, false);
+  if (state.reload) replaceSession(state, session, camera, options, session.input.source, options.overrides, true);
   if (state.reset) session.simulation->reset();
   if (state.saveScene) saveRequested(state, session);
   if (state.exportFile) exportRequested(state, session);
@@ -116,6 +149,8 @@ void updateStats(ViewerStats& stats, Session& session, FrameTimer& simulationTim
   if (const auto inverted = sim.invertedTets()) stats.invertedTets = inverted;
   stats.watchdogCause = sim.watchdogCause();
   stats.hasDatasetScalar = session.renderer->hasDatasetScalar();
+  stats.datasetRange = session.renderer->datasetRange();
+  stats.shownRange = session.renderer->shownRange();
 }
 
 void takeScreenshot(ViewerState& state, glm::ivec2 size, const std::filesystem::path& file) {

@@ -1,5 +1,7 @@
 #include "app/viewer_state.h"
 
+#include <algorithm>
+
 namespace mfem::app {
 
 std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset) {
@@ -13,7 +15,37 @@ std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset) {
   return points;
 }
 
+render::TransferPreset presetFor(ScalarChoice scalar) {
+  switch (scalar) {
+    case ScalarChoice::Dataset: return render::TransferPreset::Rainbow;
+    case ScalarChoice::Distance: return render::TransferPreset::Tissue;
+    case ScalarChoice::StrainEnergy:
+    case ScalarChoice::VonMises: return render::TransferPreset::Stress;
+  }
+  return render::TransferPreset::Tissue;
+}
+
+void chooseScalar(ViewerState& state, ScalarChoice scalar) {
+  state.scalar = scalar;
+  state.transferPreset = int(presetFor(scalar));
+  state.transferPoints = presetPoints(presetFor(scalar));
+}
+
+sim::ViewDefaults viewDefaults(const ViewerState& state) {
+  static const char* modes[] = {"volume", "surface", "wireframe", "points"};
+  static const char* scalars[] = {"dataset", "strainEnergy", "vonMises", "distance"};
+  sim::ViewDefaults v;
+  v.mode = modes[std::min(int(state.render.mode), 3)];
+  v.scalar = scalars[int(state.scalar)];
+  v.transfer = render::presetName(render::TransferPreset(state.transferPreset));
+  v.opticalDepth = state.opticalDepth;
+  v.background = glm::dvec3(state.render.background);
+  v.lighting = state.lighting;
+  return v;
+}
+
 void applyRenderChoices(ViewerState& state) {
+  state.render.opacityScale = float(state.opticalDepth / std::max(state.meanChord, 1e-9));
   if (!state.transferPoints.empty())
     state.render.transfer = render::TransferFunction::fromControlPoints(state.transferPoints);
   switch (state.scalar) {

@@ -3,6 +3,7 @@
 // solver, render settings to the renderer) and acts on the one-shot requests after the UI ran.
 // ViewerStats: what the panels display, filled by the loop. No GL objects here.
 #include "render/renderer.h"
+#include "sim/scene.h"
 #include "sim/settings.h"
 
 #include <deque>
@@ -28,6 +29,11 @@ struct ViewerState {
   ScalarChoice scalar = ScalarChoice::Dataset;
   int transferPreset = 0;  // index into render::TransferPreset
   std::vector<render::ControlPoint> transferPoints;  // the editor's points; render.transfer is built from them
+  // Opacity scaled to the body: render.opacityScale = opticalDepth / meanChord, so a body shows the
+  // same overall opacity whatever its size in metres (render::meanChord of the rest mesh).
+  float opticalDepth = 4.0f;
+  double meanChord = 1.0;  // m
+  bool lighting = true;    // gradient shading of the volume
   // Interactivity cap, viewer only (not part of sim::Settings or scene files): when the CFL rule
   // needs more substeps, the frame runs this many with the stable substep dt (sim::planSubsteps),
   // i.e. slow motion instead of a frozen window, and the panels say so. <= 0: no cap.
@@ -59,6 +65,8 @@ struct ViewerStats {
   std::optional<std::size_t> invertedTets;  // the folded-mesh meter (Simulation::invertedTets)
   std::string watchdogCause;
   bool hasDatasetScalar = false;
+  glm::vec2 datasetRange{0, 1};             // raw min, max of the mesh's scalar
+  std::optional<glm::vec2> shownRange;      // what autoRange mapped (Renderer::shownRange), raw
   bool needsPrecompute = false;  // kernel/support changed this frame: precompute re-ran
 };
 
@@ -66,7 +74,14 @@ inline constexpr std::size_t kHistoryFrames = 300;  // PlotLines length: 5 s at 
 
 // Control points sampled from a preset (the editor starts from these).
 std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset);
-// render.transfer and render.scalar/simulationRange from the editor state.
+// The preset designed for a scalar (render/transfer_function.h): dataset -> rainbow, distance ->
+// tissue, strain energy and von Mises -> stress.
+render::TransferPreset presetFor(ScalarChoice scalar);
+// Sets the scalar and loads its preset into the editor.
+void chooseScalar(ViewerState& state, ScalarChoice scalar);
+// What saveScene writes as the scene's "render" object: the panels' current choices.
+sim::ViewDefaults viewDefaults(const ViewerState& state);
+// render.transfer, render.scalar and render.opacityScale from the editor state.
 void applyRenderChoices(ViewerState& state);
 
 }  // namespace mfem::app

@@ -1,7 +1,10 @@
 #include "render/mesh_features.h"
 
+#include "mesh/mesh_stats.h"
+
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 
 namespace mfem::render {
@@ -85,6 +88,14 @@ std::vector<float> distanceToSurface(const mesh::TetMesh& mesh, const std::vecto
   if (largest > 0.0)
     for (std::size_t v = 0; v < distance.size(); ++v) normalised[v] = float(distance[v] / largest);
   return normalised;
+}
+
+double meanChord(const mesh::TetMesh& mesh, const std::vector<glm::uvec3>& faces) {
+  double area = 0.0;
+  for (const glm::uvec3& f : faces)
+    area += 0.5 * glm::length(glm::cross(mesh.position[f.y] - mesh.position[f.x], mesh.position[f.z] - mesh.position[f.x]));
+  const double volume = std::abs(mesh::meshVolume(mesh));
+  return area > 0.0 ? 4.0 * volume / area : 0.0;
 }
 
 std::pair<glm::vec3, glm::vec3> restBounds(const mesh::TetMesh& mesh) {

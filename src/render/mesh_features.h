@@ -21,6 +21,12 @@ std::vector<glm::uvec2> uniqueEdges(const mesh::TetMesh& mesh);
 // Cost O(#V x #faces); a few hundred ms for 20k tets.
 std::vector<float> distanceToSurface(const mesh::TetMesh& mesh, const std::vector<glm::uvec3>& faces);
 
+// Mean chord length 4 V / S of the rest body (Cauchy's formula: the mean length of the chords
+// uniformly random lines cut from a convex body; for any body, the volume over the projected area
+// averaged over directions), metres: the length an opacity per metre is scaled by. V = the tets'
+// volume, S = the boundary faces' area; 0 for a mesh without volume.
+double meanChord(const mesh::TetMesh& mesh, const std::vector<glm::uvec3>& faces);
+
 // Axis-aligned bounds of the rest positions (lo, hi); lo = hi = 0 for an empty mesh.
 std::pair<glm::vec3, glm::vec3> restBounds(const mesh::TetMesh& mesh);
 

@@ -55,12 +55,15 @@ void ProgramWithCamera::locate() {
   colour = program.uniform("colour");
   pointSize = program.uniform("pointSize");
   tetCount = program.uniform("tetCount");
+  autoRange = program.uniform("autoRange");
+  count = program.uniform("count");
   perspective = program.uniform("perspective");
 }
 
 namespace {
 void buildPrograms(Renderer::Gpu& gpu) {
   gpu.keys = build({{GL_COMPUTE_SHADER, "render/depth_keys.comp"}});
+  gpu.range = build({{GL_COMPUTE_SHADER, "render/scalar_range.comp"}});
   const std::vector<gl::ShaderStage> hapt = {{GL_VERTEX_SHADER, "render/hapt.vert"},
                                              {GL_GEOMETRY_SHADER, "render/hapt.geom"},
                                              {GL_FRAGMENT_SHADER, "render/hapt.frag"}};
@@ -126,6 +129,7 @@ Renderer::Renderer(const mesh::TetMesh& mesh)
   setupGeometry(gpu, mesh);
   setupTables(gpu);
   buildPrograms(gpu);
+  gpu.rangeBits.label("render.scalarRange");
   gpu.orderVao = gl::VertexArray::create();
   glVertexArrayVertexBuffer(gpu.orderVao.id(), 0, sorter_.order().id(), 0, sizeof(GLuint));
   glEnableVertexArrayAttrib(gpu.orderVao.id(), 0);

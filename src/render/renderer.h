@@ -30,6 +30,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 namespace mfem::render {
 
@@ -50,6 +51,9 @@ struct RenderSettings {
   bool clear = true;                  // clear colour (and depth) before drawing
   ScalarSource scalar = ScalarSource::Auto;
   glm::vec2 simulationRange{0, 1};    // simulation scalar value mapped to 0 and 1 (clamped)
+  // Simulation scalar only: ignore simulationRange and map [min(0, low), high] of the values the GPU
+  // finds this frame (a reduction pass before the draw, render/scalar_range.comp; no readback).
+  bool autoRange = false;
   glm::vec4 lineColour{0.9f, 0.9f, 0.9f, 1.0f};  // wireframe (alpha-blended with its alpha)
   float pointSize = 3.0f;             // pixels
 };
@@ -95,6 +99,10 @@ class Renderer {
   std::size_t vertexCount() const { return vertexCount_; }
   std::size_t tetCount() const { return tetCount_; }
   bool hasDatasetScalar() const { return hasDatasetScalar_; }
+  // The range autoRange mapped, as it arrives from the GPU (StatusReadback: a frame or a few
+  // late, never waited for): (low, high) of the raw scalar; nothing before the first arrives or
+  // when the last frames did not use autoRange. For a legend.
+  std::optional<glm::vec2> shownRange() const { return shownRange_; }
   glm::vec2 datasetRange() const { return datasetRange_; }  // raw min, max of the dataset scalar
 
   struct Gpu;  // the GL objects (renderer_gpu.h); not part of the contract
@@ -104,6 +112,8 @@ class Renderer {
                  const RenderSettings& settings);
   void bindInputs(const gl::Buffer& positions, const ScalarView* simulation, const RenderSettings& settings);
   void computeKeys(const Camera& camera);
+  void reduceRange();
+  void collectRange();
   void drawTetrahedra(const Camera& camera, const RenderSettings& settings);
   void drawInspection(const Camera& camera, const RenderSettings& settings);
 
@@ -113,6 +123,7 @@ class Renderer {
   RadixSort sorter_;
   std::unique_ptr<Gpu> gpu_;
   FrameTimings timings_;
+  std::optional<glm::vec2> shownRange_;
   bool stageSync_ = false;
 };
 

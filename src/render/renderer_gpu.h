@@ -3,6 +3,7 @@
 // texture-unit / binding numbers its shaders declare (shaders/render/render_units.glsl; the two
 // are checked against each other by tests/render/render_layout_test.cpp).
 #include "gl/handles.h"
+#include "gl/status_readback.h"
 
 #include <array>
 
@@ -12,6 +13,8 @@ namespace unit {  // texture units: MFEM_RENDER_UNIT_* of render_units.glsl
 constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4;
 }
 constexpr GLuint kKeysBinding = 0;  // MFEM_RENDER_SSBO_KEYS: depth_keys.comp writes the sort keys here
+constexpr GLuint kRangeBinding = 1;     // MFEM_RENDER_SSBO_RANGE: scalar_range.comp's {low, high} bits
+constexpr GLuint kRangeUniformBlock = 0;  // MFEM_RENDER_UBO_RANGE: the same buffer, read by the draws
 constexpr int kPsiTableSize = 128;
 
 struct TimerSlot {
@@ -24,7 +27,7 @@ struct TimerSlot {
 struct ProgramWithCamera {
   gl::Program program;
   GLint view = -1, projection = -1, scalarRange = -1, scalarLayout = -1, opacityScale = -1, colour = -1, pointSize = -1;
-  GLint tetCount = -1, perspective = -1;
+  GLint tetCount = -1, perspective = -1, autoRange = -1, count = -1;
   void locate();
 };
 
@@ -35,7 +38,10 @@ struct Renderer::Gpu {
   GLuint positionSource = 0, simulationSource = 0;  // buffer names the views currently show
   gl::Texture transfer{GL_TEXTURE_1D}, psi{GL_TEXTURE_2D};
   gl::VertexArray orderVao, facesVao, edgesVao, emptyVao;
-  ProgramWithCamera keys, volume, fill, surface, wireframe, points;
+  ProgramWithCamera keys, range, volume, fill, surface, wireframe, points;
+  gl::Buffer rangeBits{16, nullptr};  // uvec4 (low, high, 0, 0) order-preserving float bits
+  gl::StatusReadback rangeReadback{2, "render.rangeReadback"};
+  bool rangeRequested = false;  // the readback in flight belongs to an autoRange frame
   GLsizei faceIndexCount = 0, edgeIndexCount = 0;
   std::array<TimerSlot, 4> timers;
   std::size_t frame = 0;

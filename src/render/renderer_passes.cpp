@@ -4,6 +4,8 @@
 
 #include "render/renderer_gpu.h"
 
+#include <algorithm>
+#include <bit>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -67,6 +69,7 @@ void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulat
   rebindView(gpu.positionView, gpu.positionSource, positions, GL_RGBA32F);
   if (simulation) rebindView(gpu.simulationView, gpu.simulationSource, *simulation->buffer, GL_R32F);
   const ScalarChoice scalar = chooseScalar(gpu, *this, simulation, settings);
+  const bool autoRange = settings.autoRange && scalar.view == &gpu.simulationView;
   glBindTextureUnit(unit::kPosition, gpu.positionView.id());
   glBindTextureUnit(unit::kScalar, scalar.view->id());
   glBindTextureUnit(unit::kTets, gpu.tetsView.id());
@@ -74,10 +77,14 @@ void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulat
                       settings.transfer.table.data());
   glBindTextureUnit(unit::kTransfer, gpu.transfer.id());
   glBindTextureUnit(unit::kPsi, gpu.psi.id());
-  for (ProgramWithCamera* p : {&gpu.volume, &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points}) {
+  for (ProgramWithCamera* p : {&gpu.range, &gpu.volume, &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points}) {
     glProgramUniform2f(p->program.id(), p->scalarRange, scalar.range.x, scalar.range.y);
     glProgramUniform2i(p->program.id(), p->scalarLayout, scalar.layout.x, scalar.layout.y);
+    glProgramUniform1i(p->program.id(), p->autoRange, autoRange ? 1 : 0);
   }
+  glBindBufferBase(GL_UNIFORM_BUFFER, kRangeUniformBlock, gpu.rangeBits.id());
+  if (autoRange) reduceRange();
+  else shownRange_.reset();
 }
 
 void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, const ScalarView* simulation,
@@ -86,6 +93,7 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
     throw std::invalid_argument("Renderer::draw: position buffer smaller than #V vec4");
   if (simulation) checkScalarView(*simulation, vertexCount_);
   collectTimings();
+  collectRange();
   bindInputs(positions, simulation, settings);
   Gpu& gpu = *gpu_;
   glViewport(0, 0, camera.viewport.x, camera.viewport.y);
@@ -115,6 +123,31 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
   if (timed) glEndQuery(GL_TIME_ELAPSED);
   timings_.wallDrawMs = syncedLap(stageSync_, lap);
   if (timed) slot.pending = true, slot.volume = volume, slot.frame = gpu.frame;
+}
+
+void Renderer::reduceRange() {
+  Gpu& gpu = *gpu_;
+  const GLuint empty[4] = {0xffffffffu, 0u, 0u, 0u};  // min identity, max identity (ordered bits)
+  glNamedBufferSubData(gpu.rangeBits.id(), 0, sizeof(empty), empty);
+  glUseProgram(gpu.range.program.id());
+  glProgramUniform1ui(gpu.range.program.id(), gpu.range.count, GLuint(vertexCount_));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kRangeBinding, gpu.rangeBits.id());
+  glDispatchCompute(GLuint((vertexCount_ + 255) / 256), 1, 1);
+  glMemoryBarrier(GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  if (gpu.rangeReadback.request(gpu.rangeBits)) gpu.rangeRequested = true;
+}
+
+// The legend's range: the newest reduction that has arrived (never waits).
+void Renderer::collectRange() {
+  Gpu& gpu = *gpu_;
+  if (!gpu.rangeReadback.poll() || !gpu.rangeRequested) return;
+  gpu.rangeRequested = false;
+  const std::uint32_t* w = gpu.rangeReadback.words();
+  auto fromOrdered = [](std::uint32_t b) {
+    return std::bit_cast<float>((b & 0x80000000u) != 0u ? b & 0x7fffffffu : ~b);
+  };
+  if (w[0] > w[1]) shownRange_.reset();
+  else shownRange_ = glm::vec2(std::min(0.0f, fromOrdered(w[0])), fromOrdered(w[1]));
 }
 
 void Renderer::computeKeys(const Camera& camera) {

@@ -42,19 +42,24 @@ TransferFunction TransferFunction::fromControlPoints(std::vector<ControlPoint> p
 
 TransferFunction preset(TransferPreset which) {
   switch (which) {
-    case TransferPreset::Tissue:  // transparent low values, reddish tissue, bright dense core
-      return TransferFunction::fromControlPoints({{0.0f, {0.3f, 0.05f, 0.05f, 0.05f}},
-                                                  {0.35f, {0.8f, 0.3f, 0.2f, 0.3f}},
-                                                  {0.7f, {1.0f, 0.75f, 0.55f, 0.6f}},
-                                                  {1.0f, {1.0f, 1.0f, 0.95f, 1.0f}}});
+    case TransferPreset::Tissue:
+      return TransferFunction::fromControlPoints({{0.0f, {0.95f, 0.66f, 0.58f, 0.45f}},
+                                                  {0.15f, {0.82f, 0.36f, 0.30f, 0.65f}},
+                                                  {0.5f, {0.60f, 0.16f, 0.14f, 0.85f}},
+                                                  {1.0f, {0.40f, 0.06f, 0.06f, 1.0f}}});
     case TransferPreset::Rainbow:
-      return TransferFunction::fromControlPoints({{0.0f, {0.0f, 0.0f, 1.0f, 0.4f}},
-                                                  {0.25f, {0.0f, 1.0f, 1.0f, 0.5f}},
-                                                  {0.5f, {0.0f, 1.0f, 0.0f, 0.6f}},
-                                                  {0.75f, {1.0f, 1.0f, 0.0f, 0.8f}},
-                                                  {1.0f, {1.0f, 0.0f, 0.0f, 1.0f}}});
+      return TransferFunction::fromControlPoints({{0.0f, {0.1f, 0.2f, 1.0f, 0.35f}},
+                                                  {0.25f, {0.0f, 0.9f, 1.0f, 0.5f}},
+                                                  {0.5f, {0.1f, 0.9f, 0.1f, 0.65f}},
+                                                  {0.75f, {1.0f, 0.9f, 0.0f, 0.8f}},
+                                                  {1.0f, {1.0f, 0.1f, 0.0f, 1.0f}}});
     case TransferPreset::Grayscale:
       return TransferFunction::fromControlPoints({{0.0f, {0, 0, 0, 0}}, {1.0f, {1, 1, 1, 1}}});
+    case TransferPreset::Stress:
+      return TransferFunction::fromControlPoints({{0.0f, {0.88f, 0.66f, 0.60f, 0.4f}},
+                                                  {0.3f, {1.0f, 0.85f, 0.25f, 0.5f}},
+                                                  {0.6f, {1.0f, 0.45f, 0.05f, 0.8f}},
+                                                  {1.0f, {0.85f, 0.0f, 0.0f, 1.0f}}});
   }
   throw std::invalid_argument("transfer function: unknown preset");
 }
@@ -64,6 +69,7 @@ const char* presetName(TransferPreset which) {
     case TransferPreset::Tissue: return "tissue";
     case TransferPreset::Rainbow: return "rainbow";
     case TransferPreset::Grayscale: return "grayscale";
+    case TransferPreset::Stress: return "stress";
   }
   return "?";
 }

@@ -35,7 +35,16 @@ struct TransferFunction {
   static TransferFunction fromControlPoints(std::vector<ControlPoint> points);
 };
 
-enum class TransferPreset { Tissue, Rainbow, Grayscale };
+// Presets, each designed for one kind of scalar (app::presetFor picks by the scalar shown):
+//   Tissue     distance to the surface (0 on the boundary): a pale pink skin of visible opacity,
+//              deeper layers darker red and denser, so silhouette and thickness both read;
+//   Rainbow    a dataset's own scalar: blue - cyan - green - yellow - red, never below alpha 0.35
+//              so low values still show the body;
+//   Grayscale  black to white, alpha = s (the transfer tests' plain ramp);
+//   Stress     strain energy or von Mises over [0, max]: translucent pale tissue at no stress,
+//              yellow, orange, then opaque red at the maximum.
+enum class TransferPreset { Tissue, Rainbow, Grayscale, Stress };
+inline constexpr int kTransferPresetCount = 4;
 TransferFunction preset(TransferPreset which);
 const char* presetName(TransferPreset which);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 
@@ -161,6 +162,39 @@ const Fields& settingsFields() {
   return f;
 }
 
+// One of `names`, else "expected one of ...".
+std::string oneOf(const json& j, const Where& w, std::initializer_list<const char*> names) {
+  std::string list;
+  for (const char* n : names) {
+    if (j.is_string() && j.get<std::string>() == n) return n;
+    list += (list.empty() ? "" : " | ") + std::string(n);
+  }
+  w.fail("expected " + list + ", got " + j.dump());
+}
+
+ViewDefaults viewFrom(const json& j, const Where& w) {
+  object(j, w);
+  ViewDefaults v;
+  for (const auto& [key, value] : j.items()) {
+    const Where at = w / key;
+    if (key == "mode") v.mode = oneOf(value, at, {"volume", "volume+surface", "surface", "wireframe", "points"});
+    else if (key == "scalar") v.scalar = oneOf(value, at, {"auto", "dataset", "distance", "strainEnergy", "vonMises"});
+    else if (key == "transfer") v.transfer = oneOf(value, at, {"auto", "tissue", "rainbow", "grayscale", "stress"});
+    else if (key == "opticalDepth") v.opticalDepth = positive(value, at);
+    else if (key == "background") {
+      v.background = vec3(value, at);
+      for (int c = 0; c < 3; ++c)
+        if (v.background[c] < 0.0 || v.background[c] > 1.0) at[std::size_t(c)].fail("must be in [0, 1], got " + value[c].dump());
+    } else if (key == "lighting") {
+      if (!value.is_boolean()) at.fail("expected true or false, got " + value.dump());
+      v.lighting = value.get<bool>();
+    } else {
+      at.fail("unknown key");
+    }
+  }
+  return v;
+}
+
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& name, const std::filesystem::path& baseDir) {
@@ -177,6 +211,10 @@ Scene parseScene(const std::string& text, const std::string& name, const std::fi
   Scene scene;
   scene.mesh = baseDir / root["mesh"].get<std::string>();
   root.erase("mesh");
+  if (root.contains("render")) {
+    scene.view = viewFrom(root["render"], top / "render");
+    root.erase("render");
+  }
   applyFields(settingsFields(), scene.settings, root, top);
   return scene;
 }
@@ -249,6 +287,10 @@ void saveScene(const std::filesystem::path& file, const Scene& scene, bool overw
   if (!overwrite && std::filesystem::exists(file))
     throw SceneError(file.string() + ": exists; refusing to overwrite");
   json j = toJson(scene.settings);
+  const ViewDefaults& v = scene.view;
+  j["render"] = {{"mode", v.mode}, {"scalar", v.scalar}, {"transfer", v.transfer}, {"opticalDepth", v.opticalDepth},
+                 {"background", json::array({v.background.x, v.background.y, v.background.z})},
+                 {"lighting", v.lighting}};
   const auto dir = std::filesystem::absolute(file).parent_path();
   j["mesh"] = std::filesystem::absolute(scene.mesh).lexically_proximate(dir).generic_string();
   std::ofstream out(file);

@@ -16,9 +16,24 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// How the viewer first shows the scene: the file's optional "render" object (every key optional).
+// Plain names here; the app maps them to the renderer (app/viewer.cpp). The user changes all of
+// them in the Rendering panel; saveScene writes what the panel holds.
+struct ViewDefaults {
+  std::string mode = "volume";    // volume | volume+surface | surface | wireframe | points
+  std::string scalar = "auto";    // auto (dataset if the mesh has one, else distance) | dataset |
+                                  // distance | strainEnergy | vonMises
+  std::string transfer = "auto";  // auto (the scalar's own preset) | tissue | rainbow | grayscale | stress
+  double opticalDepth = 4.0;      // extinction x the body's mean chord (4 V / S) at transfer alpha 1
+  glm::dvec3 background{0.78, 0.80, 0.84};  // linear RGB in [0, 1]
+  bool lighting = true;           // gradient shading of the volume (render::Lighting)
+  bool operator==(const ViewDefaults&) const = default;
+};
+
 struct Scene {
   std::filesystem::path mesh;  // absolute or relative to the working directory (resolved on load)
   Settings settings;
+  ViewDefaults view;           // the "render" object
 };
 
 // Reads and validates a scene file; `mesh` is resolved relative to the file's folder.
@@ -26,7 +41,9 @@ struct Scene {
 // ("normal"|"spiky"|"blobby"), support (> 0), dt (> 0), substeps ("auto" or integer >= 1),
 // gravity [x,y,z], fixed [{min:[3], max:[3]}...], fixedIndices [uint...], floor {y, friction},
 // sphere {center:[3], radius}, drag (bool), dragStiffness (> 0), substepRule ("spectral" |
-// "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor).
+// "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor), render
+// {mode, scalar, transfer, opticalDepth (> 0), background [r,g,b] in [0, 1], lighting (bool)}
+// (ViewDefaults above).
 Scene loadScene(const std::filesystem::path& file);
 // Same, from JSON text; `name` is what error messages call the file; relative mesh paths are
 // resolved against `baseDir`.

@@ -91,6 +91,9 @@ TEST_P(ScriptedDrag, GrabbedPointFollowsTheCursorWithoutReadback) {
   const glm::vec2 start = toPixel(camera.camera(kViewport), rest[tip]);
   const glm::vec2 end = start + glm::vec2(0.0f, -30.0f);  // 30 pixels up the screen
 
+  // beam.json shows von Mises with the GPU range: the counted frames run the reduction pass and
+  // its status readback too.
+  ASSERT_TRUE(state.render.autoRange && state.scalar == app::ScalarChoice::VonMises);
   input.cursor(start);
   input.mouseButton(app::MouseButton::Left, true, {.ctrl = true});
   ASSERT_TRUE(input.dragging());

@@ -18,7 +18,7 @@ TEST(Options, DefaultsOpenTheDefaultSceneOnTheGpu) {
   EXPECT_FALSE(o.file);
   EXPECT_FALSE(o.headless);
   EXPECT_EQ(o.backend, Backend::Gpu);
-  EXPECT_EQ(o.render, RenderMode::Volume);
+  EXPECT_FALSE(o.render.has_value());  // the scene's render.mode decides
   EXPECT_TRUE(o.vsync);
 }
 

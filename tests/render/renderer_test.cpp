@@ -177,6 +177,49 @@ TEST_F(SingleTet, SimulationScalarBufferWithCallerRange) {
   EXPECT_LT(worst, kTolerance);
 }
 
+// autoRange: the GPU finds the range itself. Positive values map [0, max] (min(0, low)), so the
+// image equals the caller-range image with (0, max); a negative low maps [low, max]; the range
+// arrives for the legend without a wait (polled after the GPU finished); NaN values are skipped.
+TEST_F(SingleTet, AutoRangeMapsWhatTheGpuFinds) {
+  const mesh::TetMesh tet = kClassTwo;
+  RenderSettings settings;
+  settings.transfer = TransferFunction::fromControlPoints({{0.0f, {1, 0, 0, 1}}, {1.0f, {0, 0.2f, 1, 0.1f}}});
+  settings.opacityScale = 4.0f;
+  const Camera camera = ortho({0.5f, 3, 2}, {0, 0, 0.5f});
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  Renderer renderer(tet);
+  const std::vector<glm::vec4> rest = restPositions4(tet);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  target.bind();
+  for (const auto& [raw, expectedRange] :
+       {std::pair{std::vector<float>{10.0f, 30.0f, 14.0f, 26.0f}, glm::vec2(0.0f, 30.0f)},
+        std::pair{std::vector<float>{-5.0f, 30.0f, NAN, 26.0f}, glm::vec2(-5.0f, 30.0f)}}) {
+    const gl::Buffer simulation(GLsizeiptr(raw.size() * sizeof(float)), raw.data(), 0);
+    std::vector<float> clean = raw;
+    for (float& v : clean) v = std::isnan(v) ? expectedRange.x : v;  // what the manual draw sees instead
+    const gl::Buffer cleaned(GLsizeiptr(clean.size() * sizeof(float)), clean.data(), 0);
+    settings.autoRange = false;
+    settings.simulationRange = expectedRange;
+    renderer.draw(camera, positions, cleaned, settings);
+    const std::vector<glm::vec4> expected = target.readFloat();
+    settings.autoRange = true;
+    settings.simulationRange = {1e6f, 2e6f};  // ignored
+    renderer.draw(camera, positions, simulation, settings);
+    const std::vector<glm::vec4> image = target.readFloat();
+    double worst = 0;
+    for (std::size_t i = 0; i < image.size(); ++i)
+      for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(image[i][c]) - double(expected[i][c])));
+    EXPECT_LT(worst, 1e-6) << "range " << expectedRange.x << " " << expectedRange.y;
+    glFinish();
+    renderer.draw(camera, positions, simulation, settings);  // polls: the previous frame's range has arrived
+    ASSERT_TRUE(renderer.shownRange().has_value());
+    EXPECT_EQ(*renderer.shownRange(), expectedRange);
+  }
+  settings.autoRange = false;
+  renderer.draw(camera, positions, settings);
+  EXPECT_FALSE(renderer.shownRange().has_value());  // a manual frame shows no GPU range
+}
+
 // GpuSolver's layout: 12 floats per point, the scalar at float 3 (or 7). Drawing through the
 // strided view must give exactly the image of the packed buffer, whatever the other floats hold.
 TEST_F(SingleTet, StridedSimulationScalarsEqualPackedOnes) {

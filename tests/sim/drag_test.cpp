@@ -139,8 +139,8 @@ TEST(Drag, ResetReleasesTheGrabAndAHeldButtonGrabsAfresh) {
 
 TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
   // The soak's liver (spiky kernel, support 2.72, E = 722 Pa, k_drag = 20,000 s^-2, frame 0.05 s),
-  // pulled 5 cm from rest: the stretch reaches 3 within the frame, and the 7 substeps planned at
-  // rest go non-finite (the control, with those 7 fixed). Re-planned after every substep it stays
+  // its point 400 (low on the front of the right lobe) pulled 5 cm from rest: the 9 substeps
+  // planned at rest go non-finite (the control, with those 9 fixed). Re-planned after every substep it stays
   // finite and runs more of them.
   const auto scene = mfem::sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
   Settings s = scene.settings;
@@ -150,7 +150,7 @@ TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
   s.dt = 0.0499684;
   const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
   const auto pull = [&](CpuSolver& solver, const SubstepPlan& plan) {
-    solver.setDrag(10, solver.position()[10] + Vec3(0.05, 0.0, 0.0), true);
+    solver.setDrag(400, solver.position()[400] + Vec3(0.05, 0.0, 0.0), true);
     solver.step(plan);
     double fastest = 0.0;
     for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, glm::length(v));
@@ -158,7 +158,7 @@ TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
   };
   CpuSolver adaptive(mesh, s, 0);
   const SubstepPlan plan = adaptive.substepPlan();
-  EXPECT_LT(pull(adaptive, plan), 100.0);  // m/s; measured 8
+  EXPECT_LT(pull(adaptive, plan), 100.0);  // m/s; measured 9.5 (38 substeps)
   EXPECT_GT(adaptive.substepsRun(), plan.count);
   Settings fixedCount = s;
   fixedCount.substeps = plan.count;  // the same plan, not re-planned (manual counts never are)
