@@ -58,6 +58,13 @@ void applyFields(const Fields& fields, Settings& s, const json& j, const Where& 
   }
 }
 
+MaterialModel materialModelFrom(const json& j, const Where& w) {
+  if (j == "stvk") return MaterialModel::StVK;
+  if (j == "neohookean") return MaterialModel::NeoHookean;
+  if (j == "corotated") return MaterialModel::Corotated;
+  w.fail("expected \"stvk\", \"neohookean\" or \"corotated\", got " + j.dump());
+}
+
 const Fields& materialFields() {
   static const Fields f{
       {"E", [](Settings& s, const json& j, const Where& w) { s.material.E = positive(j, w); }},
@@ -69,7 +76,8 @@ const Fields& materialFields() {
       {"density", [](Settings& s, const json& j, const Where& w) { s.material.density = positive(j, w); }},
       {"damping", [](Settings& s, const json& j, const Where& w) { s.material.damping = nonNegative(j, w); }},
       {"kv", [](Settings& s, const json& j, const Where& w) { s.material.kv = nonNegative(j, w); }},
-      {"stabilization", [](Settings& s, const json& j, const Where& w) { s.material.stabilization = nonNegative(j, w); }}};
+      {"stabilization", [](Settings& s, const json& j, const Where& w) { s.material.stabilization = nonNegative(j, w); }},
+      {"model", [](Settings& s, const json& j, const Where& w) { s.material.model = materialModelFrom(j, w); }}};
   return f;
 }
 const Fields& floorFields() {
@@ -218,11 +226,13 @@ namespace {
 
 json toJson(const Settings& s) {
   static const char* kernels[] = {"normal", "spiky", "blobby"};
+  static const char* models[] = {"stvk", "neohookean", "corotated"};
   auto v3 = [](const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); };
   json j;
   j["material"] = {{"E", s.material.E}, {"nu", s.material.nu}, {"density", s.material.density},
                    {"damping", s.material.damping}, {"kv", s.material.kv},
-                   {"stabilization", s.material.stabilization}};
+                   {"stabilization", s.material.stabilization},
+                   {"model", models[static_cast<int>(s.material.model)]}};
   j["kernel"] = kernels[static_cast<int>(s.kernel)];
   j["support"] = s.support;
   j["dt"] = s.dt;

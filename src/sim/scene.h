@@ -22,9 +22,9 @@ struct Scene {
 };
 
 // Reads and validates a scene file; `mesh` is resolved relative to the file's folder.
-// Keys: mesh (string, required), material {E, nu, density, damping, kv, stabilization}, kernel
-// ("normal"|"spiky"|"blobby"), support (> 0), dt (> 0), substeps ("auto" or integer >= 1),
-// gravity [x,y,z], fixed [{min:[3], max:[3]}...], fixedIndices [uint...], floor {y, friction},
+// Keys: mesh (string, required), material {E, nu, density, damping, kv, stabilization, model
+// ("stvk"|"neohookean"|"corotated")}, kernel ("normal"|"spiky"|"blobby"), support (> 0), dt (> 0),
+// substeps ("auto" or integer >= 1), gravity [x,y,z], fixed [{min:[3], max:[3]}...], fixedIndices [uint...], floor {y, friction},
 // sphere {center:[3], radius}, drag (bool), dragStiffness (> 0), substepRule ("spectral" |
 // "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor).
 Scene loadScene(const std::filesystem::path& file);

@@ -42,6 +42,30 @@ double lameMu(const Material& m) { return m.E / (2.0 * (1.0 + m.nu)); }
 double pWaveModulus(const Material& m) { return lameLambda(m) + 2.0 * lameMu(m) + m.kv; }
 double pWaveSpeed(const Material& m) { return std::sqrt(pWaveModulus(m) / m.density); }
 
+namespace {
+
+// T(s) / T(1) of stretchStiffening's elastic part (settings.h), e = s^2 - 1 > 0.
+double elasticStiffening(const Material& m, double e) {
+  const double s = std::sqrt(1.0 + e), s4 = (1.0 + e) * (1.0 + e);
+  const double jMax = s * s * s, jMin = std::pow(std::max(0.0, 1.0 - e), 1.5);
+  const double lambda = lameLambda(m), mu = lameMu(m);
+  switch (m.model) {
+    case MaterialModel::StVK: return 1.0 + 2.5 * e;
+    case MaterialModel::NeoHookean: {
+      const double lam = lambda + mu, alpha = 1.0 + mu / lam;
+      const double jTerm = std::max(std::abs(jMax - alpha), std::abs(alpha - jMin));
+      return (mu + lam * s4 + lam * s * jTerm) / (lambda + 3.0 * mu);
+    }
+    case MaterialModel::Corotated: {
+      const double jTerm = std::max(jMax - 1.0, 1.0 - jMin);
+      return (2.0 * mu + lambda * s4 + lambda * s * jTerm) / (lambda + 2.0 * mu);
+    }
+  }
+  return 1.0 + 2.5 * e;
+}
+
+}  // namespace
+
 double stretchStiffening(const Material& m, double maxStretch) {
   constexpr double kRoundingSlack = 1e-9;  // F of the rest state is I up to the MLS sum's rounding
   if (!(maxStretch > 1.0 + kRoundingSlack)) return 1.0;
@@ -49,7 +73,7 @@ double stretchStiffening(const Material& m, double maxStretch) {
   const double elastic = lameLambda(m) + 2.0 * lameMu(m);
   const double volumeChange = std::max(std::pow(1.0 + e, 1.5) - 1.0, 1.0 - std::pow(std::max(0.0, 1.0 - e), 1.5));
   const double volume = (1.0 + e) * (1.0 + e) + std::sqrt(1.0 + e) * volumeChange;
-  return (elastic * (1.0 + 2.5 * e) + m.kv * volume) / pWaveModulus(m);
+  return (elastic * elasticStiffening(m, e) + m.kv * volume) / pWaveModulus(m);
 }
 
 double stableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {

@@ -14,6 +14,16 @@ namespace mfem::sim {
 // MLS weight kernel W(r, h), s = r / h, zero for s >= 1 (see elasticity.h for the formulas).
 enum class Kernel { Normal, Spiky, Blobby };
 
+// Hyperelastic model of the strain pass: the first Piola-Kirchhoff stress P(F) each point's force
+// matrix G_i = -V_i P(F_i) is made of (sim/cpu/elasticity.h has the formulas, README "Material
+// models"). All three linearise to the same Lamé tangent at rest (lambda, mu from E and nu), so
+// they share the rest spectrum and differ only at large strain and under inversion.
+enum class MaterialModel {
+  StVK,        // St Venant-Kirchhoff, P = F S (the seed's; softens and reverses under compression)
+  NeoHookean,  // stable neo-Hookean, Smith, de Goes, Kim 2018, the form without the log term
+  Corotated,   // fixed corotated, Stomakhin et al. 2012
+};
+
 struct Material {
   double E = 2.0e4;         // Young's modulus, Pa (> 0)
   double nu = 0.45;         // Poisson's ratio, in [0, 0.5)
@@ -26,6 +36,8 @@ struct Material {
   // 0.3: the liver scene's static sag within 6.5 % of CalculiX (L2 0.147; +51 % at 0), b40 +1.1 %,
   // b80 +0.7 % (README, Tet stabilisation).
   double stabilization = 0.3;
+  // The stress model; switching it keeps the state (same points and neighbourhoods: sim::needsRestart).
+  MaterialModel model = MaterialModel::StVK;
   bool operator==(const Material&) const = default;
 };
 
@@ -51,7 +63,7 @@ inline constexpr double kPickRadius = 2.0;
 // A per-point scalar of the solvers' strain pass that the renderer can show.
 enum class PointScalar {
   StrainEnergy,  // strain energy density incl. the kv term, J/m^3
-  VonMises,      // von Mises of the second Piola-Kirchhoff stress S, Pa
+  VonMises,      // von Mises of the model's stress (elasticity.h PointResponse::stress), Pa
   DetF,          // det F, 1 (volume ratio)
 };
 
@@ -125,14 +137,23 @@ struct Settings {
 // a sphere radius <= 0 or a floor friction < 0, or any non-finite number. Both solvers call it.
 void validateSettings(const Settings& settings);
 
-// How much stiffer than at rest the material can be when no principal stretch exceeds s: a bound on
-// the largest tangent modulus of dP/dF relative to the rest P-wave modulus M0 = lambda + 2 mu + kv,
-//   (M_el max(1, 2.5 s^2 - 1.5) + kv max(1, 2 s^4 - s)) / M0,  M_el = lambda + 2 mu.
-// StVK's dP = dF S + F dS: the material part is at most s^2 M_el, the geometric part |S| at most
-// (3 lambda / 2 + mu)(s^2 - 1) <= 1.5 M_el (s^2 - 1); the volume term's d[(J - 1) cof F] is at most
-// |cof F|^2 + |J - 1| |d cof F| <= s^4 + s (s^3 - 1). (The uniaxial (3 s^2 - 1) / 2 used before
-// misses the geometric part: a beam released from twice its size then blew up at 0.9 of the limit.)
-// 1 for s <= 1 (compression softens StVK; the rest modulus bounds it).
+// How much stiffer than at rest the material can be when no principal stretch exceeds s (and, by
+// equivalentStretch's definition, none is below sqrt(max(0, 2 - s^2))): a bound on the largest tangent
+// modulus of dP/dF relative to the rest P-wave modulus M0 = lambda + 2 mu + kv, per material.model,
+//   (M_el T(s) / T(1) + kv max(1, 2 s^4 - s)) / M0,  M_el = lambda + 2 mu, e = s^2 - 1:
+//   StVK:        T(s) / T(1) = 1 + 2.5 e. dP = dF S + F dS: the material part is at most s^2 M_el, the
+//                geometric part |S| at most (3 lambda / 2 + mu) e <= 1.5 M_el e. (The uniaxial
+//                (3 s^2 - 1) / 2 used before misses the geometric part: a beam released from twice its
+//                size then blew up at 0.9 of the limit.)
+//   neo-Hookean: T(s) = mu + lam s^4 + lam s max|J - alpha| (mu F, lam cof F (x) cof F, lam (J - alpha)
+//                d cof F; |cof F| <= s^2, |d cof F| <= s), lam = lambda + mu, alpha = 1 + mu / lam,
+//                J in [sqrt(max(0, 1 - e))^3, s^3]; T(1) = lambda + 3 mu.
+//   corotated:   T(s) = 2 mu + lambda s^4 + lambda s max|J - 1| (2 mu (dF - dR) is at most 2 mu for the
+//                stretch modes), J as above; T(1) = M_el.
+// The volume term's d[(J - 1) cof F] is at most |cof F|^2 + |J - 1| |d cof F| <= s^4 + s (s^3 - 1).
+// 1 for s <= 1. The bound assumes det F > 0: an inverted neo-Hookean or corotated point is stiffer
+// than s says (their J terms push back; StVK's energy is blind to the sign). Measured stable steps per
+// model: README, Material models.
 double stretchStiffening(const Material& material, double maxStretch);
 
 // What the substep rule needs to know of a discretisation.
@@ -173,6 +194,8 @@ bool needsPrecompute(const Settings& before, const Settings& after);
 // coefficient. The state of one c is not a state of another either: after 200 substeps of a beam
 // at c = 0 its tets' differences held ~400x its elastic energy under c = 0.7 (25 J -> 11 kJ the
 // moment c came on, stretch 1.4-1.9, the planned step unstable).
+// material.model is neither: the three models read the same points and neighbourhoods, so a
+// switch keeps the state (the energy changes only where the strain is large).
 bool needsRestart(const Settings& before, const Settings& after);
 
 // The numerical watchdog's runaway rule, shared by the GPU watchdog (sim/gpu/watchdog.h) and the CPU

@@ -106,13 +106,28 @@ TEST(Scene, OverridesUseSamePathsAndValidation) {
   EXPECT_FALSE(s.floor);
 }
 
+TEST(Scene, MaterialModelKeyFileAndOverride) {
+  EXPECT_EQ(parseScene(R"({"mesh": "m.tet"})", "x.json").settings.material.model, MaterialModel::StVK);
+  EXPECT_EQ(parseScene(R"({"mesh": "m.tet", "material": {"model": "neohookean"}})", "x.json").settings.material.model,
+            MaterialModel::NeoHookean);
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "material": {"model": "mooney"}})"),
+            "beam.json: material.model: expected \"stvk\", \"neohookean\" or \"corotated\", got \"mooney\"");
+  Settings s;
+  applyOverride(s, "material.model=corotated");
+  EXPECT_EQ(s.material.model, MaterialModel::Corotated);
+  applyOverride(s, "material.model=stvk");
+  EXPECT_EQ(s.material.model, MaterialModel::StVK);
+  EXPECT_THROW(applyOverride(s, "material.model=3"), SceneError);
+  EXPECT_EQ(s.material.model, MaterialModel::StVK);  // a rejected override changes nothing
+}
+
 TEST(Scene, SaveRoundTripsAndRefusesOverwrite) {
   const auto dir = std::filesystem::temp_directory_path() / "mfem_scene_test";
   std::filesystem::create_directories(dir);
   const auto file = dir / "saved.json";
   std::filesystem::remove(file);
   Scene scene = parseScene(R"({"mesh": "m.tet", "kernel": "spiky", "substeps": 7, "substepRule": "geometric",
-    "spectralSafety": 0.5, "material": {"stabilization": 0.7}, "sphere": {"center": [1, 2, 3], "radius": 0.4},
+    "spectralSafety": 0.5, "material": {"stabilization": 0.7, "model": "corotated"}, "sphere": {"center": [1, 2, 3], "radius": 0.4},
     "fixedIndices": [1]})", "in.json", dir);
   saveScene(file, scene);
   EXPECT_THROW(saveScene(file, scene), SceneError);
@@ -124,6 +139,7 @@ TEST(Scene, SaveRoundTripsAndRefusesOverwrite) {
   EXPECT_EQ(back.settings.substepRule, SubstepRule::Geometric);
   EXPECT_EQ(back.settings.spectralSafety, 0.5);
   EXPECT_EQ(back.settings.material.stabilization, 0.7);
+  EXPECT_EQ(back.settings.material.model, MaterialModel::Corotated);
   ASSERT_TRUE(back.settings.sphere);
   EXPECT_EQ(back.settings.sphere->radius, 0.4);
   EXPECT_EQ(back.settings.fixedIndices, std::vector<std::uint32_t>{1});

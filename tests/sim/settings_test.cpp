@@ -92,6 +92,25 @@ TEST(Settings, StretchShortensTheStableSubstep) {
   }
 }
 
+TEST(Settings, StretchStiffeningPerModel) {
+  // 1 at rest for every model, growing with stretch; the cof F (x) cof F of the J terms makes the
+  // neo-Hookean and corotated bounds grow like s^4 (a uniform dilatation really stiffens them so:
+  // dP/ds = lambda (5 s^4 - 2 s) for corotated, against StVK's 1.5 lambda (3 s^2 - 1)).
+  Settings s;
+  for (MaterialModel m : {MaterialModel::StVK, MaterialModel::NeoHookean, MaterialModel::Corotated}) {
+    s.material.model = m;
+    EXPECT_EQ(stretchStiffening(s.material, 1.0), 1.0);
+    EXPECT_GT(stretchStiffening(s.material, 1.2), 1.0);
+    EXPECT_GT(stretchStiffening(s.material, 2.0), stretchStiffening(s.material, 1.2));
+  }
+  s.material.model = MaterialModel::StVK;
+  EXPECT_NEAR(stretchStiffening(s.material, 2.0), 8.5, 1e-12);  // unchanged by the other models
+  Settings before, after;
+  after.material.model = MaterialModel::NeoHookean;
+  EXPECT_FALSE(needsRestart(before, after));  // a model switch keeps the state
+  EXPECT_FALSE(needsPrecompute(before, after));
+}
+
 TEST(Settings, PlanWithoutACapRunsTheExactCount) {
   Settings s;
   const SubstepPlan plan = planSubsteps(s, 241, 0);

@@ -63,17 +63,70 @@ Mat3 cofactor(const Mat3& F) {
   return Mat3(glm::cross(F[1], F[2]), glm::cross(F[2], F[0]), glm::cross(F[0], F[1]));
 }
 
-Mat3 forceMatrix(const Mat3& F, const Mat3& S, Real volume, Real kv) {
-  return -volume * (F * S) - kv * volume * (glm::determinant(F) - 1.0) * cofactor(F);
+Mat3 forceMatrix(const Mat3& F, const Mat3& P, Real volume, Real kv) {
+  return -volume * P - kv * volume * (glm::determinant(F) - 1.0) * cofactor(F);
 }
 
-Real strainEnergyDensity(const Mat3& F, const Mat3& E, Real lambda, Real mu, Real kv) {
+Real stvkEnergyDensity(const Mat3& E, Real lambda, Real mu) {
   Real ee = 0.0;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) ee += E[c][r] * E[c][r];
   const Real trace = E[0][0] + E[1][1] + E[2][2];
+  return mu * ee + 0.5 * lambda * trace * trace;
+}
+
+Real volumeEnergyDensity(const Mat3& F, Real kv) {
   const Real dv = glm::determinant(F) - 1.0;
-  return mu * ee + 0.5 * lambda * trace * trace + 0.5 * kv * dv * dv;
+  return 0.5 * kv * dv * dv;
+}
+
+Mat3 neoHookeanStress(const Mat3& F, Real lambda, Real mu) {
+  const Real lam = lambda + mu, alpha = 1.0 + mu / lam;
+  return mu * F + lam * (glm::determinant(F) - alpha) * cofactor(F);
+}
+
+Real neoHookeanEnergyDensity(const Mat3& F, Real lambda, Real mu) {
+  const Real lam = lambda + mu, dj = glm::determinant(F) - 1.0;
+  const Real ic = glm::dot(F[0], F[0]) + glm::dot(F[1], F[1]) + glm::dot(F[2], F[2]);
+  return 0.5 * mu * (ic - 3.0) - mu * dj + 0.5 * lam * dj * dj;
+}
+
+Mat3 polarRotation(const Mat3& F) {
+  // N(F) with q = (v, w): tr(R^T F) = v^T (F + F^T - tr F I) v + 2 w v.z + w^2 tr F.
+  const Real trace = F[0][0] + F[1][1] + F[2][2];
+  const Vec3 z(F[1][2] - F[2][1], F[2][0] - F[0][2], F[0][1] - F[1][0]);
+  const Real c = std::sqrt((glm::dot(F[0], F[0]) + glm::dot(F[1], F[1]) + glm::dot(F[2], F[2])) / 3.0);
+  if (!(c > 0.0)) return Mat3(1.0);  // F = 0: every rotation is as far
+  glm::dmat4 N(0.0);
+  for (int col = 0; col < 3; ++col) {
+    for (int row = 0; row < 3; ++row) N[col][row] = F[col][row] + F[row][col];
+    N[col][col] += c - trace;
+    N[col][3] = N[3][col] = z[col];
+  }
+  N[3][3] = trace + c;
+  glm::dmat4 M = N;
+  for (int k = 0; k < kRotationSquarings; ++k) {
+    M = M * M;
+    M /= M[0][0] + M[1][1] + M[2][2] + M[3][3];  // > 0: the sum of the squared eigenvalues
+  }
+  int best = 0;  // M ~ q q^T: its longest column is the most accurate multiple of q
+  for (int col = 1; col < 4; ++col)
+    if (glm::dot(M[col], M[col]) > glm::dot(M[best], M[best])) best = col;
+  const glm::dvec4 q = glm::normalize(N * M[best]);
+  const Vec3 v(q);
+  const Real w = q.w;
+  const Mat3 K(Vec3(0.0, v.z, -v.y), Vec3(-v.z, 0.0, v.x), Vec3(v.y, -v.x, 0.0));  // K x = v x x
+  return (w * w - glm::dot(v, v)) * Mat3(1.0) + 2.0 * glm::outerProduct(v, v) + 2.0 * w * K;
+}
+
+Mat3 corotatedStress(const Mat3& F, const Mat3& R, Real lambda, Real mu) {
+  return 2.0 * mu * (F - R) + lambda * (glm::determinant(F) - 1.0) * cofactor(F);
+}
+
+Real corotatedEnergyDensity(const Mat3& F, const Mat3& R, Real lambda, Real mu) {
+  const Mat3 D = F - R;
+  const Real dj = glm::determinant(F) - 1.0;
+  return mu * (glm::dot(D[0], D[0]) + glm::dot(D[1], D[1]) + glm::dot(D[2], D[2])) + 0.5 * lambda * dj * dj;
 }
 
 Real vonMises(const Mat3& stress) {
@@ -85,13 +138,33 @@ Real vonMises(const Mat3& stress) {
   return std::sqrt(1.5 * ss);
 }
 
-PointResponse pointResponse(const Mat3& F, Real volume, Real lambda, Real mu, Real kv) {
+PointResponse pointResponse(const Mat3& F, Real volume, MaterialModel model, Real lambda, Real mu, Real kv) {
   PointResponse r;
   r.F = F;
-  const Mat3 E = greenStrain(F);
-  r.stress = hookeStress(E, lambda, mu);
-  r.forceMatrix = forceMatrix(F, r.stress, volume, kv);
-  r.energyDensity = strainEnergyDensity(F, E, lambda, mu, kv);
+  Mat3 P(0.0);
+  switch (model) {
+    case MaterialModel::StVK: {
+      const Mat3 E = greenStrain(F);
+      r.stress = hookeStress(E, lambda, mu);
+      P = F * r.stress;
+      r.energyDensity = stvkEnergyDensity(E, lambda, mu);
+      break;
+    }
+    case MaterialModel::NeoHookean:
+      P = neoHookeanStress(F, lambda, mu);
+      r.stress = P * glm::transpose(F);
+      r.energyDensity = neoHookeanEnergyDensity(F, lambda, mu);
+      break;
+    case MaterialModel::Corotated: {
+      const Mat3 R = polarRotation(F);
+      P = corotatedStress(F, R, lambda, mu);
+      r.stress = P * glm::transpose(F);
+      r.energyDensity = corotatedEnergyDensity(F, R, lambda, mu);
+      break;
+    }
+  }
+  r.forceMatrix = forceMatrix(F, P, volume, kv);
+  r.energyDensity += volumeEnergyDensity(F, kv);
   r.vonMises = vonMises(r.stress);
   r.detF = glm::determinant(F);
   r.stretch = equivalentStretch(F);

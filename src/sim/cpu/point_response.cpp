@@ -25,8 +25,8 @@ Mat3 deformationGradient(const PointData& d, const std::vector<Vec3>& x, std::ui
 
 PointResponse pointResponse(const PointData& data, const std::vector<Vec3>& x, std::uint32_t i,
                             const Material& material) {
-  return pointResponse(deformationGradient(data, x, i), data.volume[i], lameLambda(material), lameMu(material),
-                       material.kv);
+  return pointResponse(deformationGradient(data, x, i), data.volume[i], material.model, lameLambda(material),
+                       lameMu(material), material.kv);
 }
 
 Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p) {

@@ -22,7 +22,7 @@ class ThreadPool;
 // (world, m); i < #N.
 Mat3 deformationGradient(const PointData& data, const std::vector<Vec3>& x, std::uint32_t i);
 
-// pointResponse(deformationGradient(data, x, i), V_i, Lamé parameters and kv of `material`).
+// pointResponse(deformationGradient(data, x, i), V_i, the model, Lamé parameters and kv of `material`).
 PointResponse pointResponse(const PointData& data, const std::vector<Vec3>& x, std::uint32_t i,
                             const Material& material);
 
