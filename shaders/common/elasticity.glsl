@@ -21,17 +21,80 @@ mat3 hookeStress(mat3 E, float lambda, float mu) {
 // Cofactor of F, columns (c1 x c2, c2 x c0, c0 x c1); equals det(F) F^-T (Eq. 12's derivative).
 mat3 cofactor(mat3 F) { return mat3(cross(F[1], F[2]), cross(F[2], F[0]), cross(F[0], F[1])); }
 
-// G_i = -V_i F S - kv V_i (det F - 1) cof(F) (Eqs. 10-14); G_i d_ij is the force on neighbour j, N.
-mat3 forceMatrix(mat3 F, mat3 S, float volume, float kv) {
-  return -volume * (F * S) - kv * volume * (determinant(F) - 1.0) * cofactor(F);
+// G_i = -V_i P - kv V_i (det F - 1) cof(F), P the model's first Piola stress (Eqs. 10-14); G_i d_ij is
+// the force on neighbour j, N.
+mat3 forceMatrix(mat3 F, mat3 P, float volume, float kv) {
+  return -volume * P - kv * volume * (determinant(F) - 1.0) * cofactor(F);
 }
 
-// mu E:E + lambda/2 tr(E)^2 + kv/2 (det F - 1)^2, J/m^3 (Eqs. 4, 11).
-float strainEnergyDensity(mat3 F, mat3 E, float lambda, float mu, float kv) {
+// StVK mu E:E + lambda/2 tr(E)^2, J/m^3 (Eq. 4).
+float stvkEnergyDensity(mat3 E, float lambda, float mu) {
   float ee = dot(E[0], E[0]) + dot(E[1], E[1]) + dot(E[2], E[2]);
   float trace = E[0][0] + E[1][1] + E[2][2];
+  return mu * ee + 0.5 * lambda * trace * trace;
+}
+
+// kv/2 (det F - 1)^2, J/m^3 (Eq. 11), added to every model's.
+float volumeEnergyDensity(mat3 F, float kv) {
   float dv = determinant(F) - 1.0;
-  return mu * ee + 0.5 * lambda * trace * trace + 0.5 * kv * dv * dv;
+  return 0.5 * kv * dv * dv;
+}
+
+// Stable neo-Hookean (Smith, de Goes, Kim 2018, without the log term), mu_n = mu, lam = lambda + mu,
+// alpha = 1 + mu / lam: P = mu F + lam (J - alpha) cof(F), Pa.
+mat3 neoHookeanStress(mat3 F, float lambda, float mu) {
+  float lam = lambda + mu, alpha = 1.0 + mu / lam;
+  return mu * F + lam * (determinant(F) - alpha) * cofactor(F);
+}
+
+// mu/2 (I_C - 3) - mu (J - 1) + lam/2 (J - 1)^2 (0 at rest), J/m^3.
+float neoHookeanEnergyDensity(mat3 F, float lambda, float mu) {
+  float lam = lambda + mu, dj = determinant(F) - 1.0;
+  float ic = dot(F[0], F[0]) + dot(F[1], F[1]) + dot(F[2], F[2]);
+  return 0.5 * mu * (ic - 3.0) - mu * dj + 0.5 * lam * dj * dj;
+}
+
+// Proper rotation maximising tr(R^T F) (polarRotation in elasticity.h: Horn's quaternion as the
+// dominant eigenvector of the shifted 4x4 N(F), by kRotationSquarings normalised squarings).
+const int kRotationSquarings = 8;
+mat3 polarRotation(mat3 F) {
+  float trace = F[0][0] + F[1][1] + F[2][2];
+  vec3 z = vec3(F[1][2] - F[2][1], F[2][0] - F[0][2], F[0][1] - F[1][0]);
+  float c = sqrt((dot(F[0], F[0]) + dot(F[1], F[1]) + dot(F[2], F[2])) / 3.0);
+  if (!(c > 0.0)) return mat3(1.0);
+  mat4 N = mat4(0.0);
+  for (int col = 0; col < 3; ++col) {
+    for (int row = 0; row < 3; ++row) N[col][row] = F[col][row] + F[row][col];
+    N[col][col] += c - trace;
+    N[col][3] = z[col];
+    N[3][col] = z[col];
+  }
+  N[3][3] = trace + c;
+  mat4 M = N;
+  for (int k = 0; k < kRotationSquarings; ++k) {
+    M = M * M;
+    M /= M[0][0] + M[1][1] + M[2][2] + M[3][3];
+  }
+  int best = 0;
+  for (int col = 1; col < 4; ++col)
+    if (dot(M[col], M[col]) > dot(M[best], M[best])) best = col;
+  vec4 q = normalize(N * M[best]);
+  vec3 v = q.xyz;
+  float w = q.w;
+  mat3 K = mat3(vec3(0.0, v.z, -v.y), vec3(-v.z, 0.0, v.x), vec3(v.y, -v.x, 0.0));
+  return (w * w - dot(v, v)) * mat3(1.0) + 2.0 * outerProduct(v, v) + 2.0 * w * K;
+}
+
+// Fixed corotated (Stomakhin et al. 2012): P = 2 mu (F - R) + lambda (J - 1) cof(F), Pa.
+mat3 corotatedStress(mat3 F, mat3 R, float lambda, float mu) {
+  return 2.0 * mu * (F - R) + lambda * (determinant(F) - 1.0) * cofactor(F);
+}
+
+// mu |F - R|^2 + lambda/2 (J - 1)^2, J/m^3.
+float corotatedEnergyDensity(mat3 F, mat3 R, float lambda, float mu) {
+  mat3 D = F - R;
+  float dj = determinant(F) - 1.0;
+  return mu * (dot(D[0], D[0]) + dot(D[1], D[1]) + dot(D[2], D[2])) + 0.5 * lambda * dj * dj;
 }
 
 // Von Mises equivalent sqrt(3/2 s:s) of a symmetric stress, s its deviator, Pa.
@@ -60,24 +123,42 @@ float equivalentStretch(mat3 F) {
   return sqrt(1.0 + max(abs(largest - 1.0), abs(smallest - 1.0)));
 }
 
+// MaterialModel (sim/settings.h) as the integers the passes' MFEM_MATERIAL_MODEL define takes.
+const int kModelStVK = 0, kModelNeoHookean = 1, kModelCorotated = 2;
+
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).
 struct PointResponse {
   mat3 F;
-  mat3 stress;       // second Piola-Kirchhoff S, Pa
+  mat3 stress;       // StVK: second Piola-Kirchhoff S; the others: Kirchhoff tau = P F^T, Pa
   mat3 forceMatrix;  // G_i, N m
   float energyDensity;  // J/m^3 incl. kv
-  float vonMises;       // of S, Pa
+  float vonMises;       // of stress, Pa
   float detF;
   float stretch;        // equivalentStretch(F)
 };
 
-PointResponse pointResponse(mat3 F, float volume, float lambda, float mu, float kv) {
+// model: a compile-time constant in every pass (MFEM_MATERIAL_MODEL), so the switch folds away.
+PointResponse pointResponse(mat3 F, float volume, int model, float lambda, float mu, float kv) {
   PointResponse r;
   r.F = F;
-  mat3 E = greenStrain(F);
-  r.stress = hookeStress(E, lambda, mu);
-  r.forceMatrix = forceMatrix(F, r.stress, volume, kv);
-  r.energyDensity = strainEnergyDensity(F, E, lambda, mu, kv);
+  mat3 P;
+  if (model == kModelNeoHookean) {
+    P = neoHookeanStress(F, lambda, mu);
+    r.stress = P * transpose(F);
+    r.energyDensity = neoHookeanEnergyDensity(F, lambda, mu);
+  } else if (model == kModelCorotated) {
+    mat3 R = polarRotation(F);
+    P = corotatedStress(F, R, lambda, mu);
+    r.stress = P * transpose(F);
+    r.energyDensity = corotatedEnergyDensity(F, R, lambda, mu);
+  } else {
+    mat3 E = greenStrain(F);
+    r.stress = hookeStress(E, lambda, mu);
+    P = F * r.stress;
+    r.energyDensity = stvkEnergyDensity(E, lambda, mu);
+  }
+  r.forceMatrix = forceMatrix(F, P, volume, kv);
+  r.energyDensity += volumeEnergyDensity(F, kv);
   r.vonMises = vonMises(r.stress);
   r.detF = determinant(F);
   r.stretch = equivalentStretch(F);

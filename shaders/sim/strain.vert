@@ -1,9 +1,10 @@
 // Pass STRAIN (docs/DESIGN.md section 3): one vertex per sample point i, rasterizer discarded.
 // in:  the read set's position x_i (attribute), every x_j and the forward CSR (j, d_ij) through
 //      point_response.glsl's samplers, volume V_i.
-// out: G_i = -V_i F S - kv V_i (det F - 1) cof(F) as three columns g0, g1, g2 (captured interleaved,
+// out: G_i = -V_i P(F) - kv V_i (det F - 1) cof(F) as three columns g0, g1, g2 (captured interleaved,
 //      48 bytes per point), with the 4th components: g0.w strain energy density (J/m^3),
-//      g1.w von Mises of S (Pa), g2.w det F.
+//      g1.w von Mises of the model's stress (Pa), g2.w det F.
+//      MFEM_MATERIAL_MODEL: the MaterialModel as an integer (elasticity.glsl kModel*; absent: StVK).
 //      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 (w 0),
 //      captured interleaved into the second buffer (after gl_NextBuffer), for pass TET.
 //      clocked (the automatic substep rule): also atomicMax-es equivalentStretch(F) (float bits:
@@ -11,6 +12,10 @@
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
 #include "../common/substep_clock.glsl"
+
+#ifndef MFEM_MATERIAL_MODEL
+#define MFEM_MATERIAL_MODEL 0
+#endif
 
 layout(location = MFEM_LOC_POSITION) in vec4 position;
 
@@ -33,7 +38,7 @@ out vec4 gradient2;
 void main() {
   int i = gl_VertexID;
   mat3 F = deformationGradient(i, position.xyz);
-  PointResponse r = pointResponse(F, texelFetch(selfVectorVolume, i).w, lambda, mu, kv);
+  PointResponse r = pointResponse(F, texelFetch(selfVectorVolume, i).w, MFEM_MATERIAL_MODEL, lambda, mu, kv);
   g0 = vec4(r.forceMatrix[0], r.energyDensity);
   g1 = vec4(r.forceMatrix[1], r.vonMises);
   g2 = vec4(r.forceMatrix[2], r.detF);

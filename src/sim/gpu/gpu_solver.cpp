@@ -65,7 +65,8 @@ void GpuSolver::updateStabilization() {
   const bool on = cpu::stabilizationModulus(settings_.material) > 0.0;
   if (on && !stabilization_) stabilization_ = std::make_unique<Stabilization>(data_, G_);
   if (!on) stabilization_.reset();
-  if (!strain_ || strain_->stabilized() != on) strain_ = std::make_unique<StrainPass>(on);
+  const MaterialModel model = settings_.material.model;
+  if (!strain_ || strain_->stabilized() != on || strain_->model() != model) strain_ = std::make_unique<StrainPass>(on, model);
 }
 
 void GpuSolver::rebuildForcePass() { force_ = std::make_unique<ForcePass>(settings_, anyFixed(fixed_)); }

@@ -83,13 +83,28 @@ std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed) 
   return d;
 }
 
-StrainPass::StrainPass(bool stabilized)
+namespace {
+
+static_assert(int(MaterialModel::StVK) == 0 && int(MaterialModel::NeoHookean) == 1 &&
+                  int(MaterialModel::Corotated) == 2,
+              "elasticity.glsl's kModel* and clock.comp's model uniform take these values");
+
+gl::Program buildStrainProgram(bool stabilized, MaterialModel model) {
+  std::vector<gl::Define> defines{{"MFEM_MATERIAL_MODEL", std::to_string(int(model))}};
+  if (!stabilized)
+    return gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, defines, {"g0", "g1", "g2"}, GL_INTERLEAVED_ATTRIBS);
+  defines.push_back({"MFEM_STABILIZE"});
+  return gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, defines,
+                          {"g0", "g1", "g2", "gl_NextBuffer", "gradient0", "gradient1", "gradient2"},
+                          GL_INTERLEAVED_ATTRIBS);
+}
+
+}  // namespace
+
+StrainPass::StrainPass(bool stabilized, MaterialModel model)
     : stabilized_(stabilized),
-      program_(stabilized ? gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {{"MFEM_STABILIZE"}},
-                                             {"g0", "g1", "g2", "gl_NextBuffer", "gradient0", "gradient1", "gradient2"},
-                                             GL_INTERLEAVED_ATTRIBS)
-                          : gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {}, {"g0", "g1", "g2"},
-                                             GL_INTERLEAVED_ATTRIBS)),
+      model_(model),
+      program_(buildStrainProgram(stabilized, model)),
       lambda_(program_.uniform("lambda")),
       mu_(program_.uniform("mu")),
       kv_(program_.uniform("kv")),

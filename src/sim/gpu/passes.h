@@ -54,9 +54,11 @@ std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed);
 class StrainPass {
  public:
   // stabilized: the MFEM_STABILIZE variant, which also captures F_i (3 x vec4 per point) into the
-  // capture object's binding 1. Throws gl::ShaderError.
-  explicit StrainPass(bool stabilized = false);
+  // capture object's binding 1. model: the stress model, compiled in as MFEM_MATERIAL_MODEL = int(model)
+  // (elasticity.glsl's kModel*). Throws gl::ShaderError.
+  explicit StrainPass(bool stabilized = false, MaterialModel model = MaterialModel::StVK);
   bool stabilized() const { return stabilized_; }
+  MaterialModel model() const { return model_; }
   // G (and F) from the positions of `read`; writes every texel of capture's binding 0 (a
   // ForceMatrices layout) and, stabilised, of binding 1. clock: the substep clock's buffer
   // (substep_clock.h), which it then also gives the largest stretch; null when the clock is off.
@@ -65,6 +67,7 @@ class StrainPass {
 
  private:
   bool stabilized_;
+  MaterialModel model_;
   gl::Program program_;
   GLint lambda_ = -1, mu_ = -1, kv_ = -1, clocked_ = -1;
 };

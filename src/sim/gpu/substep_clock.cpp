@@ -34,6 +34,7 @@ SubstepClock::SubstepClock()
       uniforms_{program_.uniform("planDt"),           program_.uniform("frameTime"),
                 program_.uniform("geometric"),        program_.uniform("lambda"),
                 program_.uniform("mu"),               program_.uniform("kv"),
+                program_.uniform("model"),
                 program_.uniform("restOmegaSquared"), program_.uniform("dragOmegaSquared"),
                 program_.uniform("damping"),          program_.uniform("spectralSafety"),
                 program_.uniform("cflSafety"),        program_.uniform("minSpacing"),
@@ -54,6 +55,7 @@ void SubstepClock::beginFrame(const SubstepPlan& plan, const Settings& s, const 
   set(u.lambda, lameLambda(s.material));
   set(u.mu, lameMu(s.material));
   set(u.kv, s.material.kv);
+  glProgramUniform1i(p, u.model, int(s.material.model));
   set(u.restOmegaSquared, scale.restOmegaSquared);
   set(u.dragOmegaSquared, s.drag ? s.dragStiffness : 0.0);
   set(u.damping, s.material.damping);

@@ -39,7 +39,7 @@ class SubstepClock {
   gl::Program program_;
   gl::Buffer buffer_;
   struct Uniforms {  // clock.comp's locations, looked up once
-    GLint planDt, frameTime, geometric, lambda, mu, kv, restOmegaSquared, dragOmegaSquared, damping,
+    GLint planDt, frameTime, geometric, lambda, mu, kv, model, restOmegaSquared, dragOmegaSquared, damping,
         spectralSafety, cflSafety, minSpacing, pWaveSpeed;
   } uniforms_;
 };

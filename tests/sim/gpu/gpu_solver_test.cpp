@@ -340,3 +340,67 @@ TEST_F(GpuSolverTest, HardPullOnASoftBodyStaysStableUnderTheSubstepClock) {
   EXPECT_TRUE(blownUp || control.watchdogEvents() > 0)
       << "the control must blow up, else the case tests nothing: " << fastest(v) << " m/s";
 }
+
+namespace {
+
+constexpr mfem::sim::MaterialModel kModels[] = {mfem::sim::MaterialModel::StVK, mfem::sim::MaterialModel::NeoHookean,
+                                                mfem::sim::MaterialModel::Corotated};
+
+}  // namespace
+
+TEST_F(GpuSolverTest, EveryMaterialModelFollowsCpuFor500Substeps) {
+  // The cantilever (stabilised at the default c) under each model's STRAIN variant.
+  for (mfem::sim::MaterialModel m : kModels) {
+    Settings settings = mfem::test::cantileverSettings();
+    settings.material.model = m;
+    const double d = relativeDivergence(mfem::test::beamMesh(), settings, 500);
+    EXPECT_LT(d, kTrajectoryTolerance) << "model " << int(m);
+    RecordProperty("beam_relative_difference_model" + std::to_string(int(m)), mfem::test::scientific(d));
+    std::printf("model %d: max |x_gpu - x_cpu| / diagonal after 500 substeps %.3e\n", int(m), d);
+  }
+}
+
+TEST_F(GpuSolverTest, SwitchingTheMaterialModelKeepsTheStateAndMatchesCpu) {
+  Settings settings = mfem::test::cantileverSettings();
+  cpu::CpuSolver reference(mfem::test::beamMesh(), settings);
+  GpuSolver gpu(mfem::test::beamMesh(), settings);
+  const double dt = reference.stableDt();
+  for (mfem::sim::MaterialModel m : {mfem::sim::MaterialModel::NeoHookean, mfem::sim::MaterialModel::Corotated,
+                                     mfem::sim::MaterialModel::StVK}) {
+    for (int s = 0; s < 150; ++s) {
+      reference.substep(dt);
+      gpu.substep(dt);
+    }
+    const std::vector<glm::dvec3> before = gpu.readPositions();
+    settings.material.model = m;
+    reference.setSettings(settings);
+    gpu.setSettings(settings);
+    EXPECT_EQ(gpu.readPositions(), before) << "a model switch must not restart (model " << int(m) << ")";
+  }
+  const double d = mfem::test::maxDifference(gpu.readPositions(), reference.position()) /
+                   mfem::test::bboxDiagonal(reference.pointData().restPosition);
+  EXPECT_LT(d, kTrajectoryTolerance);
+}
+
+TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
+  // One clocked substep of an over-long plan from an affinely stretched state (stretch exactly 1.5):
+  // clock.comp's dt, read back as the frame's simulated fraction, is sim::inFrameStableDt of the
+  // model at that stretch.
+  for (mfem::sim::MaterialModel m : kModels) {
+    Settings settings;
+    settings.material.E = 1.0e6;
+    settings.material.model = m;
+    settings.material.damping = 0.0;
+    settings.gravity = glm::dvec3(0.0);
+    GpuSolver gpu(mfem::test::beamMesh(), settings);
+    std::vector<glm::dvec3> x = gpu.pointData().restPosition;
+    for (glm::dvec3& p : x) p *= 1.5;
+    gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+    const double expected = mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), 1.5);
+    const mfem::sim::SubstepPlan plan{1, 4.0 * expected, 1};
+    gpu.step(plan);
+    gpu.settleWatchdog();
+    constexpr double kFloat = 1e-4;  // the float twin of the same closed form, at a float stretch
+    EXPECT_NEAR(gpu.lastSimulatedFraction() * plan.dt, expected, kFloat * expected) << "model " << int(m);
+  }
+}

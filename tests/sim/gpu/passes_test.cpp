@@ -86,6 +86,45 @@ TEST_F(Passes, StrainMatchesCpuForceMatrices) {
   RecordProperty("strain_max_relative_difference", mfem::test::scientific(worst / scale));
 }
 
+TEST_F(Passes, StrainMatchesCpuForEveryMaterialModel) {
+  // G and the two model scalars (energy density, von Mises) of each model's STRAIN variant at the
+  // large deformation, and the substep after it.
+  for (mfem::sim::MaterialModel m : {mfem::sim::MaterialModel::StVK, mfem::sim::MaterialModel::NeoHookean,
+                                     mfem::sim::MaterialModel::Corotated}) {
+    mfem::sim::Settings settings = mfem::test::cantileverSettings();
+    settings.material.kv = 1.0e5;
+    settings.material.stabilization = 0.0;
+    settings.material.model = m;
+    cpu::CpuSolver cpuSolver(mfem::test::beamMesh(), settings);
+    GpuSolver gpu(mfem::test::beamMesh(), settings);
+    const std::vector<glm::dvec3> x = deformed(gpu.pointData().restPosition);
+    std::vector<glm::dvec3> v(x.size(), glm::dvec3(0.0, 0.05, 0.0));
+    cpuSolver.setState(x, v);
+    gpu.setState(x, v);
+    const double dt = cpuSolver.stableDt();
+    cpuSolver.substep(dt);
+    gpu.substep(dt);
+    const std::vector<glm::dmat3> G = gpu.readForceMatrices(), expected = cpuForceMatrices(gpu.pointData(), x, settings.material);
+    const std::vector<double> psi = gpu.readStrainEnergyDensity(), mises = gpu.readVonMises();
+    double scale = 0.0, worst = 0.0, psiScale = 0.0, psiWorst = 0.0, misesScale = 0.0, misesWorst = 0.0;
+    for (std::uint32_t i = 0; i < G.size(); ++i) {
+      const cpu::PointResponse r = cpu::pointResponse(gpu.pointData(), x, i, settings.material);
+      scale = std::max(scale, maxEntry(expected[i]));
+      worst = std::max(worst, maxEntry(G[i] - expected[i]));
+      psiScale = std::max(psiScale, r.energyDensity);
+      psiWorst = std::max(psiWorst, std::abs(psi[i] - r.energyDensity));
+      misesScale = std::max(misesScale, r.vonMises);
+      misesWorst = std::max(misesWorst, std::abs(mises[i] - r.vonMises));
+    }
+    constexpr double kRelativeTolerance = 1e-4;  // as StrainMatchesCpuForceMatrices
+    EXPECT_LT(worst, kRelativeTolerance * scale) << "model " << int(m);
+    EXPECT_LT(psiWorst, kRelativeTolerance * psiScale) << "model " << int(m);
+    EXPECT_LT(misesWorst, kRelativeTolerance * misesScale) << "model " << int(m);
+    RecordProperty("strain_relative_difference_model" + std::to_string(int(m)), mfem::test::scientific(worst / scale));
+    expectSameSubstep(gpu, cpuSolver);
+  }
+}
+
 TEST_F(Passes, ForceMatchesOneCpuSubstep) {
   mfem::sim::Settings settings = mfem::test::cantileverSettings();
   cpu::CpuSolver cpuSolver(mfem::test::beamMesh(), settings);
