@@ -55,8 +55,9 @@ float neoHookeanEnergyDensity(mat3 F, float lambda, float mu) {
 }
 
 // Proper rotation maximising tr(R^T F) (polarRotation in elasticity.h: Horn's quaternion as the
-// dominant eigenvector of the shifted 4x4 N(F), by kRotationSquarings normalised squarings).
+// dominant eigenvector of the shifted 4x4 N(F), by at most kRotationSquarings normalised squarings).
 const int kRotationSquarings = 8;
+const float kRotationRankOne = 1e-4;  // float: (5e-5)^2 ~ 2.5e-9; the C++ twin stops at 1e-8
 mat3 polarRotation(mat3 F) {
   float trace = F[0][0] + F[1][1] + F[2][2];
   vec3 z = vec3(F[1][2] - F[2][1], F[2][0] - F[0][2], F[0][1] - F[1][0]);
@@ -73,7 +74,9 @@ mat3 polarRotation(mat3 F) {
   mat4 M = N;
   for (int k = 0; k < kRotationSquarings; ++k) {
     M = M * M;
-    M /= M[0][0] + M[1][1] + M[2][2] + M[3][3];
+    float t = M[0][0] + M[1][1] + M[2][2] + M[3][3];
+    M /= t;
+    if (k > 0 && t > 1.0 - kRotationRankOne) break;  // rank one to float precision
   }
   int best = 0;
   for (int col = 1; col < 4; ++col)

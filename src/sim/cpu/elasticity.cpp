@@ -104,10 +104,14 @@ Mat3 polarRotation(const Mat3& F) {
     N[col][3] = N[3][col] = z[col];
   }
   N[3][3] = trace + c;
+  // After the first squaring M is positive semi-definite with trace 1, so its next trace, the sum
+  // of its squared eigenvalues, is 1 exactly when M is rank one: stop there (near rest after 1-2).
   glm::dmat4 M = N;
   for (int k = 0; k < kRotationSquarings; ++k) {
     M = M * M;
-    M /= M[0][0] + M[1][1] + M[2][2] + M[3][3];  // > 0: the sum of the squared eigenvalues
+    const Real t = M[0][0] + M[1][1] + M[2][2] + M[3][3];  // > 0: the sum of the squared eigenvalues
+    M /= t;
+    if (k > 0 && t > 1.0 - kRotationRankOne) break;
   }
   int best = 0;  // M ~ q q^T: its longest column is the most accurate multiple of q
   for (int col = 1; col < 4; ++col)

@@ -61,11 +61,14 @@ Real neoHookeanEnergyDensity(const Mat3& F, Real lambda, Real mu);
 // same in float: Horn's (1987) unit quaternion q = (v, w) is the dominant eigenvector of the
 // symmetric 4x4 N(F) with q^T N q = tr(R(q)^T F), shifted by c = |F| / sqrt(3) (>= the smallest
 // singular value, so the sought eigenvalue leads in magnitude even when det F < 0), found by
-// kRotationSquarings normalised squarings of N + c I (its spectrum's ratio r goes to r^256) and one
-// last power step. r = 0 at F = I, < 0.8 for singular values within [0.3, 3]; accuracy measured in
+// at most kRotationSquarings normalised squarings of N + c I (its spectrum's ratio r goes to r^256;
+// they stop once the trace-1 iterate is rank one to kRotationRankOne, after 1-3 at moderate strain)
+// and one last power step. r = 0 at F = I (any rotation); accuracy measured in
 // Elasticity.PolarRotationMatchesSvd. Where the rotation is not unique (two singular values summing
 // to 0 under the sign fix, e.g. a mirror F = diag(-1, 1, 1)) it returns one of the maximisers.
 inline constexpr int kRotationSquarings = 8;
+// Stopping at t = sum p_i^2 > 1 - eps leaves p_2 / p_1 ~ (eps / 2)^2 after that squaring.
+inline constexpr Real kRotationRankOne = 1e-8;  // double: (5e-9)^2 ~ 2.5e-17; the GLSL twin stops at 1e-4
 Mat3 polarRotation(const Mat3& F);
 // Fixed corotated (Stomakhin et al. 2012, "Energetically Consistent Invertible Elasticity"), Lamé
 // lambda, mu, R = polarRotation(F):
