@@ -9,6 +9,7 @@
 #define MFEM_RENDER_UNIT_TETS 2      // usamplerBuffer RGBA32UI: #T uvec4 vertex indices
 #define MFEM_RENDER_UNIT_TRANSFER 3  // sampler1D RGBA: colour, relative extinction
 #define MFEM_RENDER_UNIT_PSI 4       // sampler2D R32F: psi(gamma_f, gamma_b), x = front
+#define MFEM_RENDER_UNIT_PICK 5      // usamplerBuffer RGBA32UI: the solver's pick record (grab marker)
 #define MFEM_RENDER_SSBO_KEYS 0      // depth_keys.comp's sort keys
 #define MFEM_RENDER_SSBO_RANGE 1     // scalar_range.comp's {low, high} order-preserving bits ...
 #define MFEM_RENDER_UBO_RANGE 0      // ... read back by the render passes as a uniform block

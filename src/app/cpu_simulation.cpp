@@ -3,6 +3,8 @@
 #include "app/point_fields.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <string>
 #include <limits>
@@ -51,6 +53,19 @@ const gl::Buffer& CpuSimulation::positionBuffer() {
 render::ScalarView CpuSimulation::scalarBuffer() {
   if (!uploaded_) upload();
   return {&scalars_, 1, 0};
+}
+
+const gl::Buffer& CpuSimulation::pickRecord() {
+  const auto picked = solver_.pickedPoint();
+  const std::uint32_t record[4] = {0u, picked.value_or(0u), std::bit_cast<std::uint32_t>(float(solver_.pickDepth())),
+                                   picked ? 1u : 0u};
+  if (!pickRecord_) {
+    pickRecord_ = gl::Buffer(sizeof(record), record);
+    pickRecord_.label("cpu.pickRecord");
+  } else {
+    glNamedBufferSubData(pickRecord_.id(), 0, sizeof(record), record);
+  }
+  return pickRecord_;
 }
 
 void CpuSimulation::setPointScalar(PointScalar which) {

@@ -23,6 +23,7 @@ class CpuSimulation final : public Simulation {
   }
   const gl::Buffer& positionBuffer() override;
   render::ScalarView scalarBuffer() override;
+  const gl::Buffer& pickRecord() override;
   void setPointScalar(PointScalar which) override;
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
@@ -36,7 +37,7 @@ class CpuSimulation final : public Simulation {
   void upload();
 
   sim::cpu::CpuSolver solver_;
-  gl::Buffer positions_, scalars_;
+  gl::Buffer positions_, scalars_, pickRecord_;
   PointScalar scalar_ = PointScalar::StrainEnergy;
   bool uploaded_ = false;   // GL buffers hold the current state
 };

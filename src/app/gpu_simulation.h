@@ -19,6 +19,7 @@ class GpuSimulation final : public Simulation {
   void reset() override { solver_.reset(); }
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
   sim::SubstepPlan substepPlan(int maxSubsteps) const override { return solver_.substepPlan(maxSubsteps); }
+  const gl::Buffer& pickRecord() override { return solver_.pickRecordBuffer(); }
   void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override {
     solver_.setPickRay(glm::dvec3(origin), glm::dvec3(dir), down);
   }

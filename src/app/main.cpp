@@ -56,7 +56,7 @@ int runWindowed(const app::Options& options, const std::filesystem::path& file) 
     simulationTimer.end();
     state.singleStep = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    app::drawFrame(session, camera.camera(size), state);  // renderer.draw()
+    app::drawFrame(session, camera.camera(size), state, &input);  // renderer.draw(), grab marker
     imgui.render();
 
     const bool last = frame == frames;

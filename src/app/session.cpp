@@ -9,6 +9,7 @@ Session openSession(const std::filesystem::path& file, Backend backend, const st
   s.input = openInput(file, overrides);
   s.simulation = makeSimulation(backend, s.input.mesh, s.input.scene.settings);
   s.renderer = std::make_unique<render::Renderer>(s.input.mesh);
+  s.marker = std::make_unique<render::GrabMarker>();
   return s;
 }
 
@@ -19,7 +20,7 @@ void simulateFrame(Simulation& simulation, const sim::Settings& settings, int ma
   if (advance) simulation.step(settings, maxSubsteps);
 }
 
-void drawFrame(Session& session, const render::Camera& camera, const ViewerState& state) {
+void drawFrame(Session& session, const render::Camera& camera, const ViewerState& state, const InputController* input) {
   Simulation& sim = *session.simulation;
   const bool simulationScalar = state.scalar == ScalarChoice::StrainEnergy || state.scalar == ScalarChoice::VonMises;
   sim.setPointScalar(state.scalar == ScalarChoice::VonMises ? PointScalar::VonMises : PointScalar::StrainEnergy);
@@ -27,6 +28,10 @@ void drawFrame(Session& session, const render::Camera& camera, const ViewerState
     session.renderer->draw(camera, sim.positionBuffer(), sim.scalarBuffer(), state.render);
   else
     session.renderer->draw(camera, sim.positionBuffer(), state.render);
+  if (input && input->dragging() && session.marker) {
+    const Ray ray = input->cursorRay();
+    session.marker->draw(camera, sim.positionBuffer(), sim.pickRecord(), ray.origin, ray.dir);
+  }
 }
 
 std::pair<glm::vec3, glm::vec3> sceneBounds(const Session& session) {

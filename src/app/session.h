@@ -5,6 +5,7 @@
 #include "app/open_input.h"
 #include "app/simulation.h"
 #include "app/viewer_state.h"
+#include "render/grab_marker.h"
 #include "render/renderer.h"
 
 #include <memory>
@@ -15,6 +16,7 @@ struct Session {
   Input input;
   std::unique_ptr<Simulation> simulation;
   std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::GrabMarker> marker;  // drawn while the user drags
 };
 
 // openInput + makeSimulation + Renderer; throws what they throw (messages ready to print).
@@ -27,8 +29,10 @@ void simulateFrame(Simulation& simulation, const sim::Settings& settings, int ma
                    bool advance);
 
 // The frame's rendering half: draws the current state with the state's render settings into the
-// bound framebuffer (simulation scalars when the choice and the backend have them).
-void drawFrame(Session& session, const render::Camera& camera, const ViewerState& state);
+// bound framebuffer (simulation scalars when the choice and the backend have them); while `input`
+// drags, the grabbed point and the drag target on top (session.marker).
+void drawFrame(Session& session, const render::Camera& camera, const ViewerState& state,
+               const InputController* input = nullptr);
 
 // Bounds to fit the camera to: the rest bounds, extended down to the floor when there is one.
 std::pair<glm::vec3, glm::vec3> sceneBounds(const Session& session);

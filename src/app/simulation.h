@@ -53,6 +53,10 @@ class Simulation {
   virtual const gl::Buffer& positionBuffer() = 0;
   virtual void setPointScalar(PointScalar) {}
   virtual render::ScalarView scalarBuffer() = 0;
+  // The grab for the marker (render::GrabMarker): a GL buffer whose first 16 bytes are
+  // {distanceBits, index, depthBits, found} (sim/gpu/picker.h). The GPU backend hands out its
+  // picker's record; the CPU backend uploads its grab there. Never reads back.
+  virtual const gl::Buffer& pickRecord() = 0;
   // Numerical watchdog (both backends, sim::runawaySpeedLimit): how many times a non-finite or
   // runaway state was restored, and why (last).
   virtual std::size_t watchdogEvents() const { return 0; }

@@ -8,6 +8,7 @@ add_library(mfem_render
   radix_sort.cpp
   renderer.cpp
   renderer_passes.cpp
+  grab_marker.cpp
   offscreen.cpp
   png.cpp)
 add_library(mfem::render ALIAS mfem_render)

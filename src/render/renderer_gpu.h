@@ -10,7 +10,7 @@
 namespace mfem::render {
 
 namespace unit {  // texture units: MFEM_RENDER_UNIT_* of render_units.glsl
-constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4;
+constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4, kPick = 5;
 }
 constexpr GLuint kKeysBinding = 0;  // MFEM_RENDER_SSBO_KEYS: depth_keys.comp writes the sort keys here
 constexpr GLuint kRangeBinding = 1;     // MFEM_RENDER_SSBO_RANGE: scalar_range.comp's {low, high} bits

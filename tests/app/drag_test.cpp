@@ -50,7 +50,7 @@ struct Viewer {
   void frame(const gl::HeadlessContext& context) {
     app::simulateFrame(*session.simulation, state.settings, state.maxSubstepsPerFrame, input, true);
     context.bindFramebuffer();
-    app::drawFrame(session, camera.camera(kViewport), state);
+    app::drawFrame(session, camera.camera(kViewport), state, &input);
   }
   app::Session session;
   app::ViewerState state;

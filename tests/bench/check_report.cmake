@@ -58,8 +58,8 @@ foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "sta
 endforeach()
 
 # The organ statics (experiment 6): the default formulation (c = 0.3, h = 2) leaves the hanging liver
-# scene with no folded render tet and a sag of the right size (CalculiX: 15.75 mm; the seed's c = 0
-# gives 23.8, the default 14.7). The error columns need ccx, which the tests do not.
+# scene with no folded render tet and a sag of the right size (CalculiX: 14.63 mm; the seed's c = 0
+# gives 18.8, the default 13.6). The error columns need ccx, which the tests do not.
 file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.3,2,")
 if(NOT organRow)
   message(FATAL_ERROR "${OUT}/organ_static.csv: no default row (liver scene, c = 0.3, h = 2)")

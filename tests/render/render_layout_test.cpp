@@ -19,6 +19,7 @@ TEST(RenderLayout, GlslDefinesMatchTheConstexprs) {
                              {"MFEM_RENDER_UNIT_TETS", unit::kTets},
                              {"MFEM_RENDER_UNIT_TRANSFER", unit::kTransfer},
                              {"MFEM_RENDER_UNIT_PSI", unit::kPsi},
+                             {"MFEM_RENDER_UNIT_PICK", unit::kPick},
                              {"MFEM_RENDER_SSBO_KEYS", mfem::render::kKeysBinding},
                              {"MFEM_RENDER_SSBO_RANGE", mfem::render::kRangeBinding},
                              {"MFEM_RENDER_UBO_RANGE", mfem::render::kRangeUniformBlock}});

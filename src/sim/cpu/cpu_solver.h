@@ -87,6 +87,7 @@ class CpuSolver {
   // depth); releasing lets go. Ignored unless settings().drag.
   void setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown);
   std::optional<std::uint32_t> pickedPoint() const { return picked_; }  // setPickRay's grab
+  double pickDepth() const { return pickDepth_; }  // its ray parameter at the grab, m
 
   // The watchdog's events (a flagged state restored from its last good snapshot or rest) and the
   // last cause; 0 and "" when the watchdog is off.

@@ -309,8 +309,8 @@ TEST_F(GpuSolverTest, HardPullOnASoftBodyStaysStableUnderTheSubstepClock) {
   const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
   const Settings s = hardPullSettings(scene);
   GpuSolver gpu(mesh, s);
-  const glm::dvec3 target = gpu.readPositions()[10] + glm::dvec3(0.05, 0.0, 0.0);
-  gpu.setDrag(10, target, true);
+  const glm::dvec3 target = gpu.readPositions()[400] + glm::dvec3(0.05, 0.0, 0.0);
+  gpu.setDrag(400, target, true);
   const mfem::sim::SubstepPlan plan = gpu.substepPlan();
   gpu.step(plan);
   gpu.settleWatchdog();
@@ -332,7 +332,7 @@ TEST_F(GpuSolverTest, HardPullOnASoftBodyStaysStableUnderTheSubstepClock) {
   Settings fixedCount = s;
   fixedCount.substeps = plan.count;  // the same plan, not clocked (manual counts never are)
   GpuSolver control(mesh, fixedCount);
-  control.setDrag(10, target, true);
+  control.setDrag(400, target, true);
   control.step(control.substepPlan());
   const std::vector<glm::dvec3> v = control.readVelocities();
   const bool blownUp = !mfem::test::allFinite(v) || !(fastest(v) < 100.0);
