@@ -1,32 +1,39 @@
 // HAPT fragment stage: emission-absorption along the ray segment between the front and back
 // faces, with partial pre-integration (Moreland and Angel 2004; src/render/preintegration.h).
+// The segment arrives as one noperspective vec4 (hapt.geom): the transfer coordinates of both
+// ends and their depths; the chord length is the depth difference times the length of the pixel's
+// eye ray per unit depth. MFEM_HAPT_PERSPECTIVE selects the perspective encoding (no branch).
 #include "render_units.glsl"
-noperspective in vec4 frontH;
-noperspective in float frontInvW;
-noperspective in vec4 backH;
-noperspective in float backInvW;
+noperspective in vec4 segment;  // hapt.geom: transfer coordinates and depths of the ray's segment
 layout(binding = MFEM_RENDER_UNIT_TRANSFER) uniform sampler1D transfer;  // 256 RGBA: colour, relative extinction
 layout(binding = MFEM_RENDER_UNIT_PSI) uniform sampler2D psiTable;  // psi(gamma_f, gamma_b), x = front
-uniform float opacityScale;                      // extinction per world unit at alpha 1
-out vec4 colour;                                 // premultiplied
+uniform float opacityScale;  // extinction per world unit at alpha 1
+#ifdef MFEM_HAPT_PERSPECTIVE
+uniform vec4 rayFromPixel;   // eye ray (x, y) / -z = gl_FragCoord.xy * .xy + .zw
+#endif
+out vec4 colour;              // premultiplied
 
-vec4 transferAt(float s) {
-  const float n = float(textureSize(transfer, 0));
-  return texture(transfer, (s * (n - 1.0) + 0.5) / n);
-}
+const float kPsiSize = 128.0;  // kPsiTableSize (renderer_gpu.h)
 
 void main() {
 #ifdef MFEM_HAPT_FILL
   colour = vec4(0.02);
 #else
-  const vec4 front = frontH / frontInvW, back = backH / backInvW;
-  const float len = distance(front.xyz, back.xyz);
-  const vec4 tf = transferAt(front.w), tb = transferAt(back.w);
-  const float tauF = tf.a * opacityScale * len, tauB = tb.a * opacityScale * len;
-  const float zeta = exp(-0.5 * (tauF + tauB));
-  const vec2 gamma = vec2(tauF, tauB) / (1.0 + vec2(tauF, tauB));
-  const vec2 n = vec2(textureSize(psiTable, 0));
-  const float psi = texture(psiTable, (gamma * (n - 1.0) + 0.5) / n).r;
+#ifdef MFEM_HAPT_PERSPECTIVE  // segment = (t_f q_f, t_b q_b, q_f, q_b), q = 1 / w = -1 / z
+  const float r = 1.0 / (segment.z * segment.w);
+  const vec2 coord = segment.xy * segment.wz * r;
+  const vec2 ray = gl_FragCoord.xy * rayFromPixel.xy + rayFromPixel.zw;
+  const float chord = (segment.z - segment.w) * r * sqrt(1.0 + dot(ray, ray));  // (z_f - z_b) |ray|
+#else                        // segment = (t_f, t_b, z_f, z_b)
+  const vec2 coord = segment.xy;
+  const float chord = segment.z - segment.w;
+#endif
+  const float extinction = opacityScale * abs(chord);  // tau at transfer alpha 1
+  const vec4 tf = texture(transfer, coord.x), tb = texture(transfer, coord.y);
+  const vec2 tau = vec2(tf.a, tb.a) * extinction;
+  const float zeta = exp(-0.5 * (tau.x + tau.y));
+  const vec2 gamma = tau / (1.0 + tau);
+  const float psi = texture(psiTable, gamma * ((kPsiSize - 1.0) / kPsiSize) + 0.5 / kPsiSize).r;
   colour = vec4(tf.rgb * (1.0 - psi) + tb.rgb * (psi - zeta), 1.0 - zeta);
 #endif
 }

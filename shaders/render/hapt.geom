@@ -3,8 +3,8 @@
 // 4 triangles around the crossing. Degenerate projections (a vertex on an edge, two vertices
 // coinciding, a face edge-on) are class 1 with a zero barycentric; zero-area triangles rasterise
 // nothing. The thick vertex carries the front and back points of the ray through it, found with
-// perspective-correct parameters; every vertex passes (eye xyz, scalar) / w and 1 / w of both
-// points, so the fragment stage recovers exact eye-space points of the front and back faces.
+// perspective-correct parameters; every vertex passes its segment (below), so the fragment stage
+// recovers the exact front and back depths and scalars of its ray.
 layout(points) in;
 layout(triangle_strip, max_vertices = 8) out;
 in Tet {
@@ -12,11 +12,14 @@ in Tet {
   float s[4];
 } tet[];
 uniform mat4 projection;
-noperspective out vec4 frontH;  // (eye xyz, scalar) / w of the front point
-noperspective out float frontInvW;
-noperspective out vec4 backH;
-noperspective out float backInvW;
+// The ray segment through this vertex, linear in screen space (hapt.frag): transfer coordinates
+// t of the front and back scalars, and depths. MFEM_HAPT_PERSPECTIVE: (t_f / w_f, t_b / w_b,
+// 1 / w_f, 1 / w_b) (w = -z_eye); orthographic (w = 1): (t_f, t_b, z_f, z_b).
+noperspective out vec4 segment;
 
+// Normalised scalar s -> coordinate of the 256-texel transfer texture (texel centres at s = i / 255);
+// affine, so it commutes with the interpolation.
+const float kTransferScale = 255.0 / 256.0, kTransferOffset = 0.5 / 256.0;
 const float kInsideTolerance = 1e-6;  // barycentric slack so on-edge vertices count as class 1
 
 vec4 clip[4];
@@ -29,12 +32,13 @@ void emitPoints(vec3 eyeA, float sA, vec3 eyeB, float sB) {
     vec3 e = eyeA; eyeA = eyeB; eyeB = e;
     float s = sA; sA = sB; sB = s;
   }
-  const vec4 clipA = projection * vec4(eyeA, 1.0), clipB = projection * vec4(eyeB, 1.0);
-  frontInvW = 1.0 / clipA.w;
-  frontH = vec4(eyeA, sA) * frontInvW;
-  backInvW = 1.0 / clipB.w;
-  backH = vec4(eyeB, sB) * backInvW;
-  gl_Position = clipA;
+  const vec2 t = vec2(sA, sB) * kTransferScale + kTransferOffset;
+#ifdef MFEM_HAPT_PERSPECTIVE
+  segment = vec4(t, 1.0, 1.0) / -vec4(eyeA.z, eyeB.z, eyeA.z, eyeB.z);
+#else
+  segment = vec4(t, eyeA.z, eyeB.z);
+#endif
+  gl_Position = projection * vec4(eyeA, 1.0);
   EmitVertex();
 }
 

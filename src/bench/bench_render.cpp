@@ -34,25 +34,25 @@ int benchRender(const std::vector<std::string>& args) {
   render::OffscreenTarget target(size, size);
   std::printf("GL: %s\n\n", gl::describeContext().c_str());
   std::printf("| mesh | points | tets | keys ms | sort ms | draw ms | total ms | fill-shader draw ms | "
-              "wall: keys / sort / draw ms | wall: fill draw ms | wall ms/frame |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+              "wall: keys / sort / draw ms | wall: fill draw ms | wall ms/frame | cpu: draw / fill ms |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& [name, file] : bench::renderDatasets()) {
     if (!fs::exists(file)) {
-      std::printf("| %s | skipped: %s not found | | | | | | | | | |\n", name, file.string().c_str());
+      std::printf("| %s | skipped: %s not found | | | | | | | | | | |\n", name, file.string().c_str());
       continue;
     }
     const mesh::TetMesh m = mesh::loadMesh(file);
     target.bind();
     const auto [volume, fill] = bench::timeRestMesh(m, size, frames);
-    std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f / %.2f / %.2f | %.2f | %.2f |\n", name,
+    std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f / %.2f / %.2f | %.2f | %.2f | %.2f / %.2f |\n", name,
                 m.position.size(), m.tets.size(), volume.keys, volume.sort, volume.draw,
                 volume.keys + volume.sort + volume.draw, fill.draw, volume.wallKeys, volume.wallSort,
-                volume.wallDraw, fill.wallDraw, volume.wall);
+                volume.wallDraw, fill.wallDraw, volume.wall, volume.cpuDraw, fill.cpuDraw);
   }
   std::printf("\n%d x %d, mean of %d frames after 3 warm-up frames. Columns 4-8: GL_TIME_ELAPSED; wall: CPU "
               "time with glFinish around each stage (on llvmpipe the queries misattribute the geometry stage, "
               "which runs inside glDrawArrays). fill-shader: same keys, sort and geometry, constant-colour "
-              "fragment.\n", size, size, frames);
+              "fragment; cpu: process CPU time (all threads) of the draw stage, less sensitive to other processes.\n", size, size, frames);
   return 0;
 }
 

@@ -28,6 +28,7 @@ RenderAverages timeRenderFrames(render::Renderer& renderer, const render::Camera
     sum.wallKeys += synced.wallKeysMs / frames;
     sum.wallSort += synced.wallSortMs / frames;
     sum.wallDraw += synced.wallDrawMs / frames;
+    sum.cpuDraw += synced.cpuDrawMs / frames;
     sum.wall += std::chrono::duration<double, std::milli>(stop - start).count() / frames;
   }
   renderer.setStageSync(false);

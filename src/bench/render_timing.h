@@ -13,6 +13,7 @@ namespace mfem::bench {
 struct RenderAverages {
   double keys = 0, sort = 0, draw = 0;              // GL_TIME_ELAPSED, ms
   double wallKeys = 0, wallSort = 0, wallDraw = 0;  // glFinish around each stage, ms
+  double cpuDraw = 0;                               // process CPU time of the draw stage, ms
   double wall = 0;                                  // whole frame with one glFinish, no stage sync, ms
   double total() const { return keys + sort + draw; }
 };

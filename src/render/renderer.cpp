@@ -56,6 +56,7 @@ void ProgramWithCamera::locate() {
   pointSize = program.uniform("pointSize");
   tetCount = program.uniform("tetCount");
   perspective = program.uniform("perspective");
+  rayFromPixel = program.uniform("rayFromPixel");
 }
 
 namespace {
@@ -64,7 +65,7 @@ void buildPrograms(Renderer::Gpu& gpu) {
   const std::vector<gl::ShaderStage> hapt = {{GL_VERTEX_SHADER, "render/hapt.vert"},
                                              {GL_GEOMETRY_SHADER, "render/hapt.geom"},
                                              {GL_FRAGMENT_SHADER, "render/hapt.frag"}};
-  gpu.volume = build(hapt);
+  gpu.volume = {build(hapt), build(hapt, {{"MFEM_HAPT_PERSPECTIVE"}})};
   gpu.fill = build(hapt, {{"MFEM_HAPT_FILL"}});
   const gl::ShaderStage inspect{GL_VERTEX_SHADER, "render/inspect.vert"};
   gpu.surface = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SHADE_SURFACE"}});

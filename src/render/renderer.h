@@ -64,6 +64,9 @@ struct FrameTimings {
   // Only with Renderer::setStageSync(true): CPU wall time of each stage of the LAST frame, with
   // glFinish before and after each stage (a stall: benchmarks only).
   double wallKeysMs = 0, wallSortMs = 0, wallDrawMs = 0;
+  // Only with stage sync: CPU time of this process (all threads, std::clock) in the draw stage. On
+  // llvmpipe that is the work itself, less sensitive than wall time to other processes on the cores.
+  double cpuDrawMs = 0;
 };
 
 class Renderer {

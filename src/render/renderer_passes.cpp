@@ -5,6 +5,7 @@
 #include "render/renderer_gpu.h"
 
 #include <chrono>
+#include <ctime>
 #include <stdexcept>
 #include <string>
 
@@ -60,6 +61,17 @@ void checkScalarView(const ScalarView& v, std::size_t vertices) {
                                 std::to_string(floats) + " floats");
 }
 
+// hapt.frag's map from gl_FragCoord.xy to the eye ray's (x, y) / -z: with w = -z,
+// ndc.x = -(P00 x + P20 z) / z, so x / -z = (ndc.x + P20) / P00, ndc.x = 2 fragCoord.x / width - 1.
+// Orthographic: 0 (every ray runs along -z).
+glm::vec4 rayFromPixel(const Camera& camera) {
+  if (!camera.perspective) return glm::vec4(0.0f);
+  const glm::mat4& p = camera.projection;
+  const glm::vec2 scale(p[0][0], p[1][1]), shift(p[2][0], p[2][1]);
+  return {2.0f / (float(camera.viewport.x) * scale.x), 2.0f / (float(camera.viewport.y) * scale.y),
+          (shift.x - 1.0f) / scale.x, (shift.y - 1.0f) / scale.y};
+}
+
 }  // namespace
 
 void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulation, const RenderSettings& settings) {
@@ -74,7 +86,7 @@ void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulat
                       settings.transfer.table.data());
   glBindTextureUnit(unit::kTransfer, gpu.transfer.id());
   glBindTextureUnit(unit::kPsi, gpu.psi.id());
-  for (ProgramWithCamera* p : {&gpu.volume, &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points}) {
+  for (ProgramWithCamera* p : {&gpu.volume[0], &gpu.volume[1], &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points}) {
     glProgramUniform2f(p->program.id(), p->scalarRange, scalar.range.x, scalar.range.y);
     glProgramUniform2i(p->program.id(), p->scalarLayout, scalar.layout.x, scalar.layout.y);
   }
@@ -109,11 +121,13 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
     if (timed) glEndQuery(GL_TIME_ELAPSED);
     timings_.wallSortMs = syncedLap(stageSync_, lap);
   }
+  const std::clock_t cpuStart = std::clock();
   if (timed) glBeginQuery(GL_TIME_ELAPSED, slot.draw.id());
   if (volume) drawTetrahedra(camera, settings);
   else drawInspection(camera, settings);
   if (timed) glEndQuery(GL_TIME_ELAPSED);
   timings_.wallDrawMs = syncedLap(stageSync_, lap);
+  if (stageSync_) timings_.cpuDrawMs = 1e3 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   if (timed) slot.pending = true, slot.volume = volume, slot.frame = gpu.frame;
 }
 
@@ -130,11 +144,13 @@ void Renderer::computeKeys(const Camera& camera) {
 
 void Renderer::drawTetrahedra(const Camera& camera, const RenderSettings& settings) {
   Gpu& gpu = *gpu_;
-  const ProgramWithCamera& p = settings.mode == Mode::FillOnly ? gpu.fill : gpu.volume;
+  const ProgramWithCamera& p = settings.mode == Mode::FillOnly ? gpu.fill : gpu.volume[camera.perspective];
   glUseProgram(p.program.id());
   glProgramUniformMatrix4fv(p.program.id(), p.view, 1, GL_FALSE, &camera.view[0][0]);
   glProgramUniformMatrix4fv(p.program.id(), p.projection, 1, GL_FALSE, &camera.projection[0][0]);
   glProgramUniform1f(p.program.id(), p.opacityScale, settings.opacityScale);
+  const glm::vec4 ray = rayFromPixel(camera);
+  glProgramUniform4fv(p.program.id(), p.rayFromPixel, 1, &ray[0]);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
