@@ -11,6 +11,9 @@ uniform float opacityScale;  // extinction per world unit at alpha 1
 #ifdef MFEM_HAPT_PERSPECTIVE
 uniform vec4 rayFromPixel;   // eye ray (x, y) / -z = gl_FragCoord.xy * .xy + .zw
 #endif
+#ifdef MFEM_HAPT_LIGHTING
+flat in vec2 shade;  // hapt.geom: emitted colour C -> C shade.x + white shade.y along the segment
+#endif
 out vec4 colour;              // premultiplied
 
 const float kPsiSize = 128.0;  // kPsiTableSize (renderer_gpu.h)
@@ -35,5 +38,8 @@ void main() {
   const vec2 gamma = tau / (1.0 + tau);
   const float psi = texture(psiTable, gamma * ((kPsiSize - 1.0) / kPsiSize) + 0.5 / kPsiSize).r;
   colour = vec4(tf.rgb * (1.0 - psi) + tb.rgb * (psi - zeta), 1.0 - zeta);
+#ifdef MFEM_HAPT_LIGHTING
+  colour.rgb = colour.rgb * shade.x + shade.y * colour.a;  // the integral is linear in C
+#endif
 #endif
 }

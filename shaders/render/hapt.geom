@@ -10,12 +10,40 @@ layout(triangle_strip, max_vertices = 8) out;
 in Tet {
   vec3 eye[4];
   float s[4];
+#ifdef MFEM_HAPT_LIGHTING
+  float d[4];
+#endif
 } tet[];
 uniform mat4 projection;
 // The ray segment through this vertex, linear in screen space (hapt.frag): transfer coordinates
 // t of the front and back scalars, and depths. MFEM_HAPT_PERSPECTIVE: (t_f / w_f, t_b / w_b,
 // 1 / w_f, 1 / w_b) (w = -z_eye); orthographic (w = 1): (t_f, t_b, z_f, z_b).
 noperspective out vec4 segment;
+#ifdef MFEM_HAPT_LIGHTING
+// Gradient shading (RenderSettings::Lighting): n = the tet's gradient of the scalar (constant for a
+// linear scalar), else of the distance to the surface where the scalar spans <= flatSpan over the
+// tet, else n = l. Headlight along the view axis: l = h = eye +z, so the factor is per tet.
+uniform vec4 lighting;  // ambient, diffuse, specular, shininess
+uniform float flatSpan;
+flat out vec2 shade;    // (ambient + diffuse |n.l|, specular |n.h|^shininess)
+vec2 tetShade = vec2(1.0, 0.0);  // set by main() before any vertex is emitted
+
+float span(vec4 v) { return max(max(v.x, v.y), max(v.z, v.w)) - min(min(v.x, v.y), min(v.z, v.w)); }
+
+// The gradient of the linear interpolant of v over the tet, times the tet's signed 6 x volume.
+vec3 scaledGradient(vec4 v) {
+  const vec3 e1 = tet[0].eye[1] - tet[0].eye[0], e2 = tet[0].eye[2] - tet[0].eye[0], e3 = tet[0].eye[3] - tet[0].eye[0];
+  return (v.y - v.x) * cross(e2, e3) + (v.z - v.x) * cross(e3, e1) + (v.w - v.x) * cross(e1, e2);
+}
+
+vec2 shadeOfTet() {
+  const vec4 s = vec4(tet[0].s[0], tet[0].s[1], tet[0].s[2], tet[0].s[3]);
+  const vec4 d = vec4(tet[0].d[0], tet[0].d[1], tet[0].d[2], tet[0].d[3]);
+  const vec3 g = span(s) > flatSpan ? scaledGradient(s) : span(d) > flatSpan ? scaledGradient(d) : vec3(0.0, 0.0, 1.0);
+  const float nl = length(g) > 0.0 ? abs(g.z) / length(g) : 1.0;
+  return vec2(lighting.x + lighting.y * nl, lighting.z * pow(nl, lighting.w));
+}
+#endif
 
 // Normalised scalar s -> coordinate of the 256-texel transfer texture (texel centres at s = i / 255);
 // affine, so it commutes with the interpolation.
@@ -37,6 +65,9 @@ void emitPoints(vec3 eyeA, float sA, vec3 eyeB, float sB) {
   segment = vec4(t, 1.0, 1.0) / -vec4(eyeA.z, eyeB.z, eyeA.z, eyeB.z);
 #else
   segment = vec4(t, eyeA.z, eyeB.z);
+#endif
+#ifdef MFEM_HAPT_LIGHTING
+  shade = tetShade;
 #endif
   gl_Position = projection * vec4(eyeA, 1.0);
   EmitVertex();
@@ -110,6 +141,9 @@ void main() {
     if (clip[i].w <= 0.0) return;  // behind the eye: not drawn (documented in renderer.h)
     ndc[i] = clip[i].xy / clip[i].w;
   }
+#ifdef MFEM_HAPT_LIGHTING
+  tetShade = shadeOfTet();
+#endif
   const ivec4 others[4] = ivec4[4](ivec4(0, 1, 2, 3), ivec4(1, 0, 2, 3), ivec4(2, 0, 1, 3), ivec4(3, 0, 1, 2));
   int best = -1;
   vec3 bestB = vec3(-1.0);

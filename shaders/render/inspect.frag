@@ -1,5 +1,6 @@
 // MFEM_SHADE_SURFACE: flat-shaded boundary faces (headlight, two-sided), coloured by the
-// transfer function. MFEM_FLAT_COLOUR: constant colour (wireframe). MFEM_POINT_SPRITES: round
+// transfer function; MFEM_SURFACE_OVERLAY: the same shading of the uniform colour, premultiplied by
+// its alpha (Mode::VolumeSurface). MFEM_FLAT_COLOUR: constant colour (wireframe). MFEM_POINT_SPRITES: round
 // points coloured by the transfer function.
 #include "render_units.glsl"
 in vec3 eye;
@@ -14,10 +15,14 @@ vec3 transferColour(float s) {
 }
 
 void main() {
-#if defined(MFEM_SHADE_SURFACE)
+#if defined(MFEM_SHADE_SURFACE) || defined(MFEM_SURFACE_OVERLAY)
   const vec3 normal = normalize(cross(dFdx(eye), dFdy(eye)));
   const float light = 0.25 + 0.75 * abs(dot(normal, normalize(-eye)));
+#ifdef MFEM_SURFACE_OVERLAY
+  fragColour = vec4(colour.rgb * (light * colour.a), colour.a);  // premultiplied
+#else
   fragColour = vec4(transferColour(value) * light, 1.0);
+#endif
 #elif defined(MFEM_POINT_SPRITES)
   if (length(gl_PointCoord - vec2(0.5)) > 0.5) discard;
   fragColour = vec4(mix(transferColour(value), vec3(1.0), 0.3), 1.0);

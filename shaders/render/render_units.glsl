@@ -9,6 +9,7 @@
 #define MFEM_RENDER_UNIT_TETS 2      // usamplerBuffer RGBA32UI: #T uvec4 vertex indices
 #define MFEM_RENDER_UNIT_TRANSFER 3  // sampler1D RGBA: colour, relative extinction
 #define MFEM_RENDER_UNIT_PSI 4       // sampler2D R32F: psi(gamma_f, gamma_b), x = front
+#define MFEM_RENDER_UNIT_DISTANCE 5  // samplerBuffer R32F: #V normalised distance to the surface
 #define MFEM_RENDER_SSBO_KEYS 0      // depth_keys.comp's sort keys
 
 #endif

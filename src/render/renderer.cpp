@@ -57,6 +57,8 @@ void ProgramWithCamera::locate() {
   tetCount = program.uniform("tetCount");
   perspective = program.uniform("perspective");
   rayFromPixel = program.uniform("rayFromPixel");
+  lighting = program.uniform("lighting");
+  flatSpan = program.uniform("flatSpan");
 }
 
 namespace {
@@ -66,9 +68,11 @@ void buildPrograms(Renderer::Gpu& gpu) {
                                              {GL_GEOMETRY_SHADER, "render/hapt.geom"},
                                              {GL_FRAGMENT_SHADER, "render/hapt.frag"}};
   gpu.volume = {build(hapt), build(hapt, {{"MFEM_HAPT_PERSPECTIVE"}})};
+  gpu.litVolume = {build(hapt, {{"MFEM_HAPT_LIGHTING"}}), build(hapt, {{"MFEM_HAPT_PERSPECTIVE"}, {"MFEM_HAPT_LIGHTING"}})};
   gpu.fill = build(hapt, {{"MFEM_HAPT_FILL"}});
   const gl::ShaderStage inspect{GL_VERTEX_SHADER, "render/inspect.vert"};
   gpu.surface = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SHADE_SURFACE"}});
+  gpu.overlay = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SURFACE_OVERLAY"}});
   gpu.wireframe = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_FLAT_COLOUR"}});
   gpu.points = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_POINT_SPRITES"}});
 }

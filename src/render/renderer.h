@@ -17,7 +17,11 @@
 //              index i * stride + offset (#V packed floats: stride 1, offset 0; or a view its
 //              owner hands out, e.g. GpuSolver::scalarView), normalised with the caller's range.
 // The target is whatever draw framebuffer is bound (it must be complete, with a depth attachment
-// for Mode::Surface). The view must be rigid (camera.h); every vertex must lie in front of the near
+// for Mode::Surface and Mode::VolumeSurface).
+// Mode::VolumeSurface composes the faces after the volume (which writes no depth): a depth-only
+// pass of the boundary faces (GL_LESS), then the faces again with GL_LEQUAL and premultiplied
+// blending, so only the nearest face layer shows, over all of the volume behind it. That is exact
+// for a translucent skin where the ray enters the mesh: no part of the mesh lies in front of it. The view must be rigid (camera.h); every vertex must lie in front of the near
 // plane (tets with a vertex at clip w <= 0 are skipped, tets crossing the near plane are clipped).
 #include "gl/handles.h"
 #include "gl/strided_floats.h"
@@ -33,7 +37,9 @@
 
 namespace mfem::render {
 
-enum class Mode { Volume, Surface, Wireframe, Points, FillOnly };  // FillOnly: HAPT geometry, constant colour (benchmark)
+// VolumeSurface: Volume, then the nearest layer of boundary faces over it (overlayColour, below).
+// FillOnly: HAPT geometry, constant colour (benchmark).
+enum class Mode { Volume, Surface, Wireframe, Points, FillOnly, VolumeSurface };
 enum class ScalarSource { Auto, Dataset, Simulation, Distance };
 // Auto: the dataset's scalar if the mesh has one, else the simulation buffer if one is passed,
 // else the normalised distance to the surface. An unavailable explicit choice falls back likewise.
@@ -41,6 +47,21 @@ enum class ScalarSource { Auto, Dataset, Simulation, Distance };
 // Per-vertex scalars inside a buffer of floats: scalar i is float i * stride + offset. The
 // renderer reads it through an R32F texture-buffer view of the whole buffer (no copy).
 using ScalarView = gl::StridedFloats;
+
+// Gradient shading of the volume (Mode::Volume, Mode::VolumeSurface). Per tet the normal n is the
+// gradient of the rendered scalar (constant: the scalar is linear over a tet); where the scalar
+// spans at most flatSpan over the tet (a body of uniform scalar), the gradient of the
+// distance-to-surface scalar (the inward surface normal); where that is flat too, n = l. The light
+// is a headlight along the view axis (l = h = the eye's +z), so the factor is constant per tet and
+// the segment integral stays exact: emitted colour C -> C (ambient + diffuse |n.l|) +
+// specular |n.h|^shininess (white, added to the emission). Off: the unlit program, unchanged.
+struct Lighting {
+  bool enabled = false;
+  float ambient = 0.3f, diffuse = 0.7f;  // ambient + diffuse = 1: a gradient along the view keeps C
+  float specular = 0.15f;                // white highlight where n is along the view axis
+  float shininess = 24.0f;
+  float flatSpan = 1e-3f;                // normalised scalar span across a tet counted as flat
+};
 
 struct RenderSettings {
   Mode mode = Mode::Volume;
@@ -52,6 +73,9 @@ struct RenderSettings {
   glm::vec2 simulationRange{0, 1};    // simulation scalar value mapped to 0 and 1 (clamped)
   glm::vec4 lineColour{0.9f, 0.9f, 0.9f, 1.0f};  // wireframe (alpha-blended with its alpha)
   float pointSize = 3.0f;             // pixels
+  Lighting lighting;                  // volume modes
+  // Mode::VolumeSurface: rgb and opacity (straight alpha) of the boundary faces, shaded like Mode::Surface.
+  glm::vec4 overlayColour{0.9f, 0.92f, 1.0f, 0.2f};
 };
 
 // GPU time of the last frame whose queries had completed (never waits for them), milliseconds.
@@ -109,6 +133,7 @@ class Renderer {
   void computeKeys(const Camera& camera);
   void drawTetrahedra(const Camera& camera, const RenderSettings& settings);
   void drawInspection(const Camera& camera, const RenderSettings& settings);
+  void drawSurfaceOverlay(const Camera& camera, const RenderSettings& settings);
 
   std::size_t vertexCount_, tetCount_;
   bool hasDatasetScalar_;

@@ -9,7 +9,7 @@
 namespace mfem::render {
 
 namespace unit {  // texture units: MFEM_RENDER_UNIT_* of render_units.glsl
-constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4;
+constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4, kDistance = 5;
 }
 constexpr GLuint kKeysBinding = 0;  // MFEM_RENDER_SSBO_KEYS: depth_keys.comp writes the sort keys here
 constexpr int kPsiTableSize = 128;
@@ -24,7 +24,7 @@ struct TimerSlot {
 struct ProgramWithCamera {
   gl::Program program;
   GLint view = -1, projection = -1, scalarRange = -1, scalarLayout = -1, opacityScale = -1, colour = -1, pointSize = -1;
-  GLint tetCount = -1, perspective = -1, rayFromPixel = -1;
+  GLint tetCount = -1, perspective = -1, rayFromPixel = -1, lighting = -1, flatSpan = -1;
   void locate();
 };
 
@@ -35,8 +35,8 @@ struct Renderer::Gpu {
   GLuint positionSource = 0, simulationSource = 0;  // buffer names the views currently show
   gl::Texture transfer{GL_TEXTURE_1D}, psi{GL_TEXTURE_2D};
   gl::VertexArray orderVao, facesVao, edgesVao, emptyVao;
-  ProgramWithCamera keys, fill, surface, wireframe, points;
-  std::array<ProgramWithCamera, 2> volume;  // [camera.perspective]: MFEM_HAPT_PERSPECTIVE or not
+  ProgramWithCamera keys, fill, surface, overlay, wireframe, points;
+  std::array<ProgramWithCamera, 2> volume, litVolume;  // [camera.perspective]: MFEM_HAPT_PERSPECTIVE or not
   GLsizei faceIndexCount = 0, edgeIndexCount = 0;
   std::array<TimerSlot, 4> timers;
   std::size_t frame = 0;

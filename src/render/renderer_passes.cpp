@@ -86,7 +86,9 @@ void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulat
                       settings.transfer.table.data());
   glBindTextureUnit(unit::kTransfer, gpu.transfer.id());
   glBindTextureUnit(unit::kPsi, gpu.psi.id());
-  for (ProgramWithCamera* p : {&gpu.volume[0], &gpu.volume[1], &gpu.fill, &gpu.surface, &gpu.wireframe, &gpu.points}) {
+  glBindTextureUnit(unit::kDistance, gpu.distanceView.id());
+  for (ProgramWithCamera* p : {&gpu.volume[0], &gpu.volume[1], &gpu.litVolume[0], &gpu.litVolume[1], &gpu.fill,
+                               &gpu.surface, &gpu.overlay, &gpu.wireframe, &gpu.points}) {
     glProgramUniform2f(p->program.id(), p->scalarRange, scalar.range.x, scalar.range.y);
     glProgramUniform2i(p->program.id(), p->scalarLayout, scalar.layout.x, scalar.layout.y);
   }
@@ -108,7 +110,8 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
   }
   TimerSlot& slot = gpu.timers[gpu.frame++ % gpu.timers.size()];
   const bool timed = !slot.pending;
-  const bool volume = settings.mode == Mode::Volume || settings.mode == Mode::FillOnly;
+  const bool volume = settings.mode == Mode::Volume || settings.mode == Mode::FillOnly ||
+                      settings.mode == Mode::VolumeSurface;
   auto lap = std::chrono::steady_clock::now();
   syncedLap(stageSync_, lap);
   if (volume) {
@@ -125,6 +128,7 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
   if (timed) glBeginQuery(GL_TIME_ELAPSED, slot.draw.id());
   if (volume) drawTetrahedra(camera, settings);
   else drawInspection(camera, settings);
+  if (settings.mode == Mode::VolumeSurface) drawSurfaceOverlay(camera, settings);
   if (timed) glEndQuery(GL_TIME_ELAPSED);
   timings_.wallDrawMs = syncedLap(stageSync_, lap);
   if (stageSync_) timings_.cpuDrawMs = 1e3 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
@@ -144,8 +148,15 @@ void Renderer::computeKeys(const Camera& camera) {
 
 void Renderer::drawTetrahedra(const Camera& camera, const RenderSettings& settings) {
   Gpu& gpu = *gpu_;
-  const ProgramWithCamera& p = settings.mode == Mode::FillOnly ? gpu.fill : gpu.volume[camera.perspective];
+  const Lighting& light = settings.lighting;
+  const ProgramWithCamera& p = settings.mode == Mode::FillOnly ? gpu.fill
+                               : light.enabled              ? gpu.litVolume[camera.perspective]
+                                                            : gpu.volume[camera.perspective];
   glUseProgram(p.program.id());
+  if (light.enabled) {
+    glProgramUniform4f(p.program.id(), p.lighting, light.ambient, light.diffuse, light.specular, light.shininess);
+    glProgramUniform1f(p.program.id(), p.flatSpan, light.flatSpan);
+  }
   glProgramUniformMatrix4fv(p.program.id(), p.view, 1, GL_FALSE, &camera.view[0][0]);
   glProgramUniformMatrix4fv(p.program.id(), p.projection, 1, GL_FALSE, &camera.projection[0][0]);
   glProgramUniform1f(p.program.id(), p.opacityScale, settings.opacityScale);
@@ -197,6 +208,37 @@ void Renderer::drawInspection(const Camera& camera, const RenderSettings& settin
     glDrawArrays(GL_POINTS, 0, GLsizei(vertexCount_));
       glDisable(GL_PROGRAM_POINT_SIZE);
   }
+  glBindVertexArray(0);
+}
+
+// Mode::VolumeSurface after the volume (renderer.h): depth of the faces, then their nearest layer
+// blended over the volume.
+void Renderer::drawSurfaceOverlay(const Camera& camera, const RenderSettings& settings) {
+  Gpu& gpu = *gpu_;
+  const ProgramWithCamera& p = gpu.overlay;
+  glUseProgram(p.program.id());
+  glProgramUniformMatrix4fv(p.program.id(), p.view, 1, GL_FALSE, &camera.view[0][0]);
+  glProgramUniformMatrix4fv(p.program.id(), p.projection, 1, GL_FALSE, &camera.projection[0][0]);
+  glProgramUniform4fv(p.program.id(), p.colour, 1, &settings.overlayColour[0]);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glBindVertexArray(gpu.facesVao.id());
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDrawElements(GL_TRIANGLES, gpu.faceIndexCount, GL_UNSIGNED_INT, nullptr);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_FALSE);
+  glDepthFunc(GL_LEQUAL);  // same program and vertices: the nearest layer passes, the ones behind fail
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDrawElements(GL_TRIANGLES, gpu.faceIndexCount, GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_DEPTH_TEST);
   glBindVertexArray(0);
 }
 

@@ -2,15 +2,18 @@
 // CPU reference for the renderer tests: exact ray-tet chords (double precision), the same
 // transfer-function sampling and the same per-segment emission-absorption integral
 // (preintegration.h, integrated directly rather than through the psi table), composited front to
-// back along each pixel-centre ray in exact chord order. Rows bottom to top, like readFloat().
+// back along each pixel-centre ray in exact chord order; optionally with RenderSettings::Lighting's
+// per-tet gradient shading (same formula). Rows bottom to top, like readFloat().
 #include "mesh/tet_mesh.h"
 #include "render/camera.h"
 #include "render/preintegration.h"
+#include "render/renderer.h"
 #include "render/transfer_function.h"
 
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <optional>
 #include <vector>
@@ -33,6 +36,7 @@ inline Ray pixelRay(const render::Camera& camera, int x, int y) {
 struct Chord {
   double enter, exit;          // ray parameters (distance along the unit direction)
   double scalarIn, scalarOut;  // linear scalar at the entry and exit points
+  glm::dvec2 shade{1.0, 0.0};  // tetShade of the tet (unlit: 1, 0)
 };
 
 // Exact intersection of a ray with the tet p (any orientation) carrying scalars s.
@@ -68,20 +72,42 @@ struct ReferenceScene {
   std::vector<double> scalar;        // normalised to [0, 1]
   render::TransferFunction transfer;
   double opacityScale = 1.0;
+  render::Lighting lighting{};       // RenderSettings::Lighting; enabled needs `distance`
+  std::vector<double> distance{};    // normalised distance to the surface (the normal's fallback)
 };
+
+// RenderSettings::Lighting's per-tet factor (a, s): emitted colour C -> a C + s (white). n is the
+// gradient of the tet's linear scalar, else of its distance where the scalar spans <= flatSpan, else l;
+// l = h = the eye's +z axis in world space.
+inline glm::dvec2 tetShade(const render::Lighting& lighting, const std::array<glm::dvec3, 4>& p,
+                           const std::array<double, 4>& s, const std::array<double, 4>& d, const glm::dvec3& light) {
+  auto span = [](const std::array<double, 4>& v) {
+    return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
+  };
+  auto gradient = [&](const std::array<double, 4>& v) {  // solves (p_i - p_0) . g = v_i - v_0
+    const glm::dmat3 edges(p[1] - p[0], p[2] - p[0], p[3] - p[0]);
+    return glm::inverse(glm::transpose(edges)) * glm::dvec3(v[1] - v[0], v[2] - v[0], v[3] - v[0]);
+  };
+  const glm::dvec3 g = span(s) > lighting.flatSpan ? gradient(s) : span(d) > lighting.flatSpan ? gradient(d) : light;
+  const double nl = glm::length(g) > 0.0 ? std::abs(glm::dot(g, light)) / glm::length(g) : 1.0;
+  return {lighting.ambient + lighting.diffuse * nl, lighting.specular * std::pow(nl, double(lighting.shininess))};
+}
 
 // Premultiplied RGBA per pixel, rows bottom to top.
 inline std::vector<glm::dvec4> referenceImage(const ReferenceScene& scene, const render::Camera& camera) {
   const int w = camera.viewport.x, h = camera.viewport.y;
   std::vector<std::vector<Chord>> hits(std::size_t(w) * std::size_t(h));
   const glm::dmat4 toClip = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
+  const glm::dvec3 light = glm::normalize(glm::transpose(glm::dmat3(camera.view))[2]);  // eye +z in world
   for (const glm::uvec4& t : scene.tets) {
     std::array<glm::dvec3, 4> p;
     std::array<double, 4> s;
     glm::dvec2 lo(1e300), hi(-1e300);
+    std::array<double, 4> d{};
     for (int i = 0; i < 4; ++i) {
       p[std::size_t(i)] = scene.position[t[i]];
       s[std::size_t(i)] = scene.scalar[t[i]];
+      if (scene.lighting.enabled) d[std::size_t(i)] = scene.distance.at(t[i]);
       const glm::dvec4 c = toClip * glm::dvec4(p[std::size_t(i)], 1.0);
       const glm::dvec2 pixel = (glm::dvec2(c) / c.w * 0.5 + 0.5) * glm::dvec2(w, h);
       lo = glm::min(lo, pixel);
@@ -89,7 +115,10 @@ inline std::vector<glm::dvec4> referenceImage(const ReferenceScene& scene, const
     }
     for (int y = std::max(0, int(lo.y) - 1); y <= std::min(h - 1, int(hi.y) + 1); ++y)
       for (int x = std::max(0, int(lo.x) - 1); x <= std::min(w - 1, int(hi.x) + 1); ++x)
-        if (auto chord = intersectTet(pixelRay(camera, x, y), p, s)) hits[std::size_t(y * w + x)].push_back(*chord);
+        if (auto chord = intersectTet(pixelRay(camera, x, y), p, s)) {
+          if (scene.lighting.enabled) chord->shade = tetShade(scene.lighting, p, s, d, light);
+          hits[std::size_t(y * w + x)].push_back(*chord);
+        }
   }
   std::vector<glm::dvec4> image(hits.size(), glm::dvec4(0.0));
   for (std::size_t i = 0; i < hits.size(); ++i) {
@@ -99,7 +128,8 @@ inline std::vector<glm::dvec4> referenceImage(const ReferenceScene& scene, const
     for (const Chord& c : hits[i]) {
       const glm::dvec4 front = scene.transfer.sample(float(c.scalarIn)), back = scene.transfer.sample(float(c.scalarOut));
       const double length = c.exit - c.enter;
-      const glm::dvec4 seg = render::integrateSegment(glm::dvec3(front), glm::dvec3(back),
+      const glm::dvec3 white(c.shade.y);
+      const glm::dvec4 seg = render::integrateSegment(c.shade.x * glm::dvec3(front) + white, c.shade.x * glm::dvec3(back) + white,
                                                       front.a * scene.opacityScale * length,
                                                       back.a * scene.opacityScale * length);
       colour += transparency * glm::dvec3(seg);

@@ -19,6 +19,7 @@ TEST(RenderLayout, GlslDefinesMatchTheConstexprs) {
                              {"MFEM_RENDER_UNIT_TETS", unit::kTets},
                              {"MFEM_RENDER_UNIT_TRANSFER", unit::kTransfer},
                              {"MFEM_RENDER_UNIT_PSI", unit::kPsi},
+                             {"MFEM_RENDER_UNIT_DISTANCE", unit::kDistance},
                              {"MFEM_RENDER_SSBO_KEYS", mfem::render::kKeysBinding}});
 }
 

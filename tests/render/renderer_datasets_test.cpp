@@ -80,8 +80,9 @@ ImageStats renderAgainstReference(Renderer& renderer, const Scene& scene, const 
   target.bind();
   renderer.draw(camera, positions, scene.settings);
   const std::vector<glm::vec4> gpu = target.readFloat();
+  const std::vector<float> distance = distanceToSurface(scene.mesh, boundaryFaces(scene.mesh));
   const test::ReferenceScene ref{moved, scene.mesh.tets, normalisedScalar(scene.mesh), scene.settings.transfer,
-                                 scene.settings.opacityScale};
+                                 scene.settings.opacityScale, scene.settings.lighting, {distance.begin(), distance.end()}};
   if (image) *image = gpu;
   return compare(gpu, test::referenceImage(ref, camera));
 }
@@ -130,6 +131,37 @@ TEST_F(RendererDatasets, SpxMatchesReferenceRayCaster) {
 TEST_F(RendererDatasets, LiverMatchesReferenceRayCaster) {
   MFEM_REQUIRE_SHARED("liver/liver.msh", file);
   checkDataset("liver", file);
+}
+
+// Gradient shading against the reference with the same per-tet factor: the liver's own scalar
+// (distance to the surface, whose gradient is the inward normal), then a uniform simulation scalar,
+// where every tet falls back to the distance gradient. Same bounds as unlit: a tet's factor is a
+// smooth function of its vertices, so centroid misorder and the psi table dominate as before.
+TEST_F(RendererDatasets, LightingMatchesShadedReference) {
+  MFEM_REQUIRE_SHARED("liver/liver.msh", file);
+  Scene scene = loadScene(file);
+  scene.settings.lighting.enabled = true;
+  Renderer renderer(scene.mesh);
+  const std::vector<glm::vec4> rest = restPositions4(scene.mesh);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  for (bool persp : {false, true}) {
+    const Camera camera = fitToBounds(scene.lo, scene.hi, {1, -0.4f, 0.3f}, {kSize, kSize}, {persp});
+    expectMatchesReference(persp ? "liver lit perspective" : "liver lit orthographic",
+                           renderAgainstReference(renderer, scene, positions, scene.mesh.position, camera));
+  }
+  const std::vector<float> uniform(scene.mesh.position.size(), 0.5f);
+  const gl::Buffer simulation(GLsizeiptr(uniform.size() * sizeof(float)), uniform.data(), 0);
+  scene.settings.scalar = ScalarSource::Simulation;
+  const Camera camera = fitToBounds(scene.lo, scene.hi, {1, -0.4f, 0.3f}, {kSize, kSize}, {true});
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  target.bind();
+  renderer.draw(camera, positions, simulation, scene.settings);
+  const std::vector<float> distance = distanceToSurface(scene.mesh, boundaryFaces(scene.mesh));
+  const test::ReferenceScene ref{scene.mesh.position, scene.mesh.tets, std::vector<double>(uniform.size(), 0.5),
+                                 scene.settings.transfer, scene.settings.opacityScale, scene.settings.lighting,
+                                 {distance.begin(), distance.end()}};
+  const ImageStats s = compare(target.readFloat(), test::referenceImage(ref, camera));
+  expectMatchesReference("liver lit uniform scalar", s);
 }
 
 TEST_F(RendererDatasets, DeformedPositionsShowUpOnTheNextFrame) {

@@ -214,6 +214,75 @@ TEST_F(SingleTet, StridedSimulationScalarsEqualPackedOnes) {
   EXPECT_THROW(renderer.draw(camera, positions, ScalarView{}, settings), std::invalid_argument);
 }
 
+// Gradient shading (RenderSettings::Lighting): the lit image equals the reference ray caster with
+// the same per-tet factor (test::tetShade: the gradient of the tet's linear scalar, headlight along
+// the view axis), and differs from the unlit one.
+TEST_F(SingleTet, LightingMatchesShadedReference) {
+  mesh::TetMesh tet = kClassTwo;
+  tet.scalar = {0.0, 1.0, 0.2, 0.8};
+  RenderSettings settings;
+  settings.transfer = TransferFunction::fromControlPoints({{0.0f, {1, 0, 0, 1}}, {1.0f, {0, 0.2f, 1, 0.1f}}});
+  settings.opacityScale = 4.0f;
+  settings.lighting.enabled = true;
+  settings.lighting.specular = 0.3f;
+  Renderer renderer(tet);
+  const std::vector<glm::vec4> rest = restPositions4(tet);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  const std::vector<float> distance = distanceToSurface(tet, boundaryFaces(tet));
+  for (const Camera& camera : {perspective({0.2f, -0.3f, 4}, {0, 0, 0.5f}), ortho({0.5f, 3, 2}, {0, 0, 0.5f})}) {
+    OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+    target.bind();
+    renderer.draw(camera, positions, settings);
+    const std::vector<glm::vec4> image = target.readFloat();
+    test::ReferenceScene ref{tet.position, tet.tets, tet.scalar, settings.transfer, settings.opacityScale,
+                             settings.lighting, {distance.begin(), distance.end()}};
+    const std::vector<glm::dvec4> expected = test::referenceImage(ref, camera);
+    ref.lighting.enabled = false;
+    const std::vector<glm::dvec4> unlit = test::referenceImage(ref, camera);
+    double worst = 0, shift = 0;
+    for (std::size_t i = 0; i < image.size(); ++i)
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::abs(double(image[i][c]) - expected[i][c]));
+        shift = std::max(shift, std::abs(expected[i][c] - unlit[i][c]));
+      }
+    // As unlit (bilinear psi table, 4e-3); the per-tet factor adds float round-off only.
+    constexpr double kTolerance = 4e-3;
+    EXPECT_LT(worst, kTolerance);
+    EXPECT_GT(shift, 0.05) << "the shading should change the image";
+    std::printf("lit varying scalar      max RGB error %.2e (shading moved it by up to %.2f)\n", worst, shift);
+  }
+}
+
+// A tet of uniform scalar whose distance-to-surface is flat too (all 4 vertices on the boundary)
+// falls back to n = l: C -> C (ambient + diffuse) + specular, in closed form.
+TEST_F(SingleTet, UniformScalarTetFallsBackToHeadOnNormal) {
+  RenderSettings settings;
+  settings.transfer = TransferFunction::fromControlPoints({{0.0f, glm::vec4(kColour, 1.0f)}});
+  settings.opacityScale = kTau;
+  settings.lighting.enabled = true;
+  const Lighting& l = settings.lighting;
+  const Camera camera = perspective({0.4f, 0.3f, 4}, {0, 0, 0.3f});
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  Renderer renderer(kClassOne);
+  const std::vector<glm::vec4> rest = restPositions4(kClassOne);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  target.bind();
+  renderer.draw(camera, positions, settings);
+  const std::vector<glm::vec4> image = target.readFloat();
+  const std::array<glm::dvec3, 4> p{kClassOne.position[0], kClassOne.position[1], kClassOne.position[2],
+                                    kClassOne.position[3]};
+  double worst = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const auto chord = test::intersectTet(test::pixelRay(camera, x, y), p, {0, 0, 0, 0});
+      const double alpha = 1.0 - std::exp(-kTau * (chord ? chord->exit - chord->enter : 0.0));
+      const double red = (kColour.r * (l.ambient + l.diffuse) + l.specular) * alpha;
+      worst = std::max(worst, std::abs(double(image[std::size_t(y * kSize + x)].r) - red));
+    }
+  EXPECT_LT(worst, kAlphaTolerance);  // as the unlit single-tet tests
+  std::printf("uniform-scalar lit tet  max red error %.2e\n", worst);
+}
+
 TEST_F(SingleTet, RejectsShortPositionBuffer) {
   Renderer renderer(kClassOne);
   const gl::Buffer tooSmall(16, nullptr, 0);
