@@ -41,8 +41,9 @@ void transferEditor(ViewerState& state) {
 void renderingPanel(ViewerState& state, const ViewerStats& stats) {
   if (!ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) return;
   render::RenderSettings& r = state.render;
-  int mode = std::min(int(r.mode), 3);
-  if (ImGui::Combo("mode", &mode, "volume (HAPT)\0surface\0wireframe\0points\0")) r.mode = render::Mode(mode);
+  int mode = r.mode == render::Mode::VolumeSurface ? 4 : std::min(int(r.mode), 3);
+  if (ImGui::Combo("mode", &mode, "volume (HAPT)\0surface\0wireframe\0points\0volume + surface\0"))
+    r.mode = mode == 4 ? render::Mode::VolumeSurface : render::Mode(mode);
   int scalar = int(state.scalar);
   ImGui::Combo("scalar", &scalar, "dataset\0strain energy\0von Mises\0distance to surface\0");
   state.scalar = ScalarChoice(scalar);
@@ -53,6 +54,17 @@ void renderingPanel(ViewerState& state, const ViewerStats& stats) {
   transferEditor(state);
   ImGui::SliderFloat("opacity / unit length", &r.opacityScale, 1e-2f, 1e4f, "%.3g", ImGuiSliderFlags_Logarithmic);
   ImGui::ColorEdit3("background", &r.background.x);
+  if (r.mode == render::Mode::Volume || r.mode == render::Mode::VolumeSurface) {  // shading of the volume modes
+    render::Lighting& l = r.lighting;
+    ImGui::Checkbox("gradient shading", &l.enabled);
+    if (l.enabled) {
+      ImGui::SliderFloat("ambient", &l.ambient, 0.0f, 1.0f);
+      ImGui::SliderFloat("diffuse", &l.diffuse, 0.0f, 1.0f);
+      ImGui::SliderFloat("specular", &l.specular, 0.0f, 1.0f);
+      ImGui::SliderFloat("shininess", &l.shininess, 1.0f, 128.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+    }
+    if (r.mode == render::Mode::VolumeSurface) ImGui::ColorEdit4("surface colour, opacity", &r.overlayColour.x);
+  }
 }
 
 }  // namespace mfem::app

@@ -164,6 +164,80 @@ TEST_F(RendererDatasets, LightingMatchesShadedReference) {
   expectMatchesReference("liver lit uniform scalar", s);
 }
 
+// Nearest boundary face along the ray (Moller-Trumbore, double): its index, or -1 where none.
+int nearestFace(const test::Ray& ray, const std::vector<glm::dvec3>& p, const std::vector<glm::uvec3>& faces) {
+  double best = 1e300;
+  int hit = -1;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const glm::dvec3 a = p[faces[f].x], e1 = p[faces[f].y] - a, e2 = p[faces[f].z] - a;
+    const glm::dvec3 q = glm::cross(ray.direction, e2);
+    const double det = glm::dot(e1, q);
+    if (std::abs(det) < 1e-300) continue;
+    const glm::dvec3 o = ray.origin - a;
+    const double u = glm::dot(o, q) / det, v = glm::dot(ray.direction, glm::cross(o, e1)) / det;
+    const double t = glm::dot(e2, glm::cross(o, e1)) / det;
+    if (u >= 0 && v >= 0 && u + v <= 1 && t > 0 && t < best) best = t, hit = int(f);
+  }
+  return hit;
+}
+
+// Mode::VolumeSurface = the volume image with the nearest boundary face blended over it:
+// overlay = (c.rgb light a, a) + (1 - a) volume, light = 0.25 + 0.75 |n.v| (Mode::Surface's
+// headlight), at every pixel whose 3 x 3 neighbourhood sees one face (edge pixels mix faces in the
+// derivative quad and in coverage); pixels that see no face keep the volume image exactly.
+TEST_F(RendererDatasets, VolumeSurfaceBlendsTheNearestFaceOverTheVolume) {
+  MFEM_REQUIRE_SHARED("liver/liver.msh", file);
+  Scene scene = loadScene(file);
+  Renderer renderer(scene.mesh);
+  const std::vector<glm::vec4> rest = restPositions4(scene.mesh);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  const Camera camera = fitToBounds(scene.lo, scene.hi, {1, -0.4f, 0.3f}, {kSize, kSize}, {true});
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  target.bind();
+  renderer.draw(camera, positions, scene.settings);
+  const std::vector<glm::vec4> volume = target.readFloat();
+  scene.settings.mode = Mode::VolumeSurface;
+  renderer.draw(camera, positions, scene.settings);
+  const std::vector<glm::vec4> overlay = target.readFloat();
+  const std::vector<glm::uvec3> faces = boundaryFaces(scene.mesh);
+  std::vector<int> face(volume.size());
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x)
+      face[std::size_t(y * kSize + x)] = nearestFace(test::pixelRay(camera, x, y), scene.mesh.position, faces);
+  const glm::dvec4 c = scene.settings.overlayColour;
+  double worst = 0;
+  int shaded = 0, bare = 0, changedBare = 0;
+  for (int y = 1; y + 1 < kSize; ++y)
+    for (int x = 1; x + 1 < kSize; ++x) {
+      const std::size_t i = std::size_t(y * kSize + x);
+      bool interior = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) interior = interior && face[std::size_t((y + dy) * kSize + x + dx)] == face[i];
+      if (!interior) continue;
+      if (face[i] < 0) {
+        ++bare;
+        changedBare += overlay[i] != volume[i] ? 1 : 0;
+        continue;
+      }
+      const glm::uvec3 f = faces[std::size_t(face[i])];
+      const glm::dvec3& p0 = scene.mesh.position[f.x];
+      const glm::dvec3 n = glm::normalize(glm::cross(scene.mesh.position[f.y] - p0, scene.mesh.position[f.z] - p0));
+      const double light = 0.25 + 0.75 * std::abs(glm::dot(n, test::pixelRay(camera, x, y).direction));
+      const glm::dvec4 expected = glm::dvec4(glm::dvec3(c) * light * c.a, c.a) + (1.0 - c.a) * glm::dvec4(volume[i]);
+      for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(double(overlay[i][k]) - expected[k]));
+      ++shaded;
+    }
+  // Float derivative normals (dFdx, dFdy of the eye point) and float blending: measured 1.7e-6.
+  constexpr double kOverlayTolerance = 1e-4;
+  constexpr int kMinShaded = 500;  // measured 1229 interior face pixels (liver.msh has large faces)
+  std::printf("volume + surface: %d face pixels, max RGBA error %.2e; %d bare pixels, %d changed\n", shaded, worst,
+              bare, changedBare);
+  EXPECT_LT(worst, kOverlayTolerance);
+  EXPECT_GT(shaded, kMinShaded);
+  EXPECT_GT(bare, kMinShaded);  // background around the mesh
+  EXPECT_EQ(changedBare, 0);
+}
+
 TEST_F(RendererDatasets, DeformedPositionsShowUpOnTheNextFrame) {
   MFEM_REQUIRE_SHARED("spx/spx.vtk", file);
   const Scene scene = loadScene(file);
@@ -208,7 +282,8 @@ TEST_F(RendererDatasets, WritesDocumentationImages) {
     const Camera camera = fitToBounds(scene.lo, scene.hi, {0.4f, -0.3f, -1}, {kImage, kImage}, {true});
     OffscreenTarget target(kImage, kImage);
     for (const auto& [mode, suffix] : {std::pair{Mode::Volume, "volume"}, std::pair{Mode::Surface, "surface"},
-                                       std::pair{Mode::Wireframe, "wireframe"}, std::pair{Mode::Points, "points"}}) {
+                                       std::pair{Mode::Wireframe, "wireframe"}, std::pair{Mode::Points, "points"},
+                                       std::pair{Mode::VolumeSurface, "volume-surface"}}) {
       scene.settings.mode = mode;
       scene.settings.lineColour = {0.85f, 0.9f, 1.0f, name == std::string("spx") ? 0.2f : 0.6f};
       target.bind();
@@ -221,5 +296,10 @@ TEST_F(RendererDatasets, WritesDocumentationImages) {
       EXPECT_GT(differing, minDiffering) << name << " " << suffix << " is (nearly) blank";
       writePng(dir / (std::string(name) + "-" + suffix + ".png"), kImage, kImage, rgba);
     }
+    scene.settings.mode = Mode::Volume;
+    scene.settings.lighting.enabled = true;
+    target.bind();
+    renderer.draw(camera, positions, scene.settings);
+    writePng(dir / (std::string(name) + "-volume-lit.png"), kImage, kImage, target.readRgba8TopDown());
   }
 }
