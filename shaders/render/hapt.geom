@@ -3,8 +3,8 @@
 // 4 triangles around the crossing. Degenerate projections (a vertex on an edge, two vertices
 // coinciding, a face edge-on) are class 1 with a zero barycentric; zero-area triangles rasterise
 // nothing. The thick vertex carries the front and back points of the ray through it, found with
-// perspective-correct parameters; every vertex passes its segment (below), so the fragment stage
-// recovers the exact front and back depths and scalars of its ray.
+// perspective-correct parameters; every vertex passes its segment (below), from which the fragment
+// stage recovers the exact front and back depths and scalars of its ray.
 layout(points) in;
 layout(triangle_strip, max_vertices = 8) out;
 in Tet {
@@ -15,10 +15,12 @@ in Tet {
 #endif
 } tet[];
 uniform mat4 projection;
-// The ray segment through this vertex, linear in screen space (hapt.frag): transfer coordinates
-// t of the front and back scalars, and depths. MFEM_HAPT_PERSPECTIVE: (t_f / w_f, t_b / w_b,
-// 1 / w_f, 1 / w_b) (w = -z_eye); orthographic (w = 1): (t_f, t_b, z_f, z_b).
-noperspective out vec4 segment;
+// The ray segment through this vertex (hapt.frag), perspective-correct: 3 floats instead of the
+// 4 a noperspective encoding needs. t: transfer coordinates of the front and back scalars.
+// MFEM_HAPT_PERSPECTIVE: (t_f, t_b rho, rho) with rho = w_f / w_b; the emitted position is the
+// front point, so after interpolation t_b = y / z, w_f = 1 / gl_FragCoord.w and w_b = w_f / rho.
+// Orthographic: (t_f, t_b, z_f - z_b).
+out vec3 segment;
 #ifdef MFEM_HAPT_LIGHTING
 // Gradient shading (RenderSettings::Lighting): n = the tet's gradient of the scalar (constant for a
 // linear scalar), else of the distance to the surface where the scalar spans <= flatSpan over the
@@ -62,9 +64,10 @@ void emitPoints(vec3 eyeA, float sA, vec3 eyeB, float sB) {
   }
   const vec2 t = vec2(sA, sB) * kTransferScale + kTransferOffset;
 #ifdef MFEM_HAPT_PERSPECTIVE
-  segment = vec4(t, 1.0, 1.0) / -vec4(eyeA.z, eyeB.z, eyeA.z, eyeB.z);
+  const float rho = eyeA.z / eyeB.z;  // w = -z
+  segment = vec3(t.x, t.y * rho, rho);
 #else
-  segment = vec4(t, eyeA.z, eyeB.z);
+  segment = vec3(t, eyeA.z - eyeB.z);
 #endif
 #ifdef MFEM_HAPT_LIGHTING
   shade = tetShade;
