@@ -3,20 +3,53 @@
 // 4 triangles around the crossing. Degenerate projections (a vertex on an edge, two vertices
 // coinciding, a face edge-on) are class 1 with a zero barycentric; zero-area triangles rasterise
 // nothing. The thick vertex carries the front and back points of the ray through it, found with
-// perspective-correct parameters; every vertex passes (eye xyz, scalar) / w and 1 / w of both
-// points, so the fragment stage recovers exact eye-space points of the front and back faces.
+// perspective-correct parameters; every vertex passes its segment (below), from which the fragment
+// stage recovers the exact front and back depths and scalars of its ray.
 layout(points) in;
 layout(triangle_strip, max_vertices = 8) out;
 in Tet {
   vec3 eye[4];
   float s[4];
+#ifdef MFEM_HAPT_LIGHTING
+  float d[4];
+#endif
 } tet[];
 uniform mat4 projection;
-noperspective out vec4 frontH;  // (eye xyz, scalar) / w of the front point
-noperspective out float frontInvW;
-noperspective out vec4 backH;
-noperspective out float backInvW;
+// The ray segment through this vertex (hapt.frag), perspective-correct: 3 floats instead of the
+// 4 a noperspective encoding needs. t: transfer coordinates of the front and back scalars.
+// MFEM_HAPT_PERSPECTIVE: (t_f, t_b rho, rho) with rho = w_f / w_b; the emitted position is the
+// front point, so after interpolation t_b = y / z, w_f = 1 / gl_FragCoord.w and w_b = w_f / rho.
+// Orthographic: (t_f, t_b, z_f - z_b).
+out vec3 segment;
+#ifdef MFEM_HAPT_LIGHTING
+// Gradient shading (RenderSettings::Lighting): n = the tet's gradient of the scalar (constant for a
+// linear scalar), else of the distance to the surface where the scalar spans <= flatSpan over the
+// tet, else n = l. Headlight along the view axis: l = h = eye +z, so the factor is per tet.
+uniform vec4 lighting;  // ambient, diffuse, specular, shininess
+uniform float flatSpan;
+flat out vec2 shade;    // (ambient + diffuse |n.l|, specular |n.h|^shininess)
+vec2 tetShade = vec2(1.0, 0.0);  // set by main() before any vertex is emitted
 
+float span(vec4 v) { return max(max(v.x, v.y), max(v.z, v.w)) - min(min(v.x, v.y), min(v.z, v.w)); }
+
+// The gradient of the linear interpolant of v over the tet, times the tet's signed 6 x volume.
+vec3 scaledGradient(vec4 v) {
+  const vec3 e1 = tet[0].eye[1] - tet[0].eye[0], e2 = tet[0].eye[2] - tet[0].eye[0], e3 = tet[0].eye[3] - tet[0].eye[0];
+  return (v.y - v.x) * cross(e2, e3) + (v.z - v.x) * cross(e3, e1) + (v.w - v.x) * cross(e1, e2);
+}
+
+vec2 shadeOfTet() {
+  const vec4 s = vec4(tet[0].s[0], tet[0].s[1], tet[0].s[2], tet[0].s[3]);
+  const vec4 d = vec4(tet[0].d[0], tet[0].d[1], tet[0].d[2], tet[0].d[3]);
+  const vec3 g = span(s) > flatSpan ? scaledGradient(s) : span(d) > flatSpan ? scaledGradient(d) : vec3(0.0, 0.0, 1.0);
+  const float nl = length(g) > 0.0 ? abs(g.z) / length(g) : 1.0;
+  return vec2(lighting.x + lighting.y * nl, lighting.z * pow(nl, lighting.w));
+}
+#endif
+
+// Normalised scalar s -> coordinate of the 256-texel transfer texture (texel centres at s = i / 255);
+// affine, so it commutes with the interpolation.
+const float kTransferScale = 255.0 / 256.0, kTransferOffset = 0.5 / 256.0;
 const float kInsideTolerance = 1e-6;  // barycentric slack so on-edge vertices count as class 1
 
 vec4 clip[4];
@@ -29,12 +62,17 @@ void emitPoints(vec3 eyeA, float sA, vec3 eyeB, float sB) {
     vec3 e = eyeA; eyeA = eyeB; eyeB = e;
     float s = sA; sA = sB; sB = s;
   }
-  const vec4 clipA = projection * vec4(eyeA, 1.0), clipB = projection * vec4(eyeB, 1.0);
-  frontInvW = 1.0 / clipA.w;
-  frontH = vec4(eyeA, sA) * frontInvW;
-  backInvW = 1.0 / clipB.w;
-  backH = vec4(eyeB, sB) * backInvW;
-  gl_Position = clipA;
+  const vec2 t = vec2(sA, sB) * kTransferScale + kTransferOffset;
+#ifdef MFEM_HAPT_PERSPECTIVE
+  const float rho = eyeA.z / eyeB.z;  // w = -z
+  segment = vec3(t.x, t.y * rho, rho);
+#else
+  segment = vec3(t, eyeA.z - eyeB.z);
+#endif
+#ifdef MFEM_HAPT_LIGHTING
+  shade = tetShade;
+#endif
+  gl_Position = projection * vec4(eyeA, 1.0);
   EmitVertex();
 }
 
@@ -106,6 +144,9 @@ void main() {
     if (clip[i].w <= 0.0) return;  // behind the eye: not drawn (documented in renderer.h)
     ndc[i] = clip[i].xy / clip[i].w;
   }
+#ifdef MFEM_HAPT_LIGHTING
+  tetShade = shadeOfTet();
+#endif
   const ivec4 others[4] = ivec4[4](ivec4(0, 1, 2, 3), ivec4(1, 0, 2, 3), ivec4(2, 0, 1, 3), ivec4(3, 0, 1, 2));
   int best = -1;
   vec3 bestB = vec3(-1.0);

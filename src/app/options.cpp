@@ -60,7 +60,7 @@ const std::map<std::string, ValueHandler>& valueOptions() {
       {"--export", parseExport},
       {"--render", [](Options& o, const std::string& v) {
          const auto mode = parseRenderMode(v);
-         if (!mode) fail("--render: expected volume, surface, wireframe or points, got '" + v + "'");
+         if (!mode) fail("--render: expected volume, volume+surface, surface, wireframe or points, got '" + v + "'");
          o.render = *mode;
        }},
       {"--size", parseSize},
@@ -128,7 +128,7 @@ Opens a scene (.json) or a mesh file (.tet .off .node/.ele .msh .vtk .vtu .mesh,
   --export OUT.tet|OUT.vtu
                         write the final state (repeatable); .vtu holds positions, displacement,
                         strain energy density, von Mises stress and det F per point
-  --render MODE         volume | surface | wireframe | points (default: the scene's render.mode,
+  --render MODE         volume | volume+surface | surface | wireframe | points (default: the scene's render.mode,
                         else volume)
   --size WxH            window or offscreen image size (default 1280x800)
   --screenshot OUT.png  write the last frame as PNG
@@ -149,6 +149,7 @@ const char* toString(RenderMode mode) {
     case RenderMode::Surface: return "surface";
     case RenderMode::Wireframe: return "wireframe";
     case RenderMode::Points: return "points";
+    case RenderMode::VolumeSurface: return "volume+surface";
   }
   return "?";
 }
@@ -156,7 +157,8 @@ const char* toString(RenderMode mode) {
 const char* toString(Backend backend) { return backend == Backend::Gpu ? "gpu" : "cpu"; }
 
 std::optional<RenderMode> parseRenderMode(const std::string& text) {
-  for (RenderMode m : {RenderMode::Volume, RenderMode::Surface, RenderMode::Wireframe, RenderMode::Points})
+  for (RenderMode m : {RenderMode::Volume, RenderMode::Surface, RenderMode::Wireframe, RenderMode::Points,
+                       RenderMode::VolumeSurface})
     if (text == toString(m)) return m;
   return std::nullopt;
 }

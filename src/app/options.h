@@ -16,7 +16,7 @@ class UsageError : public std::runtime_error {
 };
 
 enum class Backend { Gpu, Cpu };
-enum class RenderMode { Volume, Surface, Wireframe, Points };
+enum class RenderMode { Volume, Surface, Wireframe, Points, VolumeSurface };
 
 struct Options {
   std::optional<std::filesystem::path> file;   // scene (.json) or mesh; empty: the default scene

@@ -14,6 +14,7 @@ render::Mode toRenderMode(RenderMode mode) {
     case RenderMode::Surface: return render::Mode::Surface;
     case RenderMode::Wireframe: return render::Mode::Wireframe;
     case RenderMode::Points: return render::Mode::Points;
+    case RenderMode::VolumeSurface: return render::Mode::VolumeSurface;
   }
   return render::Mode::Volume;
 }
@@ -51,7 +52,7 @@ ViewerState initialState(const Session& session, const Options& options) {
     }
   state.opticalDepth = float(view.opticalDepth);
   state.meanChord = render::meanChord(session.input.mesh, render::boundaryFaces(session.input.mesh));
-  state.lighting = view.lighting;
+  state.render.lighting.enabled = view.lighting;
   applyRenderChoices(state);
   return state;
 }
@@ -86,7 +87,6 @@ void replaceSession(ViewerState& state, Session& session, OrbitCamera& camera, c
       state.transferPreset = fresh.transferPreset;
       state.transferPoints = fresh.transferPoints;
       state.opticalDepth = fresh.opticalDepth;
-      state.lighting = fresh.lighting;
     }
     const auto [lo, hi] = sceneBounds(session);
     camera.fit(lo, hi);

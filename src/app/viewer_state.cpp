@@ -32,15 +32,15 @@ void chooseScalar(ViewerState& state, ScalarChoice scalar) {
 }
 
 sim::ViewDefaults viewDefaults(const ViewerState& state) {
-  static const char* modes[] = {"volume", "surface", "wireframe", "points"};
+  static const char* modes[] = {"volume", "surface", "wireframe", "points", "volume", "volume+surface"};
   static const char* scalars[] = {"dataset", "strainEnergy", "vonMises", "distance"};
   sim::ViewDefaults v;
-  v.mode = modes[std::min(int(state.render.mode), 3)];
+  v.mode = modes[int(state.render.mode)];  // FillOnly (a benchmark mode) saves as volume
   v.scalar = scalars[int(state.scalar)];
   v.transfer = render::presetName(render::TransferPreset(state.transferPreset));
   v.opticalDepth = state.opticalDepth;
   v.background = glm::dvec3(state.render.background);
-  v.lighting = state.lighting;
+  v.lighting = state.render.lighting.enabled;
   return v;
 }
 

@@ -33,7 +33,6 @@ struct ViewerState {
   // same overall opacity whatever its size in metres (render::meanChord of the rest mesh).
   float opticalDepth = 4.0f;
   double meanChord = 1.0;  // m
-  bool lighting = true;    // gradient shading of the volume
   // Interactivity cap, viewer only (not part of sim::Settings or scene files): when the CFL rule
   // needs more substeps, the frame runs this many with the stable substep dt (sim::planSubsteps),
   // i.e. slow motion instead of a frozen window, and the panels say so. <= 0: no cap.

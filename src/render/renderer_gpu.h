@@ -10,7 +10,7 @@
 namespace mfem::render {
 
 namespace unit {  // texture units: MFEM_RENDER_UNIT_* of render_units.glsl
-constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4, kPick = 5;
+constexpr GLuint kPosition = 0, kScalar = 1, kTets = 2, kTransfer = 3, kPsi = 4, kDistance = 5, kPick = 6;
 }
 constexpr GLuint kKeysBinding = 0;  // MFEM_RENDER_SSBO_KEYS: depth_keys.comp writes the sort keys here
 constexpr GLuint kRangeBinding = 1;     // MFEM_RENDER_SSBO_RANGE: scalar_range.comp's {low, high} bits
@@ -27,7 +27,7 @@ struct TimerSlot {
 struct ProgramWithCamera {
   gl::Program program;
   GLint view = -1, projection = -1, scalarRange = -1, scalarLayout = -1, opacityScale = -1, colour = -1, pointSize = -1;
-  GLint tetCount = -1, perspective = -1, autoRange = -1, count = -1;
+  GLint tetCount = -1, perspective = -1, rayFromPixel = -1, lighting = -1, flatSpan = -1, autoRange = -1, count = -1;
   void locate();
 };
 
@@ -38,7 +38,8 @@ struct Renderer::Gpu {
   GLuint positionSource = 0, simulationSource = 0;  // buffer names the views currently show
   gl::Texture transfer{GL_TEXTURE_1D}, psi{GL_TEXTURE_2D};
   gl::VertexArray orderVao, facesVao, edgesVao, emptyVao;
-  ProgramWithCamera keys, range, volume, fill, surface, wireframe, points;
+  ProgramWithCamera keys, range, fill, surface, overlay, wireframe, points;
+  std::array<ProgramWithCamera, 2> volume, litVolume;  // [camera.perspective]: MFEM_HAPT_PERSPECTIVE or not
   gl::Buffer rangeBits{16, nullptr};  // uvec4 (low, high, 0, 0) order-preserving float bits
   gl::StatusReadback rangeReadback{2, "render.rangeReadback"};
   bool rangeRequested = false;  // the readback in flight belongs to an autoRange frame
