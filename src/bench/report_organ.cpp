@@ -203,7 +203,7 @@ std::string organStatics(const Context& ctx) {
   std::ostringstream md;
   md << "## 6. Organ statics against CalculiX\n\n"
      << "The liver scene (`data/scenes/liver.json`: E = 30 kPa, nu = 0.45, rho = 1060 kg/m^3, g = 9.81 m/s^2 along -y, "
-        "points with y >= 0.05 m clamped) and SOFA's coarse liver (`liver/liver2.msh`, scaled to the bundled liver's bounding-box "
+        "points with y >= 0.066 m clamped) and SOFA's coarse liver (`liver/liver2.msh`, scaled to the bundled liver's bounding-box "
         "diagonal, the same material, its top 10 % of height clamped) hang under their own weight. Reference: CalculiX 2.20 `*STATIC, NLGEOM` (St Venant-Kirchhoff, "
         "the meshless material) on quadratic tets C3D10 made from the same tets by adding mid-edge nodes. Meshless runs: "
         "the CPU reference with damping " << num(kSettleDamping) << " 1/s run to rest (|u| of the most displaced point "
