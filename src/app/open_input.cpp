@@ -17,7 +17,7 @@ Input openInput(const std::filesystem::path& file, const std::vector<std::string
   } else {
     in.scene.mesh = file;
   }
-  for (const std::string& assignment : overrides) sim::applyOverride(in.scene.settings, assignment);
+  for (const std::string& assignment : overrides) sim::applyOverride(in.scene, assignment);
   in.mesh = mesh::loadMesh(in.scene.mesh);
   return in;
 }

@@ -180,9 +180,8 @@ std::string oneOf(const json& j, const Where& w, std::initializer_list<const cha
   w.fail("expected " + list + ", got " + j.dump());
 }
 
-ViewDefaults viewFrom(const json& j, const Where& w) {
+ViewDefaults viewFrom(const json& j, const Where& w, ViewDefaults v = {}) {
   object(j, w);
-  ViewDefaults v;
   for (const auto& [key, value] : j.items()) {
     const Where at = w / key;
     if (key == "mode") v.mode = oneOf(value, at, {"volume", "volume+surface", "surface", "wireframe", "points"});
@@ -233,6 +232,22 @@ Scene loadScene(const std::filesystem::path& file) {
   std::stringstream text;
   text << in.rdbuf();
   return parseScene(text.str(), file.string(), file.parent_path());
+}
+
+void applyOverride(Scene& scene, const std::string& assignment) {
+  if (assignment.rfind("render.", 0) != 0 && assignment.rfind("render=", 0) != 0)
+    return applyOverride(scene.settings, assignment);
+  const auto eq = assignment.find('=');
+  const std::string key = assignment.substr(0, eq), text = eq == std::string::npos ? "" : assignment.substr(eq + 1);
+  if (eq == std::string::npos) throw SceneError("--set: " + assignment + ": expected key.path=value");
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;  // a bare word such as volume+surface
+  }
+  const json patch = key == "render" ? value : json{{key.substr(7), value}};
+  scene.view = viewFrom(patch, Where{"--set", "render"}, scene.view);
 }
 
 void applyOverride(Settings& settings, const std::string& assignment) {

@@ -54,6 +54,9 @@ Scene parseScene(const std::string& json, const std::string& name,
 // "gravity=[0,0,0]", "floor.y=-0.2"): same keys and validation as the file; the value is parsed as
 // JSON, and a bare word that is not JSON is taken as a string. Throws SceneError("--set: key: reason").
 void applyOverride(Settings& settings, const std::string& assignment);
+// The same for a whole scene: keys under "render." (e.g. "render.lighting=false",
+// "render.mode=volume+surface") change scene.view with the file's checks, the rest the settings.
+void applyOverride(Scene& scene, const std::string& assignment);
 
 // Writes the scene as JSON (mesh path written relative to the file's folder when possible).
 // Throws SceneError when the file exists and overwrite is false, or it cannot be written.

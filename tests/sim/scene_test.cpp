@@ -158,3 +158,34 @@ TEST(Scene, ShippedScenesParse) {
   EXPECT_EQ(std::filesystem::weakly_canonical(loadScene(dir / "spx-drop.json").mesh),
             std::filesystem::weakly_canonical(std::filesystem::path(MFEM_DATA_DIR) / "../../shared/data/spx/spx.vtk"));
 }
+
+// The render object: defaults, every key, errors with file and key path, --set render.*, save.
+TEST(Scene, RenderObjectKeysErrorsOverridesAndSave) {
+  const ViewDefaults defaults = parseScene(R"({"mesh": "m.tet"})", "x.json").view;
+  EXPECT_EQ(defaults, ViewDefaults{});
+  Scene s = parseScene(R"({"mesh": "m.tet", "render": {"mode": "volume+surface", "scalar": "vonMises",
+    "transfer": "stress", "opticalDepth": 2.5, "background": [0.1, 0.2, 0.3], "lighting": false}})", "x.json");
+  EXPECT_EQ(s.view.mode, "volume+surface");
+  EXPECT_EQ(s.view.scalar, "vonMises");
+  EXPECT_EQ(s.view.transfer, "stress");
+  EXPECT_EQ(s.view.opticalDepth, 2.5);
+  EXPECT_EQ(s.view.background, glm::dvec3(0.1, 0.2, 0.3));
+  EXPECT_FALSE(s.view.lighting);
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "render": {"scalar": "pressure"}})"), "beam.json: render.scalar: expected auto | dataset | distance | strainEnergy | vonMises, got \"pressure\"");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "render": {"opticalDepth": 0}})"), "beam.json: render.opticalDepth: must be > 0, got 0");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "render": {"background": [0, 2, 0]}})"), "beam.json: render.background[1]: must be in [0, 1], got 2");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "render": {"glow": 1}})"), "beam.json: render.glow: unknown key");
+  applyOverride(s, "render.lighting=true");
+  applyOverride(s, "render.mode=surface");
+  applyOverride(s, "material.E=5e5");  // not a render key: the settings
+  EXPECT_TRUE(s.view.lighting);
+  EXPECT_EQ(s.view.mode, "surface");
+  EXPECT_EQ(s.settings.material.E, 5e5);
+  EXPECT_THROW(applyOverride(s, "render.mode=hologram"), SceneError);
+  EXPECT_EQ(s.view.mode, "surface");  // a rejected override changes nothing
+  const auto dir = std::filesystem::temp_directory_path() / "mfem_scene_render_test";
+  std::filesystem::create_directories(dir);
+  saveScene(dir / "r.json", s, true);
+  EXPECT_EQ(loadScene(dir / "r.json").view, s.view);
+  std::filesystem::remove_all(dir);
+}
