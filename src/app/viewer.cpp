@@ -50,6 +50,11 @@ ViewerState initialState(const Session& session, const Options& options) {
       state.transferPreset = p;
       state.transferPoints = presetPoints(render::TransferPreset(p));
     }
+  if (!view.transferPoints.empty()) {
+    state.transferPoints.clear();
+    for (const auto& p : view.transferPoints)
+      state.transferPoints.push_back({float(p[0]), glm::vec4(float(p[1]), float(p[2]), float(p[3]), float(p[4]))});
+  }
   state.opticalDepth = float(view.opticalDepth);
   state.meanChord = render::meanChord(session.input.mesh, render::boundaryFaces(session.input.mesh));
   state.render.lighting.enabled = view.lighting;

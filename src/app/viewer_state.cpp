@@ -39,6 +39,14 @@ sim::ViewDefaults viewDefaults(const ViewerState& state) {
   v.scalar = scalars[int(state.scalar)];
   v.transfer = render::presetName(render::TransferPreset(state.transferPreset));
   v.opticalDepth = state.opticalDepth;
+  const std::vector<render::ControlPoint> preset = presetPoints(render::TransferPreset(state.transferPreset));
+  const bool edited = !std::equal(state.transferPoints.begin(), state.transferPoints.end(), preset.begin(), preset.end(),
+                                  [](const render::ControlPoint& a, const render::ControlPoint& b) {
+                                    return a.s == b.s && a.rgba == b.rgba;
+                                  });
+  if (edited)  // the user's own points: saved so nothing they made is lost
+    for (const render::ControlPoint& p : state.transferPoints)
+      v.transferPoints.push_back({p.s, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
   v.background = glm::dvec3(state.render.background);
   v.lighting = state.render.lighting.enabled;
   return v;

@@ -188,6 +188,19 @@ ViewDefaults viewFrom(const json& j, const Where& w, ViewDefaults v = {}) {
     else if (key == "scalar") v.scalar = oneOf(value, at, {"auto", "dataset", "distance", "strainEnergy", "vonMises"});
     else if (key == "transfer") v.transfer = oneOf(value, at, {"auto", "tissue", "rainbow", "grayscale", "stress"});
     else if (key == "opticalDepth") v.opticalDepth = positive(value, at);
+    else if (key == "transferPoints") {
+      if (!value.is_array() || value.empty()) at.fail("expected [[s, r, g, b, a], ...], got " + value.dump());
+      v.transferPoints.clear();
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        if (!value[i].is_array() || value[i].size() != 5) at[i].fail("expected [s, r, g, b, a], got " + value[i].dump());
+        std::array<double, 5> point{};
+        for (std::size_t c = 0; c < 5; ++c) {
+          point[c] = number(value[i][c], at[i][c]);
+          if (point[c] < 0.0 || point[c] > 1.0) at[i][c].fail("must be in [0, 1], got " + value[i][c].dump());
+        }
+        v.transferPoints.push_back(point);
+      }
+    }
     else if (key == "background") {
       v.background = vec3(value, at);
       for (int c = 0; c < 3; ++c)
@@ -316,6 +329,7 @@ void saveScene(const std::filesystem::path& file, const Scene& scene, bool overw
   j["render"] = {{"mode", v.mode}, {"scalar", v.scalar}, {"transfer", v.transfer}, {"opticalDepth", v.opticalDepth},
                  {"background", json::array({v.background.x, v.background.y, v.background.z})},
                  {"lighting", v.lighting}};
+  if (!v.transferPoints.empty()) j["render"]["transferPoints"] = v.transferPoints;
   const auto dir = std::filesystem::absolute(file).parent_path();
   j["mesh"] = std::filesystem::absolute(scene.mesh).lexically_proximate(dir).generic_string();
   std::ofstream out(file);

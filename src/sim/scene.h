@@ -5,9 +5,11 @@
 // Missing keys take the Settings defaults (settings.h); unknown keys are errors.
 #include "sim/settings.h"
 
+#include <array>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace mfem::sim {
 
@@ -24,6 +26,9 @@ struct ViewDefaults {
   std::string scalar = "auto";    // auto (dataset if the mesh has one, else distance) | dataset |
                                   // distance | strainEnergy | vonMises
   std::string transfer = "auto";  // auto (the scalar's own preset) | tissue | rainbow | grayscale | stress
+  // The user's own transfer function, when not empty: control points {s, r, g, b, a}, each in
+  // [0, 1] (the Rendering panel's editor; it replaces the preset).
+  std::vector<std::array<double, 5>> transferPoints;
   double opticalDepth = 4.0;      // extinction x the body's mean chord (4 V / S) at transfer alpha 1
   glm::dvec3 background{0.78, 0.80, 0.84};  // linear RGB in [0, 1]
   bool lighting = true;           // gradient shading of the volume (render::Lighting)
@@ -42,7 +47,8 @@ struct Scene {
 // substeps ("auto" or integer >= 1), gravity [x,y,z], fixed [{min:[3], max:[3]}...], fixedIndices [uint...], floor {y, friction},
 // sphere {center:[3], radius}, drag (bool), dragStiffness (> 0), substepRule ("spectral" |
 // "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor), render
-// {mode, scalar, transfer, opticalDepth (> 0), background [r,g,b] in [0, 1], lighting (bool)}
+// {mode, scalar, transfer, transferPoints [[s,r,g,b,a]...], opticalDepth (> 0), background [r,g,b]
+// in [0, 1], lighting (bool)}
 // (ViewDefaults above).
 Scene loadScene(const std::filesystem::path& file);
 // Same, from JSON text; `name` is what error messages call the file; relative mesh paths are

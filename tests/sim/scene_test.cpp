@@ -189,3 +189,18 @@ TEST(Scene, RenderObjectKeysErrorsOverridesAndSave) {
   EXPECT_EQ(loadScene(dir / "r.json").view, s.view);
   std::filesystem::remove_all(dir);
 }
+
+TEST(Scene, RenderTransferPointsParseCheckAndRoundTrip) {
+  Scene s = parseScene(R"({"mesh": "m.tet", "render": {"transferPoints": [[0, 1, 0, 0, 0.5], [1, 0, 0, 1, 1]]}})", "x.json");
+  ASSERT_EQ(s.view.transferPoints.size(), 2u);
+  EXPECT_EQ(s.view.transferPoints[1][3], 1.0);
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "render": {"transferPoints": [[0, 1, 0, 0]]}})"),
+            "beam.json: render.transferPoints[0]: expected [s, r, g, b, a], got [0,1,0,0]");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "render": {"transferPoints": [[0, 1, 0, 0, 1.5]]}})"),
+            "beam.json: render.transferPoints[0][4]: must be in [0, 1], got 1.5");
+  const auto dir = std::filesystem::temp_directory_path() / "mfem_scene_tf_test";
+  std::filesystem::create_directories(dir);
+  saveScene(dir / "t.json", s, true);
+  EXPECT_EQ(loadScene(dir / "t.json").view, s.view);
+  std::filesystem::remove_all(dir);
+}
