@@ -29,6 +29,7 @@ vec2 effectiveRange() {
 
 float normalisedScalar(uint v) {
   float raw = texelFetch(scalar, int(v) * scalarLayout.x + scalarLayout.y).r;
+  if (isnan(raw) || isinf(raw)) return 0.0;  // (GLSL leaves clamp of NaN undefined)
   const vec2 range = effectiveRange();
   return clamp((raw - range.x) * range.y, 0.0, 1.0);
 }

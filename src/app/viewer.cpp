@@ -43,7 +43,13 @@ ViewerState initialState(const Session& session, const Options& options) {
   state.render.mode = toRenderMode(options.render.value_or(renderModeFrom(view.mode)));
   state.render.background = glm::vec4(glm::vec3(view.background), 1.0f);
   state.render.simulationRange = {0.0f, float(1e-3 * state.settings.material.E)};  // SED at ~3 % strain
-  state.render.autoRange = true;  // stress colours span what the body holds now (GPU reduction)
+  state.render.autoRange = view.autoRange;  // stress colours span what the body holds now (GPU reduction)
+  if (view.scalarMax > 0.0) state.render.simulationRange.y = float(view.scalarMax);
+  state.render.lighting.ambient = float(view.shading.x);
+  state.render.lighting.diffuse = float(view.shading.y);
+  state.render.lighting.specular = float(view.shading.z);
+  state.render.lighting.shininess = float(view.shading.w);
+  state.render.overlayColour = glm::vec4(view.overlayColour);
   chooseScalar(state, scalarFrom(view.scalar, session.renderer->hasDatasetScalar()));
   for (int p = 0; p < render::kTransferPresetCount; ++p)
     if (view.transfer == render::presetName(render::TransferPreset(p))) {
@@ -77,11 +83,12 @@ bool applyCommands(const Commands& c, ViewerState& state, OrbitCamera& camera, c
 namespace {
 
 // A newly opened file brings its own rendering defaults; a reload keeps the panels' choices (only
-// the body's mean chord is taken anew).
+// the body's mean chord is taken anew) unless the file's render object itself changed.
 void replaceSession(ViewerState& state, Session& session, OrbitCamera& camera, const Options& options,
                     const std::filesystem::path& file, const std::vector<std::string>& overrides, bool keepView) {
   try {
     Session next = openSession(file, options.backend, overrides);
+    keepView = keepView && next.input.scene.view == session.input.scene.view;
     session = std::move(next);
     const ViewerState fresh = initialState(session, options);
     state.settings = fresh.settings;

@@ -25,30 +25,50 @@ render::TransferPreset presetFor(ScalarChoice scalar) {
   return render::TransferPreset::Tissue;
 }
 
+bool transferEdited(const ViewerState& state) {
+  if (state.transferPoints.empty()) return false;  // nothing loaded yet
+  const std::vector<render::ControlPoint> preset = presetPoints(render::TransferPreset(state.transferPreset));
+  return !std::equal(state.transferPoints.begin(), state.transferPoints.end(), preset.begin(), preset.end(),
+                     [](const render::ControlPoint& a, const render::ControlPoint& b) {
+                       return a.s == b.s && a.rgba == b.rgba;
+                     });
+}
+
 void chooseScalar(ViewerState& state, ScalarChoice scalar) {
   state.scalar = scalar;
+  if (transferEdited(state)) return;  // the user's own colours stay
   state.transferPreset = int(presetFor(scalar));
   state.transferPoints = presetPoints(presetFor(scalar));
 }
 
 sim::ViewDefaults viewDefaults(const ViewerState& state) {
-  static const char* modes[] = {"volume", "surface", "wireframe", "points", "volume", "volume+surface"};
-  static const char* scalars[] = {"dataset", "strainEnergy", "vonMises", "distance"};
   sim::ViewDefaults v;
-  v.mode = modes[int(state.render.mode)];  // FillOnly (a benchmark mode) saves as volume
-  v.scalar = scalars[int(state.scalar)];
+  switch (state.render.mode) {
+    case render::Mode::Surface: v.mode = "surface"; break;
+    case render::Mode::Wireframe: v.mode = "wireframe"; break;
+    case render::Mode::Points: v.mode = "points"; break;
+    case render::Mode::VolumeSurface: v.mode = "volume+surface"; break;
+    case render::Mode::Volume:
+    case render::Mode::FillOnly: v.mode = "volume"; break;  // FillOnly is a benchmark mode
+  }
+  switch (state.scalar) {
+    case ScalarChoice::Dataset: v.scalar = "dataset"; break;
+    case ScalarChoice::StrainEnergy: v.scalar = "strainEnergy"; break;
+    case ScalarChoice::VonMises: v.scalar = "vonMises"; break;
+    case ScalarChoice::Distance: v.scalar = "distance"; break;
+  }
   v.transfer = render::presetName(render::TransferPreset(state.transferPreset));
   v.opticalDepth = state.opticalDepth;
-  const std::vector<render::ControlPoint> preset = presetPoints(render::TransferPreset(state.transferPreset));
-  const bool edited = !std::equal(state.transferPoints.begin(), state.transferPoints.end(), preset.begin(), preset.end(),
-                                  [](const render::ControlPoint& a, const render::ControlPoint& b) {
-                                    return a.s == b.s && a.rgba == b.rgba;
-                                  });
-  if (edited)  // the user's own points: saved so nothing they made is lost
+  if (transferEdited(state))  // the user's own points: saved so nothing they made is lost
     for (const render::ControlPoint& p : state.transferPoints)
       v.transferPoints.push_back({p.s, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
   v.background = glm::dvec3(state.render.background);
   v.lighting = state.render.lighting.enabled;
+  const render::Lighting& l = state.render.lighting;
+  v.shading = {l.ambient, l.diffuse, l.specular, l.shininess};
+  v.autoRange = state.render.autoRange;
+  v.scalarMax = state.render.simulationRange.y;
+  v.overlayColour = glm::dvec4(state.render.overlayColour);
   return v;
 }
 

@@ -76,7 +76,9 @@ std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset);
 // The preset designed for a scalar (render/transfer_function.h): dataset -> rainbow, distance ->
 // tissue, strain energy and von Mises -> stress.
 render::TransferPreset presetFor(ScalarChoice scalar);
-// Sets the scalar and loads its preset into the editor.
+// Whether the editor's points differ from its preset's (the user made their own transfer function).
+bool transferEdited(const ViewerState& state);
+// Sets the scalar and loads its preset into the editor, unless the user edited the points.
 void chooseScalar(ViewerState& state, ScalarChoice scalar);
 // What saveScene writes as the scene's "render" object: the panels' current choices.
 sim::ViewDefaults viewDefaults(const ViewerState& state);

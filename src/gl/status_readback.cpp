@@ -1,6 +1,10 @@
 #include "gl/status_readback.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace mfem::gl {
 
@@ -9,12 +13,14 @@ constexpr GLbitfield kMapFlags = GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MA
 }
 
 StatusReadback::StatusReadback(std::size_t words, const char* label)
-    : count_(words), staging_(GLsizeiptr(words * sizeof(std::uint32_t)), nullptr, kMapFlags) {
+    : count_(words),
+      staging_(GLsizeiptr(std::max<std::size_t>(words, 1) * sizeof(std::uint32_t)),
+               std::vector<std::uint32_t>(std::max<std::size_t>(words, 1), 0u).data(), kMapFlags) {
+  if (words == 0) throw std::invalid_argument(std::string("StatusReadback ") + label + ": no words");
   staging_.label(label);
-  const std::uint32_t zero = 0;
-  glClearNamedBufferData(staging_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   mapped_ = static_cast<const std::uint32_t*>(
       glMapNamedBufferRange(staging_.id(), 0, GLsizeiptr(words * sizeof(std::uint32_t)), kMapFlags));
+  if (!mapped_) throw std::runtime_error(std::string("StatusReadback ") + label + ": cannot map the staging buffer");
 }
 
 StatusReadback::~StatusReadback() {
@@ -24,6 +30,8 @@ StatusReadback::~StatusReadback() {
 
 bool StatusReadback::request(const Buffer& source, GLintptr offset) {
   if (fence_) return false;
+  if (offset < 0 || offset + GLsizeiptr(count_ * sizeof(std::uint32_t)) > source.size())
+    throw std::invalid_argument("StatusReadback::request: the words lie outside the source buffer");
   glCopyNamedBufferSubData(source.id(), staging_.id(), offset, 0, GLsizeiptr(count_ * sizeof(std::uint32_t)));
   fence_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
   glFlush();  // so the fence can signal without anyone waiting on it

@@ -13,12 +13,14 @@ namespace mfem::gl {
 
 class StatusReadback {
  public:
+  // words >= 1 (std::invalid_argument otherwise); std::runtime_error if the buffer cannot be mapped.
   explicit StatusReadback(std::size_t words, const char* label);
   ~StatusReadback();
   StatusReadback(const StatusReadback&) = delete;
   StatusReadback& operator=(const StatusReadback&) = delete;
 
-  // Copies `words()` words of `source` from byte `offset` (glCopyNamedBufferSubData) and fences;
+  // Copies count() words of `source` from byte `offset` (glCopyNamedBufferSubData) and fences
+  // (std::invalid_argument when they do not lie inside `source`);
   // does nothing while an earlier request is still in flight. Returns whether it copied.
   bool request(const Buffer& source, GLintptr offset = 0);
   // True when a request's words have arrived since the last poll (never waits).

@@ -11,7 +11,7 @@ namespace mfem::mesh {
 namespace {
 
 // Metres; x = width (the patient's right lobe at +x), y = up, z = front (+z) to back. The organ is
-// the smooth intersection (soft minimum, rounding radius kRounding) of three convex regions, each
+// the smooth intersection (soft minimum, rounding radius kRounding) of convex regions, each
 // written as a height-like function that is positive inside:
 //   dome   y below T(x, z) = kDomeHeight (1 - ((x - kDomePeak.x) / kDomeRadii.x)^2
 //                                           - ((z - kDomePeak.y) / kDomeRadii.y)^2),

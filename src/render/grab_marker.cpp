@@ -21,14 +21,10 @@ GrabMarker::GrabMarker()
 
 void GrabMarker::draw(const Camera& camera, const gl::Buffer& positions, const gl::Buffer& pickRecord,
                       const glm::vec3& rayOrigin, const glm::vec3& rayDirection, const GrabMarkerStyle& style) {
-  if (positionSource_ != positions.id()) {
-    glTextureBuffer(positionView_.id(), GL_RGBA32F, positions.id());
-    positionSource_ = positions.id();
-  }
-  if (recordSource_ != pickRecord.id()) {
-    glTextureBufferRange(recordView_.id(), GL_RGBA32UI, pickRecord.id(), 0, 16);
-    recordSource_ = pickRecord.id();
-  }
+  // Re-attached every draw (cheap): a buffer name freed and reused by GL would otherwise leave the
+  // view on the deleted buffer.
+  glTextureBuffer(positionView_.id(), GL_RGBA32F, positions.id());
+  glTextureBufferRange(recordView_.id(), GL_RGBA32UI, pickRecord.id(), 0, 16);
   const GLuint p = program_.id();
   glProgramUniformMatrix4fv(p, view_, 1, GL_FALSE, &camera.view[0][0]);
   glProgramUniformMatrix4fv(p, projection_, 1, GL_FALSE, &camera.projection[0][0]);

@@ -30,7 +30,6 @@ class GrabMarker {
   gl::Program program_;
   gl::Texture positionView_{GL_TEXTURE_BUFFER}, recordView_{GL_TEXTURE_BUFFER};
   gl::VertexArray vao_;
-  GLuint positionSource_ = 0, recordSource_ = 0;
   GLint view_, projection_, origin_, direction_, pointSize_, grabbedColour_, targetColour_, drawingPoints_;
 };
 

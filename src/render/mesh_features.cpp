@@ -1,7 +1,5 @@
 #include "render/mesh_features.h"
 
-#include "mesh/mesh_stats.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -94,7 +92,11 @@ double meanChord(const mesh::TetMesh& mesh, const std::vector<glm::uvec3>& faces
   double area = 0.0;
   for (const glm::uvec3& f : faces)
     area += 0.5 * glm::length(glm::cross(mesh.position[f.y] - mesh.position[f.x], mesh.position[f.z] - mesh.position[f.x]));
-  const double volume = std::abs(mesh::meshVolume(mesh));
+  double volume = 0.0;  // |det| / 6 per tet: imported meshes may mix orientations
+  for (const glm::uvec4& t : mesh.tets) {
+    const glm::dvec3 a = mesh.position[t.x];
+    volume += std::abs(glm::dot(mesh.position[t.y] - a, glm::cross(mesh.position[t.z] - a, mesh.position[t.w] - a))) / 6.0;
+  }
   return area > 0.0 ? 4.0 * volume / area : 0.0;
 }
 

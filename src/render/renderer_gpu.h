@@ -5,6 +5,8 @@
 #include "gl/handles.h"
 #include "gl/status_readback.h"
 
+#include <glm/glm.hpp>
+
 #include <array>
 
 namespace mfem::render {
@@ -42,7 +44,9 @@ struct Renderer::Gpu {
   std::array<ProgramWithCamera, 2> volume, litVolume;  // [camera.perspective]: MFEM_HAPT_PERSPECTIVE or not
   gl::Buffer rangeBits{16, nullptr};  // uvec4 (low, high, 0, 0) order-preserving float bits
   gl::StatusReadback rangeReadback{2, "render.rangeReadback"};
-  bool rangeRequested = false;  // the readback in flight belongs to an autoRange frame
+  // Which scalar (buffer name, stride, offset) the range in flight and the one drawn belong to: a
+  // range measured on another scalar is not shown.
+  glm::uvec3 rangeSource{0}, currentRangeSource{0};
   GLsizei faceIndexCount = 0, edgeIndexCount = 0;
   std::array<TimerSlot, 4> timers;
   std::size_t frame = 0;

@@ -97,6 +97,9 @@ void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulat
     glProgramUniform1i(p->program.id(), p->autoRange, autoRange ? 1 : 0);
   }
   glBindBufferBase(GL_UNIFORM_BUFFER, kRangeUniformBlock, gpu.rangeBits.id());
+  const glm::uvec3 source(simulation ? simulation->buffer->id() : 0u, scalar.layout.x, scalar.layout.y);
+  if (source != gpu.currentRangeSource) shownRange_.reset();  // another scalar: its own range, when it arrives
+  gpu.currentRangeSource = source;
   if (autoRange) reduceRange();
   else shownRange_.reset();
 }
@@ -145,21 +148,21 @@ void Renderer::drawFrame(const Camera& camera, const gl::Buffer& positions, cons
 
 void Renderer::reduceRange() {
   Gpu& gpu = *gpu_;
-  const GLuint empty[4] = {0xffffffffu, 0u, 0u, 0u};  // min identity, max identity (ordered bits)
-  glNamedBufferSubData(gpu.rangeBits.id(), 0, sizeof(empty), empty);
+  const GLuint empty[2] = {0xffffffffu, 0u};  // min identity, max identity (ordered bits); stays on the GPU
+  glClearNamedBufferSubData(gpu.rangeBits.id(), GL_RG32UI, 0, 8, GL_RG_INTEGER, GL_UNSIGNED_INT, empty);
   glUseProgram(gpu.range.program.id());
   glProgramUniform1ui(gpu.range.program.id(), gpu.range.count, GLuint(vertexCount_));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kRangeBinding, gpu.rangeBits.id());
   glDispatchCompute(GLuint((vertexCount_ + 255) / 256), 1, 1);
   glMemoryBarrier(GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  if (gpu.rangeReadback.request(gpu.rangeBits)) gpu.rangeRequested = true;
+  if (gpu.rangeReadback.request(gpu.rangeBits)) gpu.rangeSource = gpu.currentRangeSource;
 }
 
 // The legend's range: the newest reduction that has arrived (never waits).
 void Renderer::collectRange() {
   Gpu& gpu = *gpu_;
-  if (!gpu.rangeReadback.poll() || !gpu.rangeRequested) return;
-  gpu.rangeRequested = false;
+  if (!gpu.rangeReadback.poll()) return;
+  if (gpu.rangeSource != gpu.currentRangeSource) return;  // measured on a scalar no longer shown
   const std::uint32_t* w = gpu.rangeReadback.words();
   auto fromOrdered = [](std::uint32_t b) {
     return std::bit_cast<float>((b & 0x80000000u) != 0u ? b & 0x7fffffffu : ~b);

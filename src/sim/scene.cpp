@@ -205,6 +205,20 @@ ViewDefaults viewFrom(const json& j, const Where& w, ViewDefaults v = {}) {
       v.background = vec3(value, at);
       for (int c = 0; c < 3; ++c)
         if (v.background[c] < 0.0 || v.background[c] > 1.0) at[std::size_t(c)].fail("must be in [0, 1], got " + value[c].dump());
+    } else if (key == "shading" || key == "overlayColour") {
+      if (!value.is_array() || value.size() != 4) at.fail("expected [4 numbers], got " + value.dump());
+      glm::dvec4 q;
+      for (int c = 0; c < 4; ++c) {
+        q[c] = number(value[std::size_t(c)], at[std::size_t(c)]);
+        const double hi = key == "shading" && c == 3 ? 1e4 : 1.0, lo = key == "shading" && c == 3 ? 1.0 : 0.0;
+        if (q[c] < lo || q[c] > hi) at[std::size_t(c)].fail("must be in [" + json(lo).dump() + ", " + json(hi).dump() + "], got " + value[std::size_t(c)].dump());
+      }
+      (key == "shading" ? v.shading : v.overlayColour) = q;
+    } else if (key == "autoRange") {
+      if (!value.is_boolean()) at.fail("expected true or false, got " + value.dump());
+      v.autoRange = value.get<bool>();
+    } else if (key == "scalarMax") {
+      v.scalarMax = positive(value, at);
     } else if (key == "lighting") {
       if (!value.is_boolean()) at.fail("expected true or false, got " + value.dump());
       v.lighting = value.get<bool>();
@@ -247,18 +261,24 @@ Scene loadScene(const std::filesystem::path& file) {
   return parseScene(text.str(), file.string(), file.parent_path());
 }
 
+namespace {
+// An override's value as JSON; a bare word that is not JSON (spiky, auto, volume+surface) is a string.
+json overrideValue(const std::string& text) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error&) {
+    return text;
+  }
+}
+}  // namespace
+
 void applyOverride(Scene& scene, const std::string& assignment) {
   if (assignment.rfind("render.", 0) != 0 && assignment.rfind("render=", 0) != 0)
     return applyOverride(scene.settings, assignment);
   const auto eq = assignment.find('=');
   const std::string key = assignment.substr(0, eq), text = eq == std::string::npos ? "" : assignment.substr(eq + 1);
   if (eq == std::string::npos) throw SceneError("--set: " + assignment + ": expected key.path=value");
-  json value;
-  try {
-    value = json::parse(text);
-  } catch (const json::parse_error&) {
-    value = text;  // a bare word such as volume+surface
-  }
+  const json value = overrideValue(text);
   const json patch = key == "render" ? value : json{{key.substr(7), value}};
   scene.view = viewFrom(patch, Where{"--set", "render"}, scene.view);
 }
@@ -268,12 +288,7 @@ void applyOverride(Settings& settings, const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw SceneError("--set: " + assignment + ": expected key.path=value");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  json value;
-  try {
-    value = json::parse(text);
-  } catch (const json::parse_error&) {
-    value = text;  // a bare word such as spiky or auto
-  }
+  const json value = overrideValue(text);
   // Nest "a.b.c" into {"a": {"b": {"c": value}}} and apply it through the file's own tables, on a
   // copy so a rejected override leaves the settings untouched.
   json patch = value;
@@ -328,7 +343,11 @@ void saveScene(const std::filesystem::path& file, const Scene& scene, bool overw
   const ViewDefaults& v = scene.view;
   j["render"] = {{"mode", v.mode}, {"scalar", v.scalar}, {"transfer", v.transfer}, {"opticalDepth", v.opticalDepth},
                  {"background", json::array({v.background.x, v.background.y, v.background.z})},
-                 {"lighting", v.lighting}};
+                 {"lighting", v.lighting},
+                 {"shading", json::array({v.shading.x, v.shading.y, v.shading.z, v.shading.w})},
+                 {"autoRange", v.autoRange},
+                 {"overlayColour", json::array({v.overlayColour.x, v.overlayColour.y, v.overlayColour.z, v.overlayColour.w})}};
+  if (v.scalarMax > 0.0) j["render"]["scalarMax"] = v.scalarMax;
   if (!v.transferPoints.empty()) j["render"]["transferPoints"] = v.transferPoints;
   const auto dir = std::filesystem::absolute(file).parent_path();
   j["mesh"] = std::filesystem::absolute(scene.mesh).lexically_proximate(dir).generic_string();

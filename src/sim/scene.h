@@ -32,6 +32,10 @@ struct ViewDefaults {
   double opticalDepth = 4.0;      // extinction x the body's mean chord (4 V / S) at transfer alpha 1
   glm::dvec3 background{0.78, 0.80, 0.84};  // linear RGB in [0, 1]
   bool lighting = true;           // gradient shading of the volume (render::Lighting)
+  glm::dvec4 shading{0.3, 0.7, 0.15, 24.0};  // ambient, diffuse, specular (each in [0, 1]), shininess (>= 1)
+  bool autoRange = true;          // simulation scalars: the GPU's range; false: [0, scalarMax]
+  double scalarMax = 0.0;         // J/m^3 or Pa, > 0 when set; 0: the viewer's own (1e-3 E)
+  glm::dvec4 overlayColour{0.9, 0.92, 1.0, 0.2};  // volume+surface faces: colour and opacity in [0, 1]
   bool operator==(const ViewDefaults&) const = default;
 };
 
@@ -48,7 +52,8 @@ struct Scene {
 // sphere {center:[3], radius}, drag (bool), dragStiffness (> 0), substepRule ("spectral" |
 // "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor), render
 // {mode, scalar, transfer, transferPoints [[s,r,g,b,a]...], opticalDepth (> 0), background [r,g,b]
-// in [0, 1], lighting (bool)}
+// in [0, 1], lighting (bool), shading [ambient, diffuse, specular, shininess], autoRange (bool),
+// scalarMax (> 0), overlayColour [r,g,b,a]}
 // (ViewDefaults above).
 Scene loadScene(const std::filesystem::path& file);
 // Same, from JSON text; `name` is what error messages call the file; relative mesh paths are

@@ -13,6 +13,10 @@ TEST(ViewerState, ChoosingAScalarLoadsItsPreset) {
   app::chooseScalar(state, app::ScalarChoice::Distance);
   EXPECT_EQ(state.transferPreset, int(render::TransferPreset::Tissue));
   EXPECT_EQ(state.transferPoints.size(), app::presetPoints(render::TransferPreset::Tissue).size());
+  state.transferPoints[0].rgba = {0, 0, 1, 1};  // the user's own colours survive a scalar change
+  app::chooseScalar(state, app::ScalarChoice::VonMises);
+  EXPECT_EQ(state.scalar, app::ScalarChoice::VonMises);
+  EXPECT_EQ(state.transferPoints[0].rgba, glm::vec4(0, 0, 1, 1));
 }
 
 TEST(ViewerState, SavedViewKeepsTheUsersTransferPointsAndNothingElseWhenUnedited) {
