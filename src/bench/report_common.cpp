@@ -103,6 +103,15 @@ sim::Settings beamSettings(const Beam& beam, sim::Kernel kernel, double support,
   return s;
 }
 
+const char* modelName(sim::MaterialModel model) {
+  switch (model) {
+    case sim::MaterialModel::StVK: return "stvk";
+    case sim::MaterialModel::NeoHookean: return "neohookean";
+    case sim::MaterialModel::Corotated: return "corotated";
+  }
+  return "?";
+}
+
 const char* kernelName(sim::Kernel kernel) {
   switch (kernel) {
     case sim::Kernel::Normal: return "normal";

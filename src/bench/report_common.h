@@ -60,6 +60,9 @@ Beam loadBeam(const std::string& name);
 sim::Settings beamSettings(const Beam& beam, sim::Kernel kernel, double support, double damping);
 
 const char* kernelName(sim::Kernel kernel);  // "normal", "spiky", "blobby"
+const char* modelName(sim::MaterialModel model);  // the scene key's spelling: "stvk", "neohookean", "corotated"
+inline constexpr sim::MaterialModel kMaterialModels[] = {sim::MaterialModel::StVK, sim::MaterialModel::NeoHookean,
+                                                         sim::MaterialModel::Corotated};
 
 double secondsSince(std::chrono::steady_clock::time_point t0);
 

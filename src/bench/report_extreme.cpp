@@ -1,6 +1,7 @@
 // Experiment 4: extreme cases for the meshless CPU solver, each run frame by frame (1/60 s, automatic
-// substeps): finite or not, the largest |det F - 1| over all points and frames, and the time after
-// the disturbance until every point's |det F - 1| is back below kRecovered.
+// substeps) under every material model with k_v = 0 and k_v = E: finite or not, the largest
+// |det F - 1| over all points and frames, and the time after the disturbance until every point's
+// |det F - 1| is back below kRecovered.
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
 #include "mesh/generate_beam.h"
@@ -21,16 +22,29 @@ namespace {
 constexpr double kRecovered = 0.1;
 constexpr double kBlockSide = 0.25, kBlockE = 1e5;  // m, Pa: a soft 25 cm block, 6^3 points
 
+// One run's material choice: the stress model and the volume term k_v = 0 or k_v = E (Eq. 11).
+struct Variant {
+  sim::MaterialModel model = sim::MaterialModel::StVK;
+  bool kvIsE = false;
+  void apply(sim::Settings& s) const {
+    s.material.model = model;
+    s.material.kv = kvIsE ? s.material.E : 0.0;
+  }
+};
+
 struct Outcome {
   std::string name, setup;
+  Variant variant;
   bool finite = true;
   double maxDev = 0, finalDev = 0, recoveryS = std::numeric_limits<double>::quiet_NaN();
   bool timed = true;  // false: no disturbance to recover from (recovery not applicable)
-  int substeps = 0;
+  int substeps = 0, maxSubstepsRun = 0;  // planned at the start; the most any frame ran (in-frame re-planning)
+  long long substepsRun = 0;               // over the run
   std::size_t unrecovered = 0, inverted = 0, points = 0;  // at the end of the run
   std::size_t foldedTets = 0, maxFoldedTets = 0, tets = 0;   // the folded-mesh meter: at the end, worst frame
   double simS = 0, wallS = 0;
   std::string note;
+  double msPerSubstep() const { return substepsRun > 0 ? 1e3 * wallS / double(substepsRun) : 0.0; }
 };
 
 // max_i |det F_i - 1| at the current positions (infinity when any F is not finite); `unrecovered`
@@ -64,6 +78,8 @@ Outcome simulate(sim::cpu::CpuSolver& solver, int frames, int releaseFrame,
   for (int f = 0; f < frames; ++f) {
     if (beforeFrame) beforeFrame(f);
     solver.step();
+    o.substepsRun += solver.substepsRun();
+    o.maxSubstepsRun = std::max(o.maxSubstepsRun, solver.substepsRun());
     o.simS = (f + 1) * solver.settings().dt;
     o.unrecovered = o.inverted = 0;
     o.finalDev = maxDetDeviation(solver, &o.unrecovered, &o.inverted);
@@ -92,27 +108,27 @@ sim::Settings blockSettings() {
 
 mesh::TetMesh block() { return mesh::generateBeam(6, 6, 6, kBlockSide, kBlockSide, kBlockSide); }
 
-Outcome dropCase(int frames, double kv) {
+Outcome dropCase(int frames, const Variant& v) {
   mesh::TetMesh m = block();
   for (auto& p : m.position) p.y += 1e-3;  // resting just above the floor
   sim::Settings s = blockSettings();
   s.gravity = {0.0, -9.81, 0.0};
   s.floor = sim::Floor{0.0, 0.5};
-  s.material.kv = kv;
+  v.apply(s);
   sim::cpu::CpuSolver solver(m, s, 0);
   solver.setState(solver.position(), std::vector<sim::cpu::Vec3>(m.position.size(), {0.0, -10.0, 0.0}));
   Outcome o = simulate(solver, frames, 0, nullptr);
-  o.name = std::string("drop onto the floor at 10 m/s (kv = ") + (kv > 0 ? "E)" : "0)");
+  o.name = "drop onto the floor at 10 m/s";
   o.setup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, floor friction 0.5";
   return o;
 }
 
 // Start from a deformed state x0 = deform(X) at rest and release it.
-Outcome releaseCase(const std::string& name, const std::string& setup, double kv, int frames,
+Outcome releaseCase(const std::string& name, const std::string& setup, const Variant& v, int frames,
                     const std::function<sim::cpu::Vec3(sim::cpu::Vec3)>& deform) {
   const mesh::TetMesh m = block();
   sim::Settings s = blockSettings();
-  s.material.kv = kv;
+  v.apply(s);
   sim::cpu::CpuSolver solver(m, s, 0);
   std::vector<sim::cpu::Vec3> x = solver.position();
   for (auto& p : x) p = deform(p);
@@ -123,9 +139,10 @@ Outcome releaseCase(const std::string& name, const std::string& setup, double kv
   return o;
 }
 
-Outcome dragCase(const Beam& beam, int frames, int holdFrames) {
+Outcome dragCase(const Beam& beam, int frames, int holdFrames, const Variant& v) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
   s.drag = true;
+  v.apply(s);
   sim::cpu::CpuSolver solver(beam.mesh, s, 0);
   const sim::cpu::Vec3 target = beam.mesh.position[beam.tip] + sim::cpu::Vec3(0.0, 0.0, 2.0 * kBeamLength);
   Outcome o = simulate(solver, frames, holdFrames,
@@ -140,10 +157,11 @@ Outcome dragCase(const Beam& beam, int frames, int holdFrames) {
 
 // The liver scene as shipped (defaults, c = material.stabilization), its lowest point grabbed and the
 // target put 10 cm down and 10 cm sideways (0.43 of the body's diagonal) in one frame, held, released.
-Outcome liverDragCase(int frames, int holdFrames, double stabilization) {
+Outcome liverDragCase(int frames, int holdFrames, double stabilization, const Variant& v) {
   const sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
   sim::Settings s = scene.settings;
   s.material.stabilization = stabilization;
+  v.apply(s);  // the model and k_v are the variant's, whatever liver.json ships
   sim::cpu::CpuSolver solver(mesh::loadMesh(scene.mesh), s, 0);
   const auto& X = solver.pointData().restPosition;
   const std::uint32_t p = std::uint32_t(std::min_element(X.begin(), X.end(), [](auto& a, auto& b) { return a.y < b.y; }) - X.begin());
@@ -155,10 +173,11 @@ Outcome liverDragCase(int frames, int holdFrames, double stabilization) {
   return o;
 }
 
-Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu, int frames) {
+Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu, int frames, const Variant& v) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
   s.material.E = E;
   s.material.nu = nu;
+  v.apply(s);
   sim::cpu::CpuSolver solver(beam.mesh, s, 0);
   Outcome o = simulate(solver, frames, -1, nullptr);
   o.name = name;
@@ -168,17 +187,51 @@ Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu
   return o;
 }
 
+std::string kvName(const Variant& v) { return v.kvIsE ? "E" : "0"; }
+
+std::string recoveryCell(const Outcome& o) {
+  return !o.timed ? std::string("n/a") : std::isnan(o.recoveryS) ? std::string("not within the run") : fixed(o.recoveryS, 3);
+}
+
 std::string table(const std::vector<Outcome>& cases) {
   std::ostringstream md;
-  md << "| case | setup | finite | max abs(det F - 1) | final abs(det F - 1) | points not recovered at the end | of them inverted | "
-        "folded render tets (worst frame / end) | recovery (s) | substeps / frame | "
-        "simulated (s) | wall (s) | note |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  md << "| case | model | k_v | finite | max abs(det F - 1) | final abs(det F - 1) | points not recovered at the end | of them inverted | "
+        "folded render tets (worst frame / end) | recovery (s) | substeps / frame (start / most) | ms / substep | "
+        "simulated (s) | wall (s) | note |\n|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& o : cases)
-    md << "| " << o.name << " | " << o.setup << " | " << (o.finite ? "yes" : "**no**") << " | " << num(o.maxDev, 3)
-       << " | " << num(o.finalDev, 3) << " | " << o.unrecovered << " / " << o.points << " | " << o.inverted << " | "
-       << o.maxFoldedTets << " / " << o.foldedTets << " of " << o.tets << " | "
-       << (!o.timed ? std::string("n/a") : std::isnan(o.recoveryS) ? std::string("not within the run") : fixed(o.recoveryS, 3)) << " | " << o.substeps
+    md << "| " << o.name << " | " << modelName(o.variant.model) << " | " << kvName(o.variant) << " | "
+       << (o.finite ? "yes" : "**no**") << " | " << num(o.maxDev, 3) << " | " << num(o.finalDev, 3) << " | " << o.unrecovered
+       << " / " << o.points << " | " << o.inverted << " | " << o.maxFoldedTets << " / " << o.foldedTets << " of " << o.tets
+       << " | " << recoveryCell(o) << " | " << o.substeps << " / " << o.maxSubstepsRun << " | " << num(o.msPerSubstep(), 3)
        << " | " << fixed(o.simS, 2) << " | " << fixed(o.wallS, 1) << " | " << o.note << " |\n";
+  return md.str();
+}
+
+// One row per case, one column per (model, k_v): the recovery time, or what is left inverted / folded.
+std::string summary(const std::vector<Outcome>& cases, const std::vector<Variant>& variants) {
+  std::ostringstream md;
+  md << "| case |";
+  for (const auto& v : variants) md << " " << modelName(v.model) << ", k_v = " << kvName(v) << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < variants.size(); ++i) md << "---|";
+  md << "\n";
+  std::vector<std::string> names;
+  for (const auto& o : cases)
+    if (std::find(names.begin(), names.end(), o.name) == names.end()) names.push_back(o.name);
+  for (const auto& name : names) {
+    md << "| " << name << " |";
+    for (const auto& v : variants) {
+      const auto it = std::find_if(cases.begin(), cases.end(), [&](const Outcome& o) {
+        return o.name == name && o.variant.model == v.model && o.variant.kvIsE == v.kvIsE;
+      });
+      if (it == cases.end()) md << " - |";
+      else if (!it->finite) md << " **not finite** |";
+      else if (!it->timed) md << " finite, " << it->foldedTets << " folded |";
+      else if (!std::isnan(it->recoveryS)) md << " " << fixed(it->recoveryS, 2) << " s |";
+      else md << " no: " << it->inverted << " inverted, " << it->foldedTets << " folded |";
+    }
+    md << "\n";
+  }
   return md.str();
 }
 
@@ -188,45 +241,59 @@ std::string extremeCases(const Context& ctx) {
   const int frames = ctx.quick ? 60 : 300, dragFrames = ctx.quick ? 30 : 180, stiffFrames = ctx.quick ? 6 : 30;
   const Beam beam = loadBeam("b20");
   const double c = 0.5 * kBlockSide;
+  std::vector<Variant> variants;
+  for (sim::MaterialModel m : kMaterialModels)
+    for (bool kvIsE : {false, true}) variants.push_back({m, kvIsE});
   std::vector<Outcome> cases;
-  auto add = [&](Outcome o) {
-    progress(ctx, "exp4 " + o.name + ": " + (o.finite ? "finite" : "NOT finite") + ", max |det F - 1| " + num(o.maxDev, 3));
+  auto add = [&](Outcome o, const Variant& v) {
+    o.variant = v;
+    progress(ctx, "exp4 " + o.name + " [" + modelName(v.model) + ", kv = " + kvName(v) + "]: " + (o.finite ? "finite" : "NOT finite") +
+                      ", " + std::to_string(o.inverted) + " inverted at the end, recovery " + recoveryCell(o) + ", " +
+                      fixed(o.wallS, 1) + " s");
     cases.push_back(std::move(o));
   };
-  add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30));
-  for (double c : {sim::Material{}.stabilization, 0.0}) add(liverDragCase(ctx.quick ? 40 : 180, ctx.quick ? 20 : 60, c));
-  add(dropCase(frames, 0.0));
-  add(dropCase(frames, kBlockE));
   const std::string blockSetup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, no gravity, ";
   const auto squeeze = [c](sim::cpu::Vec3 p) { return sim::cpu::Vec3(p.x, c + 0.1 * (p.y - c), p.z); };
-  add(releaseCase("block compressed to 10% of its volume (kv = 0)",
-                  blockSetup + "y squeezed x0.1 about the centre, released", 0.0, frames, squeeze));
-  add(releaseCase("block compressed to 10% of its volume (kv = E)", blockSetup + "same squeeze, kv = 1e5 Pa", kBlockE,
-                  frames, squeeze));
   const auto fold = [c](sim::cpu::Vec3 p) { return p.x > c ? sim::cpu::Vec3(2 * c - p.x, p.y, p.z) : p; };
-  add(releaseCase("region initially inverted (kv = 0)", blockSetup + "half x > 0.125 folded onto the other (det F = -1)",
-                  0.0, frames, fold));
-  add(releaseCase("region initially inverted (kv = E)", blockSetup + "same fold, volume term kv = 1e5 Pa", kBlockE,
-                  frames, fold));
-  add(stiffCase(beam, "nu = 0.499", kBeamE, 0.499, stiffFrames));
-  add(stiffCase(beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames));
+  for (const Variant& v : variants) {
+    // --quick (CI) runs the cheap block cases for every variant and the beams and the liver at k_v = 0 only.
+    const bool full = !ctx.quick || !v.kvIsE;
+    if (full) add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30, v), v);
+    if (full) add(liverDragCase(ctx.quick ? 40 : 180, ctx.quick ? 20 : 60, sim::Material{}.stabilization, v), v);
+    if (v.model == sim::MaterialModel::StVK && !v.kvIsE)  // the seed's formulation as the control
+      add(liverDragCase(ctx.quick ? 40 : 180, ctx.quick ? 20 : 60, 0.0, v), v);
+    add(dropCase(frames, v), v);
+    add(releaseCase("block compressed to 10% of its volume", blockSetup + "y squeezed x0.1 about the centre, released", v,
+                    frames, squeeze), v);
+    add(releaseCase("region initially inverted", blockSetup + "half x > 0.125 folded onto the other (det F = -1)", v, frames,
+                    fold), v);
+    if (full) add(stiffCase(beam, "nu = 0.499", kBeamE, 0.499, stiffFrames, v), v);
+    if (full) add(stiffCase(beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames, v), v);
+  }
   std::vector<std::vector<std::string>> rows;
   for (const auto& o : cases)
-    rows.push_back({o.name, o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev), std::to_string(o.unrecovered), std::to_string(o.inverted),
-                    std::to_string(o.maxFoldedTets), std::to_string(o.foldedTets), num(o.recoveryS),
-                    std::to_string(o.substeps), num(o.simS), num(o.wallS)});
+    rows.push_back({o.name, modelName(o.variant.model), kvName(o.variant), o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev),
+                    std::to_string(o.unrecovered), std::to_string(o.inverted), std::to_string(o.maxFoldedTets),
+                    std::to_string(o.foldedTets), num(o.recoveryS), std::to_string(o.substeps), std::to_string(o.maxSubstepsRun),
+                    num(double(o.substepsRun)), num(o.msPerSubstep()), num(o.simS), num(o.wallS)});
   writeCsv(ctx.outdir / "extreme_cases.csv",
-           {"case", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "unrecovered_points", "inverted_points",
-            "max_folded_tets", "final_folded_tets", "recovery_s", "substeps_per_frame",
-            "simulated_s", "wall_s"},
+           {"case", "model", "kv", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "unrecovered_points",
+            "inverted_points", "max_folded_tets", "final_folded_tets", "recovery_s", "substeps_per_frame",
+            "max_substeps_run", "substeps_run", "ms_per_substep", "simulated_s", "wall_s"},
            rows);
   std::ostringstream md;
   md << "## 4. Extreme cases\n\n"
-     << "Meshless CPU solver (normal kernel, h = 2 x mean edge, frame 1/60 s, automatic substeps, kv = 0 unless "
-        "said). det F is the MLS deformation gradient of every point, evaluated after every frame; 'recovery' is the "
+     << "Meshless CPU solver (normal kernel, h = 2 x mean edge, frame 1/60 s, automatic substeps with the CPU's in-frame "
+        "re-planning), every case under each material model (`material.model`) with the volume term k_v = 0 and k_v = E "
+        "(the case's own E). det F is the MLS deformation gradient of every point, evaluated after every frame; 'recovery' is the "
         "time from the release (t = 0 unless said) after which every point keeps |det F - 1| < " << num(kRecovered)
-     << " to the end of the run ('not within the run' when the last frame still has points outside). The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
-     << " s because their substep counts are in the thousands per frame.\n\n"
+     << " to the end of the run ('not within the run' when the last frame still has points outside). 'substeps / frame' is the "
+        "plan at the start and the most any frame ran; ms / substep is the wall time over all substeps run (all threads). "
+        "The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
+     << " s because their substep counts are in the thousands per frame."
+     << (ctx.quick ? " --quick: the beam, liver and stiff cases at k_v = 0 only." : "") << "\n\n"
+     << "Recovery time per case and variant (or what is left inverted / folded at the end):\n\n"
+     << summary(cases, variants) << "\n"
      << table(cases) << "\nData: `extreme_cases.csv`.\n\n";
   return md.str();
 }

@@ -8,6 +8,7 @@
 #include "bench/report_runs.h"
 #include "bench/report_stability_trial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -29,6 +30,8 @@ Limits limits(const Context& ctx) {
 }
 
 struct Cell {
+  sim::MaterialModel model = sim::MaterialModel::StVK;
+  bool withFem = true;  // the FEM columns do not depend on the meshless model: run once, with StVK's cells
   double E = 0, nu = 0, autoDt = 0, autoMinDt = 0, geometricDt = 0, maxDt = 0;
   bool bounded = true;
   int autoSubsteps = 0;
@@ -62,10 +65,11 @@ bool femStable(const Beam& beam, double E, double nu, fem::Integrator integrator
   return ok;
 }
 
-Cell runCell(const Beam& beam, double E, double nu, const Limits& lim) {
+Cell runCell(const Beam& beam, double E, double nu, const Limits& lim, sim::MaterialModel model) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 0.0);
   s.material.E = E;
   s.material.nu = nu;
+  s.material.model = model;
   // The limit itself is measured without gravity: a soft beam collapsing under its weight is a
   // large-deformation run, not a stability limit (and a long fixed step over a short trial can pass
   // through the collapse). The automatic run below has gravity on.
@@ -73,6 +77,8 @@ Cell runCell(const Beam& beam, double E, double nu, const Limits& lim) {
   weightless.gravity = glm::dvec3(0.0);
   sim::cpu::CpuSolver solver(beam.mesh, weightless, 0);
   Cell c;
+  c.model = model;
+  c.withFem = model == sim::MaterialModel::StVK;
   c.E = E;
   c.nu = nu;
   c.autoDt = solver.stableDt();  // at rest: the solver's own rule
@@ -93,19 +99,25 @@ Cell runCell(const Beam& beam, double E, double nu, const Limits& lim) {
   c.autoMinDt = automatic.minStableDt;
   c.autoSubsteps = automatic.maxSubsteps;
   c.autoMsPerFrame = 1e3 * secondsSince(t0) / double(std::max(automatic.steps, 1L)) * c.autoSubsteps;
+  if (!c.withFem) return c;
   c.femEulerStable = femStable(beam, E, nu, fem::Integrator::BackwardEuler, lim, c.femEulerMs);
   c.femNewmarkStable = femStable(beam, E, nu, fem::Integrator::Newmark, lim, c.femNewmarkMs);
   return c;
 }
 
-std::vector<double> youngsModuli(const Context& ctx) {
-  if (ctx.quick) return {1e2, 1e6, 1e10};
+// The full grid for StVK (the default); the other models on a reduced grid (every other decade of E,
+// nu = 0.3 and 0.499; --quick: two cells), which is what the report's time budget allows.
+std::vector<double> youngsModuli(const Context& ctx, sim::MaterialModel model) {
+  const bool reduced = model != sim::MaterialModel::StVK;
+  if (ctx.quick) return reduced ? std::vector<double>{1e2, 1e10} : std::vector<double>{1e2, 1e6, 1e10};
+  if (reduced) return {1e2, 1e4, 1e6, 1e8, 1e10};
   std::vector<double> e;
   for (int k = 2; k <= 10; ++k) e.push_back(std::pow(10.0, k));
   return e;
 }
 
-std::vector<double> poissonRatios(const Context& ctx) {
+std::vector<double> poissonRatios(const Context& ctx, sim::MaterialModel model) {
+  if (model != sim::MaterialModel::StVK) return ctx.quick ? std::vector<double>{0.3} : std::vector<double>{0.3, 0.499};
   if (ctx.quick) return {0.3, 0.499};
   return {0.0, 0.3, 0.45, 0.49, 0.499};
 }
@@ -115,10 +127,13 @@ void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
   p.title = "Exp. 3: largest stable fixed dt of the explicit meshless step (b20 beam)";
   p.xLabel = "Young's modulus E (Pa)";
   p.yLabel = "dt (s)";
-  std::map<double, Series> measured, automatic, geometric;
+  std::map<std::string, Series> measured;
+  std::map<double, Series> automatic, geometric;
   for (const auto& c : cells) {
-    auto& m = measured[c.nu];
-    m.label = "measured, nu = " + num(c.nu);
+    const std::string model = c.model == sim::MaterialModel::StVK ? "" : std::string(", ") + modelName(c.model);
+    auto& m = measured[(model.empty() ? "0" : "1") + model + num(c.nu)];
+    m.label = "measured, nu = " + num(c.nu) + model;
+    m.dashed = !model.empty();
     m.x.push_back(c.E);
     m.y.push_back(c.maxDt);
   }
@@ -130,12 +145,16 @@ void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
     s.x.push_back(E);
     s.y.push_back(dt);
   };
+  double lastStvkNu = cells.front().nu;
   for (const auto& c : cells)
-    if (c.nu == cells.front().nu || c.nu == cells.back().nu) {
+    if (c.model == sim::MaterialModel::StVK) lastStvkNu = c.nu;
+  for (const auto& c : cells)
+    if (c.model == sim::MaterialModel::StVK && (c.nu == cells.front().nu || c.nu == lastStvkNu)) {
       addRule(automatic[c.nu], "automatic (spectral), nu = " + num(c.nu), c.E, c.autoDt);
       addRule(geometric[c.nu], "geometric 0.3 a / c_p, nu = " + num(c.nu), c.E, c.geometricDt);
     }
-  for (const auto* series : {&measured, &automatic, &geometric})
+  for (const auto& [key, s] : measured) p.series.push_back(s);
+  for (const auto* series : {&automatic, &geometric})
     for (const auto& [nu, s] : *series) p.series.push_back(s);
   p.footer = footer(ctx, "b20, normal kernel, h = 2, no damping, perturbed rest; stable = finite and |H - H0| <= 0.5 "
                          "max(KE + U_el); trials " + num(double(limits(ctx).maxTrialSteps)) + " steps without gravity");
@@ -144,21 +163,27 @@ void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
 
 std::string table(const std::vector<Cell>& cells) {
   std::ostringstream md;
-  md << "| E (Pa) | nu | automatic dt at rest (s) | smallest automatic dt (s) | largest stable dt (s) | auto / largest | "
+  md << "| model | E (Pa) | nu | automatic dt at rest (s) | smallest automatic dt (s) | largest stable dt (s) | auto / largest | "
         "geometric dt (s) | most auto substeps / frame | "
         "auto stable | meshless ms / frame | FEM BE 1/60 stable | FEM BE ms / frame | FEM Newmark 1/60 stable | FEM Newmark ms / frame |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---|---:|\n";
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---|---:|\n";
+  const auto yes = [](const Cell& c, bool stable) { return !c.withFem ? "-" : stable ? "yes" : "**no**"; };
+  const auto ms = [](const Cell& c, double v) { return c.withFem ? num(v, 3) : std::string("-"); };
   for (const auto& c : cells)
-    md << "| " << num(c.E, 2) << " | " << num(c.nu) << " | " << num(c.autoDt, 3) << " | " << num(c.autoMinDt, 3) << " | "
+    md << "| " << modelName(c.model) << " | " << num(c.E, 2) << " | " << num(c.nu) << " | " << num(c.autoDt, 3) << " | " << num(c.autoMinDt, 3) << " | "
        << (c.bounded ? "" : c.maxDt > c.autoDt ? ">= " : "< ") << num(c.maxDt, 3) << " | " << num(c.ratio(), 3) << " | "
        << num(c.geometricDt, 3) << " | " << c.autoSubsteps << " | " << (c.autoStable ? "yes" : "**no**") << " | "
-       << num(c.autoMsPerFrame, 3) << " | " << (c.femEulerStable ? "yes" : "**no**") << " | " << num(c.femEulerMs, 3)
-       << " | " << (c.femNewmarkStable ? "yes" : "**no**") << " | " << num(c.femNewmarkMs, 3) << " |\n";
+       << num(c.autoMsPerFrame, 3) << " | " << yes(c, c.femEulerStable) << " | " << ms(c, c.femEulerMs) << " | "
+       << yes(c, c.femNewmarkStable) << " | " << ms(c, c.femNewmarkMs) << " |\n";
   return md.str();
 }
 
 // The finding sentence, from the cells: the range of auto / largest and how many fall outside [0.5, 1].
-std::string ratioFinding(const std::vector<Cell>& cells) {
+std::string ratioFinding(const std::vector<Cell>& all, sim::MaterialModel model) {
+  std::vector<Cell> cells;
+  for (const auto& c : all)
+    if (c.model == model) cells.push_back(c);
+  if (cells.empty()) return "";
   double lo = INFINITY, hi = 0;
   int outside = 0, unstable = 0;
   for (const auto& c : cells) {
@@ -168,7 +193,7 @@ std::string ratioFinding(const std::vector<Cell>& cells) {
     unstable += c.autoStable ? 0 : 1;
   }
   std::ostringstream s;
-  s << "Over the " << cells.size() << " cells the automatic dt is " << num(lo, 3) << " to "
+  s << modelName(model) << ": over the " << cells.size() << " cells the automatic dt is " << num(lo, 3) << " to "
     << num(hi, 3) << " of the largest stable fixed dt (" << outside << " outside [0.5, 1]); automatic substepping was "
     << (unstable ? "**unstable in " + std::to_string(unstable) + " cells**" : "stable in every cell") << ".";
   return s.str();
@@ -180,22 +205,26 @@ std::string stabilityMap(const Context& ctx) {
   const Beam beam = loadBeam("b20");
   const Limits lim = limits(ctx);
   std::vector<Cell> cells;
-  for (double nu : poissonRatios(ctx))
-    for (double E : youngsModuli(ctx)) {
-      cells.push_back(runCell(beam, E, nu, lim));
+  // The new models' reduced grids first, then StVK's full map (the table and CSV list StVK first).
+  for (sim::MaterialModel model : {sim::MaterialModel::NeoHookean, sim::MaterialModel::Corotated, sim::MaterialModel::StVK})
+  for (double nu : poissonRatios(ctx, model))
+    for (double E : youngsModuli(ctx, model)) {
+      cells.push_back(runCell(beam, E, nu, lim, model));
       const Cell& c = cells.back();
-      progress(ctx, "exp3 E=" + num(E, 2) + " nu=" + num(nu) + ": auto / largest stable dt " + num(c.ratio(), 3) + ", auto " +
+      progress(ctx, "exp3 " + std::string(modelName(model)) + " E=" + num(E, 2) + " nu=" + num(nu) + ": auto / largest stable dt " + num(c.ratio(), 3) + ", auto " +
                         std::to_string(c.autoSubsteps) + " substeps " + (c.autoStable ? "stable" : "UNSTABLE"));
     }
+  std::stable_partition(cells.begin(), cells.end(), [](const Cell& c) { return c.model == sim::MaterialModel::StVK; });
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : cells)
     rows.push_back({num(c.E), num(c.nu), num(c.autoDt), num(c.autoMinDt), num(c.maxDt), c.bounded ? "1" : "0", num(c.ratio()),
                     num(c.geometricDt), std::to_string(c.autoSubsteps), c.autoStable ? "1" : "0", num(c.autoMsPerFrame),
-                    c.femEulerStable ? "1" : "0", num(c.femEulerMs), c.femNewmarkStable ? "1" : "0", num(c.femNewmarkMs)});
+                    c.withFem ? (c.femEulerStable ? "1" : "0") : "", c.withFem ? num(c.femEulerMs) : "",
+                    c.withFem ? (c.femNewmarkStable ? "1" : "0") : "", c.withFem ? num(c.femNewmarkMs) : "", modelName(c.model)});
   writeCsv(ctx.outdir / "stability_map.csv",
            {"E", "nu", "auto_dt_at_rest", "auto_dt_min", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt", "auto_substeps",
             "auto_stable", "meshless_ms_per_frame", "fem_be_stable", "fem_be_ms_per_frame", "fem_newmark_stable",
-            "fem_newmark_ms_per_frame"},
+            "fem_newmark_ms_per_frame", "model"},
            rows);
   plotMap(ctx, cells);
   std::ostringstream md;
@@ -216,7 +245,13 @@ std::string stabilityMap(const Context& ctx) {
      << " steps); the geometric column is the former rule 0.3 a / c_p (a = smallest neighbour spacing). The FEM columns "
         "run the implicit corotated FEM at dt = 1/60 for the same time; its ms / frame is one step. Meshless ms / frame "
         "is measured with both threads; anything above 16.7 ms is not interactive on this machine.\n\n"
-     << ratioFinding(cells) << "\n\n"
+     << "Every material model (`material.model`): StVK (the default) on the full grid; neo-Hookean and corotated on a reduced "
+        "grid (" << youngsModuli(ctx, sim::MaterialModel::NeoHookean).size() << " values of E x "
+     << poissonRatios(ctx, sim::MaterialModel::NeoHookean).size() << " of nu) for the report's time budget, without the FEM "
+        "columns (the FEM does not depend on the meshless model). All three share the rest tangent, so near rest they share "
+        "omega_max and the automatic dt.\n\n";
+  for (sim::MaterialModel model : kMaterialModels) md << "- " << ratioFinding(cells, model) << "\n";
+  md << "\n"
      << table(cells) << "\n![stability](stability_dt.png)\n\nData: `stability_map.csv`.\n\n"
      << stabilityOnMeshes(ctx);
   return md.str();

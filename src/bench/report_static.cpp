@@ -21,7 +21,7 @@ constexpr double kRestTolerance = 1e-5;
 constexpr double kMaxSettleTime = 3.0;  // s simulated; a run that has not settled by then is flagged
 
 struct Row {
-  std::string method, kernel, mesh;
+  std::string method, kernel, mesh, model = "-";  // model: the meshless rows' material.model
   double support = 0, points = 0, sagMm = 0, errorPct = 0, simS = 0, wallS = 0;
   int substeps = 0;
   bool converged = false;
@@ -34,10 +34,13 @@ sim::Settings settleSettings(const Beam& beam, sim::Kernel kernel, double suppor
 }
 
 // seed: the seed's formulation (no tet stabilisation, material.stabilization = 0) instead of the default.
-Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, bool seed = false) {
+// A model other than StVK (the default) is named in the method: "meshless CPU (neohookean)".
+Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, bool seed = false,
+                sim::MaterialModel model = sim::MaterialModel::StVK) {
   Settled s;
   sim::Settings settings = settleSettings(beam, kernel, support);
   if (seed) settings.material.stabilization = 0.0;
+  settings.material.model = model;
   if (gpu) {
     sim::gpu::GpuSolver solver(beam.mesh, settings);
     s = settleMeshlessGpu(solver, beam.tip, kRestTolerance, kMaxSettleTime);
@@ -45,7 +48,8 @@ Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, 
     sim::cpu::CpuSolver solver(beam.mesh, settings, 0);
     s = settleMeshless(solver, beam.tip, kRestTolerance, kMaxSettleTime);
   }
-  Row r{std::string(gpu ? "meshless GPU" : "meshless CPU") + (seed ? " (seed, c = 0)" : ""), kernelName(kernel), beam.name, support,
+  const std::string modelTag = model == sim::MaterialModel::StVK ? "" : std::string(" (") + modelName(model) + ")";
+  Row r{std::string(gpu ? "meshless GPU" : "meshless CPU") + (seed ? " (seed, c = 0)" : "") + modelTag, kernelName(kernel), beam.name, modelName(model), support,
         double(beam.mesh.position.size()), -1e3 * s.u.z, 0, s.time, s.wallS, s.substepsPerFrame,
         s.converged && s.finite};
   r.errorPct = 100.0 * (r.sagMm - beam.calculixSagMm) / beam.calculixSagMm;
@@ -59,7 +63,7 @@ Row femRow(const Beam& beam) {
   m.density = kBeamDensity;
   fem::CorotatedFem fem(beam.mesh, m, beam.fixed, {0.0, 0.0, -kBeamGravity});
   const fem::StaticResult res = fem.solveStatic();
-  Row r{"corotated FEM", "-", beam.name, 0, double(beam.mesh.position.size()),
+  Row r{"corotated FEM", "-", beam.name, "-", 0, double(beam.mesh.position.size()),
         -1e3 * fem.displacement(beam.tip).z, 0, 0, 1e-3 * fem.counters().lastStepMs, 0, res.converged};
   r.errorPct = 100.0 * (r.sagMm - beam.calculixSagMm) / beam.calculixSagMm;
   return r;
@@ -69,10 +73,10 @@ void writeRows(const Context& ctx, const std::vector<Row>& rows) {
   std::vector<std::vector<std::string>> out;
   for (const auto& r : rows)
     out.push_back({r.method, r.kernel, num(r.support), r.mesh, num(r.points), num(r.sagMm, 6), num(r.errorPct, 4),
-                   num(r.simS), num(r.wallS), std::to_string(r.substeps), r.converged ? "1" : "0"});
+                   num(r.simS), num(r.wallS), std::to_string(r.substeps), r.converged ? "1" : "0", r.model});
   writeCsv(ctx.outdir / "static_sag.csv",
            {"method", "kernel", "support", "mesh", "points", "sag_mm", "error_vs_calculix_pct", "settle_sim_s",
-            "wall_s", "substeps_per_frame", "converged"},
+            "wall_s", "substeps_per_frame", "converged", "model"},
            out);
 }
 
@@ -190,6 +194,14 @@ std::string staticAccuracy(const Context& ctx) {
           rows.push_back(meshlessRow(beam, k, h, false, true));
           progress(ctx, "exp1 " + name + " " + rows.back().method + " h=" + num(h) + ": sag " + fixed(rows.back().sagMm, 4) + " mm");
         }
+        // The other material models at the defaults (normal kernel, h = 2; --quick: b20 only).
+        if (k == sim::Kernel::Normal && std::abs(h - 2.0) < 1e-9 && (!ctx.quick || name == "b20"))
+          for (sim::MaterialModel model : kMaterialModels) {
+            if (model == sim::MaterialModel::StVK) continue;
+            rows.push_back(meshlessRow(beam, k, h, false, false, model));
+            progress(ctx, "exp1 " + name + " " + rows.back().method + " h=" + num(h) + ": sag " + fixed(rows.back().sagMm, 4) +
+                              " mm, " + fixed(rows.back().wallS, 1) + " s");
+          }
       }
   }
   writeRows(ctx, rows);
@@ -205,8 +217,9 @@ std::string staticAccuracy(const Context& ctx) {
         "equilibrium unchanged) frame by frame (1/60 s) until the tip u_z changes by less than "
         << num(kRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kMaxSettleTime)
         << " s simulated). The FEM baseline is the corotated linear-tet static solve (re-rotation until the "
-        "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference at the defaults (tet stabilisation c = "
-     << num(sim::Material{}.stabilization) << "; the '(seed, c = 0)' rows are the seed's formulation without it) "
+        "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference at the defaults (StVK, tet stabilisation c = "
+     << num(sim::Material{}.stabilization) << "; the '(seed, c = 0)' rows are the seed's formulation without it; "
+        "'(neohookean)' and '(corotated)' the other material models at the defaults, normal kernel, h = 2) "
         "(`sim::cpu::CpuSolver`, both threads), 'meshless GPU' the float32 transform-feedback solver "
         "(`sim::gpu::GpuSolver`) on "
      << device << (gpuIsSoftware() ? ", i.e. on the same CPU cores through a software GL driver" : "")

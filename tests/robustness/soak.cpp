@@ -116,6 +116,7 @@ class CpuSoakBody final : public SoakBody {
     v = solver_.velocity();
   }
   std::string watchdog() override { return watchdog_.check(solver_) ? watchdog_.lastCause() : std::string(); }
+  std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
   std::string energies() override {
     std::ostringstream e;
     e << "kinetic " << solver_.kineticEnergy() << " J, elastic " << solver_.elasticEnergy() << " J";
@@ -185,6 +186,13 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
     const double speed = maxSpeed(v), limit = sim::runawaySpeedLimit(body.settings(), r.diagonal);
     r.maxDisplacement = std::max(r.maxDisplacement, d);
     r.maxSpeedRatio = std::max(r.maxSpeedRatio, speed / limit);
+    if (std::isfinite(body.maxStretch())) r.maxStretch = std::max(r.maxStretch, body.maxStretch());
+    if (const std::optional<std::size_t> folded = body.invertedTets()) {
+      r.invertedTetsMeasured = true;
+      r.finalInvertedTets = *folded;
+      r.maxInvertedTets = std::max(r.maxInvertedTets, *folded);
+      r.framesWithInvertedTets += *folded > 0 ? 1 : 0;
+    }
     if (o.trace && o.statusEvery > 0 && frame % o.statusEvery == 0)
       *o.trace << "status " << frame << ": max displacement " << d << " m, max stretch " << body.maxStretch() << ", "
                << body.substepsPerFrame() << " substeps, max speed " << speed << " m/s (limit " << limit << "), "
@@ -226,7 +234,11 @@ std::string describe(const SoakResult& r) {
     << r.manualBelowCfl << " manual counts overtaken by the CFL count), at most " << r.maxSubstepsRun
     << " substeps per frame, " << r.drags
     << " drags, max displacement " << r.maxDisplacement << " m (diagonal " << r.diagonal << " m), max speed "
-    << r.maxSpeedRatio << " x the runaway limit, " << r.watchdogRestores << " watchdog restores"
+    << r.maxSpeedRatio << " x the runaway limit, max stretch " << r.maxStretch << ", folded render tets "
+    << (r.invertedTetsMeasured ? std::to_string(r.maxInvertedTets) + " in the worst frame, " + std::to_string(r.finalInvertedTets) +
+                                     " at the end, " + std::to_string(r.framesWithInvertedTets) + " frames with any"
+                               : std::string("not measured"))
+    << ", " << r.watchdogRestores << " watchdog restores"
     << (r.watchdogRestores > 0 ? " (first at frame " + std::to_string(r.firstRestoreFrame) + ": " + r.firstRestoreCause + ")" : "")
     << ": "
     << (r.ok() ? "finite" : "FAILED at frame " + std::to_string(r.firstBadFrame) + " after " + r.lastChange);

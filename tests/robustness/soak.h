@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -68,6 +69,12 @@ struct SoakResult {
   double maxDisplacement = 0.0;   // m, over all frames and points
   double diagonal = 0.0;          // rest bounding-box diagonal, m
   double maxSpeedRatio = 0.0;     // largest max_i |v_i| / sim::runawaySpeedLimit over the frames (before the watchdog)
+  double maxStretch = 1.0;        // largest SoakBody::maxStretch() after any frame (GPU: the watchdog's, a frame or two old)
+  // The folded-mesh meter (render tets with negative deformed volume) after every frame, where the body has it:
+  std::size_t maxInvertedTets = 0;    // worst frame
+  std::size_t finalInvertedTets = 0;  // the last frame
+  int framesWithInvertedTets = 0;     // frames with at least one
+  bool invertedTetsMeasured = false;  // false: the body has no meter (nothing above was measured)
   int watchdogRestores = 0;       // frames the watchdog restored (options.watchdog)
   int firstRestoreFrame = -1;
   std::string firstRestoreCause;  // the watchdog's cause and the slider change before it
@@ -95,6 +102,8 @@ class SoakBody {
   // Lets the watchdog act on the frame just run: the cause when it restored, "" when clean.
   virtual std::string watchdog() = 0;
   virtual std::string energies() { return {}; }  // for --trace: "kinetic K J, elastic U J" (CPU)
+  // The folded-mesh meter of the frame just run (render tets with negative deformed volume), or none.
+  virtual std::optional<std::size_t> invertedTets() const { return std::nullopt; }
 };
 
 std::unique_ptr<SoakBody> makeCpuSoakBody(const mesh::TetMesh& mesh, const sim::Settings& settings, unsigned threads);
@@ -115,7 +124,7 @@ struct Runaway {
 };
 Runaway runawayCase(const sim::Settings& base, int frames);
 
-// One line: frames, substeps, changes, drags, max displacement, verdict.
+// One line: frames, substeps, changes, drags, max displacement, max stretch, folded tets, verdict.
 std::string describe(const SoakResult& r);
 
 }  // namespace mfem::test
