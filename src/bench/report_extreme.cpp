@@ -259,9 +259,12 @@ std::string extremeCases(const Context& ctx) {
     // --quick (CI) runs the cheap block cases for every variant and the beams and the liver at k_v = 0 only.
     const bool full = !ctx.quick || !v.kvIsE;
     if (full) add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30, v), v);
-    if (full) add(liverDragCase(ctx.quick ? 40 : 180, ctx.quick ? 20 : 60, sim::Material{}.stabilization, v), v);
+    // The liver runs 4 s after the release: neo-Hookean and corotated stretch more under the drag than StVK
+    // (1.5 against 1.28) and swing longer; at 2 s their cap-edge points were still above |det F - 1| = 0.1.
+    const int liverFrames = ctx.quick ? 40 : 300, liverHold = ctx.quick ? 20 : 60;
+    if (full) add(liverDragCase(liverFrames, liverHold, sim::Material{}.stabilization, v), v);
     if (v.model == sim::MaterialModel::StVK && !v.kvIsE)  // the seed's formulation as the control
-      add(liverDragCase(ctx.quick ? 40 : 180, ctx.quick ? 20 : 60, 0.0, v), v);
+      add(liverDragCase(liverFrames, liverHold, 0.0, v), v);
     add(dropCase(frames, v), v);
     add(releaseCase("block compressed to 10% of its volume", blockSetup + "y squeezed x0.1 about the centre, released", v,
                     frames, squeeze), v);
