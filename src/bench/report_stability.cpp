@@ -219,13 +219,13 @@ std::string stabilityMap(const Context& ctx) {
   for (const auto& c : cells)
     rows.push_back({num(c.E), num(c.nu), num(c.autoDt), num(c.autoMinDt), num(c.maxDt), c.bounded ? "1" : "0", num(c.ratio()),
                     num(c.geometricDt), std::to_string(c.autoSubsteps), c.autoStable ? "1" : "0", num(c.autoMsPerFrame),
-                    c.withFem ? (c.femEulerStable ? "1" : "0") : "", c.withFem ? num(c.femEulerMs) : "",
-                    c.withFem ? (c.femNewmarkStable ? "1" : "0") : "", c.withFem ? num(c.femNewmarkMs) : "", modelName(c.model)});
+                    c.withFem ? (c.femEulerStable ? "1" : "0") : "-", c.withFem ? num(c.femEulerMs) : "-",
+                    c.withFem ? (c.femNewmarkStable ? "1" : "0") : "-", c.withFem ? num(c.femNewmarkMs) : "-", modelName(c.model)});
   writeCsv(ctx.outdir / "stability_map.csv",
            {"E", "nu", "auto_dt_at_rest", "auto_dt_min", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt", "auto_substeps",
             "auto_stable", "meshless_ms_per_frame", "fem_be_stable", "fem_be_ms_per_frame", "fem_newmark_stable",
             "fem_newmark_ms_per_frame", "model"},
-           rows);
+           rows);  // "-": the FEM columns of the other models' cells (not run; CMake's lists drop empty cells)
   plotMap(ctx, cells);
   std::ostringstream md;
   md << "## 3. Stability map\n\n"

@@ -57,9 +57,11 @@ foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "sta
   mfem_csv_rows("${OUT}/${csv}" ${minRows} unused)
 endforeach()
 
-# The organ statics (experiment 6): the default formulation (c = 0.3, h = 2) leaves the hanging liver
-# scene with no folded render tet and a sag of the right size (CalculiX: 15.75 mm; the seed's c = 0
-# gives 23.8, the default 14.7). The error columns need ccx, which the tests do not.
+# The organ statics (experiment 6): the default formulation (c = 0.3, h = 2, liver.json's model) leaves
+# the hanging liver scene with no folded render tet and a sag of the right size. The liver of 65b4fb0
+# (1207 points): CalculiX 4.565 mm; the seed's c = 0 gives 7.64, the default (neo-Hookean) 4.44, StVK
+# 4.29 (the former liver's 12-19 mm range predates that mesh). The error columns need ccx, which the
+# tests do not.
 file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.3,2,")
 if(NOT organRow)
   message(FATAL_ERROR "${OUT}/organ_static.csv: no default row (liver scene, c = 0.3, h = 2)")
@@ -67,8 +69,8 @@ endif()
 string(REPLACE "," ";" organCells "${organRow}")
 list(GET organCells 4 organMaxU)
 list(GET organCells 7 organInverted)
-if(NOT organInverted EQUAL 0 OR organMaxU LESS 12 OR organMaxU GREATER 19)
-  message(FATAL_ERROR "${OUT}/organ_static.csv: default liver row '${organRow}': expected 0 inverted tets, max |u| 12-19 mm")
+if(NOT organInverted EQUAL 0 OR organMaxU LESS 3.6 OR organMaxU GREATER 5.5)
+  message(FATAL_ERROR "${OUT}/organ_static.csv: default liver row '${organRow}': expected 0 inverted tets, max |u| 3.6-5.5 mm")
 endif()
 
 # Sanity of the numbers: the FEM's static b20 sag is REFERENCE.md's 7.31 mm (the baseline's own
