@@ -57,9 +57,10 @@ foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "sta
   mfem_csv_rows("${OUT}/${csv}" ${minRows} unused)
 endforeach()
 
-# The organ statics (experiment 6): the default formulation (c = 0.3, h = 2) leaves the hanging liver
-# scene with no folded render tet and a sag of the right size (CalculiX: 14.63 mm; the seed's c = 0
-# gives 18.8, the default 13.6). The error columns need ccx, which the tests do not.
+# The organ statics (experiment 6): the default formulation (c = 0.3, h = 2, liver.json's model) leaves
+# the hanging liver scene with no folded render tet and a sag of the right size (the liver of #12
+# hanging from y >= 0.066 m: CalculiX 14.63 mm; the seed's c = 0 gives 18.8, the default 13.6). The
+# error columns need ccx, which the tests do not.
 file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.3,2,")
 if(NOT organRow)
   message(FATAL_ERROR "${OUT}/organ_static.csv: no default row (liver scene, c = 0.3, h = 2)")
@@ -67,8 +68,8 @@ endif()
 string(REPLACE "," ";" organCells "${organRow}")
 list(GET organCells 4 organMaxU)
 list(GET organCells 7 organInverted)
-if(NOT organInverted EQUAL 0 OR organMaxU LESS 12 OR organMaxU GREATER 19)
-  message(FATAL_ERROR "${OUT}/organ_static.csv: default liver row '${organRow}': expected 0 inverted tets, max |u| 12-19 mm")
+if(NOT organInverted EQUAL 0 OR organMaxU LESS 11.5 OR organMaxU GREATER 16.5)
+  message(FATAL_ERROR "${OUT}/organ_static.csv: default liver row '${organRow}': expected 0 inverted tets, max |u| 3.6-5.5 mm")
 endif()
 
 # Sanity of the numbers: the FEM's static b20 sag is REFERENCE.md's 7.31 mm (the baseline's own
@@ -79,7 +80,13 @@ list(GET femCells 5 femSag)
 if(femSag LESS 7.26 OR femSag GREATER 7.36)
   message(FATAL_ERROR "${OUT}/static_sag.csv: FEM b20 sag ${femSag} mm, REFERENCE.md says 7.31")
 endif()
-file(STRINGS "${OUT}/static_sag.csv" meshlessRows REGEX "^meshless CPU,")
+file(STRINGS "${OUT}/static_sag.csv" meshlessRows REGEX "^meshless CPU( [(](neohookean|corotated)[)])?,")
+foreach(model neohookean corotated)
+  file(STRINGS "${OUT}/static_sag.csv" modelRow REGEX "^meshless CPU [(]${model}[)],normal,2,b20,")
+  if(NOT modelRow)
+    message(FATAL_ERROR "${OUT}/static_sag.csv: no '${model}' row for b20 at the defaults")
+  endif()
+endforeach()
 foreach(row ${meshlessRows})
   string(REPLACE "," ";" cells "${row}")
   list(GET cells 5 sag)
@@ -166,6 +173,24 @@ foreach(pair "stability_map.csv;6" "stability_meshes.csv;8")
       endif()
     endif()
   endforeach()
+endforeach()
+# Every material model has stability cells (the model is the last column) and extreme cases; every
+# extreme case stays finite under every model.
+foreach(model stvk neohookean corotated)
+  file(STRINGS "${OUT}/stability_map.csv" modelCells REGEX ",${model}$")
+  file(STRINGS "${OUT}/extreme_cases.csv" modelCases REGEX "^[^,]+,${model},")
+  if(NOT modelCells OR NOT modelCases)
+    message(FATAL_ERROR "${OUT}: no stability_map.csv cells or extreme_cases.csv rows for material model '${model}'")
+  endif()
+endforeach()
+file(STRINGS "${OUT}/extreme_cases.csv" extremeRows)
+list(REMOVE_AT extremeRows 0)
+foreach(row ${extremeRows})
+  string(REPLACE "," ";" cells "${row}")
+  list(GET cells 3 finite)
+  if(NOT finite EQUAL 1)
+    message(FATAL_ERROR "${OUT}/extreme_cases.csv: not finite: '${row}'")
+  endif()
 endforeach()
 string(FIND "${report}" "GPU check" gpuCheck)
 string(FIND "${report}" "**GPU.**" gpuFinding)
