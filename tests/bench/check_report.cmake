@@ -69,7 +69,7 @@ string(REPLACE "," ";" organCells "${organRow}")
 list(GET organCells 4 organMaxU)
 list(GET organCells 7 organInverted)
 if(NOT organInverted EQUAL 0 OR organMaxU LESS 11.5 OR organMaxU GREATER 16.5)
-  message(FATAL_ERROR "${OUT}/organ_static.csv: default liver row '${organRow}': expected 0 inverted tets, max |u| 3.6-5.5 mm")
+  message(FATAL_ERROR "${OUT}/organ_static.csv: default liver row '${organRow}': expected 0 inverted tets, max |u| 11.5-16.5 mm")
 endif()
 
 # Sanity of the numbers: the FEM's static b20 sag is REFERENCE.md's 7.31 mm (the baseline's own
