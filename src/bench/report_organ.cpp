@@ -57,6 +57,10 @@ std::vector<Organ> organs(const Context& ctx) {
   for (Organ& o : out) {
     o.settings.material.damping = kSettleDamping;
     o.settings.drag = false;
+    // CalculiX solves St Venant-Kirchhoff (*ELASTIC under NLGEOM): the meshless runs use the same
+    // material, whatever model the scene ships (liver.json: neo-Hookean), so the error is the
+    // discretisation's alone.
+    o.settings.material.model = sim::MaterialModel::StVK;
   }
   return out;
 }
@@ -205,7 +209,7 @@ std::string organStatics(const Context& ctx) {
      << "The liver scene (`data/scenes/liver.json`: E = 30 kPa, nu = 0.45, rho = 1060 kg/m^3, g = 9.81 m/s^2 along -y, "
         "points with y >= 0.066 m clamped) and SOFA's coarse liver (`liver/liver2.msh`, scaled to the bundled liver's bounding-box "
         "diagonal, the same material, its top 10 % of height clamped) hang under their own weight. Reference: CalculiX 2.20 `*STATIC, NLGEOM` (St Venant-Kirchhoff, "
-        "the meshless material) on quadratic tets C3D10 made from the same tets by adding mid-edge nodes. Meshless runs: "
+        "the meshless runs' material too, whatever model the scene ships) on quadratic tets C3D10 made from the same tets by adding mid-edge nodes. Meshless runs: "
         "the CPU reference with damping " << num(kSettleDamping) << " 1/s run to rest (|u| of the most displaced point "
         "changing by < " << num(kRestTolerance) << " relative over 5 frames), for the tet stabilisation coefficient c "
         "(`material.stabilization`) and support h / mean edge. L2 = sqrt(sum |u - u_ref|^2 / sum |u_ref|^2) over the "
