@@ -6,6 +6,7 @@
 #include "sim/cpu/point_response.h"
 #include "sim/cpu/rest_spectrum.h"
 
+#include "energy_gradient.h"
 #include "lattice.h"
 
 #include <gtest/gtest.h>
@@ -88,22 +89,7 @@ TEST_P(MaterialModels, ForceIsMinusTheEnergyGradient) {
   s.material.kv = 5e4;
   CpuSolver solver(mfem::test::latticeMesh({3, 3, 4}, {0.2, 0.2, 0.3}), s);
   const auto x = mfem::test::deformedLattice(solver.pointData(), 0.03, 5, 0.3);
-  solver.setState(x, still(x.size()));
-  const auto f = solver.internalForces();
-  constexpr double kStep = 1e-6;      // m, against coordinates of ~0.1 m
-  constexpr double kRelative = 1e-5;  // the difference quotient's truncation and round-off
-  for (std::size_t p : {0u, 7u, 13u, 20u, 35u})
-    for (int c = 0; c < 3; ++c) {
-      auto plus = x, minus = x;
-      plus[p][c] += kStep;
-      minus[p][c] -= kStep;
-      solver.setState(plus, still(x.size()));
-      const double ep = solver.elasticEnergy();
-      solver.setState(minus, still(x.size()));
-      const double em = solver.elasticEnergy();
-      const double expected = -(ep - em) / (2 * kStep);
-      EXPECT_NEAR(f[p][c], expected, kRelative * (std::abs(expected) + glm::length(f[p]))) << "point " << p << " axis " << c;
-    }
+  mfem::test::expectForceIsMinusEnergyGradient(solver, x);
 }
 
 TEST_P(MaterialModels, RestSpectrumIsTheSameForEveryModel) {

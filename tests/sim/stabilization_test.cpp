@@ -4,6 +4,7 @@
 #include "sim/cpu/cpu_solver.h"
 #include "sim/cpu/point_response.h"
 
+#include "energy_gradient.h"
 #include "lattice.h"
 
 #include <gtest/gtest.h>
@@ -55,39 +56,7 @@ TEST(Stabilization, AffineFieldFeelsNothing) {
 TEST(Stabilization, ForcesSumToZeroWithZeroTorque) {
   CpuSolver solver(mfem::test::beamMesh(), freeSettings(0.5));
   const auto x = jittered(solver.pointData(), 0.02, 3);
-  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
-  const auto f = solver.internalForces();
-  Vec3 sum(0.0), torque(0.0);
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    sum += f[i];
-    torque += glm::cross(x[i], f[i]);
-  }
-  ASSERT_GT(sumNorm(f), 1.0);
-  constexpr double kCancellation = 1e-12;
-  EXPECT_LT(glm::length(sum), kCancellation * sumNorm(f));
-  EXPECT_LT(glm::length(torque), kCancellation * sumNorm(f));
-}
-
-TEST(Stabilization, ForceIsMinusTheEnergyGradient) {
-  // Central differences of elasticEnergy (StVK + stabilisation) against internalForces.
-  CpuSolver solver(mfem::test::latticeMesh({3, 3, 4}, {0.2, 0.2, 0.3}), freeSettings(0.5));
-  auto x = jittered(solver.pointData(), 0.01, 5);
-  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
-  const auto f = solver.internalForces();
-  constexpr double kStep = 1e-6;       // m, against coordinates of ~0.1 m
-  constexpr double kRelative = 1e-5;   // the difference quotient's truncation and round-off
-  for (std::size_t p : {0u, 7u, 13u, 20u, 35u})
-    for (int c = 0; c < 3; ++c) {
-      auto plus = x, minus = x;
-      plus[p][c] += kStep;
-      minus[p][c] -= kStep;
-      solver.setState(plus, std::vector<Vec3>(x.size(), Vec3(0.0)));
-      const double ep = solver.elasticEnergy();
-      solver.setState(minus, std::vector<Vec3>(x.size(), Vec3(0.0)));
-      const double em = solver.elasticEnergy();
-      const double expected = -(ep - em) / (2 * kStep);
-      EXPECT_NEAR(f[p][c], expected, kRelative * (std::abs(expected) + glm::length(f[p]))) << "point " << p << " axis " << c;
-    }
+  mfem::test::expectForceIsMinusEnergyGradient(solver, x);
 }
 
 TEST(Stabilization, SawToothCostsEnergyTheMlsGradientMisses) {
