@@ -37,7 +37,6 @@ struct Renderer::Gpu {
   gl::Buffer tets, datasetScalar, distanceScalar, faces, edges;
   gl::Texture tetsView, datasetView, distanceView;
   gl::Texture positionView{GL_TEXTURE_BUFFER}, simulationView{GL_TEXTURE_BUFFER};
-  GLuint positionSource = 0, simulationSource = 0;  // buffer names the views currently show
   gl::Texture transfer{GL_TEXTURE_1D}, psi{GL_TEXTURE_2D};
   gl::VertexArray orderVao, facesVao, edgesVao, emptyVao;
   ProgramWithCamera keys, range, fill, surface, overlay, wireframe, points;

@@ -25,10 +25,10 @@ double syncedLap(bool on, std::chrono::steady_clock::time_point& since) {
   return ms;
 }
 
-void rebindView(const gl::Texture& view, GLuint& shown, const gl::Buffer& buffer, GLenum format) {
-  if (shown == buffer.id()) return;
+// Re-attached every frame (cheap): a buffer name that GL freed and reused would otherwise leave the
+// view on the deleted buffer.
+void attachView(const gl::Texture& view, const gl::Buffer& buffer, GLenum format) {
   glTextureBuffer(view.id(), format, buffer.id());
-  shown = buffer.id();
 }
 
 struct ScalarChoice {
@@ -78,8 +78,8 @@ glm::vec4 rayFromPixel(const Camera& camera) {
 
 void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulation, const RenderSettings& settings) {
   Gpu& gpu = *gpu_;
-  rebindView(gpu.positionView, gpu.positionSource, positions, GL_RGBA32F);
-  if (simulation) rebindView(gpu.simulationView, gpu.simulationSource, *simulation->buffer, GL_R32F);
+  attachView(gpu.positionView, positions, GL_RGBA32F);
+  if (simulation) attachView(gpu.simulationView, *simulation->buffer, GL_R32F);
   const ScalarChoice scalar = chooseScalar(gpu, *this, simulation, settings);
   const bool autoRange = settings.autoRange && scalar.view == &gpu.simulationView;
   glBindTextureUnit(unit::kPosition, gpu.positionView.id());
