@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -15,6 +16,9 @@ inline void expectForceIsMinusEnergyGradient(sim::cpu::CpuSolver& solver, const 
   const std::vector<glm::dvec3> still(x.size(), glm::dvec3(0.0));
   solver.setState(x, still);
   const auto f = solver.internalForces();
+  double largest = 0.0;
+  for (const glm::dvec3& v : f) largest = std::max(largest, glm::length(v));
+  ASSERT_GT(largest, 1e-6) << "the state must be deformed, else the check tests nothing";  // N
   constexpr double kStep = 1e-6;      // m, against coordinates of ~0.1 m
   constexpr double kRelative = 1e-5;  // the difference quotient's truncation and round-off
   for (std::size_t p : {0u, 7u, 13u, 20u, 35u})

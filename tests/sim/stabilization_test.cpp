@@ -56,7 +56,23 @@ TEST(Stabilization, AffineFieldFeelsNothing) {
 TEST(Stabilization, ForcesSumToZeroWithZeroTorque) {
   CpuSolver solver(mfem::test::beamMesh(), freeSettings(0.5));
   const auto x = jittered(solver.pointData(), 0.02, 3);
-  mfem::test::expectForceIsMinusEnergyGradient(solver, x);
+  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
+  const auto f = solver.internalForces();
+  Vec3 sum(0.0), torque(0.0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    sum += f[i];
+    torque += glm::cross(x[i], f[i]);
+  }
+  ASSERT_GT(sumNorm(f), 1.0);
+  constexpr double kCancellation = 1e-12;
+  EXPECT_LT(glm::length(sum), kCancellation * sumNorm(f));
+  EXPECT_LT(glm::length(torque), kCancellation * sumNorm(f));
+}
+
+TEST(Stabilization, ForceIsMinusTheEnergyGradient) {
+  // Central differences of elasticEnergy (StVK + stabilisation) against internalForces.
+  CpuSolver solver(mfem::test::latticeMesh({3, 3, 4}, {0.2, 0.2, 0.3}), freeSettings(0.5));
+  mfem::test::expectForceIsMinusEnergyGradient(solver, jittered(solver.pointData(), 0.01, 5));
 }
 
 TEST(Stabilization, SawToothCostsEnergyTheMlsGradientMisses) {
