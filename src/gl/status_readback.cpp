@@ -38,12 +38,18 @@ bool StatusReadback::request(const Buffer& source, GLintptr offset) {
   return true;
 }
 
-bool StatusReadback::poll() {
+bool StatusReadback::poll(bool wait) {
   if (!fence_) return false;
-  const GLenum r = glClientWaitSync(fence_, 0, 0);
+  constexpr GLuint64 kWaitNs = 1'000'000'000;  // per try, when waiting
+  GLenum r = glClientWaitSync(fence_, wait ? GL_SYNC_FLUSH_COMMANDS_BIT : 0, wait ? kWaitNs : 0);
+  while (wait && r == GL_TIMEOUT_EXPIRED) r = glClientWaitSync(fence_, 0, kWaitNs);
   if (r != GL_ALREADY_SIGNALED && r != GL_CONDITION_SATISFIED) return false;
   glDeleteSync(std::exchange(fence_, nullptr));
   return true;
+}
+
+void StatusReadback::forget() {
+  if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
 }
 
 }  // namespace mfem::gl

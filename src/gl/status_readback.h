@@ -23,12 +23,15 @@ class StatusReadback {
   // (std::invalid_argument when they do not lie inside `source`);
   // does nothing while an earlier request is still in flight. Returns whether it copied.
   bool request(const Buffer& source, GLintptr offset = 0);
-  // True when a request's words have arrived since the last poll (never waits).
-  bool poll();
+  // True when a request's words have arrived since the last poll. Never waits unless wait = true,
+  // which blocks until the request in flight has signalled (a stall: for summaries and tests only).
+  bool poll(bool wait = false);
+  void forget();  // drops the request in flight (its words never become readable)
   bool inFlight() const { return fence_ != nullptr; }
   // The newest arrived words (zeros before the first); valid until the next request() that copies.
   const std::uint32_t* words() const { return mapped_; }
   std::size_t count() const { return count_; }
+  std::size_t bytes() const { return std::size_t(staging_.size()); }  // GPU storage it owns
 
  private:
   std::size_t count_;

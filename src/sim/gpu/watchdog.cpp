@@ -40,24 +40,16 @@ Watchdog::Watchdog(std::size_t count, std::size_t tets, float speedLimit)
       speedLimitLocation_(program_.uniform("speedLimit")),
       tetCountLocation_(inverted_.uniform("tetCount")),
       status_(kStatusWords * sizeof(std::uint32_t), nullptr),
-      staging_(kStatusWords * sizeof(std::uint32_t), nullptr, GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT),
+      readback_(kStatusWords, "watchdog.staging"),
       candidatePosition_(snapshotBuffer(count, "snapshot.candidate.position")),
       candidateVelocity_(snapshotBuffer(count, "snapshot.candidate.velocity")),
       goodPosition_(snapshotBuffer(count, "snapshot.good.position")),
       goodVelocity_(snapshotBuffer(count, "snapshot.good.velocity")) {
   status_.label("watchdog.status");
-  staging_.label("watchdog.staging");
-  mapped_ = static_cast<const std::uint32_t*>(glMapNamedBufferRange(
-      staging_.id(), 0, kStatusWords * sizeof(std::uint32_t), GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT));
-}
-
-Watchdog::~Watchdog() {
-  if (fence_) glDeleteSync(fence_);
-  if (staging_) glUnmapNamedBuffer(staging_.id());
 }
 
 void Watchdog::check(const PointState& state, const StaticData& data, const gl::Buffer* clock) {
-  if (fence_) return;
+  if (readback_.inFlight()) return;
   const std::uint32_t zero = 0;
   glClearNamedBufferData(status_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   glProgramUniform1i(program_.id(), countLocation_, GLint(count_));
@@ -87,28 +79,22 @@ void Watchdog::check(const PointState& state, const StaticData& data, const gl::
     glNamedBufferSubData(status_.id(), kFractionBytes, sizeof(float), &whole);
   }
   glBindTextureUnit(layout::kUnitVelocity, 0);
-  copyBuffer(status_, staging_);
   candidateInFlight_ = policy_.beginCheck();
-  if (candidateInFlight_) {
+  if (candidateInFlight_) {  // before the readback's fence, which then covers these copies too
     copyBuffer(state.position, candidatePosition_);
     copyBuffer(state.velocity, candidateVelocity_);
   }
-  fence_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-  glFlush();  // so the fence can signal without anyone waiting on it
+  readback_.request(status_);
 }
 
 bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) {
-  if (!fence_) return false;
-  constexpr GLuint64 kWaitNs = 1'000'000'000;  // per try; a check is one small dispatch
-  GLenum r = glClientWaitSync(fence_, wait ? GL_SYNC_FLUSH_COMMANDS_BIT : 0, wait ? kWaitNs : 0);
-  while (wait && r == GL_TIMEOUT_EXPIRED) r = glClientWaitSync(fence_, 0, kWaitNs);
-  if (r != GL_ALREADY_SIGNALED && r != GL_CONDITION_SATISFIED) return false;
-  glDeleteSync(std::exchange(fence_, nullptr));
-  const std::uint32_t status = mapped_[0];
+  if (!readback_.poll(wait)) return false;
+  const std::uint32_t* words = readback_.words();
+  const std::uint32_t status = words[0];
   if (status == 0) {
-    measuredStretch_ = std::max(1.0f, std::bit_cast<float>(mapped_[1]));
-    invertedTets_ = mapped_[2];
-    simulatedFraction_ = std::bit_cast<float>(mapped_[kFractionWord]);
+    measuredStretch_ = std::max(1.0f, std::bit_cast<float>(words[1]));
+    invertedTets_ = words[2];
+    simulatedFraction_ = std::bit_cast<float>(words[kFractionWord]);
     if (candidateInFlight_) {
       std::swap(candidatePosition_, goodPosition_);
       std::swap(candidateVelocity_, goodVelocity_);
@@ -137,14 +123,14 @@ void Watchdog::restore(const PointState& state, const gl::Buffer& rest, Watchdog
 
 std::size_t Watchdog::bytes() const {
   std::size_t b = 0;
-  for (const gl::Buffer* buffer : {&status_, &staging_, &candidatePosition_, &candidateVelocity_, &goodPosition_,
-                                   &goodVelocity_})
+  for (const gl::Buffer* buffer : {&status_, &candidatePosition_, &candidateVelocity_, &goodPosition_, &goodVelocity_})
     b += std::size_t(buffer->size());
+  b += readback_.bytes();
   return b;
 }
 
 void Watchdog::forget() {
-  if (fence_) glDeleteSync(std::exchange(fence_, nullptr));
+  readback_.forget();
   candidateInFlight_ = false;
   measuredStretch_ = 1.0f;
   simulatedFraction_ = 1.0f;

@@ -4,13 +4,14 @@
 // limit) and atomicMax-es the largest principal stretch (float bits) into a second, and a second pass
 // (inverted.comp) counts the render tets with negative deformed volume into a third (the
 // folded-mesh meter), a fourth word is copied from the substep clock (the simulated fraction of the
-// frame); the words are copied into a persistently mapped 16-byte staging buffer and a fence is set. poll() reads them only when
-// glClientWaitSync(fence, 0, 0) says it is already signalled, never waits. Every
+// frame); the words come back through a gl::StatusReadback (a persistently mapped staging buffer
+// behind a fence): poll() reads them only once the fence has signalled, never waits. Every
 // WatchdogPolicy::kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into a
 // candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
 // A flagged check restores the last good snapshot or the rest state (sim::WatchdogPolicy, shared
 // with the CPU backend's watchdog: a second flag soon after a restore goes back to rest).
 #include "gl/handles.h"
+#include "gl/status_readback.h"
 #include "sim/gpu/passes.h"
 #include "sim/watchdog_policy.h"
 
@@ -25,7 +26,6 @@ class Watchdog {
  public:
   // count points, tets render tets; speedLimit in m/s (> 0). Throws gl::ShaderError.
   Watchdog(std::size_t count, std::size_t tets, float speedLimit);
-  ~Watchdog();
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
 
@@ -62,9 +62,8 @@ class Watchdog {
   std::size_t tets_;
   gl::Program program_, inverted_;
   GLint countLocation_, speedLimitLocation_, tetCountLocation_;
-  gl::Buffer status_, staging_;
-  const std::uint32_t* mapped_ = nullptr;
-  GLsync fence_ = nullptr;
+  gl::Buffer status_;
+  gl::StatusReadback readback_;
   bool candidateInFlight_ = false;
   WatchdogPolicy policy_;
   gl::Buffer candidatePosition_, candidateVelocity_, goodPosition_, goodVelocity_;
