@@ -26,11 +26,7 @@ RenderMode renderModeFrom(const std::string& name) {
 }
 
 ScalarChoice scalarFrom(const std::string& name, bool hasDataset) {
-  if (name == "dataset") return ScalarChoice::Dataset;
-  if (name == "distance") return ScalarChoice::Distance;
-  if (name == "strainEnergy") return ScalarChoice::StrainEnergy;
-  if (name == "vonMises") return ScalarChoice::VonMises;
-  return hasDataset ? ScalarChoice::Dataset : ScalarChoice::Distance;  // auto
+  return scalarFromName(name).value_or(hasDataset ? ScalarChoice::Dataset : ScalarChoice::Distance);  // auto
 }
 
 }  // namespace

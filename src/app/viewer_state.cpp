@@ -1,6 +1,10 @@
 #include "app/viewer_state.h"
 
+#include "app/options.h"
+#include "app/viewer.h"
+
 #include <algorithm>
+#include <utility>
 
 namespace mfem::app {
 
@@ -13,6 +17,26 @@ std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset) {
     points.push_back({s, tf.sample(s)});
   }
   return points;
+}
+
+namespace {
+// The scene file's names of the scalar choices (sim::ViewDefaults::scalar), both directions.
+constexpr std::pair<ScalarChoice, const char*> kScalarNames[] = {{ScalarChoice::Dataset, "dataset"},
+                                                                 {ScalarChoice::StrainEnergy, "strainEnergy"},
+                                                                 {ScalarChoice::VonMises, "vonMises"},
+                                                                 {ScalarChoice::Distance, "distance"}};
+}  // namespace
+
+const char* scalarName(ScalarChoice scalar) {
+  for (const auto& [choice, name] : kScalarNames)
+    if (choice == scalar) return name;
+  return "auto";
+}
+
+std::optional<ScalarChoice> scalarFromName(const std::string& name) {
+  for (const auto& [choice, text] : kScalarNames)
+    if (name == text) return choice;
+  return std::nullopt;
 }
 
 render::TransferPreset presetFor(ScalarChoice scalar) {
@@ -43,20 +67,11 @@ void chooseScalar(ViewerState& state, ScalarChoice scalar) {
 
 sim::ViewDefaults viewDefaults(const ViewerState& state) {
   sim::ViewDefaults v;
-  switch (state.render.mode) {
-    case render::Mode::Surface: v.mode = "surface"; break;
-    case render::Mode::Wireframe: v.mode = "wireframe"; break;
-    case render::Mode::Points: v.mode = "points"; break;
-    case render::Mode::VolumeSurface: v.mode = "volume+surface"; break;
-    case render::Mode::Volume:
-    case render::Mode::FillOnly: v.mode = "volume"; break;  // FillOnly is a benchmark mode
-  }
-  switch (state.scalar) {
-    case ScalarChoice::Dataset: v.scalar = "dataset"; break;
-    case ScalarChoice::StrainEnergy: v.scalar = "strainEnergy"; break;
-    case ScalarChoice::VonMises: v.scalar = "vonMises"; break;
-    case ScalarChoice::Distance: v.scalar = "distance"; break;
-  }
+  v.mode = "volume";  // also for FillOnly, a benchmark mode with no --render name
+  for (RenderMode m : {RenderMode::Volume, RenderMode::Surface, RenderMode::Wireframe, RenderMode::Points,
+                       RenderMode::VolumeSurface})
+    if (toRenderMode(m) == state.render.mode) v.mode = toString(m);
+  v.scalar = scalarName(state.scalar);
   v.transfer = render::presetName(render::TransferPreset(state.transferPreset));
   v.opticalDepth = state.opticalDepth;
   if (transferEdited(state))  // the user's own points: saved so nothing they made is lost

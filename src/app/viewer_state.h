@@ -73,6 +73,9 @@ inline constexpr std::size_t kHistoryFrames = 300;  // PlotLines length: 5 s at 
 
 // Control points sampled from a preset (the editor starts from these).
 std::vector<render::ControlPoint> presetPoints(render::TransferPreset preset);
+// The scene file's name of a scalar choice (sim::ViewDefaults::scalar) and back ("auto" is none).
+const char* scalarName(ScalarChoice scalar);
+std::optional<ScalarChoice> scalarFromName(const std::string& name);
 // The preset designed for a scalar (render/transfer_function.h): dataset -> rainbow, distance ->
 // tissue, strain energy and von Mises -> stress.
 render::TransferPreset presetFor(ScalarChoice scalar);
