@@ -83,7 +83,7 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
   const bool needGl = options.backend == Backend::Gpu || options.screenshot.has_value();
   std::unique_ptr<gl::HeadlessContext> context;
   if (needGl) context = std::make_unique<gl::HeadlessContext>(options.width, options.height);
-  Session session{std::move(input), nullptr, nullptr};
+  Session session{std::move(input), nullptr, nullptr, nullptr};
   const sim::Settings& settings = session.input.scene.settings;
   session.simulation = makeSimulation(options.backend, session.input.mesh, settings);
   const int maxSubsteps = options.maxSubsteps.value_or(0);
