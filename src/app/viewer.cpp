@@ -2,7 +2,6 @@
 
 #include "app/export_state.h"
 #include "app/screenshot.h"
-#include "render/mesh_features.h"
 
 #include <algorithm>
 
@@ -58,7 +57,7 @@ ViewerState initialState(const Session& session, const Options& options) {
       state.transferPoints.push_back({float(p[0]), glm::vec4(float(p[1]), float(p[2]), float(p[3]), float(p[4]))});
   }
   state.opticalDepth = float(view.opticalDepth);
-  state.meanChord = render::meanChord(session.input.mesh, render::boundaryFaces(session.input.mesh));
+  state.meanChord = session.renderer->meanChord();
   state.render.lighting.enabled = view.lighting;
   applyRenderChoices(state);
   return state;

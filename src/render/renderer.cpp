@@ -95,7 +95,8 @@ void setupTables(Renderer::Gpu& gpu) {
   gpu.psi.label("render.psiGamma");
 }
 
-void setupGeometry(Renderer::Gpu& gpu, const mesh::TetMesh& mesh) {
+// Returns the mesh's mean chord (from the same boundary faces).
+double setupGeometry(Renderer::Gpu& gpu, const mesh::TetMesh& mesh) {
   const std::vector<glm::uvec3> faces = boundaryFaces(mesh);
   const std::vector<glm::uvec2> edges = uniqueEdges(mesh);
   gpu.faces = upload(faces, "render.boundaryFaces");
@@ -109,6 +110,7 @@ void setupGeometry(Renderer::Gpu& gpu, const mesh::TetMesh& mesh) {
   glVertexArrayElementBuffer(gpu.edgesVao.id(), gpu.edges.id());
   gpu.distanceScalar = upload(distanceToSurface(mesh, faces), "render.distanceScalar");
   gpu.distanceView = gl::Texture::bufferView(gpu.distanceScalar, GL_R32F);
+  return meanChord(mesh, faces);
 }
 
 }  // namespace
@@ -131,7 +133,7 @@ Renderer::Renderer(const mesh::TetMesh& mesh)
   }
   gpu.datasetScalar = upload(dataset, "render.datasetScalar");
   gpu.datasetView = gl::Texture::bufferView(gpu.datasetScalar, GL_R32F);
-  setupGeometry(gpu, mesh);
+  meanChord_ = setupGeometry(gpu, mesh);
   setupTables(gpu);
   buildPrograms(gpu);
   gpu.rangeBits.label("render.scalarRange");

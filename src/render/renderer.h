@@ -131,6 +131,7 @@ class Renderer {
   // when the last frames did not use autoRange. For a legend.
   std::optional<glm::vec2> shownRange() const { return shownRange_; }
   glm::vec2 datasetRange() const { return datasetRange_; }  // raw min, max of the dataset scalar
+  double meanChord() const { return meanChord_; }  // of the rest mesh, m (render::meanChord)
 
   struct Gpu;  // the GL objects (renderer_gpu.h); not part of the contract
 
@@ -148,6 +149,7 @@ class Renderer {
   std::size_t vertexCount_, tetCount_;
   bool hasDatasetScalar_;
   glm::vec2 datasetRange_{0, 1};
+  double meanChord_ = 0.0;
   RadixSort sorter_;
   std::unique_ptr<Gpu> gpu_;
   FrameTimings timings_;

@@ -1,4 +1,5 @@
 // Tests src/render/mesh_features.cpp on hand-built meshes: boundary faces, edges, distance field.
+#include "mesh/generate_beam.h"
 #include "render/mesh_features.h"
 
 #include <gtest/gtest.h>
@@ -45,4 +46,10 @@ TEST(MeshFeatures, DistanceToSurfaceOfInteriorVertex) {
   const std::vector<float> d = distanceToSurface(m, faces);
   for (int v = 0; v < 8; ++v) EXPECT_EQ(d[std::size_t(v)], 0.0f);
   EXPECT_FLOAT_EQ(d[8], 1.0f);  // the only interior vertex has the largest distance (0.4)
+}
+
+// Cauchy's mean chord 4 V / S: a 0.3 x 0.3 x 1.0 box has V = 0.09, S = 1.38, 4 V / S = 0.26087 m.
+TEST(MeshFeatures, MeanChordOfABoxIsFourVolumeOverArea) {
+  const mfem::mesh::TetMesh box = mfem::mesh::generateBeam(4, 4, 11, 0.3, 0.3, 1.0);
+  EXPECT_NEAR(mfem::render::meanChord(box, mfem::render::boundaryFaces(box)), 4.0 * 0.09 / 1.38, 1e-12);
 }
