@@ -1,4 +1,4 @@
-// Point-based elasticity of Müller et al. 2004, the float twins of src/sim/cpu/elasticity.h:
+// Point-based elasticity of Müller et al. 2004, the float twins of src/sim/core/elasticity.h:
 // same names, same argument order, same formulas, so the two files can be diffed side by side.
 // F maps rest offsets to deformed offsets; E, S in the rest frame; stresses in Pa.
 // The sum over the neighbours (deformationGradient) reads the neighbour buffers, so it lives in
@@ -126,8 +126,27 @@ float equivalentStretch(mat3 F) {
   return sqrt(1.0 + max(abs(largest - 1.0), abs(smallest - 1.0)));
 }
 
-// MaterialModel (sim/settings.h) as the integers the passes' MFEM_MATERIAL_MODEL define takes.
+// The models' GLSL ids, glslId() of the table (src/sim/core/material_model.h), as the passes'
+// MFEM_MATERIAL_MODEL define and the clock's model uniform take them; ShaderTable.GlslModelIdsMatch
+// checks each kModel<Key> against the row of that key.
 const int kModelStVK = 0, kModelNeoHookean = 1, kModelCorotated = 2;
+
+// T(s) / T(1), the model's bound on its elastic tangent at stretch s = sqrt(1 + e), e > 0: the
+// float twin of MaterialModelInfo::elasticStiffening (core/material_model.cpp has the derivations).
+float modelStiffening(int model, float lambda, float mu, float e) {
+  float s = sqrt(1.0 + e), s4 = (1.0 + e) * (1.0 + e);
+  float jMax = s * s * s, jMin = pow(max(0.0, 1.0 - e), 1.5);
+  if (model == kModelNeoHookean) {
+    float lam = lambda + mu, alpha = 1.0 + mu / lam;
+    float jTerm = max(abs(jMax - alpha), abs(alpha - jMin));
+    return (mu + lam * s4 + lam * s * jTerm) / (lambda + 3.0 * mu);
+  }
+  if (model == kModelCorotated) {
+    float jTerm = max(jMax - 1.0, 1.0 - jMin);
+    return (2.0 * mu + lambda * s4 + lambda * s * jTerm) / (lambda + 2.0 * mu);
+  }
+  return 1.0 + 2.5 * e;
+}
 
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).
 struct PointResponse {

@@ -1,4 +1,4 @@
-// MLS weight kernels of s = r / h, the float twins of src/sim/cpu/elasticity.h (same names, same
+// MLS weight kernels of s = r / h, the float twins of src/sim/core/elasticity.h (same names, same
 // argument order). Zero for s >= 1 and s < 0; no normalisation (it cancels in d_ij).
 // kernelWeight dispatches on the MFEM_KERNEL_* define of the program prologue (normal by default).
 #ifndef MFEM_KERNELS_GLSL

@@ -18,7 +18,7 @@
 #define MFEM_UNIT_REST_POSITION_MASS 6  // samplerBuffer RGBA32F: (rest position X m, mass kg)
 #define MFEM_UNIT_SUPPORT_FIXED 7       // samplerBuffer RGBA32F: (support h m, fixed 0/1, 0, 0)
 #define MFEM_UNIT_FORCE_MATRIX 8      // samplerBuffer RGBA32F: G, 3 texels per point (see strain.vert)
-#define MFEM_UNIT_PICK 9              // usamplerBuffer RGBA32UI: the pick record (see pick.comp)
+#define MFEM_UNIT_PICK 9              // usamplerBuffer RGBA32UI: the pick record (pick_record.glsl)
 #define MFEM_UNIT_VELOCITY 10         // samplerBuffer RGBA32F: read-set velocities (watchdog)
 // The tet stabilisation (bound only when it is on; tet_difference.vert, stabilize.vert).
 #define MFEM_UNIT_TET_CORNERS 11          // usamplerBuffer RGBA32UI: #T corner indices
@@ -30,8 +30,8 @@
 #define MFEM_UNIT_TET_FORCE 17            // samplerBuffer RGBA32F: (tet force h_p N, 0) per point
 
 // Shader storage bindings (compute passes; the clock also STRAIN and FORCE).
-#define MFEM_SSBO_PICK 0    // PickRecord {uint distanceBits, index, depthBits, found}
-#define MFEM_SSBO_STATUS 1  // uint status word of the watchdog
+#define MFEM_SSBO_PICK 0    // the pick record (pick_record.glsl)
+#define MFEM_SSBO_STATUS 1  // the watchdog's status words (status_block.glsl)
 // The substep clock (clock.comp): SubstepClock {uint stretchBits, float dt, elapsed, fraction}, also
 // written by STRAIN (vertex-shader atomics) and read by FORCE.
 #define MFEM_SSBO_CLOCK 2

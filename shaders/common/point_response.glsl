@@ -1,5 +1,5 @@
 // One sample point's response to the read set's positions, the GLSL twin of
-// src/sim/cpu/point_response.h: deformationGradient from the forward neighbour lists, then
+// src/sim/core/point_response.h: deformationGradient from the forward neighbour lists, then
 // elasticity.glsl's pointResponse. Declares the samplers it reads (globals, so every pass that
 // includes it reads the same units): the read set's positions, the rest positions and the forward CSR.
 #ifndef MFEM_POINT_RESPONSE_GLSL

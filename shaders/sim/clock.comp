@@ -1,10 +1,11 @@
 // The substep clock (src/sim/gpu/substep_clock.h): one invocation after each substep's STRAIN (and
 // the stabilisation passes). From the largest stretch STRAIN measured it computes the stable step
-// of sim::stableDt (src/sim/settings.cpp; same names, same formulas, in float), then this substep's
+// of sim::stableDt (src/sim/core/step_policy.cpp; same names, same formulas, in float), then this substep's
 //   dt = min(planDt, stableDt(stretch), frameTime - elapsed)
 // for FORCE, advances the elapsed time and clears the stretch for the next substep's STRAIN.
 #include "../common/layout.glsl"
 #include "../common/substep_clock.glsl"
+#include "../common/elasticity.glsl"
 
 layout(local_size_x = 1) in;
 
@@ -13,7 +14,7 @@ uniform float frameTime;  // plan.count * plan.dt, s
 uniform bool geometric;   // SubstepRule::Geometric, else Spectral
 // The rule's scalars (sim::stableDt): material, stability scale, safety factors.
 uniform float lambda, mu, kv;     // Lamé parameters and volume stiffness, Pa
-uniform int model;                // MaterialModel: 0 StVK, 1 neo-Hookean, 2 corotated (elasticity.glsl kModel*)
+uniform int model;                // glslId(material.model) (elasticity.glsl kModel*)
 uniform float restOmegaSquared;   // omega_max^2 at rest, 1/s^2 (StabilityScale)
 uniform float dragOmegaSquared;   // settings.drag ? dragStiffness : 0, 1/s^2
 uniform float damping;            // c, 1/s
@@ -21,22 +22,6 @@ uniform float spectralSafety;
 uniform float cflSafety;
 uniform float minSpacing;         // a, m (StabilityScale)
 uniform float pWaveSpeed;         // c_p at rest, m/s
-
-// T(s) / T(1) of sim::stretchStiffening's elastic part per model (settings.cpp elasticStiffening), e > 0.
-float elasticStiffening(float e) {
-  float s = sqrt(1.0 + e), s4 = (1.0 + e) * (1.0 + e);
-  float jMax = s * s * s, jMin = pow(max(0.0, 1.0 - e), 1.5);
-  if (model == 1) {
-    float lam = lambda + mu, alpha = 1.0 + mu / lam;
-    float jTerm = max(abs(jMax - alpha), abs(alpha - jMin));
-    return (mu + lam * s4 + lam * s * jTerm) / (lambda + 3.0 * mu);
-  }
-  if (model == 2) {
-    float jTerm = max(jMax - 1.0, 1.0 - jMin);
-    return (2.0 * mu + lambda * s4 + lambda * s * jTerm) / (lambda + 2.0 * mu);
-  }
-  return 1.0 + 2.5 * e;
-}
 
 // sim::stretchStiffening: the bound on the tangent modulus at stretch s over the rest P-wave modulus.
 float stretchStiffening(float maxStretch) {
@@ -46,7 +31,7 @@ float stretchStiffening(float maxStretch) {
   float elastic = lambda + 2.0 * mu;
   float volumeChange = max(pow(1.0 + e, 1.5) - 1.0, 1.0 - pow(max(0.0, 1.0 - e), 1.5));
   float volume = (1.0 + e) * (1.0 + e) + sqrt(1.0 + e) * volumeChange;
-  return (elastic * elasticStiffening(e) + kv * volume) / (elastic + kv);
+  return (elastic * modelStiffening(model, lambda, mu, e) + kv * volume) / (elastic + kv);
 }
 
 // sim::stableDt (planDt where nothing oscillates).

@@ -1,24 +1,18 @@
-// Drag centroid (Settings::dragStiffness in src/sim/settings.h): one work group, before each FORCE
+// Drag centroid (Settings::dragStiffness in src/sim/core/settings.h): one work group, before each FORCE
 // substep while dragging. For the picked point p of the pick record it sums w_j m_j x_j and w_j m_j
 // over p and its forward neighbours j (w_p = 1, w_j = W(|X_j - X_p|, h_p) / W(0, h_p), the weights
 // FORCE gives them), and writes the weighted centroid c into the record. On the first dispatch of
-// a grab (record.offset.w == 0) it also stores offset = c - x_p, so FORCE's pull
+// a grab (record.offsetSet == 0) it also stores offset = c - x_p, so FORCE's pull
 // k w_j (target + offset - c) starts at zero. Built with FORCE's variant defines (the kernel).
 #include "../common/layout.glsl"
 #include "../common/kernels.glsl"
 #include "../common/point_response.glsl"
+#define MFEM_PICK_RECORD_STORAGE
+#include "../common/pick_record.glsl"
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
 layout(binding = MFEM_UNIT_SUPPORT_FIXED) uniform samplerBuffer supportFixed;  // (h, fixed, 0, 0)
-layout(std430, binding = MFEM_SSBO_PICK) buffer PickRecord {
-  uint distanceBits;
-  uint index;
-  uint depthBits;
-  uint found;
-  vec4 offset;    // xyz: c - x_p at the grab, w: 1 once set
-  vec4 centre;  // xyz: c of the read set (not "centroid": a GLSL qualifier)
-} record;
 
 shared vec4 partial[MFEM_COMPUTE_GROUP];
 
@@ -47,6 +41,9 @@ void main() {
   }
   if (local != 0u || !found) return;
   vec3 c = partial[0].xyz / partial[0].w;
-  record.centre = vec4(c, 0.0);
-  if (record.offset.w == 0.0) record.offset = vec4(c - texelFetch(positions, int(record.index)).xyz, 1.0);
+  record.centre = c;
+  if (record.offsetSet == 0u) {
+    record.offset = c - texelFetch(positions, int(record.index)).xyz;
+    record.offsetSet = 1u;
+  }
 }

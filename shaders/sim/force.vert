@@ -11,6 +11,7 @@
 #include "../common/layout.glsl"
 #include "../common/kernels.glsl"
 #include "../common/substep_clock.glsl"
+#include "../common/pick_record.glsl"
 
 layout(location = MFEM_LOC_POSITION) in vec4 position;
 layout(location = MFEM_LOC_VELOCITY) in vec4 velocity;
@@ -33,7 +34,7 @@ layout(binding = MFEM_UNIT_TET_FORCE) uniform samplerBuffer tetForces;  // (h_p 
 layout(binding = MFEM_UNIT_SUPPORT_FIXED) uniform samplerBuffer supportFixed;  // (h, fixed, 0, 0)
 #endif
 #ifdef MFEM_DRAG
-layout(binding = MFEM_UNIT_PICK) uniform usamplerBuffer pick;  // texels: record, offset, centre
+layout(binding = MFEM_UNIT_PICK) uniform usamplerBuffer pick;  // the pick record's view (pick_record.glsl)
 uniform bool dragActive;
 uniform vec3 dragOrigin;     // target = dragOrigin + dragDirection * pick depth, world m
 uniform vec3 dragDirection;
@@ -60,9 +61,9 @@ void main() {
   int p = gl_VertexID;
   vec4 restMass = texelFetch(restPositionMass, p);
 #ifdef MFEM_DRAG
-  uvec4 record = texelFetch(pick, 0);
-  bool dragging = dragActive && record.w != 0u;
-  int picked = dragging ? int(record.y) : -1;
+  PickRecord record = fetchPickRecord(pick);
+  bool dragging = dragActive && record.found != 0u;
+  int picked = dragging ? int(record.index) : -1;
   float weight = p == picked ? 1.0 : 0.0;
 #endif
 #ifdef MFEM_FIXED
@@ -93,10 +94,8 @@ void main() {
 #ifdef MFEM_DRAG
   if (dragging) {
     // conservative pull of the neighbourhood's weighted centroid (drag_centroid.comp)
-    vec3 target = dragOrigin + dragDirection * uintBitsToFloat(record.z);
-    vec3 offset = uintBitsToFloat(texelFetch(pick, 1).xyz);
-    vec3 centre = uintBitsToFloat(texelFetch(pick, 2).xyz);
-    a += weight * dragStiffness * (target + offset - centre);
+    vec3 target = dragOrigin + dragDirection * record.depth;
+    a += weight * dragStiffness * (target + record.offset - record.centre);
   }
 #endif
   float h = clocked ? clockDt : dt;

@@ -1,17 +1,13 @@
 // The folded-mesh meter (mesh::invertedTets is the CPU twin): one invocation per render tet t counts
-// det[x_b - x_a, x_c - x_a, x_d - x_a] < 0 into the status buffer's third word (atomicAdd), with the
-// watchdog's check of the same state (sim/gpu/watchdog.h). The caller clears the word.
+// det[x_b - x_a, x_c - x_a, x_d - x_a] < 0 into the status block's `inverted` (atomicAdd), with the
+// watchdog's check of the same state (sim/gpu/watchdog.h). The caller clears the block.
 #include "../common/layout.glsl"
+#include "../common/status_block.glsl"
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
 layout(binding = MFEM_UNIT_POSITION) uniform samplerBuffer positions;
 layout(binding = MFEM_UNIT_TET_CORNERS) uniform usamplerBuffer tetCorners;
-layout(std430, binding = MFEM_SSBO_STATUS) buffer Status {
-  uint status;
-  uint stretchBits;
-  uint inverted;  // render tets with negative deformed volume
-};
 
 uniform int tetCount;
 

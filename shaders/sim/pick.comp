@@ -5,21 +5,15 @@
 //            (ties go to the lowest index);
 //   stage 2: one invocation stores the pick depth t = dot(x - origin, direction) and found = 1,
 //            unless that point lies farther than maxDistance from the ray (then nothing is picked).
-// The caller resets the record to {MFEM_PICK_NONE, MFEM_PICK_NONE, 0, 0} (offset and centre 0)
+// The caller resets the record (pick_record.glsl) to distanceBits = index = MFEM_PICK_NONE, the rest 0,
 // before stage 0 and puts a shader-storage barrier between stages. Pass FORCE reads the record as a texture buffer.
 #include "../common/layout.glsl"
+#define MFEM_PICK_RECORD_STORAGE
+#include "../common/pick_record.glsl"
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
 layout(binding = MFEM_UNIT_POSITION) uniform samplerBuffer positions;
-layout(std430, binding = MFEM_SSBO_PICK) buffer PickRecord {
-  uint distanceBits;
-  uint index;
-  uint depthBits;
-  uint found;
-  vec4 offset;    // drag_centroid.comp's (reset to 0 with the record)
-  vec4 centre;
-} record;
 
 uniform vec3 rayOrigin;     // world, m
 uniform vec3 rayDirection;  // unit length
@@ -32,7 +26,7 @@ void main() {
   if (stage == 2) {
     if (i == 0 && record.index != MFEM_PICK_NONE && uintBitsToFloat(record.distanceBits) <= maxDistance) {
       vec3 x = texelFetch(positions, int(record.index)).xyz;
-      record.depthBits = floatBitsToUint(dot(x - rayOrigin, rayDirection));
+      record.depth = dot(x - rayOrigin, rayDirection);
       record.found = 1u;
     }
     return;

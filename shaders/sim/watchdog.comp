@@ -1,19 +1,15 @@
 // Numerical watchdog: flags the read set when any position or velocity is non-finite
 // (MFEM_STATUS_NONFINITE) or any speed exceeds speedLimit (MFEM_STATUS_TOO_FAST), by atomicOr into
-// the status word, and measures the largest principal stretch of any point's F (atomicMax of its
-// float bits: non-negative floats order like their bits), which the GPU solver's substep rule
-// uses as the CPU one does. The caller clears both words before the dispatch.
+// `status`, and measures the largest principal stretch of any point's F (atomicMax of its float
+// bits into `stretchBits`: non-negative floats order like their bits), which the GPU solver's
+// substep rule uses as the CPU one does. The caller clears the status block before the dispatch.
 #include "../common/layout.glsl"
+#include "../common/status_block.glsl"
 #include "../common/point_response.glsl"
 
 layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
 layout(binding = MFEM_UNIT_VELOCITY) uniform samplerBuffer velocities;
-layout(std430, binding = MFEM_SSBO_STATUS) buffer Status {
-  uint status;
-  uint stretchBits;  // largest principal stretch, float bits
-  uint inverted;     // written by inverted.comp (the folded-mesh meter)
-};
 
 uniform int count;         // #points
 uniform float speedLimit;  // m/s

@@ -1,9 +1,8 @@
 #include "app/cpu_simulation.h"
 
-#include "app/point_fields.h"
+#include "sim/gpu/records.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <cmath>
 #include <string>
@@ -27,9 +26,7 @@ void CpuSimulation::reset() {
 
 void CpuSimulation::upload() {
   const auto& x = solver_.position();
-  std::vector<double> e = solver_.strainEnergyDensity();
-  if (scalar_ == PointScalar::VonMises)
-    e = computePointFields(solver_.pointData(), x, solver_.settings().material).vonMises;
+  const std::vector<double>& e = solver_.scalar(scalar_);  // the last strain pass's, no recomputation
   std::vector<glm::vec4> p(x.size());
   std::transform(x.begin(), x.end(), p.begin(), [](const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 1.0f); });
   std::vector<float> s(e.begin(), e.end());
@@ -57,15 +54,23 @@ render::ScalarView CpuSimulation::scalarBuffer() {
 
 const gl::Buffer& CpuSimulation::pickRecord() {
   const auto picked = solver_.pickedPoint();
-  const std::uint32_t record[4] = {0u, picked.value_or(0u), std::bit_cast<std::uint32_t>(float(solver_.pickDepth())),
-                                   picked ? 1u : 0u};
+  sim::gpu::PickRecord record;  // the GPU solver's layout; the grab marker reads its first texel
+  record.distanceBits = 0u;
+  record.index = picked.value_or(0u);
+  record.depth = float(solver_.pickDepth());
+  record.found = picked ? 1u : 0u;
   if (!pickRecord_) {
-    pickRecord_ = gl::Buffer(sizeof(record), record);
+    pickRecord_ = gl::Buffer(sim::gpu::kPickHitBytes, &record);
     pickRecord_.label("cpu.pickRecord");
   } else {
-    glNamedBufferSubData(pickRecord_.id(), 0, sizeof(record), record);
+    glNamedBufferSubData(pickRecord_.id(), 0, sim::gpu::kPickHitBytes, &record);
   }
   return pickRecord_;
+}
+
+PointFields CpuSimulation::readPointFields() {
+  return pointFields(solver_.pointData().restPosition, solver_.position(), solver_.scalar(PointScalar::StrainEnergy),
+                     solver_.scalar(PointScalar::VonMises), solver_.scalar(PointScalar::DetF));
 }
 
 void CpuSimulation::setPointScalar(PointScalar which) {

@@ -6,12 +6,18 @@
 
 namespace mfem::app {
 
+PointFields GpuSimulation::readPointFields() {
+  return pointFields(solver_.pointData().restPosition, solver_.readPositions(),
+                     solver_.readScalar(PointScalar::StrainEnergy), solver_.readScalar(PointScalar::VonMises),
+                     solver_.readScalar(PointScalar::DetF));
+}
+
 Summary GpuSimulation::summary() {
   // Explicit readback (two buffers), once per simulated second of a headless run, of the state the
   // watchdog has accepted or restored.
   solver_.settleWatchdog();
   const std::vector<glm::dvec3> x = solver_.readPositions(), v = solver_.readVelocities();
-  const sim::cpu::PointData& d = solver_.pointData();
+  const sim::core::PointData& d = solver_.pointData();
   Summary s;
   for (std::size_t i = 0; i < x.size(); ++i) {
     s.kineticEnergy += 0.5 * d.mass[i] * glm::dot(v[i], v[i]);

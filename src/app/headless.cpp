@@ -99,8 +99,9 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
   runFrames(*session.simulation, settings, options.frames.value_or(kDefaultHeadlessFrames), maxSubsteps, log);
   if (!options.exports.empty()) {
     const std::vector<glm::dvec3> x = session.simulation->readPositions();
+    const PointFields fields = session.simulation->readPointFields();
     for (const auto& file : options.exports) {
-      exportState(file, session.input.mesh, x, settings);
+      exportState(file, session.input.mesh, x, fields);
       log << "wrote " << file.string() << '\n';
     }
   }

@@ -76,8 +76,12 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   if (ImGui::Button("Reset (R)")) state.reset = true;
   precomputeControls(s);
   int model = int(m.model);  // keeps the state: same points and neighbourhoods (sim::needsRestart)
-  if (ImGui::Combo("material model", &model, "St Venant-Kirchhoff\0stable neo-Hookean\0fixed corotated\0"))
-    m.model = sim::MaterialModel(model);
+  const auto label = [](void*, int i, const char** text) {
+    *text = sim::materialModels()[std::size_t(i)].label;
+    return true;
+  };
+  if (ImGui::Combo("material model", &model, label, nullptr, int(sim::materialModels().size())))
+    m.model = sim::materialModels()[std::size_t(model)].model;
   sliderDouble("E [Pa]", m.E, kMinE, kMaxE, "%.3g", true);
   static double nu = NAN, kv = NAN, stabilization = NAN;
   sliderOnRelease("nu", m.nu, 0.0, 0.49, "%.3f", nu);

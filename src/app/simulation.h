@@ -6,11 +6,13 @@
 // Readback rule: positionBuffer()/scalarBuffer()/step()/setPickRay() never read GPU memory back.
 // Only summary() (called at the 1-s marks of a headless run) and readPositions() (export, once at
 // exit) read back, and they say so.
+#include "app/point_fields.h"
 #include "app/options.h"
 #include "gl/handles.h"
 #include "mesh/tet_mesh.h"
 #include "render/renderer.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
+#include "sim/core/step_policy.h"
 
 #include <glm/glm.hpp>
 
@@ -78,6 +80,9 @@ class Simulation {
   virtual Summary summary() = 0;
   // Current positions, world m, #N. Explicit readback on the GPU backend: export only.
   virtual std::vector<glm::dvec3> readPositions() = 0;
+  // The fields the solver's last strain pass computed (PointFields), for export. Explicit readback on
+  // the GPU backend.
+  virtual PointFields readPointFields() = 0;
 };
 
 // Throws std::runtime_error (e.g. no GL 4.5 for the GPU backend, shader error with file:line) or

@@ -115,7 +115,8 @@ void saveRequested(ViewerState& state, const Session& session) {
 
 void exportRequested(ViewerState& state, Session& session) {
   try {  // the user asked for the state: one explicit readback
-    exportState(*state.exportFile, session.input.mesh, session.simulation->readPositions(), state.settings);
+    exportState(*state.exportFile, session.input.mesh, session.simulation->readPositions(),
+                session.simulation->readPointFields());
     state.message = "wrote " + state.exportFile->string();
   } catch (const std::exception& e) {
     state.message = e.what();

@@ -4,7 +4,7 @@
 // ViewerStats: what the panels display, filled by the loop. No GL objects here.
 #include "render/renderer.h"
 #include "sim/scene.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
 
 #include <deque>
 #include <filesystem>

@@ -14,6 +14,7 @@
 #include "bench/render_timing.h"
 #include "bench/report_common.h"
 #include "bench/report_gpu.h"
+#include "bench/report_table.h"
 #include "bench/sim_timing.h"
 
 #include "app/orbit_camera.h"
@@ -25,7 +26,6 @@
 #include "mesh/shared_data.h"
 #include "render/mesh_features.h"
 #include "render/offscreen.h"
-#include "sim/cpu/precompute.h"
 #include "sim/fem/corotated_fem.h"
 
 #include <chrono>
@@ -40,6 +40,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using report::num;
+using report::rounded;
 using Clock = std::chrono::steady_clock;
 
 void progress(const std::string& line) { std::fprintf(stderr, "[gpu] %s\n", line.c_str()), std::fflush(stderr); }
@@ -156,6 +157,7 @@ struct ScalingRow {
 };
 
 struct SeedRow {
+  std::size_t points = 0;
   int substeps = 0;
   double meshlessGpuMs = 0, meshlessWallMs = 0, femMs = 0;
 };
@@ -180,18 +182,11 @@ SeedRow seedBeam(const Device& device, int frames) {
     r.meshlessWallMs += wall / frames;
   }
   r.substeps = session.simulation->substepsPerFrame();
+  r.points = session.input.mesh.position.size();
   // The corotated FEM on the same mesh, material and clamp, backward Euler at the frame step.
   const sim::Settings& s = state.settings;
-  const sim::cpu::PointData data = sim::cpu::initPointData(session.input.mesh, s.kernel, s.support, s.material.density);
-  const std::vector<std::uint8_t> fixedFlags = sim::cpu::fixedPoints(data, s);
-  std::vector<std::uint32_t> fixed;
-  for (std::uint32_t i = 0; i < fixedFlags.size(); ++i)
-    if (fixedFlags[i]) fixed.push_back(i);
-  fem::Material m;
-  m.youngModulus = s.material.E;
-  m.poissonRatio = s.material.nu;
-  m.density = s.material.density;
-  fem::CorotatedFem fem(session.input.mesh, m, fixed, s.gravity);
+  fem::CorotatedFem fem(session.input.mesh, report::femMaterial(s.material),
+                        report::fixedIndices(report::fixedFlags(session.input.mesh, s)), s.gravity);
   fem.step(s.dt, fem::Integrator::BackwardEuler);  // warm-up
   const auto t0 = Clock::now();
   for (int f = 0; f < frames; ++f) fem.step(s.dt, fem::Integrator::BackwardEuler);
@@ -216,6 +211,52 @@ std::string readbackVerdict(const fs::path& log) {
 }
 
 std::string fps(double ms) { return ms > 0 ? num(1000.0 / ms, 4) : "-"; }
+
+// frame.csv and its Markdown table: milliseconds to 4 digits in the CSV, 3 in the table.
+report::Table framesTable(const std::vector<FrameRow>& rows) {
+  using report::Align;
+  report::Table t({{"scene"}, {"points", Align::Right}, {"tets", Align::Right},
+                   {"substeps_per_frame", "substeps / frame", Align::Right}, {"sim_ms", "sim ms", Align::Right},
+                   {"keys_ms", "keys ms", Align::Right}, {"sort_ms", "sort ms", Align::Right}, {"draw_ms", "draw ms", Align::Right},
+                   {"gpu_ms", "GPU ms", Align::Right}, {"wall_ms", "wall ms", Align::Right},
+                   {"fps_wall", "fps (wall)", Align::Right}, {"fps_gpu", "fps (GPU)", Align::Right},
+                   {"target_fps", "target fps", Align::Right}});
+  for (const auto& r : rows)
+    t.add({r.scene, r.points, r.tets, r.substeps, rounded(r.simMs, 3), rounded(r.keysMs, 3), rounded(r.sortMs, 3),
+           rounded(r.drawMs, 3), rounded(r.gpuMs(), 3), rounded(r.wallMs, 3), fps(r.wallMs), fps(r.gpuMs()), r.targetFps});
+  return t;
+}
+
+// render.csv and its Markdown table.
+report::Table rendersTable(const std::vector<RenderRow>& rows) {
+  using report::Align;
+  report::Table t({{"mesh"}, {"size", Align::Right}, {"keys_ms", "keys ms", Align::Right}, {"sort_ms", "sort ms", Align::Right},
+                   {"draw_ms", "draw ms", Align::Right}, {"total_ms", "total ms", Align::Right},
+                   {"fill_draw_ms", "fill-shader draw ms", Align::Right}, {"wall_ms", "wall ms", Align::Right}});
+  for (const auto& r : rows)
+    t.add({r.mesh, r.size, rounded(r.volume.keys, 3), rounded(r.volume.sort, 3), rounded(r.volume.draw, 3),
+           rounded(r.volume.total(), 3), rounded(r.fill.draw, 3), rounded(r.volume.wall, 3)});
+  return t;
+}
+
+// scaling.csv and its Markdown table. The derived columns read ms per substep from the GL timer on
+// hardware and from the wall clock on a software rasteriser.
+report::Table scalingsTable(const std::vector<ScalingRow>& rows, const Device& device) {
+  using report::Align;
+  report::Table t({{"points", Align::Right}, {"pairs", Align::Right}, {"ms_per_substep_gl", "ms / substep (GL)", Align::Right},
+                   {"ms_per_substep_wall", "ms (wall)", Align::Right}, {"substeps_per_s", "substeps / s", Align::Right},
+                   {"points_per_s", "points / s", Align::Right}, {"bytes_per_substep", "bytes / substep", Align::Right},
+                   {"effective_gb_s", "effective GB/s", Align::Right}, {"floor_ms", "floor ms", Align::Right},
+                   {"over_floor", "x floor", Align::Right}});
+  for (const auto& r : rows) {
+    const double ms = device.software ? r.gpu.wallMsPerSubstep : r.gpu.msPerSubstep;
+    const double floorMs = r.gpu.bytesPerSubstep / (device.peakGBs() * 1e9) * 1e3;
+    t.add({r.points, r.pairs, rounded(r.gpu.msPerSubstep, 3), rounded(r.gpu.wallMsPerSubstep, 3), rounded(1e3 / ms, 3),
+           rounded(double(r.points) * 1e3 / ms, 3), rounded(r.gpu.bytesPerSubstep, 3),
+           rounded(r.gpu.bytesPerSubstep / (1e-3 * ms) / 1e9, 3), rounded(floorMs, 3), rounded(ms / floorMs, 3)});
+  }
+  return t;
+}
 
 int usage() {
   std::fprintf(stderr, "usage: meshless-bench gpu OUTDIR [--quick] [--tests CTEST_LOG]\n");
@@ -283,37 +324,14 @@ int benchGpu(const std::vector<std::string>& args) {
   const SeedRow seed = seedBeam(device, quick ? 5 : 60);
   progress("seed beam: meshless " + num(seed.meshlessGpuMs, 3) + " ms GPU, FEM " + num(seed.femMs, 3) + " ms");
 
-  // CSV files and the report.
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& r : frameRows)
-    rows.push_back({r.scene, std::to_string(r.points), std::to_string(r.tets), std::to_string(r.substeps), num(r.simMs),
-                    num(r.keysMs), num(r.sortMs), num(r.drawMs), num(r.gpuMs()), num(r.wallMs), fps(r.wallMs), fps(r.gpuMs()),
-                    num(r.targetFps)});
-  report::writeCsv(out / "frame.csv",
-                   {"scene", "points", "tets", "substeps_per_frame", "sim_ms", "keys_ms", "sort_ms", "draw_ms", "gpu_ms",
-                    "wall_ms", "fps_wall", "fps_gpu", "target_fps"},
-                   rows);
-  rows.clear();
-  for (const auto& r : renderRows)
-    rows.push_back({r.mesh, std::to_string(r.size), num(r.volume.keys), num(r.volume.sort), num(r.volume.draw),
-                    num(r.volume.total()), num(r.fill.draw), num(r.volume.wall)});
-  report::writeCsv(out / "render.csv", {"mesh", "size", "keys_ms", "sort_ms", "draw_ms", "total_ms", "fill_draw_ms", "wall_ms"},
-                   rows);
-  rows.clear();
-  // ms per substep as the derived columns read it: the GL timer on hardware, the wall clock on software.
-  const auto substepMs = [&](const ScalingRow& r) { return device.software ? r.gpu.wallMsPerSubstep : r.gpu.msPerSubstep; };
-  const auto effective = [&](const ScalingRow& r) { return r.gpu.bytesPerSubstep / (1e-3 * substepMs(r)) / 1e9; };
-  const auto floorMs = [&](const ScalingRow& r) { return r.gpu.bytesPerSubstep / (device.peakGBs() * 1e9) * 1e3; };
-  for (const auto& r : scaling)
-    rows.push_back({std::to_string(r.points), std::to_string(r.pairs), num(r.gpu.msPerSubstep), num(r.gpu.wallMsPerSubstep),
-                    num(1e3 / substepMs(r)), num(double(r.points) * 1e3 / substepMs(r)),
-                    num(r.gpu.bytesPerSubstep), num(effective(r)), num(floorMs(r)), num(substepMs(r) / floorMs(r))});
-  report::writeCsv(out / "scaling.csv",
-                   {"points", "pairs", "ms_per_substep_gl", "ms_per_substep_wall", "substeps_per_s", "points_per_s",
-                    "bytes_per_substep", "effective_gb_s", "floor_ms", "over_floor"},
-                   rows);
-  report::writeCsv(out / "seed_beam.csv", {"substeps_per_frame", "meshless_gpu_ms", "meshless_wall_ms", "fem_cpu_ms"},
-                   {{std::to_string(seed.substeps), num(seed.meshlessGpuMs), num(seed.meshlessWallMs), num(seed.femMs)}});
+  const report::Table frameTable = framesTable(frameRows), renderTable = rendersTable(renderRows),
+                      scalingTable = scalingsTable(scaling, device);
+  frameTable.writeCsv(out / "frame.csv");
+  renderTable.writeCsv(out / "render.csv");
+  scalingTable.writeCsv(out / "scaling.csv");
+  report::Table seedTable({{"substeps_per_frame"}, {"meshless_gpu_ms"}, {"meshless_wall_ms"}, {"fem_cpu_ms"}});
+  seedTable.add({seed.substeps, seed.meshlessGpuMs, seed.meshlessWallMs, seed.femMs});
+  seedTable.writeCsv(out / "seed_beam.csv");
 
   std::ostringstream md;
   md << "# meshless-fem: GPU evidence" << (quick ? " (--quick)" : "") << "\n\n"
@@ -332,30 +350,15 @@ int benchGpu(const std::vector<std::string>& args) {
      << "GPU backend, the scene's settings, no cap on substeps; " << frames << " frames after " << warmup
      << " warm-up frames, glFinish after each (the viewer never waits). GPU ms = simulation (GL_TIME_ELAPSED around "
         "the frame's substeps) + keys + sort + draw (the renderer's queries).\n\n"
-     << "| scene | points | tets | substeps / frame | sim ms | keys ms | sort ms | draw ms | GPU ms | wall ms | fps (wall) "
-        "| fps (GPU) | target fps |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : frameRows)
-    md << "| " << r.scene << " | " << r.points << " | " << r.tets << " | " << r.substeps << " | " << num(r.simMs, 3) << " | "
-       << num(r.keysMs, 3) << " | " << num(r.sortMs, 3) << " | " << num(r.drawMs, 3) << " | " << num(r.gpuMs(), 3) << " | "
-       << num(r.wallMs, 3) << " | " << fps(r.wallMs) << " | " << fps(r.gpuMs()) << " | " << num(r.targetFps) << " |\n";
-  md << "\n## Render only (HAPT of the rest mesh)\n\n| mesh | size | keys ms | sort ms | draw ms | total ms | fill-shader "
-        "draw ms | wall ms |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : renderRows)
-    md << "| " << r.mesh << " | " << r.size << " | " << num(r.volume.keys, 3) << " | " << num(r.volume.sort, 3) << " | "
-       << num(r.volume.draw, 3) << " | " << num(r.volume.total(), 3) << " | " << num(r.fill.draw, 3) << " | "
-       << num(r.volume.wall, 3) << " |\n";
-  md << "\n## Simulation scaling (lattice beams, E = 1 MPa, nu = 0.3, clamped)\n\n"
+     << frameTable.markdown();
+  md << "\n## Render only (HAPT of the rest mesh)\n\n" << renderTable.markdown();
+  md << "\n## Simulation scaling (lattice beams, E = " << report::modulus(benchSettings().material.E)
+     << ", nu = " << num(benchSettings().material.nu) << ", clamped)\n\n"
      << "One substep = STRAIN + FORCE. Bytes per substep count every texel fetch and captured output once "
         "(GpuSolver::bytesPerSubstep, caches ignored); the floor is those bytes at the peak bandwidth above. Target: "
         "the 1M-point substep within 3x of its floor.\n\n"
-     << "| points | pairs | ms / substep (GL) | ms (wall) | substeps / s | points / s | bytes / substep | effective GB/s | "
-        "floor ms | x floor |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : scaling)
-    md << "| " << r.points << " | " << r.pairs << " | " << num(r.gpu.msPerSubstep, 3) << " | " << num(r.gpu.wallMsPerSubstep, 3)
-       << " | " << num(1e3 / substepMs(r), 3) << " | " << num(double(r.points) * 1e3 / substepMs(r), 3) << " | "
-       << num(r.gpu.bytesPerSubstep, 3) << " | " << num(effective(r), 3) << " | " << num(floorMs(r), 3) << " | "
-       << num(substepMs(r) / floorMs(r), 3) << " |\n";
-  md << "\n## The seed's 176-point beam, per 1/60 s frame\n\n"
+     << scalingTable.markdown();
+  md << "\n## The seed's " << seed.points << "-point beam, per 1/60 s frame\n\n"
      << "`data/scenes/beam.json`: meshless on the GPU at " << seed.substeps << " automatic substeps per frame: "
      << num(seed.meshlessGpuMs, 3) << (device.software ? " ms (wall, software GL; " : " ms GPU (") << num(seed.meshlessWallMs, 3) << " ms wall); the corotated FEM "
         "(backward Euler at the frame step, one Newton step, CG, one CPU thread) on the same mesh: "

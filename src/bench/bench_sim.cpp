@@ -1,7 +1,7 @@
 // meshless-bench sim [--quick] [--cpu-max N] [--sizes a,b,...] [--model M] [--scene FILE]: ms per substep
 // and points per second of the CPU reference (1 thread, all threads) and the GPU transform-feedback
 // path on lattice beams (n x n x 4n points, 1 cm spacing, clamped at z = 0, E = 1 MPa, nu = 0.3), plus
-// GPU bytes per point. --model stvk|neohookean|corotated sets material.model; --scene times that
+// GPU bytes per point. --model KEY sets material.model (a key of sim::materialModels()); --scene times that
 // scene's mesh under its own settings (one row) instead of the lattices.
 // GPU time is GL_TIME_ELAPSED around a batch of substeps (this benchmark may wait for results).
 #include "bench/registry.h"
@@ -57,7 +57,7 @@ int benchSim(const std::vector<std::string>& args) {
     else if (args[a] == "--scene" && a + 1 < args.size()) scene = args[++a];
     else {
       std::fprintf(stderr, "usage: meshless-bench sim [--quick] [--cpu-max POINTS] [--sizes n1,n2,...] "
-                           "[--model stvk|neohookean|corotated] [--scene FILE]\n");
+                           "[--model KEY] [--scene FILE]\n");
       return 2;
     }
   }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -15,11 +16,16 @@
 namespace mfem::bench {
 namespace {
 
+// The whole load in the first increment: the organs' and beams' sags converge in one Newton
+// increment of 4-6 iterations, and ccx halves the increment by itself when one does not.
+constexpr double kFirstIncrement = 1.0;
+
 // C3D10 node order after the corners 1-4: edges 1-2, 2-3, 3-1, 1-4, 2-4, 3-4 (CalculiX manual).
 constexpr int kEdges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
 
 void writeInput(const mesh::TetMesh& mesh, const sim::Settings& s, const std::vector<std::uint8_t>& fixed,
-                const std::filesystem::path& file) {
+                const std::filesystem::path& file, Element element) {
+  const bool quadratic = element == Element::C3D10;
   std::ofstream out(file);
   if (!out) throw std::runtime_error(file.string() + ": cannot write");
   out.precision(14);  // ccx reads at most 20 characters a number
@@ -29,7 +35,7 @@ void writeInput(const mesh::TetMesh& mesh, const sim::Settings& s, const std::ve
   for (const glm::uvec4& t : mesh.tets) {
     std::array<std::size_t, 10> e{};
     for (int k = 0; k < 4; ++k) e[k] = t[k] + 1;
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < (quadratic ? 6 : 0); ++k) {
       const std::uint32_t a = t[kEdges[k][0]], b = t[kEdges[k][1]];
       const std::pair<std::uint32_t, std::uint32_t> key{std::min(a, b), std::max(a, b)};
       auto [it, added] = midNode.try_emplace(key, nodes.size() + 1);
@@ -41,10 +47,10 @@ void writeInput(const mesh::TetMesh& mesh, const sim::Settings& s, const std::ve
   out << "*HEADING\nmeshless-fem static reference\n*NODE, NSET=NALL\n";
   for (std::size_t i = 0; i < nodes.size(); ++i)
     out << i + 1 << ", " << nodes[i].x << ", " << nodes[i].y << ", " << nodes[i].z << '\n';
-  out << "*ELEMENT, TYPE=C3D10, ELSET=EALL\n";
+  out << "*ELEMENT, TYPE=" << (quadratic ? "C3D10" : "C3D4") << ", ELSET=EALL\n";
   for (std::size_t i = 0; i < elements.size(); ++i) {
     out << i + 1;
-    for (std::size_t k = 0; k < 10; ++k) out << (k == 7 ? ",\n" : ", ") << elements[i][k];
+    for (std::size_t k = 0; k < (quadratic ? 10u : 4u); ++k) out << (k == 7 ? ",\n" : ", ") << elements[i][k];
     out << '\n';
   }
   // The mid-edge nodes between two clamped vertices are clamped too (the edge between two fixed
@@ -64,7 +70,7 @@ void writeInput(const mesh::TetMesh& mesh, const sim::Settings& s, const std::ve
   if (column == 0) throw std::runtime_error(file.string() + ": no fixed point (a free body has no static answer)");
   out << "\n*BOUNDARY\nFIX, 1, 3\n*MATERIAL, NAME=TISSUE\n*ELASTIC\n"
       << s.material.E << ", " << s.material.nu << "\n*DENSITY\n" << s.material.density
-      << "\n*SOLID SECTION, ELSET=EALL, MATERIAL=TISSUE\n*STEP, NLGEOM, INC=1000\n*STATIC\n0.1, 1.0, 1e-6, 0.25\n";
+      << "\n*SOLID SECTION, ELSET=EALL, MATERIAL=TISSUE\n*STEP, NLGEOM, INC=1000\n*STATIC\n" << kFirstIncrement << ", 1.0, 1e-6, 1.0\n";
   const double g = glm::length(s.gravity);
   if (g > 0.0) {
     const glm::dvec3 d = s.gravity / g;
@@ -102,17 +108,35 @@ std::vector<glm::dvec3> readDisplacements(const std::filesystem::path& file, std
   return u;
 }
 
+bool sameBytes(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  if (!fa || !fb) return false;
+  return std::string(std::istreambuf_iterator<char>(fa), {}) == std::string(std::istreambuf_iterator<char>(fb), {});
+}
+
 }  // namespace
 
 bool calculixAvailable() { return std::system("command -v ccx > /dev/null 2>&1") == 0; }
 
 CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& settings,
                               const std::vector<std::uint8_t>& fixed, const std::filesystem::path& workDir,
-                              const std::string& job) {
+                              const std::string& job, Element element) {
   std::filesystem::create_directories(workDir);
   const std::filesystem::path dir = std::filesystem::absolute(workDir);  // the command cds into it
-  const std::filesystem::path input = dir / (job + ".inp");
-  writeInput(mesh, settings, fixed, input);
+  const std::filesystem::path input = dir / (job + ".inp"), wall = dir / (job + ".wall");
+  const std::filesystem::path fresh = dir / (job + ".inp.new");
+  writeInput(mesh, settings, fixed, fresh, element);
+  // A solve of the same input (byte for byte) whose result is there is read, not run again.
+  if (sameBytes(fresh, input) && std::filesystem::exists(wall)) {
+    std::filesystem::remove(fresh);
+    CalculixResult r;
+    std::ifstream(wall) >> r.wallS;
+    r.log = input.string() + ": reused";
+    r.displacement = readDisplacements(dir / (job + ".dat"), mesh.position.size());
+    return r;
+  }
+  std::filesystem::rename(fresh, input);
+  std::filesystem::remove(wall);
   const std::filesystem::path log = dir / (job + ".log");
   const std::string command = "cd '" + dir.string() + "' && ccx -i '" + job + "' > '" + log.string() + "' 2>&1";
   const auto start = std::chrono::steady_clock::now();
@@ -126,6 +150,7 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
   r.log = input.string() + ": " + last;
   if (rc != 0) throw std::runtime_error(input.string() + ": ccx failed (exit " + std::to_string(rc) + "): " + last);
   r.displacement = readDisplacements(dir / (job + ".dat"), mesh.position.size());
+  std::ofstream(wall) << r.wallS << '\n';
   return r;
 }
 

@@ -3,13 +3,16 @@
 #include "mesh/shared_data.h"
 
 #include "mesh/load_mesh.h"
+#include "mesh/mesh_stats.h"
+#include "sim/core/precompute.h"
 #include "sim/fem/beam_files.h"
+#include "sim/fem/corotated_fem.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <stdexcept>
+#include <utility>
 
 namespace mfem::bench::report {
 
@@ -17,25 +20,6 @@ void progress(const Context& ctx, const std::string& message) {
   const int s = int(secondsSince(ctx.start));
   std::fprintf(stderr, "[report %02d:%02d] %s\n", s / 60, s % 60, message.c_str());
   std::fflush(stderr);
-}
-
-void writeCsv(const std::filesystem::path& file, const std::vector<std::string>& header,
-              const std::vector<std::vector<std::string>>& rows) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot open for writing");
-  auto writeRow = [&](const std::vector<std::string>& row) {
-    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
-    out << '\n';
-  };
-  writeRow(header);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (rows[r].size() != header.size())
-      throw std::runtime_error(file.string() + ":" + std::to_string(r + 2) + ": row has " +
-                               std::to_string(rows[r].size()) + " columns, header " +
-                               std::to_string(header.size()));
-    writeRow(rows[r]);
-  }
-  if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
 
 std::string num(double v, int digits) {
@@ -50,6 +34,46 @@ std::string fixed(double v, int decimals) {
   if (!std::isfinite(v)) return num(v);
   char text[48];
   std::snprintf(text, sizeof text, "%.*f", decimals, v);
+  return text;
+}
+
+std::string signedPercent(double pct) {
+  if (!std::isfinite(pct)) return "-";
+  return (pct >= 0 ? "+" : "") + fixed(pct, 1) + " %";
+}
+
+std::string modulus(double pa) {
+  constexpr std::pair<double, const char*> kUnits[] = {{1e9, "GPa"}, {1e6, "MPa"}, {1e3, "kPa"}};
+  for (const auto& [scale, unit] : kUnits)
+    if (std::abs(pa) >= scale) return num(pa / scale) + " " + unit;
+  return num(pa) + " Pa";
+}
+
+std::string materialText(const sim::Material& m) {
+  return "E = " + modulus(m.E) + ", nu = " + num(m.nu) + ", rho = " + num(m.density) + " kg/m^3";
+}
+
+std::string acceleration(const glm::dvec3& g) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (g[axis] != 0.0 && g[(axis + 1) % 3] == 0.0 && g[(axis + 2) % 3] == 0.0)
+      return num(std::abs(g[axis])) + " m/s^2 along " + (g[axis] < 0 ? "-" : "+") + "xyz"[axis];
+  return "(" + num(g.x) + ", " + num(g.y) + ", " + num(g.z) + ") m/s^2";
+}
+
+std::string clampedPoints(const std::vector<sim::Box>& boxes, const mesh::TetMesh& mesh) {
+  if (boxes.empty()) return "no points";
+  const mesh::Box bounds = mesh::boundingBox(mesh.position);
+  std::string text = "points with ";
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    std::vector<std::string> faces;
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::string name(1, "xyz"[axis]);
+      if (boxes[b].min[axis] > bounds.min[axis]) faces.push_back(name + " >= " + num(boxes[b].min[axis]) + " m");
+      if (boxes[b].max[axis] < bounds.max[axis]) faces.push_back(name + " <= " + num(boxes[b].max[axis]) + " m");
+    }
+    if (faces.empty()) faces.push_back("any position");
+    for (std::size_t f = 0; f < faces.size(); ++f) text += (f ? " and " : b ? " or " : "") + faces[f];
+  }
   return text;
 }
 
@@ -87,13 +111,20 @@ Beam loadBeam(const std::string& name) {
   return beam;
 }
 
+sim::Material beamMaterial() {
+  sim::Material m;
+  m.E = kBeamE;
+  m.nu = kBeamNu;
+  m.density = kBeamDensity;
+  m.damping = 0.0;
+  m.kv = 0.0;
+  return m;
+}
+
 sim::Settings beamSettings(const Beam& beam, sim::Kernel kernel, double support, double damping) {
   sim::Settings s;
-  s.material.E = kBeamE;
-  s.material.nu = kBeamNu;
-  s.material.density = kBeamDensity;
+  s.material = beamMaterial();
   s.material.damping = damping;
-  s.material.kv = 0.0;
   s.kernel = kernel;
   s.support = support;
   s.dt = 1.0 / 60.0;
@@ -103,13 +134,41 @@ sim::Settings beamSettings(const Beam& beam, sim::Kernel kernel, double support,
   return s;
 }
 
-const char* modelName(sim::MaterialModel model) {
-  switch (model) {
-    case sim::MaterialModel::StVK: return "stvk";
-    case sim::MaterialModel::NeoHookean: return "neohookean";
-    case sim::MaterialModel::Corotated: return "corotated";
-  }
-  return "?";
+fem::Material femMaterial(const sim::Material& material) {
+  fem::Material m;
+  m.youngModulus = material.E;
+  m.poissonRatio = material.nu;
+  m.density = material.density;
+  return m;
+}
+
+std::vector<std::uint8_t> fixedFlags(const mesh::TetMesh& mesh, const sim::Settings& settings) {
+  return sim::core::fixedPoints(sim::core::initPointData(mesh, settings.kernel, settings.support), settings);
+}
+
+std::vector<std::uint32_t> fixedIndices(const std::vector<std::uint8_t>& flags) {
+  std::vector<std::uint32_t> indices;
+  for (std::uint32_t i = 0; i < flags.size(); ++i)
+    if (flags[i]) indices.push_back(i);
+  return indices;
+}
+
+const char* modelName(sim::MaterialModel model) { return sim::info(model).key; }
+
+std::vector<sim::MaterialModel> materialModelList() {
+  std::vector<sim::MaterialModel> models;
+  for (const sim::MaterialModelInfo& row : sim::materialModels()) models.push_back(row.model);
+  return models;
+}
+
+std::string otherModelLabels() {
+  std::vector<std::string> labels;
+  for (const sim::MaterialModelInfo& row : sim::materialModels())
+    if (row.model != sim::MaterialModel::StVK) labels.push_back(row.label);
+  std::string text;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == labels.size() ? " and " : ", ") + labels[i];
+  return text;
 }
 
 const char* kernelName(sim::Kernel kernel) {

@@ -1,15 +1,20 @@
 #pragma once
 // Shared pieces of `meshless-bench report OUTDIR [--quick]`: the run context, progress lines on
-// stderr, CSV files, the cantilever benchmark cases of shared/data/beam_benchmark/REFERENCE.md and
-// number formatting. Each experiment (report_<name>.cpp) returns a Markdown section for REPORT.md.
+// stderr, the cantilever benchmark cases of shared/data/beam_benchmark/REFERENCE.md, the adapters
+// from the meshless settings to the FEM baseline's inputs and number formatting (tables:
+// report_table.h). Each experiment (report_<name>.cpp) returns a Markdown section for REPORT.md.
 #include "mesh/tet_mesh.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
 
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+namespace mfem::fem {
+struct Material;  // sim/fem/corotated_fem.h: only femMaterial() needs it, so the Eigen headers stay out
+}  // namespace mfem::fem
 
 namespace mfem::bench::report {
 
@@ -24,13 +29,20 @@ struct Context {
 // "[report 03:12] message" on stderr, flushed (minutes:seconds since ctx.start).
 void progress(const Context& ctx, const std::string& message);
 
-// CSV with a header row; values are written as given (use num()). Throws std::runtime_error naming
-// the file when it cannot be written or a row's width differs from the header's.
-void writeCsv(const std::filesystem::path& file, const std::vector<std::string>& header,
-              const std::vector<std::vector<std::string>>& rows);
-
 std::string num(double v, int digits = 4);   // %.{digits}g, "nan"/"inf" for non-finite values
 std::string fixed(double v, int decimals);   // %.{decimals}f
+std::string signedPercent(double pct);       // "+1.2 %", "-0.4 %"; "-" for a non-finite value
+
+// Scene facts in words, so that the prose follows the loaded scene: "30 kPa", "100 MPa", "10 GPa"
+// (num() of the value in the largest unit it reaches, Pa below 1 kPa).
+std::string modulus(double pa);
+// "E = 30 kPa, nu = 0.45, rho = 1060 kg/m^3".
+std::string materialText(const sim::Material& m);
+// "9.81 m/s^2 along -y" for an axis-aligned vector, "(x, y, z) m/s^2" otherwise.
+std::string acceleration(const glm::dvec3& g);
+// The points the boxes clamp on `mesh`, by the faces that cut into its bounds: "points with y >= 0.066 m"
+// ("x <= 0 m and y >= 1 m" for several faces, boxes joined with " or "); "no points" for no box.
+std::string clampedPoints(const std::vector<sim::Box>& boxes, const mesh::TetMesh& mesh);
 
 // Footer lines for a figure: machine, the given settings line, the command.
 std::vector<std::string> footer(const Context& ctx, const std::string& settings);
@@ -55,14 +67,27 @@ inline constexpr double kEulerBernoulliSagMm = 14.715;  // 3 rho g L^4 / (2 E H^
 // reason) for a bad or missing file and std::invalid_argument for an unknown name.
 Beam loadBeam(const std::string& name);
 
-// Meshless settings for the beam: E, nu, rho as above (unless changed after), gravity -z, fixed
-// vertices by index, frame dt 1/60, automatic substeps, kv = 0.
+// The beam's material: E, nu, rho as above, no damping, kv = 0, the other fields at their defaults.
+sim::Material beamMaterial();
+// Meshless settings for the beam: beamMaterial() with `damping` (1/s), gravity -z, fixed vertices by
+// index, frame dt 1/60, automatic substeps.
 sim::Settings beamSettings(const Beam& beam, sim::Kernel kernel, double support, double damping);
 
+// The corotated FEM baseline's material for a meshless one: E, nu and density. The damping and the
+// meshless-only terms (kv, stabilization, model) are not carried: the FEM baselines run undamped.
+fem::Material femMaterial(const sim::Material& material);
+// The points `settings` fixes on `mesh` (sim::core::fixedPoints: its boxes in rest coordinates and
+// its fixedIndices), #N flags, 1 = fixed. Throws std::invalid_argument as fixedPoints does.
+std::vector<std::uint8_t> fixedFlags(const mesh::TetMesh& mesh, const sim::Settings& settings);
+// The indices of the set flags, ascending: the fixed vertices fem::CorotatedFem takes.
+std::vector<std::uint32_t> fixedIndices(const std::vector<std::uint8_t>& flags);
+
 const char* kernelName(sim::Kernel kernel);  // "normal", "spiky", "blobby"
-const char* modelName(sim::MaterialModel model);  // the scene key's spelling: "stvk", "neohookean", "corotated"
-inline constexpr sim::MaterialModel kMaterialModels[] = {sim::MaterialModel::StVK, sim::MaterialModel::NeoHookean,
-                                                         sim::MaterialModel::Corotated};
+const char* modelName(sim::MaterialModel model);  // the scene key's spelling (sim::info(model).key)
+// Every row of sim::materialModels(), StVK (the default and CalculiX's material) first.
+std::vector<sim::MaterialModel> materialModelList();
+// The panel labels of every model but StVK, "a, b and c": for the report's prose.
+std::string otherModelLabels();
 
 double secondsSince(std::chrono::steady_clock::time_point t0);
 

@@ -4,10 +4,11 @@
 // |det F - 1| is back below kRecovered.
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
+#include "bench/report_table.h"
 #include "mesh/generate_beam.h"
 #include "mesh/load_mesh.h"
 #include "sim/scene.h"
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 
 #include <algorithm>
 #include <cmath>
@@ -55,7 +56,7 @@ double maxDetDeviation(const sim::cpu::CpuSolver& s, std::size_t* unrecovered = 
   const auto& x = s.position();
   double worst = 0.0;
   for (std::uint32_t i = 0; i < d.size(); ++i) {
-    const double det = glm::determinant(sim::cpu::deformationGradient(d, x, i)), dev = std::abs(det - 1.0);
+    const double det = glm::determinant(sim::core::deformationGradient(d, x, i)), dev = std::abs(det - 1.0);
     if (!std::isfinite(dev)) return std::numeric_limits<double>::infinity();
     worst = std::max(worst, dev);
     if (unrecovered && dev >= kRecovered) ++*unrecovered;
@@ -108,6 +109,13 @@ sim::Settings blockSettings() {
 
 mesh::TetMesh block() { return mesh::generateBeam(6, 6, 6, kBlockSide, kBlockSide, kBlockSide); }
 
+// "25 cm block (216 points), E = 100 kPa, nu = 0.3, damping 2/s", from block() and blockSettings().
+std::string blockText() {
+  const sim::Material m = blockSettings().material;
+  return num(100.0 * kBlockSide) + " cm block (" + std::to_string(block().position.size()) + " points), E = " +
+         modulus(m.E) + ", nu = " + num(m.nu) + ", damping " + num(m.damping) + "/s";
+}
+
 Outcome dropCase(int frames, const Variant& v) {
   mesh::TetMesh m = block();
   for (auto& p : m.position) p.y += 1e-3;  // resting just above the floor
@@ -116,23 +124,23 @@ Outcome dropCase(int frames, const Variant& v) {
   s.floor = sim::Floor{0.0, 0.5};
   v.apply(s);
   sim::cpu::CpuSolver solver(m, s, 0);
-  solver.setState(solver.position(), std::vector<sim::cpu::Vec3>(m.position.size(), {0.0, -10.0, 0.0}));
+  solver.setState(solver.position(), std::vector<sim::core::Vec3>(m.position.size(), {0.0, -10.0, 0.0}));
   Outcome o = simulate(solver, frames, 0, nullptr);
   o.name = "drop onto the floor at 10 m/s";
-  o.setup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, floor friction 0.5";
+  o.setup = blockText() + ", floor friction " + num(s.floor->friction);
   return o;
 }
 
 // Start from a deformed state x0 = deform(X) at rest and release it.
 Outcome releaseCase(const std::string& name, const std::string& setup, const Variant& v, int frames,
-                    const std::function<sim::cpu::Vec3(sim::cpu::Vec3)>& deform) {
+                    const std::function<sim::core::Vec3(sim::core::Vec3)>& deform) {
   const mesh::TetMesh m = block();
   sim::Settings s = blockSettings();
   v.apply(s);
   sim::cpu::CpuSolver solver(m, s, 0);
-  std::vector<sim::cpu::Vec3> x = solver.position();
+  std::vector<sim::core::Vec3> x = solver.position();
   for (auto& p : x) p = deform(p);
-  solver.setState(x, std::vector<sim::cpu::Vec3>(x.size(), sim::cpu::Vec3(0.0)));
+  solver.setState(x, std::vector<sim::core::Vec3>(x.size(), sim::core::Vec3(0.0)));
   Outcome o = simulate(solver, frames, 0, nullptr);
   o.name = name;
   o.setup = setup;
@@ -144,13 +152,15 @@ Outcome dragCase(const Beam& beam, int frames, int holdFrames, const Variant& v)
   s.drag = true;
   v.apply(s);
   sim::cpu::CpuSolver solver(beam.mesh, s, 0);
-  const sim::cpu::Vec3 target = beam.mesh.position[beam.tip] + sim::cpu::Vec3(0.0, 0.0, 2.0 * kBeamLength);
+  const sim::core::Vec3 target = beam.mesh.position[beam.tip] + sim::core::Vec3(0.0, 0.0, 2.0 * kBeamLength);
   Outcome o = simulate(solver, frames, holdFrames,
                        [&](int f) { solver.setDrag(beam.tip, target, f < holdFrames); });
   o.name = "tip dragged 2 body lengths in one frame";
-  o.setup = "b20, E = 1e8, nu = 0.3, damping 2/s; drag target jumps 2 m up, held " + num(holdFrames / 60.0) +
+  o.setup = beam.name + ", E = " + modulus(s.material.E) + ", nu = " + num(s.material.nu) + ", damping " +
+            num(s.material.damping) + "/s; drag target jumps " + num(target.z - beam.mesh.position[beam.tip].z) +
+            " m up, held " + num(holdFrames / 60.0) +
             " s, released (recovery timed from the release)";
-  const sim::cpu::Vec3 u = solver.position()[beam.tip] - beam.mesh.position[beam.tip];
+  const sim::core::Vec3 u = solver.position()[beam.tip] - beam.mesh.position[beam.tip];
   o.note = "tip u_z at the end " + fixed(1e3 * u.z, 2) + " mm";
   return o;
 }
@@ -165,10 +175,11 @@ Outcome liverDragCase(int frames, int holdFrames, double stabilization, const Va
   sim::cpu::CpuSolver solver(mesh::loadMesh(scene.mesh), s, 0);
   const auto& X = solver.pointData().restPosition;
   const std::uint32_t p = std::uint32_t(std::min_element(X.begin(), X.end(), [](auto& a, auto& b) { return a.y < b.y; }) - X.begin());
-  const sim::cpu::Vec3 target = X[p] + sim::cpu::Vec3(0.1, -0.1, 0.0);
+  const sim::core::Vec3 target = X[p] + sim::core::Vec3(0.1, -0.1, 0.0);
   Outcome o = simulate(solver, frames, holdFrames, [&](int f) { solver.setDrag(p, f == 0 ? X[p] : target, f < holdFrames); });
   o.name = "liver scene dragged hard (c = " + num(stabilization) + ")";
-  o.setup = "liver.json (E = 30 kPa, nu = 0.45, k_drag = 20,000 1/s^2); its lowest point grabbed, the target 10 cm down and 10 cm "
+  o.setup = "liver.json (E = " + modulus(s.material.E) + ", nu = " + num(s.material.nu) + ", k_drag = " +
+            num(s.dragStiffness, 6) + " 1/s^2); its lowest point grabbed, the target 10 cm down and 10 cm "
             "sideways in one frame, held " + num(holdFrames / 60.0) + " s, released";
   return o;
 }
@@ -181,58 +192,69 @@ Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu
   sim::cpu::CpuSolver solver(beam.mesh, s, 0);
   Outcome o = simulate(solver, frames, -1, nullptr);
   o.name = name;
-  o.setup = "b20 cantilever under gravity, E = " + num(E, 2) + ", nu = " + num(nu) + ", damping 2/s";
-  const sim::cpu::Vec3 u = solver.position()[beam.tip] - beam.mesh.position[beam.tip];
+  o.setup = beam.name + " cantilever under gravity, E = " + num(E, 2) + ", nu = " + num(nu) + ", damping " +
+            num(s.material.damping) + "/s";
+  const sim::core::Vec3 u = solver.position()[beam.tip] - beam.mesh.position[beam.tip];
   o.note = "tip u_z at the end " + num(1e3 * u.z, 3) + " mm";
   return o;
 }
 
 std::string kvName(const Variant& v) { return v.kvIsE ? "E" : "0"; }
 
+// A summary cell: the recovery time, or what is left inverted / folded.
+std::string outcomeText(const Outcome& o) {
+  if (!o.finite) return "**not finite**";
+  if (!o.timed) return "finite, " + std::to_string(o.foldedTets) + " folded";
+  if (!std::isnan(o.recoveryS)) return fixed(o.recoveryS, 2) + " s";
+  return "no: " + std::to_string(o.inverted) + " inverted, " + std::to_string(o.foldedTets) + " folded";
+}
+
 std::string recoveryCell(const Outcome& o) {
   return !o.timed ? std::string("n/a") : std::isnan(o.recoveryS) ? std::string("not within the run") : fixed(o.recoveryS, 3);
 }
 
-std::string table(const std::vector<Outcome>& cases) {
-  std::ostringstream md;
-  md << "| case | model | k_v | finite | max abs(det F - 1) | final abs(det F - 1) | points not recovered at the end | of them inverted | "
-        "folded render tets (worst frame / end) | recovery (s) | substeps / frame (start / most) | ms / substep | "
-        "simulated (s) | wall (s) | note |\n|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
-  for (const auto& o : cases)
-    md << "| " << o.name << " | " << modelName(o.variant.model) << " | " << kvName(o.variant) << " | "
-       << (o.finite ? "yes" : "**no**") << " | " << num(o.maxDev, 3) << " | " << num(o.finalDev, 3) << " | " << o.unrecovered
-       << " / " << o.points << " | " << o.inverted << " | " << o.maxFoldedTets << " / " << o.foldedTets << " of " << o.tets
-       << " | " << recoveryCell(o) << " | " << o.substeps << " / " << o.maxSubstepsRun << " | " << num(o.msPerSubstep(), 3)
-       << " | " << fixed(o.simS, 2) << " | " << fixed(o.wallS, 1) << " | " << o.note << " |\n";
-  return md.str();
+// extreme_cases.csv and the section's table.
+Table table(const std::vector<Outcome>& cases) {
+  Table t({{"case"}, {"model"}, {"kv", "k_v"}, {"finite"}, {"max_abs_detF_minus_1", "max abs(det F - 1)", Align::Right},
+           {"final_abs_detF_minus_1", "final abs(det F - 1)", Align::Right},
+           {"unrecovered_points", "points not recovered at the end", Align::Right},
+           {"inverted_points", "of them inverted", Align::Right},
+           {"max_folded_tets", "folded render tets (worst frame / end)", Align::Right}, {"final_folded_tets", ""},
+           {"recovery_s", "recovery (s)", Align::Right}, {"substeps_per_frame", "substeps / frame (start / most)", Align::Right},
+           {"max_substeps_run", ""}, {"substeps_run", ""}, {"ms_per_substep", "ms / substep", Align::Right},
+           {"simulated_s", "simulated (s)", Align::Right}, {"wall_s", "wall (s)", Align::Right}, {"", "note"}});
+  for (const auto& o : cases) {
+    const std::string folded = std::to_string(o.maxFoldedTets) + " / " + std::to_string(o.foldedTets) + " of " +
+                               std::to_string(o.tets);
+    t.add({o.name, modelName(o.variant.model), kvName(o.variant), flagCell(o.finite), rounded(o.maxDev, 3),
+           rounded(o.finalDev, 3), {std::to_string(o.unrecovered), std::to_string(o.unrecovered) + " / " + std::to_string(o.points)},
+           o.inverted, {std::to_string(o.maxFoldedTets), folded}, o.foldedTets, {num(o.recoveryS), recoveryCell(o)},
+           {std::to_string(o.substeps), std::to_string(o.substeps) + " / " + std::to_string(o.maxSubstepsRun)},
+           o.maxSubstepsRun, double(o.substepsRun), rounded(o.msPerSubstep(), 3), {num(o.simS), fixed(o.simS, 2)},
+           {num(o.wallS), fixed(o.wallS, 1)}, {"", o.note}});
+  }
+  return t;
 }
 
 // One row per case, one column per (model, k_v): the recovery time, or what is left inverted / folded.
 std::string summary(const std::vector<Outcome>& cases, const std::vector<Variant>& variants) {
-  std::ostringstream md;
-  md << "| case |";
-  for (const auto& v : variants) md << " " << modelName(v.model) << ", k_v = " << kvName(v) << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < variants.size(); ++i) md << "---|";
-  md << "\n";
+  std::vector<Column> columns = {{"", "case"}};
+  for (const auto& v : variants) columns.push_back({"", std::string(modelName(v.model)) + ", k_v = " + kvName(v)});
+  Table t(columns);
   std::vector<std::string> names;
   for (const auto& o : cases)
     if (std::find(names.begin(), names.end(), o.name) == names.end()) names.push_back(o.name);
   for (const auto& name : names) {
-    md << "| " << name << " |";
+    std::vector<Cell> row = {name};
     for (const auto& v : variants) {
       const auto it = std::find_if(cases.begin(), cases.end(), [&](const Outcome& o) {
         return o.name == name && o.variant.model == v.model && o.variant.kvIsE == v.kvIsE;
       });
-      if (it == cases.end()) md << " - |";
-      else if (!it->finite) md << " **not finite** |";
-      else if (!it->timed) md << " finite, " << it->foldedTets << " folded |";
-      else if (!std::isnan(it->recoveryS)) md << " " << fixed(it->recoveryS, 2) << " s |";
-      else md << " no: " << it->inverted << " inverted, " << it->foldedTets << " folded |";
+      row.push_back(it == cases.end() ? "-" : outcomeText(*it));
     }
-    md << "\n";
+    t.add(row);
   }
-  return md.str();
+  return t.markdown();
 }
 
 }  // namespace
@@ -242,7 +264,7 @@ std::string extremeCases(const Context& ctx) {
   const Beam beam = loadBeam("b20");
   const double c = 0.5 * kBlockSide;
   std::vector<Variant> variants;
-  for (sim::MaterialModel m : kMaterialModels)
+  for (sim::MaterialModel m : materialModelList())
     for (bool kvIsE : {false, true}) variants.push_back({m, kvIsE});
   std::vector<Outcome> cases;
   auto add = [&](Outcome o, const Variant& v) {
@@ -252,14 +274,14 @@ std::string extremeCases(const Context& ctx) {
                       fixed(o.wallS, 1) + " s");
     cases.push_back(std::move(o));
   };
-  const std::string blockSetup = "25 cm block (216 points), E = 1e5, nu = 0.3, damping 2/s, no gravity, ";
-  const auto squeeze = [c](sim::cpu::Vec3 p) { return sim::cpu::Vec3(p.x, c + 0.1 * (p.y - c), p.z); };
-  const auto fold = [c](sim::cpu::Vec3 p) { return p.x > c ? sim::cpu::Vec3(2 * c - p.x, p.y, p.z) : p; };
+  const std::string blockSetup = blockText() + ", no gravity, ";
+  const auto squeeze = [c](sim::core::Vec3 p) { return sim::core::Vec3(p.x, c + 0.1 * (p.y - c), p.z); };
+  const auto fold = [c](sim::core::Vec3 p) { return p.x > c ? sim::core::Vec3(2 * c - p.x, p.y, p.z) : p; };
   for (const Variant& v : variants) {
     // --quick (CI) runs the cheap block cases for every variant and the beams and the liver at k_v = 0 only.
     const bool full = !ctx.quick || !v.kvIsE;
     if (full) add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30, v), v);
-    // The liver runs 4 s after the release: neo-Hookean and corotated stretch more under the drag than StVK
+    // The liver runs 4 s after the release: the models with a J term stretch more under the drag than StVK
     // (1.5 against 1.28) and swing longer; at 2 s their cap-edge points were still above |det F - 1| = 0.1.
     const int liverFrames = ctx.quick ? 40 : 300, liverHold = ctx.quick ? 20 : 60;
     if (full) add(liverDragCase(liverFrames, liverHold, sim::Material{}.stabilization, v), v);
@@ -273,17 +295,8 @@ std::string extremeCases(const Context& ctx) {
     if (full) add(stiffCase(beam, "nu = 0.499", kBeamE, 0.499, stiffFrames, v), v);
     if (full) add(stiffCase(beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames, v), v);
   }
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& o : cases)
-    rows.push_back({o.name, modelName(o.variant.model), kvName(o.variant), o.finite ? "1" : "0", num(o.maxDev), num(o.finalDev),
-                    std::to_string(o.unrecovered), std::to_string(o.inverted), std::to_string(o.maxFoldedTets),
-                    std::to_string(o.foldedTets), num(o.recoveryS), std::to_string(o.substeps), std::to_string(o.maxSubstepsRun),
-                    num(double(o.substepsRun)), num(o.msPerSubstep()), num(o.simS), num(o.wallS)});
-  writeCsv(ctx.outdir / "extreme_cases.csv",
-           {"case", "model", "kv", "finite", "max_abs_detF_minus_1", "final_abs_detF_minus_1", "unrecovered_points",
-            "inverted_points", "max_folded_tets", "final_folded_tets", "recovery_s", "substeps_per_frame",
-            "max_substeps_run", "substeps_run", "ms_per_substep", "simulated_s", "wall_s"},
-           rows);
+  const Table t = table(cases);
+  t.writeCsv(ctx.outdir / "extreme_cases.csv");
   std::ostringstream md;
   md << "## 4. Extreme cases\n\n"
      << "Meshless CPU solver (normal kernel, h = 2 x mean edge, frame 1/60 s, automatic substeps with the CPU's in-frame "
@@ -297,7 +310,7 @@ std::string extremeCases(const Context& ctx) {
      << (ctx.quick ? " --quick: the beam, liver and stiff cases at k_v = 0 only." : "") << "\n\n"
      << "Recovery time per case and variant (or what is left inverted / folded at the end):\n\n"
      << summary(cases, variants) << "\n"
-     << table(cases) << "\nData: `extreme_cases.csv`.\n\n";
+     << t.markdown() << "\nData: `extreme_cases.csv`.\n\n";
   return md.str();
 }
 

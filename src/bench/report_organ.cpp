@@ -7,11 +7,11 @@
 #include "bench/calculix.h"
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
+#include "bench/report_table.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_stats.h"
 #include "mesh/shared_data.h"
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/precompute.h"
 #include "sim/fem/corotated_fem.h"
 #include "sim/scene.h"
 
@@ -26,6 +26,7 @@ namespace {
 constexpr double kRestTolerance = 1e-5;  // |u| of the watched point, relative, 5 frames in a row
 constexpr double kMaxSettleTime = 12.0;  // s simulated
 constexpr double kSettleDamping = 30.0;  // 1/s: the liver's first mode (~3 Hz) is about critically damped
+constexpr double kSofaClampedHeight = 0.1;  // SOFA's liver: the top tenth of its height is clamped
 
 struct Organ {
   std::string name;
@@ -50,7 +51,7 @@ std::vector<Organ> organs(const Context& ctx) {
     sim::Box top;
     top.min = b.min - glm::dvec3(1.0);
     top.max = b.max + glm::dvec3(1.0);
-    top.min.y = b.max.y - 0.1 * (b.max.y - b.min.y);
+    top.min.y = b.max.y - kSofaClampedHeight * (b.max.y - b.min.y);
     sofa.settings.fixed = {top};
     out.push_back(sofa);
   }
@@ -58,7 +59,7 @@ std::vector<Organ> organs(const Context& ctx) {
     o.settings.material.damping = kSettleDamping;
     o.settings.drag = false;
     // CalculiX solves St Venant-Kirchhoff (*ELASTIC under NLGEOM): the meshless runs use the same
-    // material, whatever model the scene ships (liver.json: neo-Hookean), so the error is the
+    // material, whatever model the scene ships (liver.json ships another), so the error is the
     // discretisation's alone.
     o.settings.material.model = sim::MaterialModel::StVK;
   }
@@ -124,16 +125,8 @@ Row meshlessRow(const Organ& o, double c, double support, const std::optional<st
 }
 
 Row femRow(const Organ& o, const std::optional<std::vector<glm::dvec3>>& ref) {
-  fem::Material m;
-  m.youngModulus = o.settings.material.E;
-  m.poissonRatio = o.settings.material.nu;
-  m.density = o.settings.material.density;
-  const sim::cpu::PointData data = sim::cpu::initPointData(o.mesh, o.settings.kernel, o.settings.support);
-  const std::vector<std::uint8_t> flags = sim::cpu::fixedPoints(data, o.settings);
-  std::vector<std::uint32_t> fixed;
-  for (std::uint32_t i = 0; i < flags.size(); ++i)
-    if (flags[i]) fixed.push_back(i);
-  fem::CorotatedFem fem(o.mesh, m, fixed, o.settings.gravity);
+  fem::CorotatedFem fem(o.mesh, femMaterial(o.settings.material), fixedIndices(fixedFlags(o.mesh, o.settings)),
+                        o.settings.gravity);
   const auto t0 = std::chrono::steady_clock::now();
   const fem::StaticResult res = fem.solveStatic();
   Row r{o.name, "corotated linear-tet FEM"};
@@ -149,82 +142,98 @@ Row femRow(const Organ& o, const std::optional<std::vector<glm::dvec3>>& ref) {
   return r;
 }
 
-}  // namespace
+// The CalculiX reference row and field; `watched` gets its most displaced point (the rest rule's).
+Row calculixRow(const Context& ctx, const Organ& o, std::optional<std::vector<glm::dvec3>>& ref, std::uint32_t& watched) {
+  const std::string job = o.name == "liver scene" ? "liver_scene" : "sofa_liver2";
+  const CalculixResult c = calculixStatic(o.mesh, o.settings, fixedFlags(o.mesh, o.settings), ctx.outdir / "calculix", job);
+  ref = c.displacement;
+  Row r{o.name, "CalculiX C3D10 NLGEOM"};
+  r.wallS = c.wallS;
+  score(r, c.displacement, ref);
+  std::vector<glm::dvec3> x(o.mesh.position.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = o.mesh.position[i] + c.displacement[i];
+  r.inverted = int(mesh::invertedTets(o.mesh.tets, x));
+  progress(ctx, "exp6 " + o.name + " CalculiX: max|u| " + fixed(1e3 * r.maxU, 3) + " mm, " + fixed(c.wallS, 1) + " s");
+  for (std::uint32_t i = 0; i < ref->size(); ++i)
+    if (glm::length((*ref)[i]) > glm::length((*ref)[watched])) watched = i;
+  return r;
+}
 
-std::string organStatics(const Context& ctx) {
+// Every formulation of one organ: the reference (when ccx is installed), the FEM, the meshless runs.
+void organRows(const Context& ctx, const Organ& o, std::vector<Row>& rows, std::ostringstream& refs) {
   const std::vector<double> stabilizations = ctx.quick ? std::vector<double>{0.0, sim::Material{}.stabilization}
                                                        : std::vector<double>{0.0, 0.1, 0.3, 0.5, 1.0};
   const std::vector<double> supports = ctx.quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 3.0};
-  const bool ccx = calculixAvailable();
+  std::optional<std::vector<glm::dvec3>> ref;
+  std::uint32_t watched = 0;
+  if (calculixAvailable()) {
+    rows.push_back(calculixRow(ctx, o, ref, watched));
+  } else {
+    refs << "CalculiX (`ccx`) is not installed here, so the " << o.name
+         << " rows have no reference: install the Debian package calculix-ccx for the error columns.\n\n";
+    progress(ctx, "exp6 " + o.name + ": ccx not installed, no reference");
+    watched = std::uint32_t(std::max_element(o.mesh.position.begin(), o.mesh.position.end(),
+                                             [](const auto& a, const auto& b) { return a.y > b.y; }) -
+                            o.mesh.position.begin());
+  }
+  rows.push_back(femRow(o, ref));
+  for (double h : supports)
+    for (double c : stabilizations) {
+      if (std::abs(h - 2.0) > 1e-9 && c != 0.0 && c != sim::Material{}.stabilization) continue;
+      rows.push_back(meshlessRow(o, c, h, ref, watched));
+      const Row& r = rows.back();
+      progress(ctx, "exp6 " + o.name + " c=" + num(c) + " h=" + num(h) + ": max|u| " + fixed(1e3 * r.maxU, 3) +
+                        " mm, L2 " + num(r.l2, 3) + ", inverted " + std::to_string(r.inverted));
+    }
+}
+
+// organ_static.csv and the section's table.
+Table table(const std::vector<Row>& rows) {
+  Table t({{"organ"}, {"method"}, {"stabilization", "c", Align::Right}, {"support", "h", Align::Right},
+           {"max_u_mm", "max \\|u\\| (mm)", Align::Right}, {"max_u_error_pct", "vs CalculiX", Align::Right},
+           {"l2_error", "L2 error", Align::Right}, {"inverted_tets", "inverted tets", Align::Right},
+           {"substeps_per_frame", "substeps/frame", Align::Right}, {"wall_s", "wall (s)", Align::Right}, {"converged", ""}});
+  for (const Row& r : rows) {
+    const bool meshless = r.method == "meshless CPU";
+    t.add({r.organ, r.method, {num(r.stabilization), meshless ? num(r.stabilization) : "-"},
+           {num(r.support), meshless ? num(r.support) : "-"},
+           {num(1e3 * r.maxU, 6), fixed(1e3 * r.maxU, 2) + (r.converged ? "" : " (not settled)")},
+           {num(r.maxUErrorPct, 4), signedPercent(r.maxUErrorPct)},
+           {num(r.l2, 4), std::isfinite(r.l2) ? fixed(r.l2, 3) : "-"}, r.inverted,
+           {std::to_string(r.substeps), r.substeps ? std::to_string(r.substeps) : "-"}, {num(r.wallS, 3), fixed(r.wallS, 1)},
+           r.converged});
+  }
+  return t;
+}
+
+// The case as `liver` (the scene's own settings) states it.
+std::string setup(const Organ& liver) {
+  std::ostringstream md;
+  md << "The liver scene (`data/scenes/liver.json`: " << materialText(liver.settings.material)
+     << ", g = " << acceleration(liver.settings.gravity) << ", "
+     << clampedPoints(liver.settings.fixed, liver.mesh) << " clamped)";
+  return md.str();
+}
+
+}  // namespace
+
+std::string organStatics(const Context& ctx) {
   std::vector<Row> rows;
   std::ostringstream refs;
-  for (const Organ& o : organs(ctx)) {
-    std::optional<std::vector<glm::dvec3>> ref;
-    std::uint32_t watched = 0;
-    if (ccx) {
-      const sim::cpu::PointData data = sim::cpu::initPointData(o.mesh, o.settings.kernel, o.settings.support);
-      const std::string job = o.name == "liver scene" ? "liver_scene" : "sofa_liver2";
-      const CalculixResult c = calculixStatic(o.mesh, o.settings, sim::cpu::fixedPoints(data, o.settings),
-                                              ctx.outdir / "calculix", job);
-      ref = c.displacement;
-      Row r{o.name, "CalculiX C3D10 NLGEOM"};
-      r.wallS = c.wallS;
-      score(r, c.displacement, ref);
-      std::vector<glm::dvec3> x(o.mesh.position.size());
-      for (std::size_t i = 0; i < x.size(); ++i) x[i] = o.mesh.position[i] + c.displacement[i];
-      r.inverted = int(mesh::invertedTets(o.mesh.tets, x));
-      rows.push_back(r);
-      progress(ctx, "exp6 " + o.name + " CalculiX: max|u| " + fixed(1e3 * r.maxU, 3) + " mm, " + fixed(c.wallS, 1) + " s");
-      for (std::uint32_t i = 0; i < ref->size(); ++i)
-        if (glm::length((*ref)[i]) > glm::length((*ref)[watched])) watched = i;
-    } else {
-      refs << "CalculiX (`ccx`) is not installed here, so the " << o.name
-           << " rows have no reference: install the Debian package calculix-ccx for the error columns.\n\n";
-      progress(ctx, "exp6 " + o.name + ": ccx not installed, no reference");
-      watched = std::uint32_t(std::max_element(o.mesh.position.begin(), o.mesh.position.end(),
-                                               [](const auto& a, const auto& b) { return a.y > b.y; }) -
-                              o.mesh.position.begin());
-    }
-    rows.push_back(femRow(o, ref));
-    for (double h : supports)
-      for (double c : stabilizations) {
-        if (std::abs(h - 2.0) > 1e-9 && c != 0.0 && c != sim::Material{}.stabilization) continue;
-        rows.push_back(meshlessRow(o, c, h, ref, watched));
-        const Row& r = rows.back();
-        progress(ctx, "exp6 " + o.name + " c=" + num(c) + " h=" + num(h) + ": max|u| " + fixed(1e3 * r.maxU, 3) +
-                          " mm, L2 " + num(r.l2, 3) + ", inverted " + std::to_string(r.inverted));
-      }
-  }
-  std::vector<std::vector<std::string>> csv;
-  for (const Row& r : rows)
-    csv.push_back({r.organ, r.method, num(r.stabilization), num(r.support), num(1e3 * r.maxU, 6), num(r.maxUErrorPct, 4),
-                   num(r.l2, 4), std::to_string(r.inverted), std::to_string(r.substeps), num(r.wallS, 3),
-                   r.converged ? "1" : "0"});
-  writeCsv(ctx.outdir / "organ_static.csv",
-           {"organ", "method", "stabilization", "support", "max_u_mm", "max_u_error_pct", "l2_error", "inverted_tets",
-            "substeps_per_frame", "wall_s", "converged"},
-           csv);
+  const std::vector<Organ> cases = organs(ctx);
+  for (const Organ& o : cases) organRows(ctx, o, rows, refs);
+  const Table t = table(rows);
+  t.writeCsv(ctx.outdir / "organ_static.csv");
   std::ostringstream md;
   md << "## 6. Organ statics against CalculiX\n\n"
-     << "The liver scene (`data/scenes/liver.json`: E = 30 kPa, nu = 0.45, rho = 1060 kg/m^3, g = 9.81 m/s^2 along -y, "
-        "points with y >= 0.066 m clamped) and SOFA's coarse liver (`liver/liver2.msh`, scaled to the bundled liver's bounding-box "
-        "diagonal, the same material, its top 10 % of height clamped) hang under their own weight. Reference: CalculiX 2.20 `*STATIC, NLGEOM` (St Venant-Kirchhoff, "
+     << setup(cases.front()) << " and SOFA's coarse liver (`liver/liver2.msh`, scaled to the bundled liver's bounding-box "
+        "diagonal, the same material, its top " << num(100 * kSofaClampedHeight) << " % of height clamped) hang under their own weight. Reference: CalculiX 2.20 `*STATIC, NLGEOM` (St Venant-Kirchhoff, "
         "the meshless runs' material too, whatever model the scene ships) on quadratic tets C3D10 made from the same tets by adding mid-edge nodes. Meshless runs: "
         "the CPU reference with damping " << num(kSettleDamping) << " 1/s run to rest (|u| of the most displaced point "
         "changing by < " << num(kRestTolerance) << " relative over 5 frames), for the tet stabilisation coefficient c "
         "(`material.stabilization`) and support h / mean edge. L2 = sqrt(sum |u - u_ref|^2 / sum |u_ref|^2) over the "
         "vertices; inverted = render tets with negative deformed volume at rest.\n\n" << refs.str()
-     << "| organ | method | c | h | max \\|u\\| (mm) | vs CalculiX | L2 error | inverted tets | substeps/frame | wall (s) |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const Row& r : rows) {
-    const bool meshless = r.method == "meshless CPU";
-    md << "| " << r.organ << " | " << r.method << " | " << (meshless ? num(r.stabilization) : "-") << " | "
-       << (meshless ? num(r.support) : "-") << " | " << fixed(1e3 * r.maxU, 2) << (r.converged ? "" : " (not settled)")
-       << " | " << (std::isfinite(r.maxUErrorPct) ? (r.maxUErrorPct >= 0 ? "+" : "") + fixed(r.maxUErrorPct, 1) + " %" : "-")
-       << " | " << (std::isfinite(r.l2) ? fixed(r.l2, 3) : "-") << " | " << r.inverted << " | "
-       << (r.substeps ? std::to_string(r.substeps) : "-") << " | " << fixed(r.wallS, 1) << " |\n";
-  }
-  md << "\nData: `organ_static.csv`; CalculiX input and output: `calculix/`.\n\n";
+     << t.markdown() << "\nData: `organ_static.csv`; CalculiX input and output: `calculix/`.\n\n";
   return md.str();
 }
 

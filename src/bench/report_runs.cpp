@@ -1,12 +1,12 @@
 #include "bench/report_runs.h"
 
 #include "bench/report_common.h"
+#include "bench/report_table.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -59,12 +59,9 @@ Run runFem(fem::CorotatedFem& fem, std::uint32_t tip, fem::Integrator integrator
 }
 
 void writeTrajectory(const std::filesystem::path& file, const Run& run) {
-  std::vector<std::vector<std::string>> rows;
-  rows.reserve(run.samples.size());
-  for (const auto& s : run.samples)
-    rows.push_back({std::to_string(s.step), num(s.t, 8), num(s.u.x, 8), num(s.u.y, 8), num(s.u.z, 8),
-                    num(s.stepMs, 4)});
-  writeCsv(file, {"step", "t", "tip_ux", "tip_uy", "tip_uz", "step_ms"}, rows);
+  Table t({{"step"}, {"t"}, {"tip_ux"}, {"tip_uy"}, {"tip_uz"}, {"step_ms"}});
+  for (const auto& s : run.samples) t.add({s.step, {s.t, 8}, {s.u.x, 8}, {s.u.y, 8}, {s.u.z, 8}, {s.stepMs, 4}});
+  t.writeCsv(file);
 }
 
 double maxRelativeTipDifference(const Run& a, const Run& b) {

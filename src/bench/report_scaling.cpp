@@ -5,6 +5,7 @@
 #include "bench/registry.h"
 #include "bench/report_experiments.h"
 #include "bench/report_plot.h"
+#include "bench/report_table.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -50,11 +51,11 @@ std::string captureSubcommand(const std::string& name, const std::vector<std::st
   return text.str();
 }
 
-using Table = std::vector<std::vector<std::string>>;  // row 0 = header; cells trimmed
+using ParsedTable = std::vector<std::vector<std::string>>;  // row 0 = header; cells trimmed
 
 // The first Markdown table in `text` (separator row dropped).
-Table parseTable(const std::string& text) {
-  Table t;
+ParsedTable parseTable(const std::string& text) {
+  ParsedTable t;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] != '|') {
@@ -73,14 +74,14 @@ Table parseTable(const std::string& text) {
   return t;
 }
 
-int column(const Table& t, const std::string& startsWith) {
+int column(const ParsedTable& t, const std::string& startsWith) {
   if (t.empty()) return -1;
   for (std::size_t c = 0; c < t[0].size(); ++c)
     if (t[0][c].rfind(startsWith, 0) == 0) return int(c);
   return -1;
 }
 
-double cellNumber(const Table& t, std::size_t row, int col) {
+double cellNumber(const ParsedTable& t, std::size_t row, int col) {
   if (col < 0 || row >= t.size() || std::size_t(col) >= t[row].size()) return std::nan("");
   char* end = nullptr;
   const double v = std::strtod(t[row][col].c_str(), &end);
@@ -102,28 +103,28 @@ std::string renderSection(const Context& ctx) {
   std::ostringstream md;
   md << "### Rendering (seed Table 1)\n\n";
   if (status == -1) return md.str() + "Not measured: this build has no render library (`meshless-bench render`).\n\n";
-  const Table t = parseTable(out);
+  const ParsedTable t = parseTable(out);
   const int wall = column(t, "wall ms"), pts = column(t, "points"), tets = column(t, "tets");
   md << "`meshless-bench render " << args[0] << ' ' << args[1] << ' ' << args[2] << ' ' << args[3]
-     << "` (exit " << status << "), full output in `frames_render.md`. Rendering only, static rest mesh.\n\n"
-     << "| mesh | ours: points / tets | ours: wall ms / frame | ours: fps | seed (Quadro FX 5800, 1024^2, with simulation) |\n"
-        "|---|---|---:|---:|---|\n";
+     << "` (exit " << status << "), full output in `frames_render.md`. Rendering only, static rest mesh.\n\n";
+  const auto cell = [&](std::size_t r, int c) { return c >= 0 && std::size_t(c) < t[r].size() ? t[r][c] : "?"; };
+  Table ours({{"", "mesh"}, {"", "ours: points / tets"}, {"", "ours: wall ms / frame", Align::Right},
+              {"", "ours: fps", Align::Right}, {"", "seed (Quadro FX 5800, 1024^2, with simulation)"}});
   for (std::size_t r = 1; r < t.size(); ++r) {
     const double ms = cellNumber(t, r, wall);
     std::string seed = "-";
     for (const auto& s : kSeedTable1)
       if (t[r][0] == s.mesh) seed = s.seed;
-    md << "| " << t[r][0] << " | " << (pts >= 0 && std::size_t(pts) < t[r].size() ? t[r][pts] : "?") << " / "
-       << (tets >= 0 && std::size_t(tets) < t[r].size() ? t[r][tets] : "?") << " | " << num(ms, 4) << " | "
-       << num(1e3 / ms, 3) << " | " << seed << " |\n";
+    ours.add({t[r][0], cell(r, pts) + " / " + cell(r, tets), num(ms, 4), num(1e3 / ms, 3), seed});
   }
+  md << ours.markdown();
   md << "\nOur liver is the project's generated organ (the seed's is not public). " << (ctx.quick ? "(--quick renders at 256^2.) " : "")
      << "On Mesa llvmpipe the whole pipeline runs on the 2 CPU cores, so these are software-rendering rates, not a "
         "GPU comparison.\n\n";
   return md.str();
 }
 
-void plotScaling(const Context& ctx, const Table& t) {
+void plotScaling(const Context& ctx, const ParsedTable& t) {
   Plot p;
   p.title = "Exp. 5: ms per substep vs points (lattice beams, seed Figure 7 counterpart)";
   p.xLabel = "points";
@@ -152,7 +153,7 @@ std::string simSection(const Context& ctx) {
   std::string command = "meshless-bench sim";
   for (const auto& a : args) command += " " + a;
   md << "`" << command << "` (exit " << status << "), its output verbatim:\n\n" << out << "\n";
-  const Table t = parseTable(out);
+  const ParsedTable t = parseTable(out);
   if (t.size() > 2) {
     plotScaling(ctx, t);
     md << "![scaling](scaling.png)\n\n";

@@ -29,7 +29,7 @@ Limits limits(const Context& ctx) {
   return ctx.quick ? Limits{0.25, 5000, 1000, 3} : Limits{1.0, 100000, 4000, 5};
 }
 
-struct Cell {
+struct MapCell {
   sim::MaterialModel model = sim::MaterialModel::StVK;
   bool withFem = true;  // the FEM columns do not depend on the meshless model: run once, with StVK's cells
   double E = 0, nu = 0, autoDt = 0, autoMinDt = 0, geometricDt = 0, maxDt = 0;
@@ -42,12 +42,9 @@ struct Cell {
   double ratio() const { return autoDt / maxDt; }  // both near rest, without gravity
 };
 
-bool femStable(const Beam& beam, double E, double nu, fem::Integrator integrator, const Limits& lim, double& msPerStep) {
-  fem::Material m;
-  m.youngModulus = E;
-  m.poissonRatio = nu;
-  m.density = kBeamDensity;
-  fem::CorotatedFem fem(beam.mesh, m, beam.fixed, {0.0, 0.0, -kBeamGravity});
+bool femStable(const Beam& beam, const sim::Material& material, fem::Integrator integrator, const Limits& lim,
+               double& msPerStep) {
+  fem::CorotatedFem fem(beam.mesh, femMaterial(material), beam.fixed, {0.0, 0.0, -kBeamGravity});
   const double h0 = fem.kineticEnergy() + fem.elasticEnergy() + fem.gravityPotential();
   double scale = 0.0;
   const long n = std::lround(lim.duration / kFrameDt);
@@ -65,7 +62,7 @@ bool femStable(const Beam& beam, double E, double nu, fem::Integrator integrator
   return ok;
 }
 
-Cell runCell(const Beam& beam, double E, double nu, const Limits& lim, sim::MaterialModel model) {
+MapCell runCell(const Beam& beam, double E, double nu, const Limits& lim, sim::MaterialModel model) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 0.0);
   s.material.E = E;
   s.material.nu = nu;
@@ -76,7 +73,7 @@ Cell runCell(const Beam& beam, double E, double nu, const Limits& lim, sim::Mate
   sim::Settings weightless = s;
   weightless.gravity = glm::dvec3(0.0);
   sim::cpu::CpuSolver solver(beam.mesh, weightless, 0);
-  Cell c;
+  MapCell c;
   c.model = model;
   c.withFem = model == sim::MaterialModel::StVK;
   c.E = E;
@@ -100,8 +97,8 @@ Cell runCell(const Beam& beam, double E, double nu, const Limits& lim, sim::Mate
   c.autoSubsteps = automatic.maxSubsteps;
   c.autoMsPerFrame = 1e3 * secondsSince(t0) / double(std::max(automatic.steps, 1L)) * c.autoSubsteps;
   if (!c.withFem) return c;
-  c.femEulerStable = femStable(beam, E, nu, fem::Integrator::BackwardEuler, lim, c.femEulerMs);
-  c.femNewmarkStable = femStable(beam, E, nu, fem::Integrator::Newmark, lim, c.femNewmarkMs);
+  c.femEulerStable = femStable(beam, s.material, fem::Integrator::BackwardEuler, lim, c.femEulerMs);
+  c.femNewmarkStable = femStable(beam, s.material, fem::Integrator::Newmark, lim, c.femNewmarkMs);
   return c;
 }
 
@@ -122,7 +119,7 @@ std::vector<double> poissonRatios(const Context& ctx, sim::MaterialModel model) 
   return {0.0, 0.3, 0.45, 0.49, 0.499};
 }
 
-void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
+void plotMap(const Context& ctx, const std::vector<MapCell>& cells) {
   Plot p;
   p.title = "Exp. 3: largest stable fixed dt of the explicit meshless step (b20 beam)";
   p.xLabel = "Young's modulus E (Pa)";
@@ -161,26 +158,31 @@ void plotMap(const Context& ctx, const std::vector<Cell>& cells) {
   writePlot(ctx.outdir / "stability_dt.png", p);
 }
 
-std::string table(const std::vector<Cell>& cells) {
-  std::ostringstream md;
-  md << "| model | E (Pa) | nu | automatic dt at rest (s) | smallest automatic dt (s) | largest stable dt (s) | auto / largest | "
-        "geometric dt (s) | most auto substeps / frame | "
-        "auto stable | meshless ms / frame | FEM BE 1/60 stable | FEM BE ms / frame | FEM Newmark 1/60 stable | FEM Newmark ms / frame |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---|---:|\n";
-  const auto yes = [](const Cell& c, bool stable) { return !c.withFem ? "-" : stable ? "yes" : "**no**"; };
-  const auto ms = [](const Cell& c, double v) { return c.withFem ? num(v, 3) : std::string("-"); };
+// stability_map.csv and the section's table. "-": the FEM columns of the other models' cells (not
+// run; a dash, not an empty cell, because CMake's lists in check_report.cmake drop empty cells).
+Table table(const std::vector<MapCell>& cells) {
+  Table t({{"", "model"}, {"E", "E (Pa)", Align::Right}, {"nu", Align::Right},
+           {"auto_dt_at_rest", "automatic dt at rest (s)", Align::Right}, {"auto_dt_min", "smallest automatic dt (s)", Align::Right},
+           {"max_stable_dt", "largest stable dt (s)", Align::Right}, {"bounded", ""},
+           {"auto_over_max", "auto / largest", Align::Right}, {"geometric_dt", "geometric dt (s)", Align::Right},
+           {"auto_substeps", "most auto substeps / frame", Align::Right}, {"auto_stable", "auto stable"},
+           {"meshless_ms_per_frame", "meshless ms / frame", Align::Right}, {"fem_be_stable", "FEM BE 1/60 stable"},
+           {"fem_be_ms_per_frame", "FEM BE ms / frame", Align::Right}, {"fem_newmark_stable", "FEM Newmark 1/60 stable"},
+           {"fem_newmark_ms_per_frame", "FEM Newmark ms / frame", Align::Right}, {"model", ""}});
+  const auto femFlag = [](const MapCell& c, bool stable) { return c.withFem ? flagCell(stable) : Cell("-"); };
+  const auto femMs = [](const MapCell& c, double v) { return c.withFem ? rounded(v, 3) : Cell("-"); };
   for (const auto& c : cells)
-    md << "| " << modelName(c.model) << " | " << num(c.E, 2) << " | " << num(c.nu) << " | " << num(c.autoDt, 3) << " | " << num(c.autoMinDt, 3) << " | "
-       << (c.bounded ? "" : c.maxDt > c.autoDt ? ">= " : "< ") << num(c.maxDt, 3) << " | " << num(c.ratio(), 3) << " | "
-       << num(c.geometricDt, 3) << " | " << c.autoSubsteps << " | " << (c.autoStable ? "yes" : "**no**") << " | "
-       << num(c.autoMsPerFrame, 3) << " | " << yes(c, c.femEulerStable) << " | " << ms(c, c.femEulerMs) << " | "
-       << yes(c, c.femNewmarkStable) << " | " << ms(c, c.femNewmarkMs) << " |\n";
-  return md.str();
+    t.add({{"", modelName(c.model)}, rounded(c.E, 2), c.nu, rounded(c.autoDt, 3),
+           rounded(c.autoMinDt, 3), limitCell(c.maxDt, c.bounded, c.autoDt), c.bounded,
+           rounded(c.ratio(), 3), rounded(c.geometricDt, 3), c.autoSubsteps,
+           flagCell(c.autoStable), rounded(c.autoMsPerFrame, 3), femFlag(c, c.femEulerStable),
+           femMs(c, c.femEulerMs), femFlag(c, c.femNewmarkStable), femMs(c, c.femNewmarkMs), modelName(c.model)});
+  return t;
 }
 
 // The finding sentence, from the cells: the range of auto / largest and how many fall outside [0.5, 1].
-std::string ratioFinding(const std::vector<Cell>& all, sim::MaterialModel model) {
-  std::vector<Cell> cells;
+std::string ratioFinding(const std::vector<MapCell>& all, sim::MaterialModel model) {
+  std::vector<MapCell> cells;
   for (const auto& c : all)
     if (c.model == model) cells.push_back(c);
   if (cells.empty()) return "";
@@ -204,32 +206,25 @@ std::string ratioFinding(const std::vector<Cell>& all, sim::MaterialModel model)
 std::string stabilityMap(const Context& ctx) {
   const Beam beam = loadBeam("b20");
   const Limits lim = limits(ctx);
-  std::vector<Cell> cells;
+  std::vector<MapCell> cells;
   // The new models' reduced grids first, then StVK's full map (the table and CSV list StVK first).
-  for (sim::MaterialModel model : {sim::MaterialModel::NeoHookean, sim::MaterialModel::Corotated, sim::MaterialModel::StVK})
+  std::vector<sim::MaterialModel> order = materialModelList();
+  std::rotate(order.begin(), order.begin() + 1, order.end());  // StVK last
+  for (sim::MaterialModel model : order)
   for (double nu : poissonRatios(ctx, model))
     for (double E : youngsModuli(ctx, model)) {
       cells.push_back(runCell(beam, E, nu, lim, model));
-      const Cell& c = cells.back();
+      const MapCell& c = cells.back();
       progress(ctx, "exp3 " + std::string(modelName(model)) + " E=" + num(E, 2) + " nu=" + num(nu) + ": auto / largest stable dt " + num(c.ratio(), 3) + ", auto " +
                         std::to_string(c.autoSubsteps) + " substeps " + (c.autoStable ? "stable" : "UNSTABLE"));
     }
-  std::stable_partition(cells.begin(), cells.end(), [](const Cell& c) { return c.model == sim::MaterialModel::StVK; });
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& c : cells)
-    rows.push_back({num(c.E), num(c.nu), num(c.autoDt), num(c.autoMinDt), num(c.maxDt), c.bounded ? "1" : "0", num(c.ratio()),
-                    num(c.geometricDt), std::to_string(c.autoSubsteps), c.autoStable ? "1" : "0", num(c.autoMsPerFrame),
-                    c.withFem ? (c.femEulerStable ? "1" : "0") : "-", c.withFem ? num(c.femEulerMs) : "-",
-                    c.withFem ? (c.femNewmarkStable ? "1" : "0") : "-", c.withFem ? num(c.femNewmarkMs) : "-", modelName(c.model)});
-  writeCsv(ctx.outdir / "stability_map.csv",
-           {"E", "nu", "auto_dt_at_rest", "auto_dt_min", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt", "auto_substeps",
-            "auto_stable", "meshless_ms_per_frame", "fem_be_stable", "fem_be_ms_per_frame", "fem_newmark_stable",
-            "fem_newmark_ms_per_frame", "model"},
-           rows);  // "-": the FEM columns of the other models' cells (not run; CMake's lists drop empty cells)
+  std::stable_partition(cells.begin(), cells.end(), [](const MapCell& c) { return c.model == sim::MaterialModel::StVK; });
+  const Table map = table(cells);
+  map.writeCsv(ctx.outdir / "stability_map.csv");
   plotMap(ctx, cells);
   std::ostringstream md;
   md << "## 3. Stability map\n\n"
-     << "Small beam b20 (189 points), normal kernel, h = 2 x mean edge, no damping. Every trial starts "
+     << "Small beam b20 (" << beam.mesh.position.size() << " points), normal kernel, h = 2 x mean edge, no damping. Every trial starts "
         "from rest plus a pseudo-random displacement of " << num(kPerturbation) << " mean edges on every free point (so "
         "every mode, the highest included, carries energy from the start). A run is stable when every position stays "
         "finite and the total energy H = KE + U_el + U_grav drifts by at most " << num(kEnergyDriftFraction)
@@ -241,18 +236,18 @@ std::string stabilityMap(const Context& ctx) {
         "automatic run is the viewer's automatic substepping with gravity from the same start (the count follows the "
         "state's stretch frame by frame, so a soft beam collapsing under its weight takes more substeps as it goes; "
         "'smallest automatic dt' is the rule's tightest dt in it). 'automatic' is the solver's rule: " << num(sim::Settings{}.spectralSafety)
-     << " x 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1 K at rest (Lanczos, " << sim::cpu::kLanczosSteps
+     << " x 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1 K at rest (Lanczos, " << sim::core::kLanczosSteps
      << " steps); the geometric column is the former rule 0.3 a / c_p (a = smallest neighbour spacing). The FEM columns "
         "run the implicit corotated FEM at dt = 1/60 for the same time; its ms / frame is one step. Meshless ms / frame "
         "is measured with both threads; anything above 16.7 ms is not interactive on this machine.\n\n"
-     << "Every material model (`material.model`): StVK (the default) on the full grid; neo-Hookean and corotated on a reduced "
-        "grid (" << youngsModuli(ctx, sim::MaterialModel::NeoHookean).size() << " values of E x "
-     << poissonRatios(ctx, sim::MaterialModel::NeoHookean).size() << " of nu) for the report's time budget, without the FEM "
-        "columns (the FEM does not depend on the meshless model). All three share the rest tangent, so near rest they share "
+     << "Every material model (`material.model`): StVK (the default) on the full grid; " << otherModelLabels() << " on a reduced "
+        "grid (" << youngsModuli(ctx, materialModelList().back()).size() << " values of E x "
+     << poissonRatios(ctx, materialModelList().back()).size() << " of nu) for the report's time budget, without the FEM "
+        "columns (the FEM does not depend on the meshless model). All share the rest tangent, so near rest they share "
         "omega_max and the automatic dt.\n\n";
-  for (sim::MaterialModel model : kMaterialModels) md << "- " << ratioFinding(cells, model) << "\n";
+  for (sim::MaterialModel model : materialModelList()) md << "- " << ratioFinding(cells, model) << "\n";
   md << "\n"
-     << table(cells) << "\n![stability](stability_dt.png)\n\nData: `stability_map.csv`.\n\n"
+     << map.markdown() << "\n![stability](stability_dt.png)\n\nData: `stability_map.csv`.\n\n"
      << stabilityOnMeshes(ctx);
   return md.str();
 }

@@ -15,6 +15,9 @@
 namespace mfem::bench::report {
 namespace {
 
+// The swept materials beside each body's own (--quick: kSweptE[1] with kSweptNu[0] only).
+constexpr double kSweptE[] = {1e4, 1e8}, kSweptNu[] = {0.3, 0.49};
+
 struct Body {
   std::string name;
   std::function<std::pair<mesh::TetMesh, sim::Settings>()> load;  // throws when a file is missing
@@ -57,6 +60,19 @@ struct Row {
   double ratio() const { return autoDt / maxDt; }
 };
 
+// stability_meshes.csv and the section's table.
+Table table(const std::vector<Row>& rows) {
+  Table t({{"body"}, {"", "points", Align::Right}, {"material"}, {"E", "E (Pa)", Align::Right}, {"nu", Align::Right},
+           {"points", ""}, {"auto_dt", "automatic dt (s)", Align::Right}, {"max_stable_dt", "largest stable dt (s)", Align::Right},
+           {"bounded", ""}, {"auto_over_max", "auto / largest", Align::Right}, {"geometric_dt", "geometric dt (s)", Align::Right},
+           {"auto_substeps_per_frame", "auto substeps / 1/60 s frame", Align::Right}, {"trials", ""}, {"seconds", ""}});
+  for (const Row& r : rows)
+    t.add({r.body, {"", std::to_string(r.points)}, r.material, rounded(r.E, 2), r.nu, r.points, rounded(r.autoDt, 3),
+           limitCell(r.maxDt, r.bounded, r.autoDt), r.bounded, rounded(r.ratio(), 3), rounded(r.geometricDt, 3),
+           r.autoSubsteps, r.trials, r.seconds});
+  return t;
+}
+
 }  // namespace
 
 std::string stabilityOnMeshes(const Context& ctx) {
@@ -80,9 +96,9 @@ std::string stabilityOnMeshes(const Context& ctx) {
     shipped.floor.reset();
     shipped.sphere.reset();
     std::vector<std::pair<std::string, sim::Material>> materials = {{"shipped", shipped.material}};
-    for (const double E : {1e4, 1e8})
-      for (const double nu : {0.3, 0.49}) {
-        if (ctx.quick && !(E == 1e8 && nu == 0.3)) continue;
+    for (const double E : kSweptE)
+      for (const double nu : kSweptNu) {
+        if (ctx.quick && !(E == kSweptE[1] && nu == kSweptNu[0])) continue;
         sim::Material m = shipped.material;
         m.E = E;
         m.nu = nu;
@@ -115,36 +131,25 @@ std::string stabilityOnMeshes(const Context& ctx) {
                         num(r.ratio(), 3));
     }
   }
-  std::vector<std::vector<std::string>> csv;
   double lo = INFINITY, hi = 0;
   int outside = 0;
   for (const Row& r : rows) {
-    csv.push_back({r.body, r.material, num(r.E), num(r.nu), std::to_string(r.points), num(r.autoDt), num(r.maxDt), r.bounded ? "1" : "0",
-                   num(r.ratio()), num(r.geometricDt), std::to_string(r.autoSubsteps), std::to_string(r.trials),
-                   num(r.seconds)});
     lo = std::min(lo, r.ratio());
     hi = std::max(hi, r.ratio());
     outside += (r.ratio() < 0.5 || r.ratio() > 1.0) ? 1 : 0;
   }
-  writeCsv(ctx.outdir / "stability_meshes.csv",
-           {"body", "material", "E", "nu", "points", "auto_dt", "max_stable_dt", "bounded", "auto_over_max", "geometric_dt",
-            "auto_substeps_per_frame", "trials", "seconds"},
-           csv);
+  const Table t = table(rows);
+  t.writeCsv(ctx.outdir / "stability_meshes.csv");
   std::ostringstream md;
   md << "### 3b. The automatic dt on real meshes\n\n"
      << "Each body as shipped (its scene's fixed points; no damping, gravity, drag, floor or sphere) at its shipped "
-        "material and at E = 1e4 / 1e8 Pa x nu = 0.3 / 0.49. The largest stable fixed dt is found as in the map above "
+        "material and at E = " << modulus(kSweptE[0]) << " / " << modulus(kSweptE[1]) << " x nu = " << num(kSweptNu[0])
+     << " / " << num(kSweptNu[1]) << (ctx.quick ? " (--quick: the last E with the first nu only)" : "") << ". The largest stable fixed dt is found as in the map above "
         "(perturbed rest, at most " << steps << " steps per trial, " << bisections << " bisections, so resolved to a factor "
         "2^(1/" << (1 << bisections) << ")). The geometric column is the former rule 0.3 a / c_p.\n\n"
      << "Over the " << rows.size() << " cases the automatic dt is " << num(lo, 3) << " to " << num(hi, 3)
      << " of the largest stable fixed dt (" << outside << " outside [0.5, 1]).\n\n"
-     << "| body | points | material | E (Pa) | nu | automatic dt (s) | largest stable dt (s) | auto / largest | geometric dt (s) | "
-        "auto substeps / 1/60 s frame |\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const Row& r : rows)
-    md << "| " << r.body << " | " << r.points << " | " << r.material << " | " << num(r.E, 2) << " | " << num(r.nu)
-       << " | " << num(r.autoDt, 3) << " | "
-       << (r.bounded ? "" : r.maxDt > r.autoDt ? ">= " : "< ") << num(r.maxDt, 3) << " | " << num(r.ratio(), 3)
-       << " | " << num(r.geometricDt, 3) << " | " << r.autoSubsteps << " |\n";
+     << t.markdown();
   md << "\n" << skipped.str() << (skipped.str().empty() ? "" : "\n") << "Data: `stability_meshes.csv`.\n\n";
   return md.str();
 }

@@ -1,5 +1,7 @@
 #include "bench/report_stability_trial.h"
 
+#include "bench/report_common.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,12 +14,12 @@ namespace {
 void perturb(sim::cpu::CpuSolver& solver) {
   solver.reset();
   const auto& d = solver.pointData();
-  std::vector<sim::cpu::Vec3> x = solver.position();
+  std::vector<sim::core::Vec3> x = solver.position();
   for (std::size_t i = 0; i < x.size(); ++i)
     if (!solver.fixed()[i])
       x[i] += kPerturbation * d.meanEdge *
               glm::dvec3(std::sin(7.1 * double(i)), std::cos(11.3 * double(i)), std::sin(13.7 * double(i) + 1.0));
-  solver.setState(x, std::vector<sim::cpu::Vec3>(x.size(), sim::cpu::Vec3(0.0)));
+  solver.setState(x, std::vector<sim::core::Vec3>(x.size(), sim::core::Vec3(0.0)));
 }
 
 // Leap-frog's own energy: 1/2 sum m v_{n-1/2} . v_{n+1/2} + U(x_n) is conserved exactly by a linear
@@ -31,7 +33,7 @@ class EnergyCheck {
   // One substep of dt with the energy bookkeeping; false once the run counts as unstable.
   bool checkedSubstep(sim::cpu::CpuSolver& s, double dt) {
     const double el = s.elasticEnergy(), u = el + s.gravityEnergy();
-    const std::vector<sim::cpu::Vec3> before = s.velocity();
+    const std::vector<sim::core::Vec3> before = s.velocity();
     s.substep(dt);
     double ke = 0.0;
     for (std::size_t i = 0; i < before.size(); ++i) ke += 0.5 * s.pointData().mass[i] * glm::dot(before[i], s.velocity()[i]);
@@ -108,6 +110,10 @@ StableLimit largestStableDt(sim::cpu::CpuSolver& solver, double start, double du
   r.dt = lo;
   solver.reset();  // leave it at rest: a trial may have left it blown up
   return r;
+}
+
+Cell limitCell(double maxDt, bool bounded, double autoDt) {
+  return {num(maxDt), (bounded ? "" : maxDt > autoDt ? ">= " : "< ") + num(maxDt, 3)};
 }
 
 }  // namespace mfem::bench::report

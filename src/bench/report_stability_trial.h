@@ -1,6 +1,7 @@
 #pragma once
 // Stability trials of the explicit meshless step, shared by the stability map (b20 over E x nu)
 // and the check of the automatic dt on real meshes (report_stability.cpp, report_stability_meshes.cpp).
+#include "bench/report_table.h"
 #include "sim/cpu/cpu_solver.h"
 
 namespace mfem::bench::report {
@@ -42,5 +43,9 @@ struct StableLimit {
 };
 inline constexpr int kMaxBracketSteps = 6;
 StableLimit largestStableDt(sim::cpu::CpuSolver& solver, double start, double duration, long maxSteps, int bisections);
+
+// The largest stable dt (s) as the tables give it: num(maxDt) in the CSV; num(maxDt, 3) in the
+// Markdown, after ">= " or "< " when it is only a bound (above or below the automatic dt autoDt).
+Cell limitCell(double maxDt, bool bounded, double autoDt);
 
 }  // namespace mfem::bench::report

@@ -5,6 +5,7 @@
 #include "bench/report_gpu.h"
 #include "bench/report_plot.h"
 #include "bench/report_runs.h"
+#include "bench/report_table.h"
 #include "gl/headless_context.h"
 
 #include <cmath>
@@ -33,8 +34,8 @@ sim::Settings settleSettings(const Beam& beam, sim::Kernel kernel, double suppor
   return beamSettings(beam, kernel, support, 2.0 * 2.0 * kPi * beam.calculixF1Hz);
 }
 
-// seed: the seed's formulation (no tet stabilisation, material.stabilization = 0) instead of the default.
-// A model other than StVK (the default) is named in the method: "meshless CPU (neohookean)".
+// seed: the paper's formulation (no tet stabilisation, material.stabilization = 0) instead of the default.
+// A model other than StVK (the default) is named in the method by its key: "meshless CPU (corotated)".
 Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, bool seed = false,
                 sim::MaterialModel model = sim::MaterialModel::StVK) {
   Settled s;
@@ -57,11 +58,7 @@ Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, 
 }
 
 Row femRow(const Beam& beam) {
-  fem::Material m;
-  m.youngModulus = kBeamE;
-  m.poissonRatio = kBeamNu;
-  m.density = kBeamDensity;
-  fem::CorotatedFem fem(beam.mesh, m, beam.fixed, {0.0, 0.0, -kBeamGravity});
+  fem::CorotatedFem fem(beam.mesh, femMaterial(beamMaterial()), beam.fixed, {0.0, 0.0, -kBeamGravity});
   const fem::StaticResult res = fem.solveStatic();
   Row r{"corotated FEM", "-", beam.name, "-", 0, double(beam.mesh.position.size()),
         -1e3 * fem.displacement(beam.tip).z, 0, 0, 1e-3 * fem.counters().lastStepMs, 0, res.converged};
@@ -69,15 +66,19 @@ Row femRow(const Beam& beam) {
   return r;
 }
 
-void writeRows(const Context& ctx, const std::vector<Row>& rows) {
-  std::vector<std::vector<std::string>> out;
+// static_sag.csv and the section's table: the CSV keeps full precision, the Markdown rounds.
+Table table(const std::vector<Row>& rows) {
+  Table t({{"method"}, {"kernel"}, {"support", "h / mean edge", Align::Right}, {"mesh"}, {"points", Align::Right},
+           {"sag_mm", "tip sag (mm)", Align::Right}, {"error_vs_calculix_pct", "vs CalculiX", Align::Right},
+           {"", "substeps/frame", Align::Right}, {"settle_sim_s", "settled after (s sim)", Align::Right},
+           {"wall_s", "wall (s)", Align::Right}, {"substeps_per_frame", ""}, {"converged", ""}, {"model", ""}});
   for (const auto& r : rows)
-    out.push_back({r.method, r.kernel, num(r.support), r.mesh, num(r.points), num(r.sagMm, 6), num(r.errorPct, 4),
-                   num(r.simS), num(r.wallS), std::to_string(r.substeps), r.converged ? "1" : "0", r.model});
-  writeCsv(ctx.outdir / "static_sag.csv",
-           {"method", "kernel", "support", "mesh", "points", "sag_mm", "error_vs_calculix_pct", "settle_sim_s",
-            "wall_s", "substeps_per_frame", "converged", "model"},
-           out);
+    t.add({r.method, r.kernel, {num(r.support), r.support > 0 ? num(r.support) : "-"}, r.mesh, r.points,
+           {num(r.sagMm, 6), fixed(r.sagMm, 3) + (r.converged ? "" : " (not settled)")},
+           {num(r.errorPct, 4), signedPercent(r.errorPct)}, {"", r.substeps ? std::to_string(r.substeps) : "-"},
+           {num(r.simS), r.simS > 0 ? fixed(r.simS, 2) : "-"}, {num(r.wallS), fixed(r.wallS, 1)}, r.substeps,
+           r.converged, r.model});
+  return t;
 }
 
 void plotConvergence(const Context& ctx, const std::vector<Row>& rows, double plotSupport) {
@@ -97,7 +98,8 @@ void plotConvergence(const Context& ctx, const std::vector<Row>& rows, double pl
     series[label].y.push_back(std::abs(r.errorPct));
   }
   for (auto& [label, s] : series) p.series.push_back(s);
-  p.footer = footer(ctx, "E = 1e8 Pa, nu = 0.3, rho = 1000, g = 9.81 -z; meshless: damped (c = 2 omega_1) to rest, "
+  p.footer = footer(ctx, materialText(beamMaterial()) + ", g = " + acceleration({0.0, 0.0, -kBeamGravity}) +
+                             "; meshless: damped (c = 2 omega_1) to rest, "
                          "automatic substeps");
   writePlot(ctx.outdir / "static_convergence.png", p);
 }
@@ -119,20 +121,9 @@ void plotSupports(const Context& ctx, const std::vector<Row>& rows) {
   for (auto& [label, s] : series)
     if (s.x.size() > 1) p.series.push_back(s);
   if (p.series.empty()) return;  // --quick runs one support only
-  p.footer = footer(ctx, "E = 1e8 Pa, nu = 0.3; positive = softer than CalculiX; damped to rest as in the table");
+  p.footer = footer(ctx, "E = " + modulus(kBeamE) + ", nu = " + num(kBeamNu) +
+                             "; positive = softer than CalculiX; damped to rest as in the table");
   writePlot(ctx.outdir / "static_support.png", p);
-}
-
-std::string markdown(const std::vector<Row>& rows) {
-  std::ostringstream md;
-  md << "| method | kernel | h / mean edge | mesh | points | tip sag (mm) | vs CalculiX | substeps/frame | "
-        "settled after (s sim) | wall (s) |\n|---|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : rows)
-    md << "| " << r.method << " | " << r.kernel << " | " << (r.support > 0 ? num(r.support) : "-") << " | " << r.mesh
-       << " | " << num(r.points) << " | " << fixed(r.sagMm, 3) << (r.converged ? "" : " (not settled)") << " | "
-       << (r.errorPct >= 0 ? "+" : "") << fixed(r.errorPct, 1) << " % | " << (r.substeps ? std::to_string(r.substeps) : "-")
-       << " | " << (r.simS > 0 ? fixed(r.simS, 2) : "-") << " | " << fixed(r.wallS, 1) << " |\n";
-  return md.str();
 }
 
 // Which (mesh, kernel, support) runs fit the time budget. Cost per simulated second grows ~13x per
@@ -196,7 +187,7 @@ std::string staticAccuracy(const Context& ctx) {
         }
         // The other material models at the defaults (normal kernel, h = 2; --quick: b20 only).
         if (k == sim::Kernel::Normal && std::abs(h - 2.0) < 1e-9 && (!ctx.quick || name == "b20"))
-          for (sim::MaterialModel model : kMaterialModels) {
+          for (sim::MaterialModel model : materialModelList()) {
             if (model == sim::MaterialModel::StVK) continue;
             rows.push_back(meshlessRow(beam, k, h, false, false, model));
             progress(ctx, "exp1 " + name + " " + rows.back().method + " h=" + num(h) + ": sag " + fixed(rows.back().sagMm, 4) +
@@ -204,13 +195,14 @@ std::string staticAccuracy(const Context& ctx) {
           }
       }
   }
-  writeRows(ctx, rows);
+  const Table sags = table(rows);
+  sags.writeCsv(ctx.outdir / "static_sag.csv");
   plotConvergence(ctx, rows, kPlotSupport);
   plotSupports(ctx, rows);
   std::ostringstream md;
   md << "## 1. Static cantilever accuracy\n\n"
-     << "Tip sag of the REFERENCE.md cantilever (1 x 0.1 x 0.1 m, E = 1e8 Pa, nu = 0.3, rho = 1000 kg/m^3, "
-        "self-weight along -z) against CalculiX's converged 20-node-brick answer for the same hex grid "
+     << "Tip sag of the REFERENCE.md cantilever (1 x 0.1 x 0.1 m, " << materialText(beamMaterial())
+     << ", self-weight along -z) against CalculiX's converged 20-node-brick answer for the same hex grid "
         "(b20 14.680, b40 14.716, b80 14.729 mm; Euler-Bernoulli 14.715 mm). The meshless solver has no static "
         "solve: it runs the dynamic solver (automatic substeps) with "
         "mass-proportional damping c = 2 omega_1 (critical for the first bending mode, which leaves the "
@@ -218,13 +210,13 @@ std::string staticAccuracy(const Context& ctx) {
         << num(kRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kMaxSettleTime)
         << " s simulated). The FEM baseline is the corotated linear-tet static solve (re-rotation until the "
         "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference at the defaults (StVK, tet stabilisation c = "
-     << num(sim::Material{}.stabilization) << "; the '(seed, c = 0)' rows are the seed's formulation without it; "
-        "'(neohookean)' and '(corotated)' the other material models at the defaults, normal kernel, h = 2) "
+     << num(sim::Material{}.stabilization) << "; the '(seed, c = 0)' rows are the paper's formulation without it; "
+        "the rows tagged with another model key (" << otherModelLabels() << ") the other material models at the defaults, normal kernel, h = 2) "
         "(`sim::cpu::CpuSolver`, both threads), 'meshless GPU' the float32 transform-feedback solver "
         "(`sim::gpu::GpuSolver`) on "
      << device << (gpuIsSoftware() ? ", i.e. on the same CPU cores through a software GL driver" : "")
      << "; its wall time includes a glFinish per frame, the tip readback after each frame is not timed.\n\n"
-     << markdown(rows) << "\n" << gpuCheck(rows, device) << "\n![static convergence](static_convergence.png)\n\n"
+     << sags.markdown() << "\n" << gpuCheck(rows, device) << "\n![static convergence](static_convergence.png)\n\n"
      << (ctx.quick ? "" : "![static support](static_support.png)\n\n") << "Data: `static_sag.csv`.\n\n";
   return md.str();
 }

@@ -19,16 +19,8 @@ namespace mfem::bench::report {
 using namespace trajectory;
 namespace {
 
-fem::Material femMaterial() {
-  fem::Material m;
-  m.youngModulus = kBeamE;
-  m.poissonRatio = kBeamNu;
-  m.density = kBeamDensity;
-  return m;
-}
-
 Run femRun(const Beam& beam, fem::Integrator integrator, double dt) {
-  fem::CorotatedFem fem(beam.mesh, femMaterial(), beam.fixed, {0.0, 0.0, -kBeamGravity});
+  fem::CorotatedFem fem(beam.mesh, femMaterial(beamMaterial()), beam.fixed, {0.0, 0.0, -kBeamGravity});
   return runFem(fem, beam.tip, integrator, dt, kDuration, kSampleEvery);
 }
 
@@ -123,15 +115,8 @@ std::string errorVsCost(const Context& ctx) {
   std::map<std::string, Run> references;
   std::vector<Case> cases = runAll(ctx, references);
   evaluate(ctx, cases, references);
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& c : cases)
-    rows.push_back({c.method, c.mesh, num(c.dt, 6), num(c.safety), std::to_string(c.run.steps), num(c.run.msPerStep()),
-                    num(c.run.wallPerSimulatedS()), c.run.finite ? "1" : "0", num(c.f1Hz), num(c.errContinuum), num(c.errSameMesh),
-                    num(c.gpuVsCpu), c.label + ".csv"});
-  writeCsv(ctx.outdir / "error_vs_cost.csv",
-           {"method", "mesh", "dt", "safety", "steps", "ms_per_step", "wall_s_per_sim_s", "finite", "first_swing_hz",
-            "rel_rms_err_continuum", "rel_rms_err_same_mesh_fem", "gpu_vs_cpu_max_rel_diff", "trajectory"},
-           rows);
+  const Table runs = table(cases);
+  runs.writeCsv(ctx.outdir / "error_vs_cost.csv");
   plots(ctx, cases, references, device);
   std::ostringstream md;
   md << "## 2. Error against run time\n\n"
@@ -139,7 +124,8 @@ std::string errorVsCost(const Context& ctx) {
         "displacement every " << num(1e3 * kSampleEvery) << " ms (every step when dt is longer) for 1 s simulated. "
         "Error = RMS over t in (0, 1] of (u_z - u_ref) divided by the RMS of u_ref, against two references: "
         "(a) the continuum answer, the undamped Euler-Bernoulli modal series of a suddenly loaded cantilever "
-        "(4 modes) scaled to CalculiX's finest static sag (14.729 mm) and first frequency (5.0923 Hz), valid "
+        "(4 modes) scaled to CalculiX's finest static sag (" << num(1e3 * kContinuumSagM, 5) << " mm) and first frequency ("
+     << num(kContinuumF1Hz, 5) << " Hz), valid "
         "for this small deflection and independent of either discretisation; (b) REFERENCE.md's measure, the "
         "corotated FEM with Newmark dt = 1e-4 on the same mesh (not run on b80: ~35 min). (b) only measures time-"
         "stepping error for the FEM, but for the meshless runs it mixes in the difference between the two spatial "
@@ -151,7 +137,7 @@ std::string errorVsCost(const Context& ctx) {
      << "'first swing f' = 1 / (2 t) with t the first bottom of the tip's swing (continuum: 5.09 Hz); a "
         "frequency error of a few percent dephases the trajectory within the 5 periods of the window, so the RMS "
         "error of a run with the right amplitude and a wrong period approaches 1 or more.\n\n"
-     << table(cases) << "\n" << findings(cases, device, gpuIsSoftware()) << "![error vs cost](error_vs_cost.png)\n\n![tip trajectories](tip_trajectories.png)\n\n"
+     << runs.markdown() << "\n" << findings(cases, device, gpuIsSoftware()) << "![error vs cost](error_vs_cost.png)\n\n![tip trajectories](tip_trajectories.png)\n\n"
      << "Data: `error_vs_cost.csv`, one `traj_*.csv` per run (columns step,t,tip_ux,tip_uy,tip_uz,step_ms).\n\n";
   return md.str();
 }

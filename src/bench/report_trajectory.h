@@ -3,7 +3,8 @@
 // and the section) and report_trajectory_output.cpp (plots, table, computed findings).
 #include "bench/report_common.h"
 #include "bench/report_runs.h"
-#include "sim/settings.h"
+#include "bench/report_table.h"
+#include "sim/core/settings.h"
 
 #include <limits>
 #include <map>
@@ -34,7 +35,8 @@ std::string dtName(double dt);  // "1/60", "1/240" or %.3g
 // error_vs_cost.png (Pareto front per method) and tip_trajectories.png. gpuDevice labels the GPU curve.
 void plots(const Context& ctx, const std::vector<Case>& cases, const std::map<std::string, Run>& references,
            const std::string& gpuDevice);
-std::string table(const std::vector<Case>& cases);  // the Markdown table, one row per case
+// error_vs_cost.csv and the section's table, one row per case.
+Table table(const std::vector<Case>& cases);
 // The computed finding paragraph and the GPU-against-CPU check (gpuSoftware: the GL is llvmpipe).
 std::string findings(const std::vector<Case>& cases, const std::string& gpuDevice, bool gpuSoftware);
 

@@ -77,8 +77,9 @@ void plots(const Context& ctx, const std::vector<Case>& cases, const std::map<st
               paretoFront(cases, "meshless GPU", "meshless GPU (same settings, float32, " + gpuDevice + ")"),
               paretoFront(cases, "FEM Newmark", "corotated FEM, Newmark (1 thread)"),
               paretoFront(cases, "FEM backward Euler", "corotated FEM, backward Euler (1 thread)")};
-  p.footer = footer(ctx, "b20/b40/b80, E = 1e8, nu = 0.3, undamped; reference: Euler-Bernoulli modes scaled to CalculiX "
-                         "(14.729 mm, 5.0923 Hz)");
+  p.footer = footer(ctx, "b20/b40/b80, " + materialText(beamMaterial()) + ", undamped; reference: "
+                         "Euler-Bernoulli modes scaled to CalculiX (" + num(1e3 * kContinuumSagM, 5) + " mm, " +
+                         num(kContinuumF1Hz, 5) + " Hz)");
   writePlot(ctx.outdir / "error_vs_cost.png", p);
 
   Plot t;
@@ -101,21 +102,28 @@ void plots(const Context& ctx, const std::vector<Case>& cases, const std::map<st
     if (c.mesh == mesh && c.run.finite && c.method != "meshless GPU" &&
         (std::abs(c.safety - kDefaultSafety) < 1e-9 || (c.method == "FEM backward Euler" && std::abs(c.dt - 1.0 / 60) < 1e-12)))
       add(c.method + (c.safety > 0 ? " automatic dt, " : " dt 1/60, ") + mesh, c.run, false);
-  t.footer = footer(ctx, "E = 1e8, nu = 0.3, rho = 1000, g = 9.81 along -z from t = 0, no damping");
+  t.footer = footer(ctx, materialText(beamMaterial()) + ", g = " + acceleration({0.0, 0.0, -kBeamGravity}) +
+                             " from t = 0, no damping");
   writePlot(ctx.outdir / "tip_trajectories.png", t);
 }
 
-std::string table(const std::vector<Case>& cases) {
-  std::ostringstream md;
-  md << "| method | mesh | dt (s) | steps | ms/step | wall s per sim s | ms per 1/60 s frame | first swing f (Hz) | "
-        "RMS err vs continuum | RMS err vs same-mesh FEM Newmark 1e-4 |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& c : cases)
-    md << "| " << c.method << (c.safety > 0 ? " (s = " + num(c.safety) + ")" : "") << " | " << c.mesh << " | " << dtName(c.dt)
-       << " | " << c.run.steps << " | " << num(c.run.msPerStep(), 3) << " | " << num(c.run.wallPerSimulatedS(), 3)
-       << " | " << num(1e3 * c.run.wallPerSimulatedS() / 60.0, 3) << " | " << num(c.f1Hz, 3) << " | "
-       << (c.run.finite ? num(c.errContinuum, 3) : "unstable") << " | "
-       << (std::isnan(c.errSameMesh) ? "-" : c.run.finite ? num(c.errSameMesh, 3) : "unstable") << " |\n";
-  return md.str();
+Table table(const std::vector<Case>& cases) {
+  Table t({{"method"}, {"mesh"}, {"dt", "dt (s)", Align::Right}, {"safety", ""}, {"steps", Align::Right},
+           {"ms_per_step", "ms/step", Align::Right}, {"wall_s_per_sim_s", "wall s per sim s", Align::Right},
+           {"", "ms per 1/60 s frame", Align::Right}, {"finite", ""}, {"first_swing_hz", "first swing f (Hz)", Align::Right},
+           {"rel_rms_err_continuum", "RMS err vs continuum", Align::Right},
+           {"rel_rms_err_same_mesh_fem", "RMS err vs same-mesh FEM Newmark 1e-4", Align::Right},
+           {"gpu_vs_cpu_max_rel_diff", ""}, {"trajectory", ""}});
+  for (const auto& c : cases) {
+    const double wall = c.run.wallPerSimulatedS();
+    t.add({{c.method, c.method + (c.safety > 0 ? " (s = " + num(c.safety) + ")" : "")}, c.mesh, {num(c.dt, 6), dtName(c.dt)},
+           c.safety, c.run.steps, rounded(c.run.msPerStep(), 3), rounded(wall, 3),
+           {"", num(1e3 * wall / 60.0, 3)}, c.run.finite, rounded(c.f1Hz, 3),
+           {num(c.errContinuum), c.run.finite ? num(c.errContinuum, 3) : "unstable"},
+           {num(c.errSameMesh), std::isnan(c.errSameMesh) ? "-" : c.run.finite ? num(c.errSameMesh, 3) : "unstable"},
+           c.gpuVsCpu, c.label + ".csv"});
+  }
+  return t;
 }
 
 // Computed, not hand-written: the sentences follow whatever the runs measured.

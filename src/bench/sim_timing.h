@@ -2,7 +2,7 @@
 // Timing of the meshless step on lattice beams, shared by `meshless-bench sim` and
 // `meshless-bench gpu`. Benchmarks only: GPU batches end with glFinish and wait for their queries.
 #include "mesh/tet_mesh.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
 
 #include <cstddef>
 

@@ -5,6 +5,8 @@ add_library(mfem_mesh
   file_bytes.cpp
   finish_mesh.cpp
   mesh_stats.cpp
+  boundary.cpp
+  remesh.cpp
   sniff_format.cpp
   load_mesh.cpp
   read_tet.cpp

@@ -1,3 +1,4 @@
+#include "boundary.h"
 #include "mesh_stats.h"
 
 #include <algorithm>
@@ -37,16 +38,6 @@ Box boundingBox(const std::vector<glm::dvec3>& position) {
   return b;
 }
 
-std::size_t boundaryFaceCount(const TetMesh& mesh) {
-  std::map<std::array<unsigned, 3>, int> uses;
-  constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  for (const auto& t : mesh.tets)
-    for (const auto& f : kFaces) {
-      std::array<unsigned, 3> key{t[f[0]], t[f[1]], t[f[2]]};
-      std::sort(key.begin(), key.end());
-      ++uses[key];
-    }
-  return static_cast<std::size_t>(std::count_if(uses.begin(), uses.end(), [](const auto& kv) { return kv.second == 1; }));
-}
+std::size_t boundaryFaceCount(const TetMesh& mesh) { return boundaryFaces(mesh).size(); }
 
 }  // namespace mfem::mesh

@@ -9,12 +9,6 @@ namespace mfem::render {
 
 namespace {
 
-// Faces of tet (a, b, c, d) with det > 0, each listed so its normal points outwards.
-std::array<glm::uvec3, 4> outwardFaces(const glm::uvec4& t) {
-  return {glm::uvec3(t.x, t.z, t.y), glm::uvec3(t.x, t.y, t.w), glm::uvec3(t.x, t.w, t.z),
-          glm::uvec3(t.y, t.z, t.w)};
-}
-
 // Squared distance from p to triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5).
 double pointTriangleDistance2(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
@@ -39,22 +33,6 @@ double pointTriangleDistance2(const glm::dvec3& p, const glm::dvec3& a, const gl
 }
 
 }  // namespace
-
-std::vector<glm::uvec3> boundaryFaces(const mesh::TetMesh& mesh) {
-  std::map<std::array<unsigned, 3>, std::pair<int, glm::uvec3>> seen;
-  for (const glm::uvec4& t : mesh.tets)
-    for (const glm::uvec3& f : outwardFaces(t)) {
-      std::array<unsigned, 3> key{f.x, f.y, f.z};
-      std::sort(key.begin(), key.end());
-      auto& entry = seen[key];
-      entry.first += 1;
-      entry.second = f;
-    }
-  std::vector<glm::uvec3> faces;
-  for (const auto& [key, entry] : seen)
-    if (entry.first == 1) faces.push_back(entry.second);
-  return faces;
-}
 
 std::vector<glm::uvec2> uniqueEdges(const mesh::TetMesh& mesh) {
   std::vector<glm::uvec2> edges;

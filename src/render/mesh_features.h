@@ -1,6 +1,7 @@
 #pragma once
 // CPU-side, once-per-mesh features the renderer needs (rest configuration; topology only where
 // stated, so they stay valid while the GPU deforms the positions).
+#include "mesh/boundary.h"
 #include "mesh/tet_mesh.h"
 
 #include <glm/glm.hpp>
@@ -9,9 +10,7 @@
 
 namespace mfem::render {
 
-// Faces that belong to exactly one tet, as index triples into mesh.position, oriented so the
-// normal (b-a)x(c-a) points out of the tet in the rest configuration. Topology only.
-std::vector<glm::uvec3> boundaryFaces(const mesh::TetMesh& mesh);
+using mesh::boundaryFaces;  // the body's surface (mesh/boundary.h)
 
 // Every distinct tet edge once, (i, j) with i < j, sorted. Topology only.
 std::vector<glm::uvec2> uniqueEdges(const mesh::TetMesh& mesh);

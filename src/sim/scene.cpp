@@ -60,10 +60,9 @@ void applyFields(const Fields& fields, Settings& s, const json& j, const Where& 
 }
 
 MaterialModel materialModelFrom(const json& j, const Where& w) {
-  if (j == "stvk") return MaterialModel::StVK;
-  if (j == "neohookean") return MaterialModel::NeoHookean;
-  if (j == "corotated") return MaterialModel::Corotated;
-  w.fail("expected \"stvk\", \"neohookean\" or \"corotated\", got " + j.dump());
+  if (j.is_string())
+    if (const std::optional<MaterialModel> m = materialModelFromKey(j.get<std::string>())) return *m;
+  w.fail("expected " + materialModelKeys() + ", got " + j.dump());
 }
 
 const Fields& materialFields() {
@@ -307,13 +306,12 @@ namespace {
 
 json toJson(const Settings& s) {
   static const char* kernels[] = {"normal", "spiky", "blobby"};
-  static const char* models[] = {"stvk", "neohookean", "corotated"};
   auto v3 = [](const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); };
   json j;
   j["material"] = {{"E", s.material.E}, {"nu", s.material.nu}, {"density", s.material.density},
                    {"damping", s.material.damping}, {"kv", s.material.kv},
                    {"stabilization", s.material.stabilization},
-                   {"model", models[static_cast<int>(s.material.model)]}};
+                   {"model", info(s.material.model).key}};
   j["kernel"] = kernels[static_cast<int>(s.kernel)];
   j["support"] = s.support;
   j["dt"] = s.dt;

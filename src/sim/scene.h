@@ -3,7 +3,7 @@
 // Every error is a SceneError whose what() is "file: key.path: reason", e.g.
 //   "beam.json: material.nu: must be in [0, 0.5), got 0.7".
 // Missing keys take the Settings defaults (settings.h); unknown keys are errors.
-#include "sim/settings.h"
+#include "sim/core/settings.h"
 
 #include <array>
 #include <filesystem>
@@ -47,7 +47,7 @@ struct Scene {
 
 // Reads and validates a scene file; `mesh` is resolved relative to the file's folder.
 // Keys: mesh (string, required), material {E, nu, density, damping, kv, stabilization, model
-// ("stvk"|"neohookean"|"corotated")}, kernel ("normal"|"spiky"|"blobby"), support (> 0), dt (> 0),
+// (a key of sim::materialModels())}, kernel ("normal"|"spiky"|"blobby"), support (> 0), dt (> 0),
 // substeps ("auto" or integer >= 1), gravity [x,y,z], fixed [{min:[3], max:[3]}...], fixedIndices [uint...], floor {y, friction},
 // sphere {center:[3], radius}, drag (bool), dragStiffness (> 0), substepRule ("spectral" |
 // "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor), render

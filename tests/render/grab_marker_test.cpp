@@ -3,8 +3,8 @@
 #include "gl_fixture.h"
 #include "render/grab_marker.h"
 #include "render/offscreen.h"
+#include "sim/gpu/records.h"
 
-#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -39,8 +39,8 @@ TEST_F(GrabMarkerTest, DrawsTheGrabbedPointAndTheTargetFromThePickRecord) {
     return pixels[std::size_t(p.y * kSize + p.x)];
   };
   for (const std::uint32_t found : {1u, 0u}) {
-    const std::uint32_t record[4] = {0u, 1u, std::bit_cast<std::uint32_t>(depth), found};
-    const gl::Buffer pick(sizeof(record), record, 0);
+    const sim::gpu::PickRecord record{.distanceBits = 0, .index = 1, .depth = depth, .found = found};
+    const gl::Buffer pick(GLsizeiptr(sim::gpu::kPickHitBytes), &record, 0);  // the CPU backend's upload
     image.bind();
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);

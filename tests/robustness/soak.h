@@ -30,7 +30,8 @@
 //     (the state stretched) is switched back to automatic (manualBelowCfl): fewer substeps than the
 //     CFL rule is an explicit integrator's known blow-up, which the CPU solver does not guard.
 #include "mesh/tet_mesh.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
+#include "sim/core/step_policy.h"
 
 #include <cmath>
 #include <cstdint>

@@ -4,7 +4,7 @@
 // every frame (a test's readback; the viewer never does) and settles the watchdog's check of the
 // frame, so each restore is counted on the frame it happened.
 #include "mesh/tet_mesh.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
 #include "soak.h"
 
 #include <memory>

@@ -1,7 +1,7 @@
 // The drag spring of the CPU solver (Settings::dragStiffness): the neighbourhood's weighted centroid
 // is pulled, so a grab starts without a jump and the spring is conservative.
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/elasticity.h"
+#include "sim/core/elasticity.h"
 #include "mesh/load_mesh.h"
 #include "sim/scene.h"
 

@@ -1,4 +1,4 @@
-#include "sim/cpu/elasticity.h"
+#include "sim/core/elasticity.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <random>
 
 using namespace mfem::sim;
-using namespace mfem::sim::cpu;
+using namespace mfem::sim::core;
 
 namespace {
 

@@ -3,7 +3,7 @@
 // origin, 5 tets per cube (mesh::generateBeam, the same generator as `meshless-mesh beam`).
 // beamMesh() is the seed's beam: 4 x 4 x 11 points, 0.3 x 0.3 x 1.0 m along +z, 176 points, 450 tets.
 #include "mesh/generate_beam.h"
-#include "sim/cpu/precompute.h"
+#include "sim/core/precompute.h"
 
 #include <glm/glm.hpp>
 
@@ -21,7 +21,7 @@ inline mesh::TetMesh beamMesh() { return latticeMesh({4, 4, 11}, {0.3, 0.3, 1.0}
 
 // Rest positions under a smooth non-affine displacement of amplitude `amp` (m) plus random jitter of
 // jitter * amp per coordinate (seeded): a generic deformed state for force and energy checks.
-inline std::vector<glm::dvec3> deformedLattice(const sim::cpu::PointData& d, double amp, unsigned seed, double jitter) {
+inline std::vector<glm::dvec3> deformedLattice(const sim::core::PointData& d, double amp, unsigned seed, double jitter) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<glm::dvec3> x(d.size());

@@ -3,8 +3,8 @@
 // inversion (which StVK lacks), switching without a restart. Point-level checks of each P(F) are in
 // elasticity_test.cpp (ModelResponse.*).
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/point_response.h"
-#include "sim/cpu/rest_spectrum.h"
+#include "sim/core/point_response.h"
+#include "sim/core/rest_spectrum.h"
 
 #include "energy_gradient.h"
 #include "lattice.h"

@@ -1,6 +1,6 @@
-#include "sim/cpu/precompute.h"
+#include "sim/core/precompute.h"
 
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 #include "lattice.h"
 
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <numeric>
 
 using namespace mfem::sim;
-using namespace mfem::sim::cpu;
+using namespace mfem::sim::core;
 
 namespace {
 

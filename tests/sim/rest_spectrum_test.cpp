@@ -1,10 +1,10 @@
-// The spectral substep rule's estimate (sim/cpu/rest_spectrum.h): Lanczos against a dense
+// The spectral substep rule's estimate (sim/core/rest_spectrum.h): Lanczos against a dense
 // eigen-solve of the same stiffness, the exact E / density scaling of the cache, and the leap-frog
 // limit it predicts against an undamped run just below and above it.
-#include "sim/cpu/rest_spectrum.h"
+#include "sim/core/rest_spectrum.h"
 
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 
 #include "lattice.h"
 

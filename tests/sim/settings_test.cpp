@@ -1,5 +1,6 @@
-// Tests of src/sim/settings.cpp: Lamé parameters, the P-wave speed (with kv) and the substep rule.
-#include "sim/settings.h"
+// Tests of src/sim/core/settings.cpp and step_policy.cpp: Lamé parameters, the P-wave speed (with kv) and the substep rule.
+#include "sim/core/settings.h"
+#include "sim/core/step_policy.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// The tet stabilisation (material.stabilization, sim/cpu/point_response.h): what it must leave alone
+// The tet stabilisation (material.stabilization, sim/core/point_response.h): what it must leave alone
 // (linear fields, rigid motions, momentum) and what it must do (force = -dE/dx, and cost energy for
 // the saw-tooth modes that nodal integration lets through).
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 
 #include "energy_gradient.h"
 #include "lattice.h"

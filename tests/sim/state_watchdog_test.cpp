@@ -1,7 +1,7 @@
 // The CPU backend's numerical watchdog (sim/cpu/state_watchdog.h) and the rules it shares with the
 // GPU one: the runaway speed limit, the cause text, and the restart on a new precompute.
 #include "sim/cpu/state_watchdog.h"
-#include "sim/watchdog_policy.h"
+#include "sim/core/watchdog_policy.h"
 
 #include "lattice.h"
 

@@ -1,9 +1,9 @@
 #include "sim/cpu/cpu_solver.h"
 
 #include "mesh/mesh_stats.h"
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 #include "sim/cpu/state_watchdog.h"
-#include "sim/cpu/thread_pool.h"
+#include "sim/core/thread_pool.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +30,8 @@ void CpuSolver::rebuild() {
   const std::size_t n = data_.size();
   forceMatrix_.assign(n, Mat3(0.0));
   energyDensity_.assign(n, 0.0);
+  vonMises_.assign(n, 0.0);
+  detF_.assign(n, 1.0);
   stretch_.assign(n, 1.0);
   gradient_.assign(n, Mat3(1.0));
   tetForce_.assign(n, Vec3(0.0));
@@ -64,6 +66,8 @@ void CpuSolver::reset() {
   position_ = data_.restPosition;
   velocity_.assign(data_.size(), Vec3(0.0));
   std::fill(energyDensity_.begin(), energyDensity_.end(), 0.0);
+  std::fill(vonMises_.begin(), vonMises_.end(), 0.0);
+  std::fill(detF_.begin(), detF_.end(), 1.0);
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
   maxStretch_ = 1.0;
   dragActive_ = false;
@@ -77,7 +81,16 @@ void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity)
     throw std::invalid_argument("CpuSolver::setState: expected " + std::to_string(data_.size()) + " points");
   position_ = std::move(position);
   velocity_ = std::move(velocity);
-  measureStretch();
+  strainPass(position_);
+}
+
+const std::vector<double>& CpuSolver::scalar(PointScalar which) const {
+  switch (which) {
+    case PointScalar::StrainEnergy: return energyDensity_;
+    case PointScalar::VonMises: return vonMises_;
+    case PointScalar::DetF: return detF_;
+  }
+  return energyDensity_;
 }
 
 StabilityScale CpuSolver::stabilityScale() const { return spectrum_.scale(data_, settings_, pool_.get()); }
@@ -109,8 +122,7 @@ void CpuSolver::step(const SubstepPlan& plan) {
     left -= h;
     ++substepsRun_;
     if (!replan || !std::isfinite(maxStretch_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
-    const double stable = sim::inFrameStableDt(settings_, stabilityScale(), maxStretch_);
-    if (stable < dt) dt = left / std::ceil(left / stable);
+    dt = resplitDt(dt, left, sim::inFrameStableDt(settings_, stabilityScale(), maxStretch_));
   }
   if (watchdog_) watchdog_->check(*this);
 }
@@ -193,6 +205,8 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       const PointResponse r = pointResponse(data_, x, i, settings_.material);
       forceMatrix_[i] = r.forceMatrix;
       energyDensity_[i] = r.energyDensity;
+      vonMises_[i] = r.vonMises;
+      detF_[i] = r.detF;
       stretch_[i] = r.stretch;
       gradient_[i] = r.F;
     }
@@ -200,13 +214,6 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
   if (const Real k = stabilizationModulus(settings_.material); k > 0.0)
     addStabilization(data_, x, gradient_, k, tetDifference_, forceMatrix_, tetForce_, &energyDensity_, pool_.get());
-}
-
-void CpuSolver::measureStretch() {
-  pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto i = std::uint32_t(begin); i < end; ++i) stretch_[i] = equivalentStretch(deformationGradient(data_, position_, i));
-  });
-  maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
 }
 
 void CpuSolver::forcePass(double dt) {
@@ -290,7 +297,7 @@ double CpuSolver::gravityEnergy() const {
 }
 
 std::vector<Vec3> CpuSolver::internalForces() const {
-  return cpu::internalForces(data_, position_, settings_.material, pool_.get());
+  return core::internalForces(data_, position_, settings_.material, pool_.get());
 }
 
 }  // namespace mfem::sim::cpu

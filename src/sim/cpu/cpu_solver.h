@@ -10,10 +10,11 @@
 //              then fixed points (x = X, v = 0), floor and sphere contacts.
 // Each point writes only its own outputs, so results are bitwise identical for any thread count.
 #include "mesh/tet_mesh.h"
-#include "sim/cpu/precision.h"
-#include "sim/cpu/precompute.h"
-#include "sim/cpu/rest_spectrum.h"
-#include "sim/settings.h"
+#include "sim/core/precision.h"
+#include "sim/core/precompute.h"
+#include "sim/core/rest_spectrum.h"
+#include "sim/core/settings.h"
+#include "sim/core/step_policy.h"
 
 #include <cstdint>
 #include <memory>
@@ -23,8 +24,10 @@
 
 namespace mfem::sim::cpu {
 
+// The CPU runner executes the backend-neutral core (sim/core) in double, with no kernel of its own.
+using namespace core;  // NOLINT(google-build-using-namespace): cpu is the core's runner
+
 class StateWatchdog;
-class ThreadPool;
 
 class CpuSolver {
  public:
@@ -67,12 +70,12 @@ class CpuSolver {
   // maxStretch(): settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
   double stableDt() const;
   int substepsPerFrame() const;
-  // a = pointData().minSpacing and, under the spectral rule, omega_max^2 at rest (cpu::RestSpectrum:
+  // a = pointData().minSpacing and, under the spectral rule, omega_max^2 at rest (core::RestSpectrum:
   // estimated on first use after a precompute or a nu / kv change, ~2 x 60 force evaluations;
   // scaled for E and density). Throws std::runtime_error where stableDt does.
   StabilityScale stabilityScale() const;
   // Largest principal stretch of any point's F (1 at rest): from the last strain pass, 1 after a
-  // reset (a new precompute restarts from rest), re-measured by setState.
+  // reset (a new precompute restarts from rest), re-measured by setState (a strain pass).
   double maxStretch() const { return maxStretch_; }
 
   // Drag `point` (and its neighbours, kernel-weighted) toward `target` (world, m) with
@@ -109,14 +112,17 @@ class CpuSolver {
   double gravityEnergy() const;
   // Internal elastic forces at the current positions (gather form), N, #N.
   std::vector<Vec3> internalForces() const;
-  // Per-point strain energy density, J/m^3, #N, from the last substep's strain pass (zeros before).
+  // Per-point fields of the last strain pass (a substep's, or setState's at the state it set; zeros
+  // after a reset), #N, the same the GPU solver's readScalar gives: the strain energy density incl.
+  // the kv term and the point's share of the stabilisation energy (J/m^3), the von Mises stress of
+  // the model's stress (Pa), det F.
   const std::vector<double>& strainEnergyDensity() const { return energyDensity_; }
+  const std::vector<double>& scalar(PointScalar which) const;
 
  private:
   void rebuild();
   void markFixed();
   void strainPass(const std::vector<Vec3>& x);
-  void measureStretch();
   void forcePass(double dt);
   void applyContacts(std::uint32_t p);
 
@@ -126,7 +132,7 @@ class CpuSolver {
   std::unique_ptr<ThreadPool> pool_;
   std::vector<Vec3> position_, velocity_;
   std::vector<Mat3> forceMatrix_;    // G_i of the current substep
-  std::vector<double> energyDensity_;
+  std::vector<double> energyDensity_, vonMises_, detF_;  // per point, the last strain pass's
   std::vector<Real> stretch_;        // per point, largest principal stretch of F (last strain pass)
   std::vector<Mat3> gradient_;       // per point, F of the last strain pass
   std::vector<Mat3> tetDifference_;  // per tet, V_t (F_t - Fbar_t) (point_response.h), when stabilised

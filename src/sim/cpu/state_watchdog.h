@@ -5,7 +5,7 @@
 // (sim::WatchdogPolicy decides, as on the GPU) and records the cause. Settings are never touched:
 // the user changes what caused it.
 #include "sim/cpu/cpu_solver.h"
-#include "sim/watchdog_policy.h"
+#include "sim/core/watchdog_policy.h"
 
 #include <cstddef>
 #include <string>

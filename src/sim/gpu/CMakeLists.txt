@@ -9,5 +9,5 @@ add_library(mfem_sim_gpu
   substep_clock.cpp
   gpu_solver.cpp)
 add_library(mfem::sim_gpu ALIAS mfem_sim_gpu)
-target_link_libraries(mfem_sim_gpu PUBLIC mfem::sim mfem::gl)
+target_link_libraries(mfem_sim_gpu PUBLIC mfem::sim_core mfem::gl)
 mfem_target_warnings(mfem_sim_gpu)

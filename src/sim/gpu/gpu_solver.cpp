@@ -1,7 +1,8 @@
 #include "sim/gpu/gpu_solver.h"
 
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 #include "sim/gpu/layout.h"
+#include "sim/gpu/records.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,9 +43,9 @@ GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings) : mesh_(std::move(me
 }
 
 void GpuSolver::rebuild() {
-  data_ = cpu::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
+  data_ = core::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
   spectrum_.invalidate();
-  fixed_ = cpu::fixedPoints(data_, settings_);
+  fixed_ = core::fixedPoints(data_, settings_);
   static_ = uploadStaticData(data_, fixed_);
   const std::size_t n = data_.size();
   if (!ping_.position || ping_.position.size() != GLsizeiptr(n * sizeof(glm::vec4))) {
@@ -62,7 +63,7 @@ void GpuSolver::rebuild() {
 }
 
 void GpuSolver::updateStabilization() {
-  const bool on = cpu::stabilizationModulus(settings_.material) > 0.0;
+  const bool on = core::stabilizationModulus(settings_.material) > 0.0;
   if (on && !stabilization_) stabilization_ = std::make_unique<Stabilization>(data_, G_);
   if (!on) stabilization_.reset();
   const MaterialModel model = settings_.material.model;
@@ -83,7 +84,7 @@ void GpuSolver::setSettings(const Settings& settings) {
     rebuild();
     reset();
   } else {
-    std::vector<std::uint8_t> fixed = cpu::fixedPoints(data_, settings_);
+    std::vector<std::uint8_t> fixed = core::fixedPoints(data_, settings_);
     if (density || fixed != fixed_) {  // the only static data a setting changes without a precompute
       for (std::size_t i = 0; i < data_.size(); ++i) data_.mass[i] = settings_.material.density * data_.volume[i];
       fixed_ = std::move(fixed);
@@ -136,7 +137,7 @@ void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
   const GLsizei n = GLsizei(size());
   if (stabilization_) {
     strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material, clock);
-    stabilization_->run(ping_, static_, cpu::stabilizationModulus(settings_.material));
+    stabilization_->run(ping_, static_, core::stabilizationModulus(settings_.material));
   } else {
     strain_->run(ping_, static_, G_.capture, n, settings_.material, clock);
   }
@@ -242,9 +243,9 @@ std::vector<double> GpuSolver::readStrainEnergyDensity() const { return readScal
 std::vector<double> GpuSolver::readVonMises() const { return readScalar(PointScalar::VonMises); }
 
 std::uint32_t GpuSolver::readPickedPoint() const {
-  std::uint32_t record[4];  // the first texel (picker.h)
-  glGetNamedBufferSubData(picker_->record().id(), 0, sizeof(record), record);
-  return record[3] ? record[1] : layout::kPickNone;
+  PickRecord record;
+  glGetNamedBufferSubData(picker_->record().id(), 0, GLsizeiptr(kPickHitBytes), &record);
+  return record.found ? record.index : layout::kPickNone;
 }
 
 void GpuSolver::setState(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& velocity) {

@@ -2,7 +2,7 @@
 // GpuSolver: the meshless FEM step of docs/DESIGN.md sections 2-3 on the GPU in float32, as two
 // transform-feedback vertex passes per substep (STRAIN -> FORCE, then swap ping/pong; four with the
 // tet stabilisation on: STRAIN -> TET -> STABILIZE -> FORCE, stabilization.h), with GPU
-// picking and a stall-free numerical watchdog. Same precompute (cpu::initPointData), same forces,
+// picking and a stall-free numerical watchdog. Same precompute (core::initPointData), same forces,
 // same order of operations as cpu::CpuSolver, whose method names it shares.
 //
 // Needs a current OpenGL 4.5 core context for its whole life (construction, every call,
@@ -24,15 +24,16 @@
 #include "gl/handles.h"
 #include "gl/strided_floats.h"
 #include "mesh/tet_mesh.h"
-#include "sim/cpu/precompute.h"
-#include "sim/cpu/rest_spectrum.h"
+#include "sim/core/precompute.h"
+#include "sim/core/rest_spectrum.h"
 #include "sim/gpu/passes.h"
 #include "sim/gpu/picker.h"
 #include "sim/gpu/stabilization.h"
 #include "sim/gpu/static_data.h"
 #include "sim/gpu/substep_clock.h"
 #include "sim/gpu/watchdog.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
+#include "sim/core/step_policy.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -57,7 +58,7 @@ class GpuSolver {
   // velocities are kept.
   void setSettings(const Settings& settings);
   const Settings& settings() const { return settings_; }
-  const cpu::PointData& pointData() const { return data_; }
+  const core::PointData& pointData() const { return data_; }
   std::size_t size() const { return data_.size(); }
 
   // One frame: the watchdog's signalled check (maybe a restore), the pick passes when the button
@@ -153,17 +154,17 @@ class GpuSolver {
   void runSubstep(double dt, const gl::Buffer* clock);  // substep(); clock: dt is the clock's instead
   float deriveSpeedLimit() const;
   DragInput dragInput() const;
-  mutable cpu::RestSpectrum spectrum_;  // the spectral rule's estimate, made on first use
+  mutable core::RestSpectrum spectrum_;  // the spectral rule's estimate, made on first use
 
   mesh::TetMesh mesh_;
   Settings settings_;
-  cpu::PointData data_;
+  core::PointData data_;
   std::vector<std::uint8_t> fixed_;
   StaticData static_;
   PointState ping_, pong_;  // ping = read set, pong = write set
   ForceMatrices G_;
   std::unique_ptr<StrainPass> strain_;
-  std::unique_ptr<Stabilization> stabilization_;  // only while cpu::stabilizationModulus > 0
+  std::unique_ptr<Stabilization> stabilization_;  // only while core::stabilizationModulus > 0
   std::unique_ptr<ForcePass> force_;
   std::unique_ptr<Picker> picker_;
   std::unique_ptr<Watchdog> watchdog_;

@@ -1,7 +1,7 @@
 #include "sim/gpu/passes.h"
 
 #include "gl/shader.h"
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 #include "sim/gpu/layout.h"
 
 #include <string>
@@ -79,18 +79,14 @@ std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed) 
   if (settings.drag) d.push_back({"MFEM_DRAG"});
   if (settings.floor) d.push_back({"MFEM_FLOOR"});
   if (settings.sphere) d.push_back({"MFEM_SPHERE"});
-  if (cpu::stabilizationModulus(settings.material) > 0.0) d.push_back({"MFEM_STABILIZE"});
+  if (core::stabilizationModulus(settings.material) > 0.0) d.push_back({"MFEM_STABILIZE"});
   return d;
 }
 
 namespace {
 
-static_assert(int(MaterialModel::StVK) == 0 && int(MaterialModel::NeoHookean) == 1 &&
-                  int(MaterialModel::Corotated) == 2,
-              "elasticity.glsl's kModel* and clock.comp's model uniform take these values");
-
 gl::Program buildStrainProgram(bool stabilized, MaterialModel model) {
-  std::vector<gl::Define> defines{{"MFEM_MATERIAL_MODEL", std::to_string(int(model))}};
+  std::vector<gl::Define> defines{{"MFEM_MATERIAL_MODEL", std::to_string(glslId(model))}};
   if (!stabilized)
     return gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, defines, {"g0", "g1", "g2"}, GL_INTERLEAVED_ATTRIBS);
   defines.push_back({"MFEM_STABILIZE"});

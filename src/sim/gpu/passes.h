@@ -6,7 +6,7 @@
 #include "gl/handles.h"
 #include "gl/shader.h"
 #include "sim/gpu/static_data.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
 
 #include <cstddef>
 #include <string>
@@ -48,7 +48,7 @@ void runCapture(const gl::Program& program, const gl::VertexArray& vao, const gl
 
 // The #define prologue of the settings' variant: MFEM_KERNEL_*, and MFEM_FIXED / MFEM_DRAG /
 // MFEM_FLOOR / MFEM_SPHERE / MFEM_STABILIZE only when the scene has fixed points, drag, a floor, a
-// sphere, the tet stabilisation (cpu::stabilizationModulus > 0).
+// sphere, the tet stabilisation (core::stabilizationModulus > 0).
 std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed);
 
 class StrainPass {

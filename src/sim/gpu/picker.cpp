@@ -2,14 +2,11 @@
 
 #include "gl/shader.h"
 #include "sim/gpu/layout.h"
+#include "sim/gpu/records.h"
 
-#include <array>
-#include <bit>
+#include <cstddef>
 
 namespace mfem::sim::gpu {
-namespace {
-using Record = std::array<std::uint32_t, 12>;  // three RGBA32UI texels (picker.h)
-}
 
 Picker::Picker()
     : program_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/pick.comp"}})),
@@ -18,20 +15,21 @@ Picker::Picker()
       count_(program_.uniform("count")),
       stage_(program_.uniform("stage")),
       maxDistance_(program_.uniform("maxDistance")),
-      record_(GLsizeiptr(sizeof(Record)), nullptr) {
+      record_(GLsizeiptr(sizeof(PickRecord)), nullptr) {
   record_.label("pick.record");
   view_ = gl::Texture::bufferView(record_, GL_RGBA32UI);
   clear();
 }
 
 void Picker::clear() const {
-  const Record r{layout::kPickNone, layout::kPickNone, 0u, 0u};  // offset and centroid 0
-  glNamedBufferSubData(record_.id(), 0, sizeof(r), r.data());
+  const PickRecord r{};
+  glNamedBufferSubData(record_.id(), 0, sizeof(r), &r);
 }
 
 void Picker::set(std::uint32_t index, float depth, bool newGrab) const {
-  const Record r{0u, index, std::bit_cast<std::uint32_t>(depth), 1u};  // offset 0: taken anew
-  glNamedBufferSubData(record_.id(), 0, GLsizeiptr((newGrab ? 8 : 4) * sizeof(std::uint32_t)), r.data());
+  const PickRecord r{.distanceBits = 0, .index = index, .depth = depth, .found = 1};  // offset unset: taken anew
+  const std::size_t bytes = newGrab ? offsetof(PickRecord, centre) : kPickHitBytes;
+  glNamedBufferSubData(record_.id(), 0, GLsizeiptr(bytes), &r);
 }
 
 void Picker::find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction,

@@ -1,11 +1,11 @@
 #pragma once
-// Picking without readback (docs/DESIGN.md section 3). The pick record is a 48-byte GPU buffer, three
-// texels: {uint distanceBits, uint index, float depth (as bits), uint found}: `index` is the point
-// nearest to the mouse ray (perpendicular distance, points in front of the origin only, ties to the
-// lowest index), `depth` its ray parameter t at the moment of the pick (m), found = 1 once a point
-// was found; then vec4 offset and vec4 centroid, written by drag_centroid.comp (offset.w = 0 until
-// the grab's first substep). FORCE reads it through view() (RGBA32UI) and pulls the dragged
-// neighbourhood's centroid towards origin + direction * depth + offset.
+// Picking without readback (docs/DESIGN.md section 3). The pick record is a 48-byte GPU buffer
+// (PickRecord in records.h, shaders/common/pick_record.glsl): `index` is the point nearest to the
+// mouse ray (perpendicular distance, points in front of the origin only, ties to the lowest index),
+// `depth` its ray parameter t at the moment of the pick (m), found = 1 once a point was found; then
+// the offset and centre written by drag_centroid.comp (offsetSet = 0 until the grab's first
+// substep). FORCE reads it through view() (RGBA32UI, three texels) and pulls the dragged
+// neighbourhood's centre towards origin + direction * depth + offset.
 #include "gl/handles.h"
 #include "sim/gpu/passes.h"
 

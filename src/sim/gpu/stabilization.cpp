@@ -8,7 +8,7 @@
 
 namespace mfem::sim::gpu {
 
-Stabilization::Stabilization(const cpu::PointData& data, const ForceMatrices& out)
+Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& out)
     : tets_(uploadTetData(data)),
       points_(GLsizei(data.size())),
       tetCount_(GLsizei(data.tets.size())),

@@ -1,7 +1,7 @@
 #pragma once
-// The tet stabilisation on the GPU (docs/DESIGN.md sections 2-3), the twin of cpu::tetDifference and
-// cpu::stabilizationResponse: its tet data, buffers and the two passes that run between STRAIN and
-// FORCE while cpu::stabilizationModulus(material) > 0. A stabilised substep is
+// The tet stabilisation on the GPU (docs/DESIGN.md sections 2-3), the twin of core::tetDifference and
+// core::stabilizationResponse: its tet data, buffers and the two passes that run between STRAIN and
+// FORCE while core::stabilizationModulus(material) > 0. A stabilised substep is
 //   STRAIN    (G -> strainForceMatrices, F -> gradient; capture strainCapture())
 //   TET       one vertex per tet: VD_t = V_t (F_t - Fbar_t) -> tetDifference
 //   STABILIZE one vertex per point: G' = G + k/4 sum VD_t -> the solver's ForceMatrices, and the tet
@@ -9,7 +9,7 @@
 //   FORCE     (MFEM_STABILIZE) gathers G' and adds h_p.
 // Needs a current GL 4.5 context for its whole life.
 #include "gl/handles.h"
-#include "sim/cpu/precompute.h"
+#include "sim/core/precompute.h"
 #include "sim/gpu/passes.h"
 #include "sim/gpu/static_data.h"
 
@@ -23,12 +23,12 @@ class Stabilization {
   // tets. `out` is where STABILIZE writes G' (the solver's force matrices, which FORCE, the renderer
   // and the readbacks read); it must outlive this object. Throws gl::ShaderError, or
   // std::invalid_argument when 4 #T exceeds GL_MAX_TEXTURE_BUFFER_SIZE.
-  Stabilization(const cpu::PointData& data, const ForceMatrices& out);
+  Stabilization(const core::PointData& data, const ForceMatrices& out);
 
   // STRAIN's capture while stabilised: binding 0 = G (3 #N texels), binding 1 = F (3 #N texels).
   const gl::TransformFeedback& strainCapture() const { return strainCapture_; }
   // TET then STABILIZE from the read set `read`, after STRAIN has filled strainCapture(); k =
-  // cpu::stabilizationModulus(material) in Pa.
+  // core::stabilizationModulus(material) in Pa.
   void run(const PointState& read, const StaticData& data, double k) const;
   // h_p of the last run: RGBA32F, #N texels (h N, 0), for FORCE.
   const gl::Texture& tetForce() const { return tetForce_.view; }

@@ -19,7 +19,7 @@ TextureBuffer makeTextureBuffer(const std::vector<T>& texels, GLenum format, con
   return t;
 }
 
-std::vector<glm::uvec4> pairTexels(const std::vector<std::uint32_t>& index, const std::vector<cpu::Vec3>& d) {
+std::vector<glm::uvec4> pairTexels(const std::vector<std::uint32_t>& index, const std::vector<core::Vec3>& d) {
   std::vector<glm::uvec4> texels(index.size());
   for (std::size_t e = 0; e < index.size(); ++e) {
     const glm::vec3 v(d[e]);
@@ -29,13 +29,13 @@ std::vector<glm::uvec4> pairTexels(const std::vector<std::uint32_t>& index, cons
   return texels;
 }
 
-std::vector<glm::vec4> restPositionMassTexels(const cpu::PointData& data) {
+std::vector<glm::vec4> restPositionMassTexels(const core::PointData& data) {
   std::vector<glm::vec4> b(data.size());
   for (std::size_t i = 0; i < data.size(); ++i) b[i] = glm::vec4(glm::vec3(data.restPosition[i]), float(data.mass[i]));
   return b;
 }
 
-std::vector<glm::vec4> supportFixedTexels(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
+std::vector<glm::vec4> supportFixedTexels(const core::PointData& data, const std::vector<std::uint8_t>& fixed) {
   std::vector<glm::vec4> c(data.size());
   for (std::size_t i = 0; i < data.size(); ++i) c[i] = glm::vec4(float(data.support[i]), fixed[i] ? 1.0f : 0.0f, 0, 0);
   return c;
@@ -49,7 +49,7 @@ GLint maxTextureBufferTexels() {
 
 }  // namespace
 
-StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
+StaticData uploadStaticData(const core::PointData& data, const std::vector<std::uint8_t>& fixed) {
   const std::size_t n = data.size();
   if (fixed.size() != n)
     throw std::invalid_argument("uploadStaticData: " + std::to_string(fixed.size()) + " fixed flags for " +
@@ -81,7 +81,7 @@ StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::u
   return s;
 }
 
-TetData uploadTetData(const cpu::PointData& data) {
+TetData uploadTetData(const core::PointData& data) {
   const std::size_t tets = data.tets.size();
   const GLint maxTexels = maxTextureBufferTexels();
   if (4 * tets > std::size_t(maxTexels))
@@ -100,7 +100,7 @@ TetData uploadTetData(const cpu::PointData& data) {
   return d;
 }
 
-void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed) {
+void updateMassAndFixed(StaticData& gpu, const core::PointData& data, const std::vector<std::uint8_t>& fixed) {
   const std::vector<glm::vec4> b = restPositionMassTexels(data), c = supportFixedTexels(data, fixed);
   glNamedBufferSubData(gpu.restPositionMass.buffer.id(), 0, GLsizeiptr(b.size() * sizeof(glm::vec4)), b.data());
   glNamedBufferSubData(gpu.supportFixed.buffer.id(), 0, GLsizeiptr(c.size() * sizeof(glm::vec4)), c.data());

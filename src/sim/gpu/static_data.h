@@ -1,5 +1,5 @@
 #pragma once
-// The rest data of cpu::initPointData, uploaded once per precompute as texture buffers for the
+// The rest data of core::initPointData, uploaded once per precompute as texture buffers for the
 // passes (formats and units in shaders/common/layout.glsl; all float32 / uint32):
 //   neighbours      RGBA32UI, #pairs:  (bits of d_ij.xyz 1/m, j)       forward CSR
 //   neighbourOffset R32UI,    #N + 1
@@ -16,7 +16,7 @@
 //   pointTets       R32UI,    4 #T:    4 t + a for every corner a of tet t at the point, sorted
 // Needs a current GL 4.5 context.
 #include "gl/handles.h"
-#include "sim/cpu/precompute.h"
+#include "sim/core/precompute.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -41,15 +41,15 @@ struct TetData {
   std::size_t bytes = 0;  // total GPU storage of the above
 };
 
-// fixed: #N flags (1 = fixed), as from cpu::fixedPoints(). Throws std::invalid_argument on a size mismatch
+// fixed: #N flags (1 = fixed), as from core::fixedPoints(). Throws std::invalid_argument on a size mismatch
 // or more pairs than GL_MAX_TEXTURE_BUFFER_SIZE texels.
-StaticData uploadStaticData(const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
+StaticData uploadStaticData(const core::PointData& data, const std::vector<std::uint8_t>& fixed);
 
 // data's render tets (PointData::tets, tetVolume, tetGradient, pointTetOffset, pointTets). Throws
 // std::invalid_argument for more than GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T).
-TetData uploadTetData(const cpu::PointData& data);
+TetData uploadTetData(const core::PointData& data);
 
 // Updates restPositionMass's masses and supportFixed's fixed flags in place (density or fixed-set change, same mesh).
-void updateMassAndFixed(StaticData& gpu, const cpu::PointData& data, const std::vector<std::uint8_t>& fixed);
+void updateMassAndFixed(StaticData& gpu, const core::PointData& data, const std::vector<std::uint8_t>& fixed);
 
 }  // namespace mfem::sim::gpu

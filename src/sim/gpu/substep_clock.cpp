@@ -49,20 +49,21 @@ void SubstepClock::beginFrame(const SubstepPlan& plan, const Settings& s, const 
   const GLuint p = program_.id();
   const Uniforms& u = uniforms_;
   const auto set = [&](GLint location, double value) { glProgramUniform1f(p, location, float(value)); };
+  const InFrameGuard g = inFrameGuard(s, scale);  // the CPU runner's guard, the same scalars
   set(u.planDt, plan.dt);
   set(u.frameTime, plan.count * plan.dt);
-  glProgramUniform1i(p, u.geometric, s.substepRule == SubstepRule::Geometric ? 1 : 0);
-  set(u.lambda, lameLambda(s.material));
-  set(u.mu, lameMu(s.material));
-  set(u.kv, s.material.kv);
-  glProgramUniform1i(p, u.model, int(s.material.model));
-  set(u.restOmegaSquared, scale.restOmegaSquared);
-  set(u.dragOmegaSquared, s.drag ? s.dragStiffness : 0.0);
-  set(u.damping, s.material.damping);
-  set(u.spectralSafety, kInFrameSpectralSafety);  // the guard is the limit itself (sim::inFrameStableDt)
-  set(u.cflSafety, s.cflSafety);
-  set(u.minSpacing, scale.minSpacing);
-  set(u.pWaveSpeed, pWaveSpeed(s.material));
+  glProgramUniform1i(p, u.geometric, g.geometric ? 1 : 0);
+  set(u.lambda, g.lambda);
+  set(u.mu, g.mu);
+  set(u.kv, g.kv);
+  glProgramUniform1i(p, u.model, g.modelId);
+  set(u.restOmegaSquared, g.restOmegaSquared);
+  set(u.dragOmegaSquared, g.dragOmegaSquared);
+  set(u.damping, g.damping);
+  set(u.spectralSafety, g.spectralSafety);
+  set(u.cflSafety, g.cflSafety);
+  set(u.minSpacing, g.minSpacing);
+  set(u.pWaveSpeed, g.pWaveSpeed);
 }
 
 void SubstepClock::tick() const {

@@ -11,7 +11,8 @@
 // (slow motion for that frame) but takes no unstable step, and the next plan follows the stretch.
 #include "gl/handles.h"
 #include "gl/shader.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
+#include "sim/core/step_policy.h"
 
 #include <cstddef>
 

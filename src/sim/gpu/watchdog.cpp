@@ -2,17 +2,18 @@
 
 #include "gl/shader.h"
 #include "sim/gpu/layout.h"
+#include "sim/gpu/records.h"
 #include "sim/gpu/substep_clock.h"
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #include <utility>
 
 namespace mfem::sim::gpu {
 namespace {
 
-constexpr std::size_t kStatusWords = 4;  // status bits, stretch bits, inverted tets, simulated fraction bits
-constexpr std::size_t kFractionWord = 3;
+constexpr std::size_t kStatusWords = sizeof(StatusWords) / sizeof(std::uint32_t);
 
 gl::Buffer snapshotBuffer(std::size_t count, const char* label) {
   gl::Buffer b(GLsizeiptr(count * 4 * sizeof(float)), nullptr, 0);
@@ -39,7 +40,7 @@ Watchdog::Watchdog(std::size_t count, std::size_t tets, float speedLimit)
       countLocation_(program_.uniform("count")),
       speedLimitLocation_(program_.uniform("speedLimit")),
       tetCountLocation_(inverted_.uniform("tetCount")),
-      status_(kStatusWords * sizeof(std::uint32_t), nullptr),
+      status_(sizeof(StatusWords), nullptr),
       readback_(kStatusWords, "watchdog.staging"),
       candidatePosition_(snapshotBuffer(count, "snapshot.candidate.position")),
       candidateVelocity_(snapshotBuffer(count, "snapshot.candidate.velocity")),
@@ -71,12 +72,12 @@ void Watchdog::check(const PointState& state, const StaticData& data, const gl::
   }
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // also orders the clock's writes before its copy
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, 0);
-  constexpr GLintptr kFractionBytes = kFractionWord * sizeof(std::uint32_t);
+  constexpr GLintptr kFractionOffset = offsetof(StatusWords, simulatedFraction);
   if (clock) {
-    glCopyNamedBufferSubData(clock->id(), status_.id(), SubstepClock::kFractionOffset, kFractionBytes, sizeof(float));
+    glCopyNamedBufferSubData(clock->id(), status_.id(), SubstepClock::kFractionOffset, kFractionOffset, sizeof(float));
   } else {
     const float whole = 1.0f;
-    glNamedBufferSubData(status_.id(), kFractionBytes, sizeof(float), &whole);
+    glNamedBufferSubData(status_.id(), kFractionOffset, sizeof(float), &whole);
   }
   glBindTextureUnit(layout::kUnitVelocity, 0);
   candidateInFlight_ = policy_.beginCheck();
@@ -89,12 +90,12 @@ void Watchdog::check(const PointState& state, const StaticData& data, const gl::
 
 bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) {
   if (!readback_.poll(wait)) return false;
-  const std::uint32_t* words = readback_.words();
-  const std::uint32_t status = words[0];
-  if (status == 0) {
-    measuredStretch_ = std::max(1.0f, std::bit_cast<float>(words[1]));
-    invertedTets_ = words[2];
-    simulatedFraction_ = std::bit_cast<float>(words[kFractionWord]);
+  StatusWords words;
+  std::memcpy(&words, readback_.words(), sizeof(words));
+  if (words.status == 0) {
+    measuredStretch_ = std::max(1.0f, std::bit_cast<float>(words.stretchBits));
+    invertedTets_ = words.inverted;
+    simulatedFraction_ = words.simulatedFraction;
     if (candidateInFlight_) {
       std::swap(candidatePosition_, goodPosition_);
       std::swap(candidateVelocity_, goodVelocity_);
@@ -102,7 +103,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
     policy_.clean(candidateInFlight_);
     return false;
   }
-  lastCause_ = describeStatus(status, speedLimit_);
+  lastCause_ = describeStatus(words.status, speedLimit_);
   measuredStretch_ = 1.0f;  // of the restored state: unknown until its check
   simulatedFraction_ = 1.0f;
   invertedTets_.reset();

@@ -4,16 +4,17 @@
 // limit) and atomicMax-es the largest principal stretch (float bits) into a second, and a second pass
 // (inverted.comp) counts the render tets with negative deformed volume into a third (the
 // folded-mesh meter), a fourth word is copied from the substep clock (the simulated fraction of the
-// frame); the words come back through a gl::StatusReadback (a persistently mapped staging buffer
-// behind a fence): poll() reads them only once the fence has signalled, never waits. Every
-// WatchdogPolicy::kSnapshotInterval checks, the checked state itself is copied GPU-to-GPU into a
-// candidate snapshot; when that check reads clean, the candidate becomes the last good snapshot.
-// A flagged check restores the last good snapshot or the rest state (sim::WatchdogPolicy, shared
-// with the CPU backend's watchdog: a second flag soon after a restore goes back to rest).
+// frame); the words (StatusWords in records.h) come back through a gl::StatusReadback (a
+// persistently mapped staging buffer behind a fence): poll() reads them only once the fence has
+// signalled, never waits. Every WatchdogPolicy::kSnapshotInterval checks, the checked state itself
+// is copied GPU-to-GPU into a candidate snapshot; when that check reads clean, the candidate
+// becomes the last good snapshot. A flagged check restores the last good snapshot or the rest state
+// (sim::WatchdogPolicy, shared with the CPU backend's watchdog: a second flag soon after a restore
+// goes back to rest).
 #include "gl/handles.h"
 #include "gl/status_readback.h"
 #include "sim/gpu/passes.h"
-#include "sim/watchdog_policy.h"
+#include "sim/core/watchdog_policy.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,2 +1,2 @@
 # GPU solver tests (headless EGL, llvmpipe in CI): every pass against the CPU reference.
-mfem_add_tests(sim_gpu mfem::sim_gpu mfem::mesh)
+mfem_add_tests(sim_gpu mfem::sim_gpu mfem::sim mfem::mesh)

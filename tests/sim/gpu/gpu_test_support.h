@@ -2,7 +2,7 @@
 // Shared helpers of the GPU solver tests: the seed's beam, scene settings, and comparisons of the
 // GPU state with the CPU reference.
 #include "../lattice.h"
-#include "sim/settings.h"
+#include "sim/core/settings.h"
 
 #include <glm/glm.hpp>
 

@@ -4,7 +4,7 @@
 #include "gl_fixture.h"
 #include "gpu_test_support.h"
 #include "sim/cpu/cpu_solver.h"
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 #include "sim/gpu/gpu_solver.h"
 
 #include <cmath>
@@ -12,6 +12,7 @@
 
 using mfem::sim::gpu::GpuSolver;
 namespace cpu = mfem::sim::cpu;
+namespace core = mfem::sim::core;
 
 namespace {
 
@@ -31,10 +32,10 @@ std::vector<glm::dvec3> deformed(const std::vector<glm::dvec3>& rest) {
   return x;
 }
 
-std::vector<glm::dmat3> cpuForceMatrices(const cpu::PointData& d, const std::vector<glm::dvec3>& x,
+std::vector<glm::dmat3> cpuForceMatrices(const core::PointData& d, const std::vector<glm::dvec3>& x,
                                          const mfem::sim::Material& m) {
   std::vector<glm::dmat3> G(d.size());
-  for (std::uint32_t i = 0; i < d.size(); ++i) G[i] = cpu::pointResponse(d, x, i, m).forceMatrix;
+  for (std::uint32_t i = 0; i < d.size(); ++i) G[i] = core::pointResponse(d, x, i, m).forceMatrix;
   return G;
 }
 
@@ -108,7 +109,7 @@ TEST_F(Passes, StrainMatchesCpuForEveryMaterialModel) {
     const std::vector<double> psi = gpu.readStrainEnergyDensity(), mises = gpu.readVonMises();
     double scale = 0.0, worst = 0.0, psiScale = 0.0, psiWorst = 0.0, misesScale = 0.0, misesWorst = 0.0;
     for (std::uint32_t i = 0; i < G.size(); ++i) {
-      const cpu::PointResponse r = cpu::pointResponse(gpu.pointData(), x, i, settings.material);
+      const core::PointResponse r = core::pointResponse(gpu.pointData(), x, i, settings.material);
       scale = std::max(scale, maxEntry(expected[i]));
       worst = std::max(worst, maxEntry(G[i] - expected[i]));
       psiScale = std::max(psiScale, r.energyDensity);
@@ -145,7 +146,7 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   settings.material.stabilization = 0.7;
   cpu::CpuSolver cpuSolver(mfem::test::beamMesh(), settings);
   GpuSolver gpu(mfem::test::beamMesh(), settings);
-  const cpu::PointData& d = gpu.pointData();
+  const core::PointData& d = gpu.pointData();
   const std::vector<glm::dvec3> x = deformed(d.restPosition);
   std::vector<glm::dvec3> v(x.size());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = glm::dvec3(0.1 * std::sin(double(i)), 0.05, -0.02 * double(i % 5));
@@ -156,18 +157,18 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   gpu.substep(dt);
 
   // G' = G + k/4 sum VD_t of STABILIZE against the reference functions, at x.
-  const double k = cpu::stabilizationModulus(settings.material);
+  const double k = core::stabilizationModulus(settings.material);
   std::vector<glm::dmat3> expected(d.size()), F(d.size());
   for (std::uint32_t i = 0; i < d.size(); ++i) {
-    const cpu::PointResponse r = cpu::pointResponse(d, x, i, settings.material);
+    const core::PointResponse r = core::pointResponse(d, x, i, settings.material);
     expected[i] = r.forceMatrix;
     F[i] = r.F;
   }
   std::vector<glm::dmat3> VD(d.tets.size());
-  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = cpu::tetDifference(d, x, F, t);
+  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = core::tetDifference(d, x, F, t);
   double stabilizationScale = 0.0;
   for (std::uint32_t p = 0; p < d.size(); ++p) {
-    const glm::dmat3 s = cpu::stabilizationResponse(d, VD, p, k).forceMatrix;
+    const glm::dmat3 s = core::stabilizationResponse(d, VD, p, k).forceMatrix;
     stabilizationScale = std::max(stabilizationScale, maxEntry(s));
     expected[p] += s;
   }

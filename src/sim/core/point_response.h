@@ -3,14 +3,14 @@
 // lists, then elasticity.h's pointResponse (stress, force matrix, energy density, von Mises, det F,
 // stretch). Every C++ site that needs any of these per point calls the two functions here;
 // shaders/common/point_response.glsl is the GLSL twin (docs/DESIGN.md section 2).
-#include "sim/cpu/elasticity.h"
-#include "sim/cpu/precompute.h"
-#include "sim/settings.h"
+#include "sim/core/elasticity.h"
+#include "sim/core/precompute.h"
+#include "sim/core/settings.h"
 
 #include <cstdint>
 #include <vector>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 class ThreadPool;
 
@@ -68,4 +68,4 @@ void addStabilization(const PointData& data, const std::vector<Vec3>& x, const s
 std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>& x, const Material& material,
                                  ThreadPool* pool = nullptr);
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

@@ -1,8 +1,8 @@
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 
-#include "sim/cpu/thread_pool.h"
+#include "sim/core/thread_pool.h"
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 namespace {
 
 // body(begin, end) over [0, n): on the pool when there is one, else serially.
@@ -107,4 +107,4 @@ std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>&
   return f;
 }
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

@@ -1,10 +1,10 @@
-#include "sim/cpu/neighbour_grid.h"
+#include "sim/core/neighbour_grid.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 NeighbourGrid::NeighbourGrid(const std::vector<Vec3>& points, Real cellSize)
     : points_(points), cell_(cellSize) {
@@ -51,4 +51,4 @@ void NeighbourGrid::query(const Vec3& centre, Real radius, std::uint32_t self,
   std::sort(out.begin(), out.end());
 }
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

@@ -4,13 +4,14 @@
 // the stiffness -df/dx at the rest positions of the free body (no fixed points: a constraint can
 // only lower the largest eigenvalue, so the estimate holds for every fixed set, floor and sphere).
 // Both solvers use it (the GPU solver on its CPU copy of the precompute), so the rule is the same.
-#include "sim/cpu/precision.h"
-#include "sim/cpu/precompute.h"
-#include "sim/settings.h"
+#include "sim/core/precision.h"
+#include "sim/core/precompute.h"
+#include "sim/core/settings.h"
+#include "sim/core/step_policy.h"
 
 #include <optional>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 class ThreadPool;
 
@@ -25,7 +26,7 @@ struct SpectrumEstimate {
 // Lanczos on the symmetric M^-1/2 K M^-1/2 (no reorthogonalisation: lost orthogonality only repeats
 // Ritz values, and every Ritz value lies inside the spectrum), from a fixed pseudo-random start, for
 // min(steps, 3N) steps. K v is the central difference (f(X - e v) - f(X + e v)) / 2e of the internal
-// forces (cpu::internalForces, so every material and kernel the solver has is covered), with e such
+// forces (core::internalForces, so every material and kernel the solver has is covered), with e such
 // that max |e v| = 1e-6 mean edges: the linear part exactly, the cubic remainder ~1e-12 relative.
 // The result adds the top Ritz pair's residual |beta_k s_k|, which bounds the distance from the
 // Ritz value to an eigenvalue of K. pool: optional (null: serial).
@@ -52,4 +53,4 @@ class RestSpectrum {
   std::optional<Cached> cached_;
 };
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

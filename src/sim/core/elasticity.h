@@ -4,10 +4,10 @@
 // argument order (float instead of double), so the two can be read side by side.
 // Frames: F maps rest offsets to deformed offsets; E, S are in the rest frame; P = F S is the first
 // Piola-Kirchhoff stress (deformed x rest). Stresses in Pa, energies per rest volume in J/m^3.
-#include "sim/cpu/precision.h"
-#include "sim/settings.h"
+#include "sim/core/precision.h"
+#include "sim/core/settings.h"
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 // Kernels of s = r / h, without normalisation (it cancels in d_ij, docs/DESIGN.md section 2); zero for
 // s >= 1 and for s < 0. W(0) = 1 for normal and spiky; blobby peaks at 1 - e^-4.
@@ -104,4 +104,4 @@ struct PointResponse {
 // F: the point's deformation gradient; volume V_i (m^3); the model; Lamé lambda, mu and kv (Pa).
 PointResponse pointResponse(const Mat3& F, Real volume, MaterialModel model, Real lambda, Real mu, Real kv);
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

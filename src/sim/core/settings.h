@@ -2,6 +2,8 @@
 // Settings: everything the user (scene file, command line, UI) can choose about one simulation.
 // Plain data, no GL, SI units throughout (m, kg, s, Pa). The UI writes this struct; solvers read it.
 // Defaults follow docs/DESIGN.md section 6 (a soft-tissue material, frame step 1/60 s, automatic substeps).
+#include "sim/core/material_model.h"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -14,15 +16,6 @@ namespace mfem::sim {
 // MLS weight kernel W(r, h), s = r / h, zero for s >= 1 (see elasticity.h for the formulas).
 enum class Kernel { Normal, Spiky, Blobby };
 
-// Hyperelastic model of the strain pass: the first Piola-Kirchhoff stress P(F) each point's force
-// matrix G_i = -V_i P(F_i) is made of (sim/cpu/elasticity.h has the formulas, README "Material
-// models"). All three linearise to the same Lamé tangent at rest (lambda, mu from E and nu), so
-// they share the rest spectrum and differ only at large strain and under inversion.
-enum class MaterialModel {
-  StVK,        // St Venant-Kirchhoff, P = F S (the seed's; softens and reverses under compression)
-  NeoHookean,  // stable neo-Hookean, Smith, de Goes, Kim 2018, the form without the log term
-  Corotated,   // fixed corotated, Stomakhin et al. 2012
-};
 
 struct Material {
   double E = 2.0e4;         // Young's modulus, Pa (> 0)
@@ -32,7 +25,7 @@ struct Material {
   double kv = 0.0;          // volume-conservation stiffness k_v, Pa (>= 0), Müller et al. 2004 Eq. 11
   // Tet stabilisation coefficient c (>= 0; 0 = the seed's formulation): the energy
   // c (4 mu + lambda) / 6 sum_t V_t |F_t - mean of the corners' MLS F|^2 over the render tets, which removes the
-  // near-zero-energy modes of nodal integration (sim/cpu/point_response.h, docs/DESIGN.md section 2).
+  // near-zero-energy modes of nodal integration (sim/core/point_response.h, docs/DESIGN.md section 2).
   // 0.3: the liver scene's static sag within 6.5 % of CalculiX (L2 0.147; +51 % at 0), b40 +1.1 %,
   // b80 +0.7 % (README, Tet stabilisation).
   double stabilization = 0.3;
@@ -52,7 +45,7 @@ double pWaveSpeed(const Material& m);
 
 // How the automatic substep count is found (sim::stableDt below).
 enum class SubstepRule {
-  Spectral,   // from omega_max of the discretised system at rest (cpu::RestSpectrum): the default
+  Spectral,   // from omega_max of the discretised system at rest (core::RestSpectrum): the default
   Geometric,  // C * a / c_p from the smallest neighbour spacing a: the fallback, for comparison
 };
 
@@ -137,52 +130,6 @@ struct Settings {
 // a sphere radius <= 0 or a floor friction < 0, or any non-finite number. Both solvers call it.
 void validateSettings(const Settings& settings);
 
-// How much stiffer than at rest the material can be when no principal stretch exceeds s (and, by
-// equivalentStretch's definition, none is below sqrt(max(0, 2 - s^2))): a bound on the largest tangent
-// modulus of dP/dF relative to the rest P-wave modulus M0 = lambda + 2 mu + kv, per material.model,
-//   (M_el T(s) / T(1) + kv max(1, 2 s^4 - s)) / M0,  M_el = lambda + 2 mu, e = s^2 - 1:
-//   StVK:        T(s) / T(1) = 1 + 2.5 e. dP = dF S + F dS: the material part is at most s^2 M_el, the
-//                geometric part |S| at most (3 lambda / 2 + mu) e <= 1.5 M_el e. (The uniaxial
-//                (3 s^2 - 1) / 2 used before misses the geometric part: a beam released from twice its
-//                size then blew up at 0.9 of the limit.)
-//   neo-Hookean: T(s) = mu + lam s^4 + lam s max|J - alpha| (mu F, lam cof F (x) cof F, lam (J - alpha)
-//                d cof F; |cof F| <= s^2, |d cof F| <= s), lam = lambda + mu, alpha = 1 + mu / lam,
-//                J in [sqrt(max(0, 1 - e))^3, s^3]; T(1) = lambda + 3 mu.
-//   corotated:   T(s) = 2 mu + lambda s^4 + lambda s max|J - 1| (2 mu (dF - dR) is at most 2 mu for the
-//                stretch modes), J as above; T(1) = M_el.
-// The volume term's d[(J - 1) cof F] is at most |cof F|^2 + |J - 1| |d cof F| <= s^4 + s (s^3 - 1).
-// 1 for s <= 1. The bound assumes det F > 0: an inverted neo-Hookean or corotated point is stiffer
-// than s says (their J terms push back; StVK's energy is blind to the sign). Measured stable steps per
-// model: README, Material models.
-double stretchStiffening(const Material& material, double maxStretch);
-
-// What the substep rule needs to know of a discretisation.
-struct StabilityScale {
-  double minSpacing = 0.0;        // a: smallest neighbour spacing of the precompute, m (geometric rule)
-  double restOmegaSquared = 0.0;  // omega_max^2 of M^-1 K at rest for the settings' material, 1/s^2
-                                  // (cpu::RestSpectrum; spectral rule)
-};
-
-// The substep rule both solvers use (docs/DESIGN.md section 2). maxStretch = the largest principal
-// stretch of any point's F (1 at rest; the CPU solver measures it every strain pass, the GPU solver
-// in its watchdog pass: see gpu_solver.h); the stiffening s = stretchStiffening(material, maxStretch).
-//   spectral:  omega^2 = restOmegaSquared s + (settings.drag ? dragStiffness : 0), and with damping
-//              c the leap-frog step with a = f/m - c v is stable for dt^2 omega^2 < 4 - 2 c dt, so
-//              stableDt = spectralSafety (sqrt(c^2 + 4 omega^2) - c) / omega^2 (2 / omega at c = 0);
-//   geometric: stableDt = C a / (c_p sqrt(s)) (C = settings.cflSafety, c_p = pWaveSpeed);
-//   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
-// Throws std::runtime_error ("the state is not finite ...") when maxStretch is not finite: a
-// blown-up state has no meaningful stable step, and counting one from it gave 2^30 substeps.
-double stableDt(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
-int substepsPerFrame(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
-// The in-frame guard both solvers apply after each substep's stretch measurement (the CPU re-splits
-// the rest of the frame, the GPU's substep clock caps the step): the stability limit itself, i.e.
-// stableDt with spectralSafety = kInFrameSpectralSafety (1) under the spectral rule, stableDt under the
-// geometric one. The plan keeps spectralSafety's margin for the stretch a frame-old measurement
-// misses; guarding at the margin instead made every sagging frame re-plan (the liver scene's GPU run
-// fell 15 % behind the CPU's in kinetic energy after 1 s, simulating less than real time).
-inline constexpr double kInFrameSpectralSafety = 1.0;
-double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double maxStretch);
 
 // Whether going from `before` to `after` redoes the precompute (kernel or support changed). Both
 // solvers then restart the body from rest: a deformed state of one discretisation is not a state of
@@ -208,16 +155,5 @@ double runawaySpeedLimit(const Settings& settings, double restDiagonal);
 // The watchdog's cause text: "non-finite position or velocity", "speed above 12.5 m/s", or both.
 std::string describeRunaway(bool nonFinite, bool tooFast, double speedLimit);
 
-// One frame's substeps under an optional cap (the viewer's interactivity limit, app::ViewerState).
-struct SubstepPlan {
-  int count = 1;       // substeps to run this frame (>= 1)
-  double dt = 0.0;     // s per substep: frame dt / required, so never longer than the stable one
-  int required = 1;    // substeps a real-time frame needs (substepsPerFrame)
-  double simulatedFraction() const { return double(count) / double(required); }  // of real time, (0, 1]
-};
-// required = the rule's count for the frame (>= 1). maxSubsteps <= 0 means no cap: count = required.
-// Above a cap, count = maxSubsteps with the same substep dt = settings.dt / required: the frame
-// simulates count * dt < settings.dt (slow motion) and stays as stable as the uncapped frame.
-SubstepPlan planSubsteps(const Settings& settings, int required, int maxSubsteps);
 
 }  // namespace mfem::sim

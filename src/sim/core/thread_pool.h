@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 class ThreadPool {
  public:
@@ -37,4 +37,4 @@ class ThreadPool {
   std::exception_ptr error_;
 };
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

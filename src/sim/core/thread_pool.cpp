@@ -1,9 +1,9 @@
-#include "sim/cpu/thread_pool.h"
+#include "sim/core/thread_pool.h"
 
 #include <algorithm>
 #include <utility>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 ThreadPool::ThreadPool(unsigned threads) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -68,4 +68,4 @@ void ThreadPool::parallelFor(std::size_t n,
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

@@ -1,18 +1,20 @@
-#include "sim/cpu/precompute.h"
+#include "sim/core/precompute.h"
 
 #include "mesh/mesh_stats.h"
-#include "sim/cpu/elasticity.h"
-#include "sim/cpu/neighbour_grid.h"
+#include "sim/core/elasticity.h"
+#include "sim/core/neighbour_grid.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 namespace {
 
 constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
@@ -212,6 +214,30 @@ void tetShapeData(PointData& d, const mesh::TetMesh& mesh) {
     for (int k = 0; k < 4; ++k) d.pointTets[count[mesh.tets[t][k]]++] = std::uint32_t(4 * t + k);
 }
 
+// tetNeighbour and tetPatchVolume: faces as sorted corner triples, matched across the non-degenerate tets.
+void tetFaceNeighbours(PointData& d) {
+  const std::size_t T = d.tets.size();
+  d.tetNeighbour.assign(T, glm::uvec4(kNoTet));
+  d.tetPatchVolume.assign(T, 0.0);
+  std::map<std::array<std::uint32_t, 3>, std::uint32_t> open;  // face -> 4 t + a of its first tet
+  for (std::uint32_t t = 0; t < T; ++t) {
+    if (!(d.tetVolume[t] > 0.0)) continue;
+    for (std::uint32_t a = 0; a < 4; ++a) {
+      std::array<std::uint32_t, 3> face{d.tets[t][(a + 1) % 4], d.tets[t][(a + 2) % 4], d.tets[t][(a + 3) % 4]};
+      std::sort(face.begin(), face.end());
+      const auto [it, first] = open.emplace(face, 4 * t + a);
+      if (first) continue;
+      const std::uint32_t s = it->second / 4, b = it->second % 4;
+      d.tetNeighbour[t][a] = s;
+      d.tetNeighbour[s][b] = t;
+      open.erase(it);
+    }
+  }
+  for (std::uint32_t t = 0; t < T; ++t)
+    for (int a = 0; a < 4; ++a)
+      if (d.tetNeighbour[t][a] != kNoTet) d.tetPatchVolume[t] += d.tetVolume[d.tetNeighbour[t][a]];
+}
+
 }  // namespace
 
 PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double supportFactor,
@@ -232,6 +258,7 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
   d.mass.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) d.mass[i] = density * d.volume[i];
   tetShapeData(d, mesh);
+  tetFaceNeighbours(d);
   return d;
 }
 
@@ -251,4 +278,4 @@ std::vector<std::uint8_t> fixedPoints(const PointData& data, const Settings& set
   return fixed;
 }
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

@@ -4,15 +4,15 @@
 // per-pair vectors d_ij = A_i^-1 x_ij w_ij and d_i = -sum_j d_ij, and the reverse (gather) lists.
 // Struct of arrays; every array is indexed by point (#N = mesh vertices) or by pair (CSR).
 #include "mesh/tet_mesh.h"
-#include "sim/cpu/precision.h"
-#include "sim/settings.h"
+#include "sim/core/precision.h"
+#include "sim/core/settings.h"
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 // How the per-point volumes V_i are obtained.
 enum class VolumeSource {
@@ -52,6 +52,11 @@ struct PointData {
   // that is p, sorted.
   std::vector<std::uint32_t> pointTetOffset;  // #N + 1
   std::vector<std::uint32_t> pointTets;       // 4 #T
+  // Face neighbours: tetNeighbour[t][a] = the tet across the face opposite corner a, or kNoTet on
+  // the body's surface (and for degenerate tets, which take part in nothing); tetPatchVolume[t] =
+  // the sum of the neighbours' V_s (m^3, 0 for a tet without any).
+  std::vector<glm::uvec4> tetNeighbour;
+  std::vector<Real> tetPatchVolume;
 
   // Diagnostics.
   Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)
@@ -63,6 +68,8 @@ struct PointData {
 
   std::size_t size() const { return restPosition.size(); }
 };
+
+inline constexpr std::uint32_t kNoTet = 0xffffffffu;
 
 // Smallest / largest eigenvalue ratio below which a moment matrix counts as ill-conditioned;
 // h_i is then grown by kSupportGrowth up to kMaxSupportGrowth times the base radius.
@@ -88,4 +95,4 @@ double meanTetEdge(const mesh::TetMesh& mesh);
 // CPU and GPU solvers. Throws std::invalid_argument for a fixed index >= #N.
 std::vector<std::uint8_t> fixedPoints(const PointData& data, const Settings& settings);
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

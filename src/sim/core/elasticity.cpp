@@ -1,9 +1,9 @@
-#include "sim/cpu/elasticity.h"
+#include "sim/core/elasticity.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 Real kernelPoly6(Real s) {
   if (s < 0.0 || s >= 1.0) return 0.0;
@@ -192,4 +192,4 @@ Real equivalentStretch(const Mat3& F) {
   return std::sqrt(1.0 + std::max(std::abs(largest - 1.0), std::abs(smallest - 1.0)));
 }
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

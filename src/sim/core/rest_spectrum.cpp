@@ -1,6 +1,6 @@
-#include "sim/cpu/rest_spectrum.h"
+#include "sim/core/rest_spectrum.h"
 
-#include "sim/cpu/point_response.h"
+#include "sim/core/point_response.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 namespace {
 
 using Field = std::vector<Vec3>;
@@ -81,7 +81,10 @@ SpectrumEstimate estimateRestSpectrum(const PointData& d, const Material& materi
 }
 
 double RestSpectrum::omegaSquared(const PointData& data, const Material& m, ThreadPool* pool) {
-  const auto sameShape = [&](const Material& c) { return c.nu == m.nu && c.kv * m.E == m.kv * c.E && c.stabilization == m.stabilization; };
+  const auto sameShape = [&](const Material& c) {
+    return c.nu == m.nu && c.kv * m.E == m.kv * c.E && c.stabilization == m.stabilization &&
+           info(c.model).restTangent == info(m.model).restTangent;
+  };
   if (!cached_ || !sameShape(cached_->material))
     cached_ = Cached{m, estimateRestSpectrum(data, m, kLanczosSteps, pool)};
   const Material& c = cached_->material;
@@ -94,4 +97,4 @@ StabilityScale RestSpectrum::scale(const PointData& data, const Settings& settin
   return s;
 }
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

@@ -1,12 +1,12 @@
 #pragma once
 // Uniform-grid neighbour search: all points within radius r of a query, in O(1) cells per query for
 // bounded point density (cell size = the largest radius asked for). No O(N^2) anywhere.
-#include "sim/cpu/precision.h"
+#include "sim/core/precision.h"
 
 #include <cstdint>
 #include <vector>
 
-namespace mfem::sim::cpu {
+namespace mfem::sim::core {
 
 class NeighbourGrid {
  public:
@@ -24,4 +24,4 @@ class NeighbourGrid {
   std::vector<std::uint32_t> cellStart_, cellPoints_;  // CSR of points per cell
 };
 
-}  // namespace mfem::sim::cpu
+}  // namespace mfem::sim::core

@@ -1,4 +1,4 @@
-#include "sim/watchdog_policy.h"
+#include "sim/core/watchdog_policy.h"
 
 namespace mfem::sim {
 

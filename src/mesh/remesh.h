@@ -1,0 +1,25 @@
+#pragma once
+// Another tetrahedralisation of the body a tet mesh bounds, from its own boundary (TetGen): the
+// refined meshes of the accuracy experiments and the simulation points of a chosen resolution.
+#include "tet_mesh.h"
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace mfem::mesh {
+
+// TetGen on mesh's boundary faces (quality bound 1.5) with the largest tet volume chosen so the
+// result has about targetPoints vertices (within 10 % after at most 4 tries; never fewer than the
+// surface's own vertices, which it keeps: TetGen may add Steiner points on the surface, it never
+// moves or drops the input's). name: for error messages. Throws MeshError where tetrahedralize does.
+TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name);
+
+inline constexpr std::uint32_t kNoVertex = std::numeric_limits<std::uint32_t>::max();
+// For each vertex of `from`, the vertex of `to` at the same position (within `tolerance`, file
+// units), or kNoVertex. O((#from + #to) log #to).
+std::vector<std::uint32_t> matchVertices(const std::vector<glm::dvec3>& from, const std::vector<glm::dvec3>& to,
+                                         double tolerance);
+
+}  // namespace mfem::mesh

@@ -1,0 +1,74 @@
+#include "sim/core/step_policy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mfem::sim {
+
+double stretchStiffening(const Material& m, double maxStretch) {
+  constexpr double kRoundingSlack = 1e-9;  // F of the rest state is I up to the MLS sum's rounding
+  if (!(maxStretch > 1.0 + kRoundingSlack)) return 1.0;
+  const double e = maxStretch * maxStretch - 1.0;  // max_i |sigma_i^2 - 1|
+  const double elastic = lameLambda(m) + 2.0 * lameMu(m);
+  const double volumeChange = std::max(std::pow(1.0 + e, 1.5) - 1.0, 1.0 - std::pow(std::max(0.0, 1.0 - e), 1.5));
+  const double volume = (1.0 + e) * (1.0 + e) + std::sqrt(1.0 + e) * volumeChange;
+  return (elastic * info(m.model).elasticStiffening(lameLambda(m), lameMu(m), e) + m.kv * volume) / pWaveModulus(m);
+}
+
+double stableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {
+  if (!std::isfinite(maxStretch))
+    throw std::runtime_error("substep rule: the state is not finite (largest stretch " + std::to_string(maxStretch) +
+                             "); reset the body");
+  const double stiffening = stretchStiffening(s.material, maxStretch);
+  if (s.substepRule == SubstepRule::Geometric)
+    return s.cflSafety * scale.minSpacing / (pWaveSpeed(s.material) * std::sqrt(stiffening));
+  const double omega2 = scale.restOmegaSquared * stiffening + (s.drag ? s.dragStiffness : 0.0);
+  const double c = s.material.damping;
+  if (!(omega2 > 0.0)) return s.dt;  // nothing oscillates (e.g. a single point): any step is stable
+  return s.spectralSafety * (std::sqrt(c * c + 4.0 * omega2) - c) / omega2;
+}
+
+double inFrameStableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {
+  Settings limit = s;
+  limit.spectralSafety = kInFrameSpectralSafety;
+  return stableDt(limit, scale, maxStretch);
+}
+
+int substepsPerFrame(const Settings& s, const StabilityScale& scale, double maxStretch) {
+  if (s.substeps > 0) return s.substeps;
+  constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion
+  return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDt(s, scale, maxStretch)), kMaxCount)));
+}
+
+InFrameGuard inFrameGuard(const Settings& s, const StabilityScale& scale) {
+  InFrameGuard g;
+  g.geometric = s.substepRule == SubstepRule::Geometric;
+  g.lambda = lameLambda(s.material);
+  g.mu = lameMu(s.material);
+  g.kv = s.material.kv;
+  g.modelId = glslId(s.material.model);
+  g.restOmegaSquared = scale.restOmegaSquared;
+  g.dragOmegaSquared = s.drag ? s.dragStiffness : 0.0;
+  g.damping = s.material.damping;
+  g.spectralSafety = kInFrameSpectralSafety;
+  g.cflSafety = s.cflSafety;
+  g.minSpacing = scale.minSpacing;
+  g.pWaveSpeed = pWaveSpeed(s.material);
+  return g;
+}
+
+double resplitDt(double dt, double left, double stable) {
+  return stable < dt ? left / std::ceil(left / stable) : dt;
+}
+
+SubstepPlan planSubsteps(const Settings& s, int required, int maxSubsteps) {
+  SubstepPlan plan;
+  plan.required = std::max(1, required);
+  plan.count = maxSubsteps > 0 ? std::min(plan.required, maxSubsteps) : plan.required;
+  plan.dt = s.dt / plan.required;
+  return plan;
+}
+
+}  // namespace mfem::sim

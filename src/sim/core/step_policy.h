@@ -1,0 +1,80 @@
+#pragma once
+// The step policy both runners call (sim/cpu, sim/gpu): the stable substep of a state, the frame's
+// plan and the in-frame guard (docs/DESIGN.md section 2). Plain functions of Settings, no GL.
+#include "sim/core/settings.h"
+
+namespace mfem::sim {
+
+// How much stiffer than at rest the material can be when no principal stretch exceeds s (and, by
+// equivalentStretch's definition, none is below sqrt(max(0, 2 - s^2))): a bound on the largest tangent
+// modulus of dP/dF relative to the rest P-wave modulus M0 = lambda + 2 mu + kv, per material.model,
+//   (M_el T(s) / T(1) + kv max(1, 2 s^4 - s)) / M0,  M_el = lambda + 2 mu, e = s^2 - 1,
+// T(s) / T(1) the model's own bound (MaterialModelInfo::elasticStiffening, core/material_model.cpp).
+// The volume term's d[(J - 1) cof F] is at most |cof F|^2 + |J - 1| |d cof F| <= s^4 + s (s^3 - 1).
+// 1 for s <= 1. The bound assumes det F > 0: an inverted point of a model with a J term is stiffer
+// than s says (the J term pushes back; StVK's energy is blind to the sign). Measured stable steps per
+// model: README, Material models.
+double stretchStiffening(const Material& material, double maxStretch);
+
+// What the substep rule needs to know of a discretisation.
+struct StabilityScale {
+  double minSpacing = 0.0;        // a: smallest neighbour spacing of the precompute, m (geometric rule)
+  double restOmegaSquared = 0.0;  // omega_max^2 of M^-1 K at rest for the settings' material, 1/s^2
+                                  // (core::RestSpectrum; spectral rule)
+};
+
+// The substep rule both solvers use (docs/DESIGN.md section 2). maxStretch = the largest principal
+// stretch of any point's F (1 at rest; the CPU solver measures it every strain pass, the GPU solver
+// in its watchdog pass: see gpu_solver.h); the stiffening s = stretchStiffening(material, maxStretch).
+//   spectral:  omega^2 = restOmegaSquared s + (settings.drag ? dragStiffness : 0), and with damping
+//              c the leap-frog step with a = f/m - c v is stable for dt^2 omega^2 < 4 - 2 c dt, so
+//              stableDt = spectralSafety (sqrt(c^2 + 4 omega^2) - c) / omega^2 (2 / omega at c = 0);
+//   geometric: stableDt = C a / (c_p sqrt(s)) (C = settings.cflSafety, c_p = pWaveSpeed);
+//   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
+// Throws std::runtime_error ("the state is not finite ...") when maxStretch is not finite: a
+// blown-up state has no meaningful stable step, and counting one from it gave 2^30 substeps.
+double stableDt(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
+int substepsPerFrame(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
+// The in-frame guard both solvers apply after each substep's stretch measurement (the CPU re-splits
+// the rest of the frame, the GPU's substep clock caps the step): the stability limit itself, i.e.
+// stableDt with spectralSafety = kInFrameSpectralSafety (1) under the spectral rule, stableDt under the
+// geometric one. The plan keeps spectralSafety's margin for the stretch a frame-old measurement
+// misses; guarding at the margin instead made every sagging frame re-plan (the liver scene's GPU run
+// fell 15 % behind the CPU's in kinetic energy after 1 s, simulating less than real time).
+inline constexpr double kInFrameSpectralSafety = 1.0;
+double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double maxStretch);
+
+// The in-frame guard's inputs for one frame, in the units stableDt uses: the GPU's substep clock
+// (sim/gpu/substep_clock.h) uploads exactly these, so its float twin of inFrameStableDt evaluates
+// the same rule as the CPU runner's re-split.
+struct InFrameGuard {
+  bool geometric = false;         // SubstepRule::Geometric, else Spectral
+  double lambda = 0.0, mu = 0.0, kv = 0.0;  // Pa
+  int modelId = 0;                // glslId(material.model)
+  double restOmegaSquared = 0.0;  // 1/s^2
+  double dragOmegaSquared = 0.0;  // settings.drag ? dragStiffness : 0, 1/s^2
+  double damping = 0.0;           // 1/s
+  double spectralSafety = kInFrameSpectralSafety;
+  double cflSafety = 0.0;
+  double minSpacing = 0.0;        // m
+  double pWaveSpeed = 0.0;        // m/s at rest
+};
+InFrameGuard inFrameGuard(const Settings& settings, const StabilityScale& scale);
+// The CPU runner's re-split after a guard: the rest of the frame, `left` s, in equal substeps no
+// longer than min(dt, stable). The GPU cannot add draws without a readback, so its clock instead
+// caps each planned substep at the stable step (the frame then runs in slow motion).
+double resplitDt(double dt, double left, double stable);
+
+// One frame's substeps under an optional cap (the viewer's interactivity limit, app::ViewerState).
+struct SubstepPlan {
+  int count = 1;       // substeps to run this frame (>= 1)
+  double dt = 0.0;     // s per substep: frame dt / required, so never longer than the stable one
+  int required = 1;    // substeps a real-time frame needs (substepsPerFrame)
+  double simulatedFraction() const { return double(count) / double(required); }  // of real time, (0, 1]
+};
+// required = the rule's count for the frame (>= 1). maxSubsteps <= 0 means no cap: count = required.
+// Above a cap, count = maxSubsteps with the same substep dt = settings.dt / required: the frame
+// simulates count * dt < settings.dt (slow motion) and stays as stable as the uncapped frame.
+SubstepPlan planSubsteps(const Settings& settings, int required, int maxSubsteps);
+
+}  // namespace mfem::sim
