@@ -22,7 +22,7 @@ float kernelSpiky(float s) {
   return t * t * t;
 }
 
-// exp(-4 s^2) - exp(-4): truncated Gaussian blob, our definition (the seed's formula was lost).
+// exp(-4 s^2) - exp(-4): truncated Gaussian blob, our definition (the paper's formula was lost).
 float kernelBlobby(float s) {
   if (s < 0.0 || s >= 1.0) return 0.0;
   return exp(-4.0 * s * s) - exp(-4.0);

@@ -7,7 +7,7 @@
 //   render   HAPT alone at 1024^2 and 2048^2;
 //   scaling  lattice beams 256 .. 1,000,188 points: substeps/s, points/s, bytes per substep,
 //            effective bandwidth and the bandwidth floor;
-//   seed     the seed's 176-point beam per frame, meshless GPU against the corotated FEM on the CPU;
+//   seed     the paper's 176-point beam per frame, meshless GPU against the corotated FEM on the CPU;
 //   readback the frame-loop readback counter's verdict, from the GL test log of scripts/gpu-evidence.sh.
 // Benchmarks wait for their queries and call glFinish; the viewer never does.
 #include "bench/registry.h"
@@ -358,12 +358,12 @@ int benchGpu(const std::vector<std::string>& args) {
         "(GpuSolver::bytesPerSubstep, caches ignored); the floor is those bytes at the peak bandwidth above. Target: "
         "the 1M-point substep within 3x of its floor.\n\n"
      << scalingTable.markdown();
-  md << "\n## The seed's " << seed.points << "-point beam, per 1/60 s frame\n\n"
+  md << "\n## The paper's " << seed.points << "-point beam, per 1/60 s frame\n\n"
      << "`data/scenes/beam.json`: meshless on the GPU at " << seed.substeps << " automatic substeps per frame: "
      << num(seed.meshlessGpuMs, 3) << (device.software ? " ms (wall, software GL; " : " ms GPU (") << num(seed.meshlessWallMs, 3) << " ms wall); the corotated FEM "
         "(backward Euler at the frame step, one Newton step, CG, one CPU thread) on the same mesh: "
      << num(seed.femMs, 3) << " ms. Meshless / FEM = " << num(seed.meshlessGpuMs / seed.femMs, 3)
-     << " (the seed reports 1.25 ms against 40 ms = 0.031).\n\n"
+     << " (the paper reports 1.25 ms against 40 ms = 0.031).\n\n"
      << "## Readback per frame\n\nGL calls that read GPU memory back during the viewer's frame loop: "
      << readbackVerdict(testsLog) << ".\n\n"
      << skipped.str() << (skipped.str().empty() ? "" : "\n")

@@ -13,7 +13,7 @@ std::string errorVsCost(const Context& ctx);      // 2. tip trajectory error aga
 std::string stabilityMap(const Context& ctx);     // 3. largest stable dt over E x nu, auto substeps
 std::string stabilityOnMeshes(const Context& ctx); // 3b. the automatic dt against the truth on real meshes
 std::string extremeCases(const Context& ctx);     // 4. drag, drop, compression, inversion, stiff
-std::string framesAndScaling(const Context& ctx); // 5. seed Table 1 / Figure 7 counterparts
-std::string organStatics(const Context& ctx);     // 6. liver statics vs CalculiX C3D10 NLGEOM
+std::string framesAndScaling(const Context& ctx); // 5. the paper's Table 1 / Figure 7 counterparts
+std::string organStatics(const Context& ctx);     // 6. organ statics vs refined CalculiX C3D10 NLGEOM
 
 }  // namespace mfem::bench::report

@@ -285,7 +285,7 @@ std::string extremeCases(const Context& ctx) {
     // (1.5 against 1.28) and swing longer; at 2 s their cap-edge points were still above |det F - 1| = 0.1.
     const int liverFrames = ctx.quick ? 40 : 300, liverHold = ctx.quick ? 20 : 60;
     if (full) add(liverDragCase(liverFrames, liverHold, sim::Material{}.stabilization, v), v);
-    if (v.model == sim::MaterialModel::StVK && !v.kvIsE)  // the seed's formulation as the control
+    if (v.model == sim::MaterialModel::StVK && !v.kvIsE)  // the paper's formulation as the control
       add(liverDragCase(liverFrames, liverHold, 0.0, v), v);
     add(dropCase(frames, v), v);
     add(releaseCase("block compressed to 10% of its volume", blockSetup + "y squeezed x0.1 about the centre, released", v,

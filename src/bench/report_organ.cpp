@@ -1,70 +1,26 @@
-// Experiment 6: the organ statics against CalculiX. The liver scene (data/scenes/liver.json on
-// data/liver.tet) and SOFA's coarse liver (shared/data/liver/liver2.msh, clamped the same way) hang
-// under their own weight; CalculiX C3D10 NLGEOM (bench/calculix.h) gives the reference field. Every
-// meshless formulation (tet stabilisation c, support) is run to rest on the CPU reference, and the
-// corotated linear-tet FEM's static solve is shown beside them. Reported: max |u|, the relative L2
-// error of the displacement over the vertices and the inverted render tets at rest.
+// Experiment 6: the organ statics against CalculiX. Organ-like and anatomical meshes at their native
+// resolution (organ_cases.h: the liver scene, SOFA's liver2 and the shared anatomical meshes, each
+// with its own clamp, load and material) hang or bend under their own weight; the reference is
+// CalculiX C3D10 NLGEOM on TetGen refinements of the same surface until max |u| moves < 0.5 %.
+// Beside the meshless CPU reference at the defaults (and the paper's formulation, c = 0): linear
+// C3D4 tets and the corotated linear-tet FEM on the native mesh, and a refinement row of the liver.
+// Reported: max |u| and the relative L2 error over the native surface vertices every refinement
+// keeps, and the inverted render tets at rest.
 #include "bench/calculix.h"
+#include "bench/organ_cases.h"
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
 #include "bench/report_table.h"
-#include "mesh/load_mesh.h"
 #include "mesh/mesh_stats.h"
-#include "mesh/shared_data.h"
-#include "sim/cpu/cpu_solver.h"
+#include "mesh/remesh.h"
 #include "sim/fem/corotated_fem.h"
-#include "sim/scene.h"
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <sstream>
 
 namespace mfem::bench::report {
 namespace {
-
-constexpr double kRestTolerance = 1e-5;  // |u| of the watched point, relative, 5 frames in a row
-constexpr double kMaxSettleTime = 12.0;  // s simulated
-constexpr double kSettleDamping = 30.0;  // 1/s: the liver's first mode (~3 Hz) is about critically damped
-constexpr double kSofaClampedHeight = 0.1;  // SOFA's liver: the top tenth of its height is clamped
-
-struct Organ {
-  std::string name;
-  mesh::TetMesh mesh;
-  sim::Settings settings;  // material, gravity and fixed box of the case; damping kSettleDamping, no drag
-};
-
-// The liver scene as shipped, and SOFA's liver with the liver scene's material, clamped where its
-// top 10 % of height is (as the scene clamps the bundled liver's top).
-std::vector<Organ> organs(const Context& ctx) {
-  std::vector<Organ> out;
-  const sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
-  Organ liver{"liver scene", mesh::loadMesh(scene.mesh), scene.settings};
-  out.push_back(liver);
-  if (!ctx.quick) {
-    Organ sofa{"SOFA liver2", mesh::loadMesh(mesh::sharedDataDir() / "liver" / "liver2.msh"), scene.settings};
-    // SOFA's file has no unit: scale it to the bundled liver's bounding-box diagonal (a real liver's size).
-    const mesh::Box l = mesh::boundingBox(liver.mesh.position), b0 = mesh::boundingBox(sofa.mesh.position);
-    const double scale = glm::length(l.max - l.min) / glm::length(b0.max - b0.min);
-    for (glm::dvec3& p : sofa.mesh.position) p *= scale;
-    const mesh::Box b = mesh::boundingBox(sofa.mesh.position);
-    sim::Box top;
-    top.min = b.min - glm::dvec3(1.0);
-    top.max = b.max + glm::dvec3(1.0);
-    top.min.y = b.max.y - kSofaClampedHeight * (b.max.y - b.min.y);
-    sofa.settings.fixed = {top};
-    out.push_back(sofa);
-  }
-  for (Organ& o : out) {
-    o.settings.material.damping = kSettleDamping;
-    o.settings.drag = false;
-    // CalculiX solves St Venant-Kirchhoff (*ELASTIC under NLGEOM): the meshless runs use the same
-    // material, whatever model the scene ships (liver.json ships another), so the error is the
-    // discretisation's alone.
-    o.settings.material.model = sim::MaterialModel::StVK;
-  }
-  return out;
-}
 
 struct Row {
   std::string organ, method;
@@ -73,167 +29,184 @@ struct Row {
   int inverted = 0, substeps = 0;
   double wallS = 0.0;
   bool converged = true;
+  std::size_t points = 0;
 };
 
-std::vector<glm::dvec3> displacements(const std::vector<glm::dvec3>& x, const std::vector<glm::dvec3>& rest) {
-  std::vector<glm::dvec3> u(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) u[i] = x[i] - rest[i];
-  return u;
-}
-
-double maxNorm(const std::vector<glm::dvec3>& u) {
-  double m = 0.0;
-  for (const auto& v : u) m = std::max(m, glm::length(v));
-  return m;
-}
-
-// sqrt(sum |u - ref|^2 / sum |ref|^2) over the vertices.
-double relativeL2(const std::vector<glm::dvec3>& u, const std::vector<glm::dvec3>& ref) {
-  double num = 0.0, den = 0.0;
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    num += glm::dot(u[i] - ref[i], u[i] - ref[i]);
-    den += glm::dot(ref[i], ref[i]);
-  }
-  return std::sqrt(num / den);
-}
-
-void score(Row& r, const std::vector<glm::dvec3>& u, const std::optional<std::vector<glm::dvec3>>& ref) {
-  r.maxU = maxNorm(u);
-  if (!ref) return;
-  r.l2 = relativeL2(u, *ref);
-  const double refMax = maxNorm(*ref);
-  r.maxUErrorPct = 100.0 * (r.maxU - refMax) / refMax;
-}
-
-Row meshlessRow(const Organ& o, double c, double support, const std::optional<std::vector<glm::dvec3>>& ref,
-                std::uint32_t watched) {
-  sim::Settings s = o.settings;
-  s.material.stabilization = c;
-  s.support = support;
-  sim::cpu::CpuSolver solver(o.mesh, s, 0);
-  const glm::dvec3 rest = solver.pointData().restPosition[watched];
-  const Settled settled = settleFrames([&] { solver.step(); },
-                                       [&] { return glm::dvec3(0.0, 0.0, glm::length(solver.position()[watched] - rest)); },
-                                       s.dt, kRestTolerance, kMaxSettleTime);
-  Row r{o.name, "meshless CPU", c, support};
-  r.converged = settled.converged && settled.finite;
-  r.wallS = settled.wallS;
-  r.substeps = solver.substepsPerFrame();
-  score(r, displacements(solver.position(), solver.pointData().restPosition), ref);
-  r.inverted = int(mesh::invertedTets(o.mesh.tets, solver.position()));
+Row scored(const OrganCase& c, const std::string& method, const OrganReference& ref, const std::vector<glm::dvec3>& u) {
+  Row r{c.name, method};
+  const OrganError e = organError(ref, u);
+  r.maxU = e.maxU;
+  r.maxUErrorPct = e.maxUErrorPct;
+  r.l2 = e.l2;
+  r.points = c.mesh.position.size();
   return r;
 }
 
-Row femRow(const Organ& o, const std::optional<std::vector<glm::dvec3>>& ref) {
-  fem::CorotatedFem fem(o.mesh, femMaterial(o.settings.material), fixedIndices(fixedFlags(o.mesh, o.settings)),
-                        o.settings.gravity);
+Row meshlessRow(const OrganCase& c, const OrganReference& ref, double stabilization, const std::string& method = "meshless CPU") {
+  sim::Settings s = c.settings;
+  s.material.stabilization = stabilization;
+  const OrganRun run = settleOrgan(c, s, watchedVertex(c, ref));
+  Row r = scored(c, method, ref, run.displacement);
+  r.stabilization = stabilization;
+  r.support = s.support;
+  r.converged = run.converged;
+  r.wallS = run.wallS;
+  r.substeps = run.substepsPerFrame;
+  r.inverted = int(run.invertedTets);
+  return r;
+}
+
+Row linearTetRows(const Context& ctx, const OrganCase& c, const OrganReference& ref, std::vector<Row>& rows) {
+  const CalculixResult lin = calculixStatic(c.mesh, c.settings, fixedFlags(c.mesh, c.settings), ctx.outdir / "calculix",
+                                            "c3d4_native", Element::C3D4);
+  Row r = scored(c, "CalculiX C3D4 (same mesh)", ref, lin.displacement);
+  r.wallS = lin.wallS;
+  rows.push_back(r);
+  fem::CorotatedFem fem(c.mesh, femMaterial(c.settings.material), fixedIndices(fixedFlags(c.mesh, c.settings)),
+                        c.settings.gravity);
   const auto t0 = std::chrono::steady_clock::now();
   const fem::StaticResult res = fem.solveStatic();
-  Row r{o.name, "corotated linear-tet FEM"};
-  r.wallS = secondsSince(t0);
-  r.converged = res.converged;
-  std::vector<glm::dvec3> u(o.mesh.position.size()), x(u.size());
+  std::vector<glm::dvec3> u(c.mesh.position.size()), x(u.size());
   for (std::size_t i = 0; i < u.size(); ++i) {
     u[i] = fem.displacement(i);
     x[i] = fem.position(i);
   }
-  score(r, u, ref);
-  r.inverted = int(mesh::invertedTets(o.mesh.tets, x));
-  return r;
+  Row f = scored(c, "corotated linear-tet FEM", ref, u);
+  f.wallS = secondsSince(t0);
+  f.converged = res.converged;
+  f.inverted = int(mesh::invertedTets(c.mesh.tets, x));
+  return f;
 }
 
-// The CalculiX reference row and field; `watched` gets its most displaced point (the rest rule's).
-Row calculixRow(const Context& ctx, const Organ& o, std::optional<std::vector<glm::dvec3>>& ref, std::uint32_t& watched) {
-  const std::string job = o.name == "liver scene" ? "liver_scene" : "sofa_liver2";
-  const CalculixResult c = calculixStatic(o.mesh, o.settings, fixedFlags(o.mesh, o.settings), ctx.outdir / "calculix", job);
-  ref = c.displacement;
-  Row r{o.name, "CalculiX C3D10 NLGEOM"};
-  r.wallS = c.wallS;
-  score(r, c.displacement, ref);
-  std::vector<glm::dvec3> x(o.mesh.position.size());
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = o.mesh.position[i] + c.displacement[i];
-  r.inverted = int(mesh::invertedTets(o.mesh.tets, x));
-  progress(ctx, "exp6 " + o.name + " CalculiX: max|u| " + fixed(1e3 * r.maxU, 3) + " mm, " + fixed(c.wallS, 1) + " s");
-  for (std::uint32_t i = 0; i < ref->size(); ++i)
-    if (glm::length((*ref)[i]) > glm::length((*ref)[watched])) watched = i;
-  return r;
-}
-
-// Every formulation of one organ: the reference (when ccx is installed), the FEM, the meshless runs.
-void organRows(const Context& ctx, const Organ& o, std::vector<Row>& rows, std::ostringstream& refs) {
-  const std::vector<double> stabilizations = ctx.quick ? std::vector<double>{0.0, sim::Material{}.stabilization}
-                                                       : std::vector<double>{0.0, 0.1, 0.3, 0.5, 1.0};
-  const std::vector<double> supports = ctx.quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 3.0};
-  std::optional<std::vector<glm::dvec3>> ref;
-  std::uint32_t watched = 0;
-  if (calculixAvailable()) {
-    rows.push_back(calculixRow(ctx, o, ref, watched));
-  } else {
-    refs << "CalculiX (`ccx`) is not installed here, so the " << o.name
-         << " rows have no reference: install the Debian package calculix-ccx for the error columns.\n\n";
-    progress(ctx, "exp6 " + o.name + ": ccx not installed, no reference");
-    watched = std::uint32_t(std::max_element(o.mesh.position.begin(), o.mesh.position.end(),
-                                             [](const auto& a, const auto& b) { return a.y > b.y; }) -
-                            o.mesh.position.begin());
+// The liver simulated on TetGen refinements of its own surface (2x, 4x its points), compared on the
+// native surface vertices they keep.
+void refinementRows(const Context& ctx, const OrganCase& c, const OrganReference& ref, std::vector<Row>& rows) {
+  const mesh::Box b = mesh::boundingBox(c.mesh.position);
+  for (const std::size_t factor : {2u, 4u}) {
+    OrganCase fine = c;
+    fine.mesh = mesh::remesh(c.mesh, factor * c.mesh.position.size(), c.source);
+    if (!ref.solved) return;
+    const std::vector<std::uint32_t> match = mesh::matchVertices(c.mesh.position, fine.mesh.position, 1e-9 * glm::length(b.max - b.min));
+    OrganReference mapped = ref;  // the reference's vertices as the refined mesh numbers them
+    for (std::uint32_t& v : mapped.vertex) v = match[v];
+    Row r = meshlessRow(fine, mapped, sim::Material{}.stabilization, "meshless CPU, refined");
+    r.organ = c.name;
+    rows.push_back(r);
+    progress(ctx, "exp6 " + c.name + " refined to " + std::to_string(r.points) + " points: " + signedPercent(r.maxUErrorPct));
   }
-  rows.push_back(femRow(o, ref));
-  for (double h : supports)
-    for (double c : stabilizations) {
-      if (std::abs(h - 2.0) > 1e-9 && c != 0.0 && c != sim::Material{}.stabilization) continue;
-      rows.push_back(meshlessRow(o, c, h, ref, watched));
-      const Row& r = rows.back();
-      progress(ctx, "exp6 " + o.name + " c=" + num(c) + " h=" + num(h) + ": max|u| " + fixed(1e3 * r.maxU, 3) +
-                        " mm, L2 " + num(r.l2, 3) + ", inverted " + std::to_string(r.inverted));
-    }
 }
 
-// organ_static.csv and the section's table.
+void organRows(const Context& ctx, const OrganCase& c, const OrganReference& ref, std::vector<Row>& rows) {
+  if (ref.solved) {
+    Row refRow{c.name, "CalculiX C3D10 NLGEOM (" + std::to_string(ref.points.back()) + " points)"};
+    refRow.maxU = ref.maxU.back();
+    refRow.wallS = ref.wallS;
+    refRow.points = ref.points.back();
+    rows.push_back(refRow);
+    rows.push_back(linearTetRows(ctx, c, ref, rows));
+  }
+  const double defaults = sim::Material{}.stabilization;
+  std::vector<double> cs{0.0, defaults};
+  if (!ctx.quick && c.name == "liver scene") cs = {0.0, 0.1, defaults, 0.5, 1.0};
+  for (double k : cs) {
+    rows.push_back(meshlessRow(c, ref, k));
+    progress(ctx, "exp6 " + c.name + " c=" + num(k) + ": " + signedPercent(rows.back().maxUErrorPct) + ", L2 " +
+                      num(rows.back().l2, 3) + ", inverted " + std::to_string(rows.back().inverted));
+  }
+  if (!ctx.quick && c.name == "liver scene") refinementRows(ctx, c, ref, rows);
+}
+
 Table table(const std::vector<Row>& rows) {
   Table t({{"organ"}, {"method"}, {"stabilization", "c", Align::Right}, {"support", "h", Align::Right},
-           {"max_u_mm", "max \\|u\\| (mm)", Align::Right}, {"max_u_error_pct", "vs CalculiX", Align::Right},
+           {"max_u_mm", "max \\|u\\| (mm)", Align::Right}, {"max_u_error_pct", "vs reference", Align::Right},
            {"l2_error", "L2 error", Align::Right}, {"inverted_tets", "inverted tets", Align::Right},
-           {"substeps_per_frame", "substeps/frame", Align::Right}, {"wall_s", "wall (s)", Align::Right}, {"converged", ""}});
+           {"substeps_per_frame", "substeps/frame", Align::Right}, {"wall_s", "wall (s)", Align::Right}, {"converged", ""},
+           {"points", "points", Align::Right}});
   for (const Row& r : rows) {
-    const bool meshless = r.method == "meshless CPU";
+    const bool meshless = r.method.rfind("meshless", 0) == 0;
     t.add({r.organ, r.method, {num(r.stabilization), meshless ? num(r.stabilization) : "-"},
            {num(r.support), meshless ? num(r.support) : "-"},
            {num(1e3 * r.maxU, 6), fixed(1e3 * r.maxU, 2) + (r.converged ? "" : " (not settled)")},
            {num(r.maxUErrorPct, 4), signedPercent(r.maxUErrorPct)},
            {num(r.l2, 4), std::isfinite(r.l2) ? fixed(r.l2, 3) : "-"}, r.inverted,
            {std::to_string(r.substeps), r.substeps ? std::to_string(r.substeps) : "-"}, {num(r.wallS, 3), fixed(r.wallS, 1)},
-           r.converged});
+           r.converged, r.points});
   }
   return t;
 }
 
-// The case as `liver` (the scene's own settings) states it.
-std::string setup(const Organ& liver) {
+// "worst -19.0 %, median -6.3 %" of the rows `method` at c (any c when c < 0) over the cases of at
+// least kLargeMesh points: the accuracy a user can expect on an unseen mesh.
+constexpr std::size_t kLargeMesh = 1000;
+std::string spread(const std::vector<Row>& rows, const std::string& method, double c) {
+  std::vector<double> err, l2;
+  for (const Row& r : rows)
+    if (r.method == method && r.points >= kLargeMesh && (c < 0.0 || r.stabilization == c) && std::isfinite(r.maxUErrorPct)) {
+      err.push_back(r.maxUErrorPct);
+      l2.push_back(r.l2);
+    }
+  if (err.empty()) return "no case";
+  const auto byMagnitude = [](double a, double b) { return std::abs(a) < std::abs(b); };
+  std::sort(err.begin(), err.end(), byMagnitude);
+  std::sort(l2.begin(), l2.end());
+  const auto median = [](const std::vector<double>& v) { return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]); };
+  return "max |u| worst " + signedPercent(err.back()) + ", median |error| " + fixed(std::abs(median(err)), 1) +
+         " %; L2 worst " + fixed(l2.back(), 3) + ", median " + fixed(median(l2), 3) + " (" + std::to_string(err.size()) +
+         " meshes)";
+}
+
+std::string caseList(const std::vector<OrganCase>& cases, const std::vector<OrganReference>& refs) {
   std::ostringstream md;
-  md << "The liver scene (`data/scenes/liver.json`: " << materialText(liver.settings.material)
-     << ", g = " << acceleration(liver.settings.gravity) << ", "
-     << clampedPoints(liver.settings.fixed, liver.mesh) << " clamped)";
+  md << "| organ | file | points | load | material | reference refinements (points: max \\|u\\| mm) | last change |\n"
+        "|---|---|---:|---|---|---|---:|\n";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const OrganCase& c = cases[i];
+    std::string levels;
+    for (std::size_t k = 0; k < refs[i].points.size(); ++k)
+      levels += (k ? ", " : "") + std::to_string(refs[i].points[k]) + ": " + fixed(1e3 * refs[i].maxU[k], 3);
+    md << "| " << c.name << " | `" << c.source << "` | " << c.mesh.position.size() << " | " << c.load << " | "
+       << materialText(c.settings.material) << " | " << levels << " | "
+       << (refs[i].points.size() > 1 ? fixed(100 * refs[i].change, 2) + " %" : "-") << " |\n";
+  }
   return md.str();
 }
 
 }  // namespace
 
 std::string organStatics(const Context& ctx) {
+  std::ostringstream md;
+  md << "## 6. Organ statics against CalculiX\n\n";
+  const bool ccx = calculixAvailable();
+  if (!ccx) {
+    progress(ctx, "exp6: ccx not installed, no reference");
+    md << "CalculiX (`ccx`) is not installed here, so the rows have no reference and no linear-tet CalculiX run: "
+          "install the Debian package calculix-ccx for the error columns.\n\n";
+  }
+  const std::vector<OrganCase> cases = organCases(ctx);
+  std::vector<OrganReference> refs;
   std::vector<Row> rows;
-  std::ostringstream refs;
-  const std::vector<Organ> cases = organs(ctx);
-  for (const Organ& o : cases) organRows(ctx, o, rows, refs);
+  for (const OrganCase& c : cases) {
+    refs.push_back(organReference(ctx, c));
+    organRows(ctx, c, refs.back(), rows);
+  }
   const Table t = table(rows);
   t.writeCsv(ctx.outdir / "organ_static.csv");
-  std::ostringstream md;
-  md << "## 6. Organ statics against CalculiX\n\n"
-     << setup(cases.front()) << " and SOFA's coarse liver (`liver/liver2.msh`, scaled to the bundled liver's bounding-box "
-        "diagonal, the same material, its top " << num(100 * kSofaClampedHeight) << " % of height clamped) hang under their own weight. Reference: CalculiX 2.20 `*STATIC, NLGEOM` (St Venant-Kirchhoff, "
-        "the meshless runs' material too, whatever model the scene ships) on quadratic tets C3D10 made from the same tets by adding mid-edge nodes. Meshless runs: "
-        "the CPU reference with damping " << num(kSettleDamping) << " 1/s run to rest (|u| of the most displaced point "
-        "changing by < " << num(kRestTolerance) << " relative over 5 frames), for the tet stabilisation coefficient c "
-        "(`material.stabilization`) and support h / mean edge. L2 = sqrt(sum |u - u_ref|^2 / sum |u_ref|^2) over the "
-        "vertices; inverted = render tets with negative deformed volume at rest.\n\n" << refs.str()
-     << t.markdown() << "\nData: `organ_static.csv`; CalculiX input and output: `calculix/`.\n\n";
+  const std::string defaults = num(sim::Material{}.stabilization);
+  md << "Each mesh at its native resolution, in metres, StVK (CalculiX's material under `*STATIC, NLGEOM`, whatever "
+        "model a scene ships), under its own weight (g = " << acceleration(cases.front().settings.gravity) << " for the "
+        "liver scene; the others along their stated axis). Reference: CalculiX C3D10 NLGEOM on the native mesh, then on "
+        "TetGen refinements of its surface (2x, 4x, ... its points, at most " << kMaxReferencePoints << ") until max |u| "
+        "moves less than " << num(100 * kConvergedChange) << " %"
+     << (ctx.quick ? " (--quick: the native mesh's C3D10 alone)" : "") << "; every error is over the native surface vertices "
+        "the refinements keep. Meshless: the CPU reference run to rest (damping 30 1/s) at the defaults (c = " << defaults
+     << ", h = 2) and in the paper's formulation (c = 0). Linear tets on the same mesh: CalculiX C3D4 NLGEOM and the "
+        "project's corotated FEM.\n\n"
+     << (ccx ? caseList(cases, refs) + "\n" : "") << t.markdown() << "\n"
+     << "On the meshes of at least " << kLargeMesh << " points:\n"
+     << "- meshless, defaults (c = " << defaults << "): " << spread(rows, "meshless CPU", sim::Material{}.stabilization) << ";\n"
+     << "- meshless, the paper's formulation (c = 0): " << spread(rows, "meshless CPU", 0.0) << ";\n"
+     << "- linear C3D4 tets on the same mesh: " << spread(rows, "CalculiX C3D4 (same mesh)", -1.0) << ".\n\n"
+     << "Data: `organ_static.csv`; CalculiX inputs and outputs: `calculix/`.\n\n";
   return md.str();
 }
 

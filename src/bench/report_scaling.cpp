@@ -1,7 +1,7 @@
-// Experiment 5: frame rates and scaling, the counterparts of the seed's Table 1 (liver, spx, raptor
+// Experiment 5: frame rates and scaling, the counterparts of the paper's Table 1 (liver, spx, raptor
 // rendered at 1024 x 1024) and Figure 7 (GPU against a multi-core CPU over the point count). The
 // measurements are the `render` and `sim` subcommands' own (called through the registry, their
-// stdout captured into OUTDIR); this file only puts the seed's numbers beside them and plots.
+// stdout captured into OUTDIR); this file only puts the paper's numbers beside them and plots.
 #include "bench/registry.h"
 #include "bench/report_experiments.h"
 #include "bench/report_plot.h"
@@ -101,7 +101,7 @@ std::string renderSection(const Context& ctx) {
   int status = 0;
   const std::string out = captureSubcommand("render", args, ctx.outdir / "frames_render.md", &status);
   std::ostringstream md;
-  md << "### Rendering (seed Table 1)\n\n";
+  md << "### Rendering (the paper's Table 1)\n\n";
   if (status == -1) return md.str() + "Not measured: this build has no render library (`meshless-bench render`).\n\n";
   const ParsedTable t = parseTable(out);
   const int wall = column(t, "wall ms"), pts = column(t, "points"), tets = column(t, "tets");
@@ -109,7 +109,7 @@ std::string renderSection(const Context& ctx) {
      << "` (exit " << status << "), full output in `frames_render.md`. Rendering only, static rest mesh.\n\n";
   const auto cell = [&](std::size_t r, int c) { return c >= 0 && std::size_t(c) < t[r].size() ? t[r][c] : "?"; };
   Table ours({{"", "mesh"}, {"", "ours: points / tets"}, {"", "ours: wall ms / frame", Align::Right},
-              {"", "ours: fps", Align::Right}, {"", "seed (Quadro FX 5800, 1024^2, with simulation)"}});
+              {"", "ours: fps", Align::Right}, {"", "the paper (Quadro FX 5800, 1024^2, with simulation)"}});
   for (std::size_t r = 1; r < t.size(); ++r) {
     const double ms = cellNumber(t, r, wall);
     std::string seed = "-";
@@ -118,7 +118,7 @@ std::string renderSection(const Context& ctx) {
     ours.add({t[r][0], cell(r, pts) + " / " + cell(r, tets), num(ms, 4), num(1e3 / ms, 3), seed});
   }
   md << ours.markdown();
-  md << "\nOur liver is the project's generated organ (the seed's is not public). " << (ctx.quick ? "(--quick renders at 256^2.) " : "")
+  md << "\nOur liver is the project's generated organ (the paper's is not public). " << (ctx.quick ? "(--quick renders at 256^2.) " : "")
      << "On Mesa llvmpipe the whole pipeline runs on the 2 CPU cores, so these are software-rendering rates, not a "
         "GPU comparison.\n\n";
   return md.str();
@@ -147,7 +147,7 @@ std::string simSection(const Context& ctx) {
   int status = 0;
   const std::string out = captureSubcommand("sim", args, ctx.outdir / "scaling_sim.md", &status);
   std::ostringstream md;
-  md << "### Simulation scaling (seed Figure 7)\n\n";
+  md << "### Simulation scaling (the paper's Figure 7)\n\n";
   if (status == -1)
     return md.str() + "Not measured: this build has no GPU solver library, so `meshless-bench sim` is not built.\n\n";
   std::string command = "meshless-bench sim";
@@ -158,7 +158,7 @@ std::string simSection(const Context& ctx) {
     plotScaling(ctx, t);
     md << "![scaling](scaling.png)\n\n";
   }
-  md << "The seed (Figure 7): its GPU was up to 3.3x faster than a multi-core CPU for 250 to 10,000 points. Here the "
+  md << "The paper (Figure 7): its GPU was up to 3.3x faster than a multi-core CPU for 250 to 10,000 points. Here the "
         "'GPU' columns ran on Mesa llvmpipe, i.e. on the same 2 CPU cores through a software GL driver, so they say "
         "nothing about a GPU; the CPU columns are the real multi-core baseline on this machine. 1,000,000 points: "
      << (ctx.quick ? "not in --quick. " : "not run (the CPU precompute and llvmpipe would take minutes per size here). ")

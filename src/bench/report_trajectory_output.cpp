@@ -52,7 +52,7 @@ std::string gpuFindings(const std::vector<Case>& cases, const std::string& gpuDe
        << num(g.run.wallPerSimulatedS() / c.run.wallPerSimulatedS(), 2) << ");";
   }
   md << (gpuSoftware ? " llvmpipe runs the GL passes on the same 2 CPU cores as the CPU solver, so its cost says how "
-                       "the GPU code path performs in software, not what a GPU would do; the seed's GPU claim is not "
+                       "the GPU code path performs in software, not what a GPU would do; the paper's GPU claim is not "
                        "tested here."
                      : " the GPU rows ran on a hardware GPU.")
      << "\n\n";
@@ -146,7 +146,7 @@ std::string findings(const std::vector<Case>& cases, const std::string& gpuDevic
   else
     md << "No FEM run here reaches that error (linear tets lock in bending, so the FEM's error is bounded below "
           "by its spatial discretisation on these meshes). ";
-  md << "The seed reports 1.25 ms (meshless, GPU) against 40 ms (corotated FEM) per frame for its 176-point beam, "
+  md << "The paper reports 1.25 ms (meshless, GPU) against 40 ms (corotated FEM) per frame for its 176-point beam, "
         "meshless/FEM = 0.031. Here, per 1/60 s frame on the same mesh: ";
   for (const auto& c : cases) {
     if (c.method != "meshless CPU" || std::abs(c.safety - kDefaultSafety) > 1e-9 || !c.run.finite) continue;

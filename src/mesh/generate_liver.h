@@ -1,5 +1,5 @@
 #pragma once
-// The project's own liver-shaped organ (the seed paper's 1204-point liver is not public).
+// The project's own liver-shaped organ (the paper's 1204-point liver is not public).
 // Shape (generate_liver.cpp): the smooth intersection of a dome (the diaphragmatic surface,
 // highest over the right lobe), a sloping plane (the flat inferior face) and a taper that narrows
 // it towards the left: a wedge-shaped right lobe about 0.15 m high, a left lobe thinning to ~2 cm at
@@ -16,7 +16,7 @@ namespace mfem::mesh {
 struct LiverOptions {
   int subdivisions = 3;          // icosphere levels: 3 -> 642 surface points, 1280 triangles
   double tetgenQuality = 1.5;    // TetGen -q
-  double maxTetVolume = 1.2e-5;  // TetGen -a, m^3 (tuned: 1207 points / 4331 tets, the seed's 1204 / 3912)
+  double maxTetVolume = 1.2e-5;  // TetGen -a, m^3 (tuned: 1207 points / 4331 tets, the paper's 1204 / 3912)
 };
 
 // The implicit field: > 1 inside the organ, < 1 outside, 1 on its surface.

@@ -15,18 +15,25 @@ TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string&
   const SurfaceMesh surface{mesh.position, boundaryFaces(mesh)};
   // A quality TetGen mesh has about 5.5 tets per vertex; the first guess fills the volume with
   // targetPoints vertices' worth of tets, later ones scale the bound by the count they missed by.
+  // Only the points TetGen adds inside follow the volume bound, as 1 / bound: the update scales it
+  // by the ratio of those it made to those the target leaves after the surface's own.
   constexpr double kTetsPerPoint = 5.5, kAccepted = 0.1;
-  constexpr int kTries = 4;
+  constexpr int kTries = 6;
+  std::vector<std::uint8_t> onSurface(mesh.position.size(), 0);
+  for (const glm::uvec3& f : surface.triangles) onSurface[f.x] = onSurface[f.y] = onSurface[f.z] = 1;
+  const double surfacePoints = double(std::count(onSurface.begin(), onSurface.end(), 1));
   LoadOptions options;
   options.tetgenMaxVolume = meshVolume(mesh) / (kTetsPerPoint * double(std::max<std::size_t>(targetPoints, 1)));
   TetMesh best = tetrahedralize(surface, options, name);
+  TetMesh last = best;
   for (int i = 1; i < kTries; ++i) {
-    const double ratio = double(best.position.size()) / double(targetPoints);
-    if (std::abs(ratio - 1.0) <= kAccepted) break;
-    options.tetgenMaxVolume *= ratio;  // interior points go as 1 / max volume
-    TetMesh next = tetrahedralize(surface, options, name);
+    if (std::abs(double(best.position.size()) / double(targetPoints) - 1.0) <= kAccepted) break;
+    const double wanted = std::max(1.0, double(targetPoints) - surfacePoints);
+    const double made = std::max(1.0, double(last.position.size()) - surfacePoints);
+    options.tetgenMaxVolume *= made / wanted;
+    last = tetrahedralize(surface, options, name);
     const auto miss = [&](const TetMesh& m) { return std::abs(double(m.position.size()) - double(targetPoints)); };
-    if (miss(next) < miss(best)) best = std::move(next);
+    if (miss(last) < miss(best)) best = last;
   }
   return best;
 }

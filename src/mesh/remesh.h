@@ -11,7 +11,7 @@
 namespace mfem::mesh {
 
 // TetGen on mesh's boundary faces (quality bound 1.5) with the largest tet volume chosen so the
-// result has about targetPoints vertices (within 10 % after at most 4 tries; never fewer than the
+// result has about targetPoints vertices (within 10 % after at most 6 tries; never fewer than the
 // surface's own vertices, which it keeps: TetGen may add Steiner points on the surface, it never
 // moves or drops the input's). name: for error messages. Throws MeshError where tetrahedralize does.
 TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name);

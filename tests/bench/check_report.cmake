@@ -59,7 +59,7 @@ endforeach()
 
 # The organ statics (experiment 6): the default formulation (c = 0.3, h = 2, liver.json's model) leaves
 # the hanging liver scene with no folded render tet and a sag of the right size (the liver of #12
-# hanging from y >= 0.066 m: CalculiX 14.63 mm; the seed's c = 0 gives 18.8, the default 13.6). The
+# hanging from y >= 0.066 m: CalculiX 14.63 mm; the paper's c = 0 gives 18.8, the default 13.6). The
 # error columns need ccx, which the tests do not.
 file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.3,2,")
 if(NOT organRow)

@@ -4,7 +4,7 @@
 #  - MFEM_FUZZ=ON (clang): one libFuzzer executable per reader, fuzz_<reader>, linked against an
 #    instrumented copy of the mesh library's sources, and the seed corpora copied into
 #    <build>/tests/fuzz/corpus/<reader>/ (hand seeds + the shared datasets of that format).
-#    Run them with scripts/fuzz.sh.
+#    Run them with tests/fuzz/run_fuzzers.sh.
 add_library(mfem_fuzz_read_as STATIC read_as.cpp)
 target_include_directories(mfem_fuzz_read_as PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/mesh)
 target_link_libraries(mfem_fuzz_read_as PUBLIC mfem::mesh)

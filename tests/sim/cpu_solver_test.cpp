@@ -157,7 +157,7 @@ double worstEnergyError(double safety) {
 TEST(CpuSolver, UndampedBeamEnergyStaysBoundedAtTheAutomaticDt) {
   // StVK is not linear, so near the leap-frog limit energy wanders between modes: at the default
   // 0.8 of the limit it stays within a few per cent (a slow loss, no growth), at half the limit
-  // within 1 % (measured values in the test's properties and the README).
+  // within 1 % (measured values in the test's properties).
   constexpr double kAtDefault = 0.05, kAtHalf = 0.01;
   const double atDefault = worstEnergyError(Settings{}.spectralSafety), atHalf = worstEnergyError(0.5);
   EXPECT_LT(atDefault, kAtDefault);

@@ -221,7 +221,7 @@ double largestStableDt(CpuSolver& solver, const std::vector<Vec3>& x0, double lo
 // A measurement, not a check (run with --gtest_also_run_disabled_tests): the largest stable fixed dt
 // of the free, undamped beam per model, from rest perturbed by 1e-3 mean edges and released from
 // stretches of 1.3 and 1.6 about its centre, against the rule's limit (spectralSafety 1) at the
-// start's stretch. Ratios >= 1: the rule is safe there. The README's table comes from this.
+// start's stretch. Ratios >= 1: the rule is safe there. Run it by hand for the table (a DISABLED_ measurement).
 TEST_P(MaterialModels, DISABLED_MeasureLargestStableDt) {
   CpuSolver solver(mfem::test::beamMesh(), freeSettings(GetParam(), 0.3), 0);
   const PointData& d = solver.pointData();

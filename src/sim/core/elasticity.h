@@ -14,7 +14,7 @@ namespace mfem::sim::core {
 Real kernelPoly6(Real s);   // "normal": (1 - s^2)^3, Müller et al. 2004 Eq. 6 (the poly6 of SPH)
 Real kernelSpiky(Real s);   // (1 - s)^3, Müller et al. 2003 spiky kernel shape
 Real kernelBlobby(Real s);  // exp(-4 s^2) - exp(-4): truncated Gaussian blob, our definition (the
-                            // seed's formula was lost); continuous at s = 1, smooth inside
+                            // paper's formula was lost); continuous at s = 1, smooth inside
 // Dispatch on the kernel choice; r >= 0 and h > 0 in metres.
 Real kernelWeight(Kernel kernel, Real r, Real h);
 // The drag spring's weight of a point at rest distance r from the grabbed one (Settings::dragStiffness):
@@ -91,7 +91,7 @@ Real equivalentStretch(const Mat3& F);
 // energy functions above outside their tests.
 struct PointResponse {
   Mat3 F{1.0};            // deformation gradient (rest -> deformed)
-  // The stress von Mises is taken of, Pa: StVK's second Piola-Kirchhoff S (rest frame, as the seed);
+  // The stress von Mises is taken of, Pa: StVK's second Piola-Kirchhoff S (rest frame, as the paper);
   // neo-Hookean and corotated: the Kirchhoff stress tau = P F^T (deformed frame, J times Cauchy;
   // symmetric for isotropic models and, unlike Cauchy = tau / J, defined under inversion J <= 0).
   Mat3 stress{0.0};

@@ -23,11 +23,10 @@ struct Material {
   double density = 1060.0;  // rho, kg/m^3 (> 0)
   double damping = 2.0;     // mass-proportional damping c, 1/s (>= 0): a_damp = -c v
   double kv = 0.0;          // volume-conservation stiffness k_v, Pa (>= 0), Müller et al. 2004 Eq. 11
-  // Tet stabilisation coefficient c (>= 0; 0 = the seed's formulation): the energy
+  // Tet stabilisation coefficient c (>= 0; 0 = the paper's formulation): the energy
   // c (4 mu + lambda) / 6 sum_t V_t |F_t - mean of the corners' MLS F|^2 over the render tets, which removes the
   // near-zero-energy modes of nodal integration (sim/core/point_response.h, docs/DESIGN.md section 2).
-  // 0.3: the liver scene's static sag within 6.5 % of CalculiX (L2 0.147; +51 % at 0), b40 +1.1 %,
-  // b80 +0.7 % (README, Tet stabilisation).
+  // Its accuracy per mesh: docs/report/REPORT.md sections 1 (beams) and 6 (organs).
   double stabilization = 0.3;
   // The stress model; switching it keeps the state (same points and neighbourhoods: sim::needsRestart).
   MaterialModel model = MaterialModel::StVK;
@@ -113,7 +112,7 @@ struct Settings {
   // Safety factor of the spectral rule: dt = spectralSafety x the damped leap-frog limit at omega_max
   // (2 / omega_max undamped). The linear limit is exact (Lanczos matches a dense eigen-solve), but
   // StVK is not linear: on the liver, perturbed by 1e-6 / 1e-3 / 1e-2 mean edges, undamped runs are
-  // stable up to >= 0.9 / 0.88 / 0.85 of it. 0.8 keeps that margin (README, Substeps and stability).
+  // stable up to >= 0.9 / 0.88 / 0.85 of it. 0.8 keeps that margin (docs/report/REPORT.md section 3).
   double spectralSafety = 0.8;
   // Geometric rule's factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing). Measured on
   // the beam (E = 1 MPa, nu = 0.3, 3000 undamped substeps): stable up to C = 1.0 / 0.9 / 1.1

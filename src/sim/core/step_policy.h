@@ -13,7 +13,7 @@ namespace mfem::sim {
 // The volume term's d[(J - 1) cof F] is at most |cof F|^2 + |J - 1| |d cof F| <= s^4 + s (s^3 - 1).
 // 1 for s <= 1. The bound assumes det F > 0: an inverted point of a model with a J term is stiffer
 // than s says (the J term pushes back; StVK's energy is blind to the sign). Measured stable steps per
-// model: README, Material models.
+// model: MaterialModels.MeasureLargestStableDt (tests/sim/material_model_test.cpp).
 double stretchStiffening(const Material& material, double maxStretch);
 
 // What the substep rule needs to know of a discretisation.
@@ -76,5 +76,30 @@ struct SubstepPlan {
 // Above a cap, count = maxSubsteps with the same substep dt = settings.dt / required: the frame
 // simulates count * dt < settings.dt (slow motion) and stays as stable as the uncapped frame.
 SubstepPlan planSubsteps(const Settings& settings, int required, int maxSubsteps);
+
+// The policy of one solver's settings and discretisation, the object both runners ask for the plan
+// and the in-frame guard (the free functions above are its parts). Cheap to make: solvers build one
+// per call from their settings and their stability scale.
+class StepPolicy {
+ public:
+  StepPolicy(const Settings& settings, const StabilityScale& scale) : settings_(settings), scale_(scale) {}
+  // Whether the rule is automatic (settings.substeps == 0): only then is a frame guarded in flight.
+  bool automatic() const { return settings_.substeps == 0; }
+  double stableDt(double maxStretch) const { return sim::stableDt(settings_, scale_, maxStretch); }
+  int substepsPerFrame(double maxStretch) const { return sim::substepsPerFrame(settings_, scale_, maxStretch); }
+  SubstepPlan plan(double maxStretch, int maxSubsteps) const {
+    return planSubsteps(settings_, substepsPerFrame(maxStretch), maxSubsteps);
+  }
+  // The CPU runner's guard: the substep for the rest (`left` s) of the frame after a measurement.
+  double resplit(double dt, double left, double maxStretch) const {
+    return resplitDt(dt, left, inFrameStableDt(settings_, scale_, maxStretch));
+  }
+  // The GPU runner's guard: the same rule's scalars, which its substep clock evaluates in float.
+  InFrameGuard guard() const { return inFrameGuard(settings_, scale_); }
+
+ private:
+  const Settings& settings_;
+  StabilityScale scale_;
+};
 
 }  // namespace mfem::sim

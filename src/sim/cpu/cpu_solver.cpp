@@ -95,14 +95,16 @@ const std::vector<double>& CpuSolver::scalar(PointScalar which) const {
 
 StabilityScale CpuSolver::stabilityScale() const { return spectrum_.scale(data_, settings_, pool_.get()); }
 
-double CpuSolver::stableDt() const { return sim::stableDt(settings_, stabilityScale(), maxStretch_); }
-
-int CpuSolver::substepsPerFrame() const {
-  return sim::substepsPerFrame(settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale(), maxStretch_);
+StepPolicy CpuSolver::policy() const {
+  return {settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale()};  // a manual count needs no scale
 }
 
+double CpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(maxStretch_); }
+
+int CpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(maxStretch_); }
+
 SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const {
-  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
+  return policy().plan(maxStretch_, maxSubsteps);
 }
 
 void CpuSolver::step() { step(substepPlan()); }
@@ -122,7 +124,7 @@ void CpuSolver::step(const SubstepPlan& plan) {
     left -= h;
     ++substepsRun_;
     if (!replan || !std::isfinite(maxStretch_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
-    dt = resplitDt(dt, left, sim::inFrameStableDt(settings_, stabilityScale(), maxStretch_));
+    dt = policy().resplit(dt, left, maxStretch_);
   }
   if (watchdog_) watchdog_->check(*this);
 }

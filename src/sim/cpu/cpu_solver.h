@@ -74,6 +74,8 @@ class CpuSolver {
   // estimated on first use after a precompute or a nu / kv change, ~2 x 60 force evaluations;
   // scaled for E and density). Throws std::runtime_error where stableDt does.
   StabilityScale stabilityScale() const;
+  // The step policy (sim/core/step_policy.h) of settings() and this discretisation.
+  StepPolicy policy() const;
   // Largest principal stretch of any point's F (1 at rest): from the last strain pass, 1 after a
   // reset (a new precompute restarts from rest), re-measured by setState (a strain pass).
   double maxStretch() const { return maxStretch_; }

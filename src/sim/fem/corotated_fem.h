@@ -51,7 +51,7 @@ struct SolverOptions {
   // Linear solves per time step. 1 (default) = one Newton step about the start-of-step rotations, the
   // classic stiffness-warping scheme. More re-assemble at the end-of-step iterate (re-rotating) and
   // solve for a correction until |correction| <= stepTolerance |unknown|; this makes Newmark solve its
-  // nonlinear step, which the lagged rotations of a single solve do not (see README: spinning bodies).
+  // nonlinear step, which the lagged rotations of a single solve do not (docs/DESIGN.md, the FEM baseline).
   int stepIterations = 1;
   double stepTolerance = 1e-6;
 };

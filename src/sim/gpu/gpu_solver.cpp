@@ -101,7 +101,7 @@ void GpuSolver::setSettings(const Settings& settings) {
 }
 
 SubstepPlan GpuSolver::substepPlan(int maxSubsteps) const {
-  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
+  return policy().plan(maxStretch(), maxSubsteps);
 }
 
 void GpuSolver::step() { step(substepPlan()); }
@@ -111,8 +111,9 @@ void GpuSolver::step(const SubstepPlan& plan) {
   if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_, float(kPickRadius * data_.meanEdge));
   pickPending_ = false;
   if (!(plan.dt > 0.0)) throw std::invalid_argument("GpuSolver::step: plan.dt must be > 0");
-  const bool clocked = settings_.substeps == 0;  // the automatic rule; manual counts are never re-planned
-  clock_->beginFrame(plan, settings_, clocked ? stabilityScale() : StabilityScale{});
+  const StepPolicy rule = policy();
+  const bool clocked = rule.automatic();  // manual counts are never re-planned
+  clock_->beginFrame(plan, rule.guard());
   for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? &clock_->buffer() : nullptr);
   watchdog_->check(ping_, static_, &clock_->buffer());
 }
@@ -161,11 +162,13 @@ void GpuSolver::reset() {
 
 StabilityScale GpuSolver::stabilityScale() const { return spectrum_.scale(data_, settings_); }
 
-double GpuSolver::stableDt() const { return sim::stableDt(settings_, stabilityScale(), maxStretch()); }
-
-int GpuSolver::substepsPerFrame() const {
-  return sim::substepsPerFrame(settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale(), maxStretch());
+StepPolicy GpuSolver::policy() const {
+  return {settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale()};  // a manual count needs no scale
 }
+
+double GpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(maxStretch()); }
+
+int GpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(maxStretch()); }
 
 double GpuSolver::maxStretch() const { return watchdog_->measuredStretch(); }
 

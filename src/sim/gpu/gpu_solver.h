@@ -84,6 +84,8 @@ class GpuSolver {
   // As CpuSolver::stabilityScale: the same estimate, made on the CPU from the same precompute (no
   // GPU readback), so both backends count the same substeps for the same state.
   StabilityScale stabilityScale() const;
+  // The step policy (sim/core/step_policy.h) of settings() and this discretisation.
+  StepPolicy policy() const;
   double maxStretch() const;    // largest principal stretch of the last checked state (1 = rest)
   // The folded-mesh meter of the last clean watchdog check (render tets with negative deformed
   // volume, counted on the GPU; a frame or two old, nothing before the first check arrives).

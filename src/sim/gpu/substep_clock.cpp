@@ -42,14 +42,13 @@ SubstepClock::SubstepClock()
   buffer_.label("substepClock");
 }
 
-void SubstepClock::beginFrame(const SubstepPlan& plan, const Settings& s, const StabilityScale& scale) const {
+void SubstepClock::beginFrame(const SubstepPlan& plan, const InFrameGuard& g) const {
   const ClockWords words{0, float(plan.dt), 0.0f, 1.0f};
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // after the last frame's clock.comp writes
   glNamedBufferSubData(buffer_.id(), 0, sizeof(words), &words);
   const GLuint p = program_.id();
   const Uniforms& u = uniforms_;
   const auto set = [&](GLint location, double value) { glProgramUniform1f(p, location, float(value)); };
-  const InFrameGuard g = inFrameGuard(s, scale);  // the CPU runner's guard, the same scalars
   set(u.planDt, plan.dt);
   set(u.frameTime, plan.count * plan.dt);
   glProgramUniform1i(p, u.geometric, g.geometric ? 1 : 0);

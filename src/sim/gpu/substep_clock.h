@@ -24,10 +24,11 @@ class SubstepClock {
   // gl::ShaderError when clock.comp does not build.
   SubstepClock();
 
-  // Starts a frame of plan.count substeps of at most plan.dt under `settings`' rule and `scale`:
-  // writes (glNamedBufferSubData) stretch 0, dt plan.dt, elapsed 0, fraction 1, and sets the rule's
-  // uniforms. Called for every frame; FORCE only reads the clock when told to (ForcePass::run).
-  void beginFrame(const SubstepPlan& plan, const Settings& settings, const StabilityScale& scale) const;
+  // Starts a frame of plan.count substeps of at most plan.dt under the step policy's guard
+  // (StepPolicy::guard): writes (glNamedBufferSubData) stretch 0, dt plan.dt, elapsed 0, fraction 1,
+  // and sets the guard's uniforms. Called for every frame; FORCE only reads the clock when told to
+  // (ForcePass::run).
+  void beginFrame(const SubstepPlan& plan, const InFrameGuard& guard) const;
   // After STRAIN (and the stabilisation): this substep's dt from the stretch STRAIN measured.
   void tick() const;
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <type_traits>
 #include <utility>
 
 namespace mfem::sim::gpu {
@@ -91,7 +92,8 @@ void Watchdog::check(const PointState& state, const StaticData& data, const gl::
 bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) {
   if (!readback_.poll(wait)) return false;
   StatusWords words;
-  std::memcpy(&words, readback_.words(), sizeof(words));
+  static_assert(std::is_trivially_copyable_v<StatusWords>);
+  std::memcpy(static_cast<void*>(&words), readback_.words(), sizeof(words));
   if (words.status == 0) {
     measuredStretch_ = std::max(1.0f, std::bit_cast<float>(words.stretchBits));
     invertedTets_ = words.inverted;

@@ -242,7 +242,7 @@ TEST_F(GpuSolverTest, BodyAtRestStaysAtRest) {
     settings.gravity = glm::dvec3(0.0);
     const mfem::mesh::TetMesh mesh = mfem::test::latticeMesh({21, 5, 5}, {0.5, 0.1, 0.1});
     GpuSolver gpu(mesh, settings);
-    for (int frame = 0; frame < 120; ++frame) gpu.step();  // 2 s (100 s: also exactly 0, README)
+    for (int frame = 0; frame < 120; ++frame) gpu.step();  // 2 s (100 s: also exactly 0)
     const std::vector<glm::dvec3> x = gpu.readPositions(), v = gpu.readVelocities();
     std::vector<glm::dvec3> rest;  // what the GPU starts from: the float32 rest positions
     for (const glm::dvec3& X : gpu.pointData().restPosition) rest.push_back(glm::dvec3(glm::vec3(X)));

@@ -1,0 +1,71 @@
+// meshless-bench organs OUTDIR [--c c1,c2,...] [--cases substring] [--quick]: the organ cases of
+// report experiment 6 (organ_cases.h) against their refined CalculiX references: for each case the
+// native mesh's linear C3D4 tets and the meshless CPU reference at each stabilisation c, max |u|
+// and L2 error over the shared vertices. A table on stdout; references cached in OUTDIR/calculix.
+#include "bench/calculix.h"
+#include "bench/organ_cases.h"
+#include "bench/registry.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace mfem::bench {
+namespace {
+
+std::vector<double> parseList(const std::string& s) {
+  std::vector<double> v;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) v.push_back(std::stod(item));
+  return v;
+}
+
+int benchOrgans(const std::vector<std::string>& args) {
+  if (args.empty()) {
+    std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--quick] [--refs-only]\n");
+    return 2;
+  }
+  report::Context ctx;
+  ctx.outdir = args[0];
+  std::vector<double> cs{0.0, sim::Material{}.stabilization};
+  std::string filter;
+  for (std::size_t a = 1; a < args.size(); ++a) {
+    if (args[a] == "--c" && a + 1 < args.size()) cs = parseList(args[++a]);
+    else if (args[a] == "--cases" && a + 1 < args.size()) filter = args[++a];
+    else if (args[a] == "--quick") ctx.quick = true;
+    else if (args[a] == "--refs-only") cs.clear();
+  }
+  std::printf("| case | points | method | max|u| mm | vs ref | L2 | inverted | wall s |\n|---|---:|---|---:|---:|---:|---:|---:|\n");
+  for (const report::OrganCase& c : report::organCases(ctx)) {
+    if (!filter.empty() && c.name.find(filter) == std::string::npos) continue;
+    const std::optional<report::OrganReference> ref = report::organReference(ctx, c);
+    if (!ref->solved) {
+      std::fprintf(stderr, "ccx not installed: no reference\n");
+      return 1;
+    }
+    const auto row = [&](const std::string& method, const std::vector<glm::dvec3>& u, std::size_t inverted, double wall) {
+      const report::OrganError e = report::organError(*ref, u);
+      std::printf("| %s | %zu | %s | %.3f | %+.1f %% | %.3f | %zu | %.1f |\n", c.name.c_str(), c.mesh.position.size(),
+                  method.c_str(), 1e3 * e.maxU, e.maxUErrorPct, e.l2, inverted, wall);
+      std::fflush(stdout);
+    };
+    std::printf("| %s | %zu | reference C3D10 (%zu points, change %.2f %%) | %.3f | | | | %.0f |\n", c.name.c_str(),
+                c.mesh.position.size(), ref->points.back(), 100 * ref->change, 1e3 * ref->maxU.back(), ref->wallS);
+    if (cs.empty()) continue;
+    const CalculixResult lin = calculixStatic(c.mesh, c.settings, report::fixedFlags(c.mesh, c.settings),
+                                              ctx.outdir / "calculix", "c3d4_native", Element::C3D4);
+    row("C3D4 native", lin.displacement, 0, lin.wallS);
+    for (double k : cs) {
+      sim::Settings s = c.settings;
+      s.material.stabilization = k;
+      const report::OrganRun r = report::settleOrgan(c, s, report::watchedVertex(c, *ref));
+      row("meshless c = " + report::num(k) + (r.converged ? "" : " (not settled)"), r.displacement, r.invertedTets, r.wallS);
+    }
+  }
+  return 0;
+}
+
+const bool registered = add("organs", "the organ cases against refined CalculiX references (study table)", &benchOrgans);
+
+}  // namespace
+}  // namespace mfem::bench

@@ -1,0 +1,73 @@
+#pragma once
+// The organ experiment's cases (report experiment 6): organ-like and anatomical meshes at their
+// native resolution, each in metres with its own clamp, load and material, and a reference
+// displacement from CalculiX C3D10 NLGEOM on a TetGen refinement of the same surface, refined
+// until its max |u| moves less than kConvergedChange.
+#include "bench/report_common.h"
+#include "mesh/tet_mesh.h"
+#include "sim/core/settings.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mfem::bench::report {
+
+struct OrganCase {
+  std::string name;        // table label
+  std::string source;      // the file, for the report: "data/liver.tet", "liver/liver2.msh", ...
+  std::string load;        // "hanging" or "cantilevered", and the clamp, in words
+  mesh::TetMesh mesh;      // m
+  sim::Settings settings;  // StVK (CalculiX's material), the case's E, nu, clamp and gravity; no drag
+};
+
+// Every case whose file is present (the shared ones are skipped with a progress line when
+// ../shared/data is absent); quick: the shipped liver only.
+std::vector<OrganCase> organCases(const Context& ctx);
+
+inline constexpr double kConvergedChange = 0.005;  // max |u| change between two refinements
+
+struct OrganReference {
+  bool solved = false;                        // false: no ccx; vertex = the native surface, no displacement
+  std::vector<std::uint32_t> vertex;          // native vertices the refined meshes share, ascending
+  std::vector<glm::dvec3> displacement;       // the finest solve's at those vertices, m
+  std::vector<std::size_t> points;            // vertices of each refinement solved
+  std::vector<double> maxU;                   // its max |u| over the shared vertices, m
+  double change = 0.0;                        // |last - previous| / last of maxU
+  double wallS = 0.0;                         // ccx time, all refinements
+};
+
+// Solves c's own mesh, then refinements of its surface (mesh::remesh) to 2x, 4x, ... its vertex
+// count (at most kMaxReferencePoints) with CalculiX until max |u| changes less than
+// kConvergedChange between the last two; cached in ctx.outdir/calculix/<case>.ref (keyed by the case's settings and
+// vertex count). ctx.quick: the native mesh's solve alone. Without ccx: solved = false.
+inline constexpr std::size_t kMaxReferencePoints = 8000;  // ccx: ~5-8 min on this machine
+OrganReference organReference(const Context& ctx, const OrganCase& c);
+
+// Max |u| and sqrt(sum |u - ref|^2 / sum |ref|^2) over the reference's vertices; u: #native. The
+// errors are NaN for an unsolved reference.
+struct OrganError {
+  double maxU = 0.0, maxUErrorPct = 0.0, l2 = 0.0;
+};
+OrganError organError(const OrganReference& ref, const std::vector<glm::dvec3>& u);
+
+}  // namespace mfem::bench::report
+
+namespace mfem::bench::report {
+
+// The meshless CPU reference run to rest under c's settings with `settings` overriding them (both
+// threads): frame by frame until |u| of the reference's most displaced vertex (or, without one, the
+// point farthest from the clamp) changes by < 1e-5 relative over 5 frames, at most 12 s simulated.
+struct OrganRun {
+  std::vector<glm::dvec3> displacement;  // #native, m
+  bool converged = false;
+  double wallS = 0.0;
+  int substepsPerFrame = 0;
+  std::size_t invertedTets = 0;
+};
+OrganRun settleOrgan(const OrganCase& c, const sim::Settings& settings, std::uint32_t watched);
+// The native vertex a run watches: the reference's most displaced one (unsolved: the surface vertex
+// farthest from the clamped points' centroid).
+std::uint32_t watchedVertex(const OrganCase& c, const OrganReference& ref);
+
+}  // namespace mfem::bench::report
