@@ -9,7 +9,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "meshless-bench gpu --quick exited with ${rc}")
 endif()
 file(READ "${OUT}/REPORT.md" report)
-foreach(section "**Device.**" "## Viewer frame" "## Render only" "## Simulation scaling" "## The seed's 176-point beam"
+foreach(section "**Device.**" "## Viewer frame" "## Render only" "## Simulation scaling" "## The paper's 176-point beam"
                 "## Readback per frame")
   string(FIND "${report}" "${section}" at)
   if(at EQUAL -1)
