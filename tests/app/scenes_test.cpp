@@ -58,8 +58,8 @@ Coverage coverage(const test::Image& volume, const test::Image& surface) {
 
 }  // namespace
 
-// The measure (#12): 512 x 512 after 10 frames, the body's footprint from the same frame
-// in --render surface. Before the readable defaults: liver 68 %, spx 22 % (deviation 0.039).
+// The image-coverage measure (../shared/tools/image_coverage.py): 512 x 512 after 10 frames, the body's footprint from the same frame
+// in --render surface.
 TEST_P(ShippedScene, DefaultVolumeImageShowsTheWholeBody) {
   const std::filesystem::path scene = std::filesystem::path(MFEM_DATA_DIR) / "scenes" / (GetParam() + ".json");
   const sim::Scene parsed = sim::loadScene(scene);

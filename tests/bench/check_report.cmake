@@ -58,7 +58,7 @@ foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "sta
 endforeach()
 
 # The organ statics (experiment 6): the default formulation (c = 0.3, h = 2, liver.json's model) leaves
-# the hanging liver scene with no folded render tet and a sag of the right size (the liver of #12
+# the hanging liver scene with no folded render tet and a sag of the right size (the liver
 # hanging from y >= 0.066 m: CalculiX 14.63 mm; the paper's c = 0 gives 18.8, the default 13.6). The
 # error columns need ccx, which the tests do not.
 file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.3,2,")
@@ -153,7 +153,7 @@ foreach(row ${gpuRuns})
                         "${diff} (limit ${maxGpuTrajectoryDiff})")
   endif()
 endforeach()
-# The automatic dt against the measured largest stable dt (issue #11): every cell of the stability map
+# The automatic dt against the measured largest stable dt: every cell of the stability map
 # and every real-mesh case within [0.5, 1] of it, and automatic substepping stable in every map cell.
 foreach(pair "stability_map.csv;6" "stability_meshes.csv;8")
   list(GET pair 0 csv)
