@@ -7,8 +7,6 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include <array>
-#include <map>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -214,30 +212,6 @@ void tetShapeData(PointData& d, const mesh::TetMesh& mesh) {
     for (int k = 0; k < 4; ++k) d.pointTets[count[mesh.tets[t][k]]++] = std::uint32_t(4 * t + k);
 }
 
-// tetNeighbour and tetPatchVolume: faces as sorted corner triples, matched across the non-degenerate tets.
-void tetFaceNeighbours(PointData& d) {
-  const std::size_t T = d.tets.size();
-  d.tetNeighbour.assign(T, glm::uvec4(kNoTet));
-  d.tetPatchVolume.assign(T, 0.0);
-  std::map<std::array<std::uint32_t, 3>, std::uint32_t> open;  // face -> 4 t + a of its first tet
-  for (std::uint32_t t = 0; t < T; ++t) {
-    if (!(d.tetVolume[t] > 0.0)) continue;
-    for (std::uint32_t a = 0; a < 4; ++a) {
-      std::array<std::uint32_t, 3> face{d.tets[t][(a + 1) % 4], d.tets[t][(a + 2) % 4], d.tets[t][(a + 3) % 4]};
-      std::sort(face.begin(), face.end());
-      const auto [it, first] = open.emplace(face, 4 * t + a);
-      if (first) continue;
-      const std::uint32_t s = it->second / 4, b = it->second % 4;
-      d.tetNeighbour[t][a] = s;
-      d.tetNeighbour[s][b] = t;
-      open.erase(it);
-    }
-  }
-  for (std::uint32_t t = 0; t < T; ++t)
-    for (int a = 0; a < 4; ++a)
-      if (d.tetNeighbour[t][a] != kNoTet) d.tetPatchVolume[t] += d.tetVolume[d.tetNeighbour[t][a]];
-}
-
 }  // namespace
 
 PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double supportFactor,
@@ -258,7 +232,6 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
   d.mass.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) d.mass[i] = density * d.volume[i];
   tetShapeData(d, mesh);
-  tetFaceNeighbours(d);
   return d;
 }
 

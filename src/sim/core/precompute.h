@@ -52,11 +52,6 @@ struct PointData {
   // that is p, sorted.
   std::vector<std::uint32_t> pointTetOffset;  // #N + 1
   std::vector<std::uint32_t> pointTets;       // 4 #T
-  // Face neighbours: tetNeighbour[t][a] = the tet across the face opposite corner a, or kNoTet on
-  // the body's surface (and for degenerate tets, which take part in nothing); tetPatchVolume[t] =
-  // the sum of the neighbours' V_s (m^3, 0 for a tet without any).
-  std::vector<glm::uvec4> tetNeighbour;
-  std::vector<Real> tetPatchVolume;
 
   // Diagnostics.
   Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)
@@ -68,8 +63,6 @@ struct PointData {
 
   std::size_t size() const { return restPosition.size(); }
 };
-
-inline constexpr std::uint32_t kNoTet = 0xffffffffu;
 
 // Smallest / largest eigenvalue ratio below which a moment matrix counts as ill-conditioned;
 // h_i is then grown by kSupportGrowth up to kMaxSupportGrowth times the base radius.
