@@ -68,8 +68,8 @@ const gl::Buffer& CpuSimulation::pickRecord() {
   return pickRecord_;
 }
 
-PointFields CpuSimulation::readPointFields() {
-  return pointFields(solver_.pointData().restPosition, solver_.position(), solver_.scalar(PointScalar::StrainEnergy),
+PointFields CpuSimulation::readPointFields(const std::vector<glm::dvec3>& position) {
+  return pointFields(solver_.pointData().restPosition, position, solver_.scalar(PointScalar::StrainEnergy),
                      solver_.scalar(PointScalar::VonMises), solver_.scalar(PointScalar::DetF));
 }
 

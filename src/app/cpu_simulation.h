@@ -31,7 +31,7 @@ class CpuSimulation final : public Simulation {
   std::string stateProblem() const override;
   Summary summary() override;
   std::vector<glm::dvec3> readPositions() override { return solver_.position(); }
-  PointFields readPointFields() override;
+  PointFields readPointFields(const std::vector<glm::dvec3>& position) override;
   const sim::cpu::CpuSolver& solver() const { return solver_; }
 
  private:

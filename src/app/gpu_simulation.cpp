@@ -6,8 +6,8 @@
 
 namespace mfem::app {
 
-PointFields GpuSimulation::readPointFields() {
-  return pointFields(solver_.pointData().restPosition, solver_.readPositions(),
+PointFields GpuSimulation::readPointFields(const std::vector<glm::dvec3>& position) {
+  return pointFields(solver_.pointData().restPosition, position,
                      solver_.readScalar(PointScalar::StrainEnergy), solver_.readScalar(PointScalar::VonMises),
                      solver_.readScalar(PointScalar::DetF));
 }

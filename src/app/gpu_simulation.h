@@ -32,7 +32,7 @@ class GpuSimulation final : public Simulation {
   void settleWatchdog() override { solver_.settleWatchdog(); }
   Summary summary() override;
   std::vector<glm::dvec3> readPositions() override { return solver_.readPositions(); }
-  PointFields readPointFields() override;
+  PointFields readPointFields(const std::vector<glm::dvec3>& position) override;
   const sim::gpu::GpuSolver& solver() const { return solver_; }
 
  private:

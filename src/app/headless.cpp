@@ -99,7 +99,7 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
   runFrames(*session.simulation, settings, options.frames.value_or(kDefaultHeadlessFrames), maxSubsteps, log);
   if (!options.exports.empty()) {
     const std::vector<glm::dvec3> x = session.simulation->readPositions();
-    const PointFields fields = session.simulation->readPointFields();
+    const PointFields fields = session.simulation->readPointFields(x);
     for (const auto& file : options.exports) {
       exportState(file, session.input.mesh, x, fields);
       log << "wrote " << file.string() << '\n';

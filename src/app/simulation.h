@@ -80,9 +80,10 @@ class Simulation {
   virtual Summary summary() = 0;
   // Current positions, world m, #N. Explicit readback on the GPU backend: export only.
   virtual std::vector<glm::dvec3> readPositions() = 0;
-  // The fields the solver's last strain pass computed (PointFields), for export. Explicit readback on
-  // the GPU backend.
-  virtual PointFields readPointFields() = 0;
+  // The fields the solver's last strain pass computed (PointFields), for export; `position` is
+  // readPositions()'s result, so the GPU backend reads the positions back once. Explicit readback
+  // (of the scalars) on the GPU backend.
+  virtual PointFields readPointFields(const std::vector<glm::dvec3>& position) = 0;
 };
 
 // Throws std::runtime_error (e.g. no GL 4.5 for the GPU backend, shader error with file:line) or

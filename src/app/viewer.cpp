@@ -115,8 +115,8 @@ void saveRequested(ViewerState& state, const Session& session) {
 
 void exportRequested(ViewerState& state, Session& session) {
   try {  // the user asked for the state: one explicit readback
-    exportState(*state.exportFile, session.input.mesh, session.simulation->readPositions(),
-                session.simulation->readPointFields());
+    const std::vector<glm::dvec3> x = session.simulation->readPositions();
+    exportState(*state.exportFile, session.input.mesh, x, session.simulation->readPointFields(x));
     state.message = "wrote " + state.exportFile->string();
   } catch (const std::exception& e) {
     state.message = e.what();

@@ -161,8 +161,7 @@ Level solveLevel(const Context& ctx, const OrganCase& c, std::size_t target) {
   const mesh::Box b = mesh::boundingBox(c.mesh.position);
   const std::vector<std::uint32_t> match = mesh::matchVertices(c.mesh.position, fine.position, 1e-9 * glm::length(b.max - b.min));
   // Every level is compared on the native surface vertices (the ones every refinement keeps).
-  std::vector<std::uint8_t> surface(c.mesh.position.size(), 0);
-  for (const glm::uvec3& f : mesh::boundaryFaces(c.mesh)) surface[f.x] = surface[f.y] = surface[f.z] = 1;
+  const std::vector<std::uint8_t> surface = mesh::boundaryVertices(mesh::boundaryFaces(c.mesh), c.mesh.position.size());
   Level l;
   l.points = fine.position.size();
   l.wallS = res.wallS;
@@ -183,8 +182,7 @@ Level solveLevel(const Context& ctx, const OrganCase& c, std::size_t target) {
 OrganReference organReference(const Context& ctx, const OrganCase& c) {
   if (!calculixAvailable()) {
     OrganReference r;
-    std::vector<std::uint8_t> surface(c.mesh.position.size(), 0);
-    for (const glm::uvec3& f : mesh::boundaryFaces(c.mesh)) surface[f.x] = surface[f.y] = surface[f.z] = 1;
+    const std::vector<std::uint8_t> surface = mesh::boundaryVertices(mesh::boundaryFaces(c.mesh), c.mesh.position.size());
     for (std::uint32_t i = 0; i < surface.size(); ++i)
       if (surface[i]) r.vertex.push_back(i);
     return r;

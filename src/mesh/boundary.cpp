@@ -31,4 +31,10 @@ std::vector<glm::uvec3> boundaryFaces(const TetMesh& mesh) {
   return faces;
 }
 
+std::vector<std::uint8_t> boundaryVertices(const std::vector<glm::uvec3>& faces, std::size_t vertices) {
+  std::vector<std::uint8_t> on(vertices, 0);
+  for (const glm::uvec3& f : faces) on[f.x] = on[f.y] = on[f.z] = 1;
+  return on;
+}
+
 }  // namespace mfem::mesh

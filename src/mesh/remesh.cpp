@@ -19,8 +19,7 @@ TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string&
   // by the ratio of those it made to those the target leaves after the surface's own.
   constexpr double kTetsPerPoint = 5.5, kAccepted = 0.1;
   constexpr int kTries = 6;
-  std::vector<std::uint8_t> onSurface(mesh.position.size(), 0);
-  for (const glm::uvec3& f : surface.triangles) onSurface[f.x] = onSurface[f.y] = onSurface[f.z] = 1;
+  const std::vector<std::uint8_t> onSurface = boundaryVertices(surface.triangles, mesh.position.size());
   const double surfacePoints = double(std::count(onSurface.begin(), onSurface.end(), 1));
   LoadOptions options;
   options.tetgenMaxVolume = meshVolume(mesh) / (kTetsPerPoint * double(std::max<std::size_t>(targetPoints, 1)));

@@ -47,8 +47,7 @@ std::vector<glm::uvec2> uniqueEdges(const mesh::TetMesh& mesh) {
 }
 
 std::vector<float> distanceToSurface(const mesh::TetMesh& mesh, const std::vector<glm::uvec3>& faces) {
-  std::vector<char> onSurface(mesh.position.size(), 0);
-  for (const glm::uvec3& f : faces) onSurface[f.x] = onSurface[f.y] = onSurface[f.z] = 1;
+  const std::vector<std::uint8_t> onSurface = mesh::boundaryVertices(faces, mesh.position.size());
   std::vector<double> distance(mesh.position.size(), 0.0);
   double largest = 0.0;
   for (std::size_t v = 0; v < mesh.position.size(); ++v) {
