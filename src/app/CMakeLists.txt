@@ -9,6 +9,7 @@ add_library(mfem_app
   open_input.cpp
   cpu_simulation.cpp
   make_simulation.cpp
+  mapped_simulation.cpp
   point_fields.cpp
   vtu_writer.cpp
   export_state.cpp

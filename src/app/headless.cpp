@@ -85,12 +85,14 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
   if (needGl) context = std::make_unique<gl::HeadlessContext>(options.width, options.height);
   Session session{std::move(input), nullptr, nullptr, nullptr};
   const sim::Settings& settings = session.input.scene.settings;
-  session.simulation = makeSimulation(options.backend, session.input.mesh, settings);
+  session.simulation = makeSimulation(options.backend, session.input.mesh, settings, session.input.scene.simulation,
+                                      session.input.source.string());
   const int maxSubsteps = options.maxSubsteps.value_or(0);
   const sim::SubstepPlan plan = session.simulation->substepPlan(maxSubsteps);
   log << session.input.source.string() << ": " << session.input.mesh.position.size() << " points, "
-      << session.input.mesh.tets.size() << " tets, backend " << session.simulation->backendName() << ", "
-      << plan.required << " substeps per frame";
+      << session.input.mesh.tets.size() << " tets, ";
+  if (!session.input.scene.simulation.empty()) log << "simulated on " << session.simulation->pointCount() << " points, ";
+  log << "backend " << session.simulation->backendName() << ", " << plan.required << " substeps per frame";
   if (plan.count < plan.required)
     log << ", capped at " << plan.count << " (--max-substeps): slow motion, simulated " << 100.0 * plan.simulatedFraction()
         << "% of real time";

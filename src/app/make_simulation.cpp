@@ -1,5 +1,9 @@
 #include "app/cpu_simulation.h"
 #include "app/gpu_simulation.h"
+#include "app/mapped_simulation.h"
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_stats.h"
+#include "mesh/resample.h"
 
 namespace mfem::app {
 
@@ -7,6 +11,23 @@ std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh&
                                            const sim::Settings& settings) {
   if (backend == Backend::Cpu) return std::make_unique<CpuSimulation>(mesh, settings);
   return std::make_unique<GpuSimulation>(mesh, settings);
+}
+
+mesh::TetMesh simulationMesh(const mesh::TetMesh& render, const sim::SimulationPoints& points, const std::string& name) {
+  if (!points.mesh.empty()) return mesh::loadMesh(points.mesh);
+  return mesh::resampleBody(render, points.points, name);
+}
+
+std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh& render, const sim::Settings& settings,
+                                           const sim::SimulationPoints& points, const std::string& name) {
+  if (points.empty()) return makeSimulation(backend, render, settings);
+  mesh::TetMesh simulation = simulationMesh(render, points, name);
+  const mesh::Box b = mesh::boundingBox(render.position);
+  constexpr double kCoincide = 1e-9;  // of the body's diagonal: the same vertex, up to TetGen's rounding
+  mesh::VertexMap map = mesh::mapVertices(simulation, render.position, kCoincide * glm::length(b.max - b.min));
+  std::unique_ptr<Simulation> inner = makeSimulation(backend, simulation, settings);
+  return std::make_unique<MappedSimulation>(std::move(inner), render, std::move(simulation), std::move(map),
+                                            backend == Backend::Cpu);
 }
 
 }  // namespace mfem::app

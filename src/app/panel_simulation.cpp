@@ -74,6 +74,13 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   if (ImGui::Button("Step (S)")) state.singleStep = true;
   ImGui::SameLine();
   if (ImGui::Button("Reset (R)")) state.reset = true;
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("simulation points", &state.simulationPoints, 100, 1000);
+  state.simulationPoints = std::max(state.simulationPoints, 0);
+  ImGui::SameLine();
+  if (ImGui::Button("Apply##points")) state.resample = sim::SimulationPoints{std::size_t(state.simulationPoints), {}};
+  ImGui::TextDisabled("%zu simulation points for %zu rendered vertices\n(0: the mesh's own vertices; Apply restarts from rest)",
+                      stats.points, stats.renderVertices);
   precomputeControls(s);
   int model = int(m.model);  // keeps the state: same points and neighbourhoods (sim::needsRestart)
   const auto label = [](void*, int i, const char** text) {

@@ -7,7 +7,8 @@ namespace mfem::app {
 Session openSession(const std::filesystem::path& file, Backend backend, const std::vector<std::string>& overrides) {
   Session s;
   s.input = openInput(file, overrides);
-  s.simulation = makeSimulation(backend, s.input.mesh, s.input.scene.settings);
+  s.simulation = makeSimulation(backend, s.input.mesh, s.input.scene.settings, s.input.scene.simulation,
+                                s.input.source.string());
   s.renderer = std::make_unique<render::Renderer>(s.input.mesh);
   s.marker = std::make_unique<render::GrabMarker>();
   return s;
@@ -30,7 +31,7 @@ void drawFrame(Session& session, const render::Camera& camera, const ViewerState
     session.renderer->draw(camera, sim.positionBuffer(), state.render);
   if (input && input->dragging() && session.marker) {
     const Ray ray = input->cursorRay();
-    session.marker->draw(camera, sim.positionBuffer(), sim.pickRecord(), ray.origin, ray.dir);
+    session.marker->draw(camera, sim.markerPositionBuffer(), sim.pickRecord(), ray.origin, ray.dir);
   }
 }
 

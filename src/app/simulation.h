@@ -11,6 +11,7 @@
 #include "gl/handles.h"
 #include "mesh/tet_mesh.h"
 #include "render/renderer.h"
+#include "sim/scene.h"
 #include "sim/core/settings.h"
 #include "sim/core/step_policy.h"
 
@@ -53,6 +54,11 @@ class Simulation {
   // backend uploads #N packed floats (stride 1, offset 0; needs a current GL context), the GPU
   // backend hands out its solver's view into the force-matrix buffer (GpuSolver::scalarView).
   virtual const gl::Buffer& positionBuffer() = 0;
+  // The positions the pick record's index refers to (the grab marker's): the simulation points'.
+  // The same buffer unless the simulation runs on points of its own (MappedSimulation).
+  virtual const gl::Buffer& markerPositionBuffer() { return positionBuffer(); }
+  // Vertices positionBuffer() holds: the rendered mesh's (pointCount() unless mapped).
+  virtual std::size_t renderVertexCount() const { return pointCount(); }
   virtual void setPointScalar(PointScalar) {}
   virtual render::ScalarView scalarBuffer() = 0;
   // The grab for the marker (render::GrabMarker): a GL buffer whose first 16 bytes are
@@ -90,5 +96,12 @@ class Simulation {
 // std::invalid_argument for invalid settings.
 std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh& mesh,
                                            const sim::Settings& settings);
+// The same on simulation points chosen apart from the rendered mesh (scene key simulation; empty:
+// the overload above): resampled from the body (mesh::resampleBody) or read from points.mesh, with
+// the rendered mesh following them (MappedSimulation). name: the scene, for error messages. Throws
+// mesh::MeshError as well.
+mesh::TetMesh simulationMesh(const mesh::TetMesh& render, const sim::SimulationPoints& points, const std::string& name);
+std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh& render, const sim::Settings& settings,
+                                           const sim::SimulationPoints& points, const std::string& name);
 
 }  // namespace mfem::app

@@ -34,6 +34,7 @@ ViewerState initialState(const Session& session, const Options& options) {
   const sim::ViewDefaults& view = session.input.scene.view;
   ViewerState state;
   state.settings = session.input.scene.settings;
+  state.simulationPoints = int(session.input.scene.simulation.points);
   state.maxSubstepsPerFrame = options.maxSubsteps.value_or(kViewerMaxSubsteps);
   state.render.mode = toRenderMode(options.render.value_or(renderModeFrom(view.mode)));
   state.render.background = glm::vec4(glm::vec3(view.background), 1.0f);
@@ -105,7 +106,7 @@ void replaceSession(ViewerState& state, Session& session, OrbitCamera& camera, c
 
 void saveRequested(ViewerState& state, const Session& session) {
   try {
-    sim::Scene scene{session.input.scene.mesh, state.settings, viewDefaults(state)};
+    sim::Scene scene{session.input.scene.mesh, state.settings, viewDefaults(state), session.input.scene.simulation};
     sim::saveScene(*state.saveScene, scene, state.overwriteConfirmed);
     state.message = "saved " + state.saveScene->string();
   } catch (const std::exception& e) {
@@ -123,17 +124,32 @@ void exportRequested(ViewerState& state, Session& session) {
   }
 }
 
+// The panel's new simulation points: a fresh simulation from rest with the current settings. A
+// failure (too few points, TetGen) keeps the running one and says why.
+void resampleRequested(ViewerState& state, Session& session, const Options& options) {
+  try {
+    session.simulation = makeSimulation(options.backend, session.input.mesh, state.settings, *state.resample,
+                                        session.input.source.string());
+    session.input.scene.simulation = *state.resample;
+    state.message = "simulating " + std::to_string(session.simulation->pointCount()) + " points";
+  } catch (const std::exception& e) {
+    state.message = e.what();
+  }
+}
+
 }  // namespace
 
 void handleRequests(ViewerState& state, Session& session, OrbitCamera& camera, const Options& options) {
   if (state.open) replaceSession(state, session, camera, options, *state.open, {}, false);
   if (state.reload) replaceSession(state, session, camera, options, session.input.source, options.overrides, true);
   if (state.reset) session.simulation->reset();
+  if (state.resample) resampleRequested(state, session, options);
   if (state.saveScene) saveRequested(state, session);
   if (state.exportFile) exportRequested(state, session);
   state.open.reset();
   state.saveScene.reset();
   state.exportFile.reset();
+  state.resample.reset();
   state.reload = state.reset = false;
 }
 
@@ -142,6 +158,7 @@ void updateStats(ViewerStats& stats, Session& session, FrameTimer& simulationTim
   stats.file = session.input.source;
   stats.meshFile = session.input.scene.mesh;
   stats.points = sim.pointCount();
+  stats.renderVertices = sim.renderVertexCount();
   stats.tets = session.input.mesh.tets.size();
   stats.backend = sim.backendName();
   const sim::SubstepPlan plan = sim.substepPlan(state.maxSubstepsPerFrame);

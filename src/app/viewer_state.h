@@ -45,6 +45,9 @@ struct ViewerState {
   bool reload = false, reset = false, singleStep = false, screenshot = false;
   std::optional<std::filesystem::path> exportFile;  // .tet or .vtu
   std::optional<std::filesystem::path> saveScene;
+  // The simulation points to restart on (scene key simulation; the Simulation panel's control).
+  std::optional<sim::SimulationPoints> resample;
+  int simulationPoints = 0;                    // the panel's field: 0 = the rendered mesh's vertices
   bool overwriteConfirmed = false;             // saveScene may replace an existing file
   std::string saveName = "my-scene";           // Scene panel text field
   std::string exportName = "export";           // Scene panel text field
@@ -53,7 +56,8 @@ struct ViewerState {
 
 struct ViewerStats {
   std::filesystem::path file, meshFile;
-  std::size_t points = 0, tets = 0;
+  std::size_t points = 0, tets = 0;  // simulation points, rendered tets
+  std::size_t renderVertices = 0;    // the rendered mesh's vertices (== points unless resampled)
   std::string backend;
   int substeps = 0;             // substeps the last frame ran (the plan's count)
   int requiredSubsteps = 0;     // substeps a real-time frame needs (no cap)

@@ -7,6 +7,9 @@ add_library(mfem_mesh
   mesh_stats.cpp
   boundary.cpp
   remesh.cpp
+  resample.cpp
+  tet_locator.cpp
+  vertex_map.cpp
   sniff_format.cpp
   load_mesh.cpp
   read_tet.cpp

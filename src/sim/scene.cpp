@@ -7,6 +7,7 @@
 #include <functional>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace mfem::sim {
@@ -228,6 +229,44 @@ ViewDefaults viewFrom(const json& j, const Where& w, ViewDefaults v = {}) {
   return v;
 }
 
+// Catches a slip of a zero or two before TetGen is asked for that many points.
+constexpr std::size_t kMaxSimulationPoints = 2000000;
+
+// The "simulation" object's keys applied over `s`; a non-empty points or mesh replaces the other,
+// and the two together in one object are an error. Relative mesh paths are taken from `baseDir`.
+SimulationPoints simulationFrom(const json& j, const Where& w, const std::filesystem::path& baseDir,
+                                SimulationPoints s = {}) {
+  if (j.is_null()) return {};
+  object(j, w);
+  std::optional<std::size_t> points;
+  std::optional<std::filesystem::path> mesh;
+  for (const auto& [key, value] : j.items()) {
+    const Where at = w / key;
+    if (key == "points") {
+      if (!value.is_number_integer() || value < 0) at.fail("expected an integer >= 0, got " + value.dump());
+      if (value > kMaxSimulationPoints) at.fail("must be <= " + std::to_string(kMaxSimulationPoints) + ", got " + value.dump());
+      points = value.get<std::size_t>();
+    } else if (key == "mesh") {
+      if (!value.is_null() && !value.is_string()) at.fail("expected a mesh file name or null, got " + value.dump());
+      const std::string name = value.is_string() ? value.get<std::string>() : "";
+      mesh = name.empty() ? std::filesystem::path{} : baseDir / name;
+    } else {
+      at.fail("unknown key");
+    }
+  }
+  if (points.value_or(0) > 0 && !mesh.value_or(std::filesystem::path{}).empty())
+    w.fail("give points or mesh, not both");
+  if (points) {
+    s.points = *points;
+    if (s.points > 0) s.mesh.clear();
+  }
+  if (mesh) {
+    s.mesh = *mesh;
+    if (!s.mesh.empty()) s.points = 0;
+  }
+  return s;
+}
+
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& name, const std::filesystem::path& baseDir) {
@@ -247,6 +286,10 @@ Scene parseScene(const std::string& text, const std::string& name, const std::fi
   if (root.contains("render")) {
     scene.view = viewFrom(root["render"], top / "render");
     root.erase("render");
+  }
+  if (root.contains("simulation")) {
+    scene.simulation = simulationFrom(root["simulation"], top / "simulation", baseDir);
+    root.erase("simulation");
   }
   applyFields(settingsFields(), scene.settings, root, top);
   return scene;
@@ -272,14 +315,18 @@ json overrideValue(const std::string& text) {
 }  // namespace
 
 void applyOverride(Scene& scene, const std::string& assignment) {
-  if (assignment.rfind("render.", 0) != 0 && assignment.rfind("render=", 0) != 0)
-    return applyOverride(scene.settings, assignment);
   const auto eq = assignment.find('=');
-  const std::string key = assignment.substr(0, eq), text = eq == std::string::npos ? "" : assignment.substr(eq + 1);
+  const std::string key = assignment.substr(0, eq);
+  const auto under = [&](const std::string& name) { return key == name || key.rfind(name + ".", 0) == 0; };
+  const std::string object = under("render") ? "render" : under("simulation") ? "simulation" : "";
+  if (object.empty()) return applyOverride(scene.settings, assignment);
   if (eq == std::string::npos) throw SceneError("--set: " + assignment + ": expected key.path=value");
-  const json value = overrideValue(text);
-  const json patch = key == "render" ? value : json{{key.substr(7), value}};
-  scene.view = viewFrom(patch, Where{"--set", "render"}, scene.view);
+  const json value = overrideValue(assignment.substr(eq + 1));
+  const json patch = key == object ? value : json{{key.substr(object.size() + 1), value}};
+  // Both build a new value from a copy, so a rejected override leaves the scene untouched; an
+  // override's file names are the user's, relative to the working directory (no baseDir).
+  if (object == "render") scene.view = viewFrom(patch, Where{"--set", object}, scene.view);
+  else scene.simulation = simulationFrom(patch, Where{"--set", object}, {}, scene.simulation);
 }
 
 void applyOverride(Settings& settings, const std::string& assignment) {
@@ -348,7 +395,14 @@ void saveScene(const std::filesystem::path& file, const Scene& scene, bool overw
   if (v.scalarMax > 0.0) j["render"]["scalarMax"] = v.scalarMax;
   if (!v.transferPoints.empty()) j["render"]["transferPoints"] = v.transferPoints;
   const auto dir = std::filesystem::absolute(file).parent_path();
-  j["mesh"] = std::filesystem::absolute(scene.mesh).lexically_proximate(dir).generic_string();
+  const auto relative = [&](const std::filesystem::path& p) {
+    return std::filesystem::absolute(p).lexically_proximate(dir).generic_string();
+  };
+  j["mesh"] = relative(scene.mesh);
+  const SimulationPoints& sim = scene.simulation;
+  if (sim.points > 0 && !sim.mesh.empty()) throw SceneError(file.string() + ": simulation: give points or mesh, not both");
+  if (sim.points > 0) j["simulation"] = {{"points", sim.points}};
+  if (!sim.mesh.empty()) j["simulation"] = {{"mesh", relative(sim.mesh)}};
   std::ofstream out(file);
   if (!out) throw SceneError(file.string() + ": cannot open for writing");
   out << j.dump(2) << "\n";

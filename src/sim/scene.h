@@ -6,6 +6,7 @@
 #include "sim/core/settings.h"
 
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -39,10 +40,22 @@ struct ViewDefaults {
   bool operator==(const ViewDefaults&) const = default;
 };
 
+// The simulation points, chosen apart from the rendered mesh (the file's optional "simulation"
+// object): points > 0 asks for about that many points made with TetGen from the body's own boundary
+// (refined above the mesh's vertex count, coarsened below it); mesh names a given point set (a tet
+// mesh file covering the body). Both absent/0: every vertex of the rendered mesh is a point.
+struct SimulationPoints {
+  std::size_t points = 0;
+  std::filesystem::path mesh;  // resolved like Scene::mesh; empty: none
+  bool empty() const { return points == 0 && mesh.empty(); }
+  bool operator==(const SimulationPoints&) const = default;
+};
+
 struct Scene {
   std::filesystem::path mesh;  // absolute or relative to the working directory (resolved on load)
   Settings settings;
   ViewDefaults view;           // the "render" object
+  SimulationPoints simulation; // the "simulation" object
 };
 
 // Reads and validates a scene file; `mesh` is resolved relative to the file's folder.
@@ -53,8 +66,9 @@ struct Scene {
 // "geometric"), spectralSafety (in (0, 1]), cfl (> 0, the geometric rule's factor), render
 // {mode, scalar, transfer, transferPoints [[s,r,g,b,a]...], opticalDepth (> 0), background [r,g,b]
 // in [0, 1], lighting (bool), shading [ambient, diffuse, specular, shininess], autoRange (bool),
-// scalarMax (> 0), overlayColour [r,g,b,a]}
-// (ViewDefaults above).
+// scalarMax (> 0), overlayColour [r,g,b,a]} (ViewDefaults above), simulation {points (integer in
+// [0, 2e6]) | mesh (string, relative to the file's folder; "" or null: none)}, at most one of the
+// two, or null for none (SimulationPoints above).
 Scene loadScene(const std::filesystem::path& file);
 // Same, from JSON text; `name` is what error messages call the file; relative mesh paths are
 // resolved against `baseDir`.
@@ -66,11 +80,16 @@ Scene parseScene(const std::string& json, const std::string& name,
 // JSON, and a bare word that is not JSON is taken as a string. Throws SceneError("--set: key: reason").
 void applyOverride(Settings& settings, const std::string& assignment);
 // The same for a whole scene: keys under "render." (e.g. "render.lighting=false",
-// "render.mode=volume+surface") change scene.view with the file's checks, the rest the settings.
+// "render.mode=volume+surface") change scene.view with the file's checks, keys under "simulation."
+// ("simulation.points=2000", "simulation.mesh=FILE" relative to the working directory,
+// "simulation={...}") change scene.simulation, where a non-empty points or mesh replaces the other;
+// the rest change the settings. A rejected override leaves the scene untouched.
 void applyOverride(Scene& scene, const std::string& assignment);
 
-// Writes the scene as JSON (mesh path written relative to the file's folder when possible).
-// Throws SceneError when the file exists and overwrite is false, or it cannot be written.
+// Writes the scene as JSON (mesh paths written relative to the file's folder when possible; the
+// "simulation" object only when scene.simulation is not empty).
+// Throws SceneError when the file exists and overwrite is false, when scene.simulation has both
+// points and mesh, or when the file cannot be written.
 void saveScene(const std::filesystem::path& file, const Scene& scene, bool overwrite = false);
 
 }  // namespace mfem::sim

@@ -142,5 +142,32 @@ TEST_P(ScriptedDrag, UnchangedFrameUploadsNoStaticData) {
   EXPECT_GT(staticUploads(), 0);
 }
 
+TEST_P(ScriptedDrag, ResampledBodyDrawsAndDragsWithoutReadback) {
+  // The beam simulated on about 400 points of its own (TetGen from its boundary) while the 189-vertex
+  // mesh is drawn: the mapping pass runs in every drawn frame, and still nothing is read back.
+  Viewer viewer(GetParam(), {"gravity=[0,0,0]", "material.E=5e4", "material.damping=30", "simulation.points=400"});
+  auto& [session, state, camera, input] = viewer;
+  ASSERT_EQ(session.simulation->renderVertexCount(), session.input.mesh.position.size());
+  ASSERT_GT(session.simulation->pointCount(), session.input.mesh.position.size());
+  const auto [lo, hi] = app::sceneBounds(session);
+  const glm::vec2 start = toPixel(camera.camera(kViewport), glm::dvec3(0.5f * (lo + hi)) + glm::dvec3(0, 0, 0.45 * double(hi.z - lo.z)));
+  input.cursor(start);
+  input.mouseButton(app::MouseButton::Left, true, {.ctrl = true});
+  {
+    test::ReadbackWatch watch;
+    for (int frame = 0; frame < kFrames / 2; ++frame) {
+      if (frame == 1) input.cursor(start + glm::vec2(0.0f, -30.0f));
+      viewer.frame(context());
+    }
+    for (const auto& [name, count] : test::ReadbackCounter::get().calls) ADD_FAILURE() << name << " x" << count;
+  }
+  // The drawn mesh moved with the simulation points (read back after the watched frames).
+  const std::vector<glm::dvec3> x = session.simulation->readPositions();
+  ASSERT_EQ(x.size(), session.input.mesh.position.size());
+  double moved = 0.0;
+  for (std::size_t v = 0; v < x.size(); ++v) moved = std::max(moved, glm::length(x[v] - session.input.mesh.position[v]));
+  EXPECT_GT(moved, 1e-3 * glm::length(hi - lo)) << "the rendered mesh did not follow the drag";
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, ScriptedDrag, ::testing::Values(app::Backend::Gpu, app::Backend::Cpu),
                          [](const auto& info) { return std::string(app::toString(info.param)); });

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 using namespace mfem::sim;
 
@@ -202,5 +203,85 @@ TEST(Scene, RenderTransferPointsParseCheckAndRoundTrip) {
   std::filesystem::create_directories(dir);
   saveScene(dir / "t.json", s, true);
   EXPECT_EQ(loadScene(dir / "t.json").view, s.view);
+  std::filesystem::remove_all(dir);
+}
+
+// The simulation object: points or a mesh (resolved like the top-level mesh), never both.
+TEST(Scene, SimulationObjectParsesAndChecks) {
+  EXPECT_TRUE(parseScene(R"({"mesh": "m.tet"})", "x.json").simulation.empty());
+  const Scene p = parseScene(R"({"mesh": "m.tet", "simulation": {"points": 2000}})", "x.json", "/data/scenes");
+  EXPECT_EQ(p.simulation.points, 2000u);
+  EXPECT_TRUE(p.simulation.mesh.empty());
+  const Scene m = parseScene(R"({"mesh": "m.tet", "simulation": {"mesh": "../coarse.tet"}})", "x.json", "/data/scenes");
+  EXPECT_EQ(m.simulation.points, 0u);
+  EXPECT_EQ(m.simulation.mesh, std::filesystem::path("/data/scenes/../coarse.tet"));
+  EXPECT_TRUE(parseScene(R"({"mesh": "m.tet", "simulation": {"mesh": ""}})", "x.json", "/d").simulation.empty());
+  EXPECT_TRUE(parseScene(R"({"mesh": "m.tet", "simulation": {"mesh": null, "points": 0}})", "x.json").simulation.empty());
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": {"points": 2000, "mesh": "c.tet"}})"),
+            "beam.json: simulation: give points or mesh, not both");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": {"points": 2.5}})"),
+            "beam.json: simulation.points: expected an integer >= 0, got 2.5");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": {"points": -1}})"),
+            "beam.json: simulation.points: expected an integer >= 0, got -1");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": {"points": "many"}})"),
+            "beam.json: simulation.points: expected an integer >= 0, got \"many\"");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": {"points": 3000000}})"),
+            "beam.json: simulation.points: must be <= 2000000, got 3000000");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": {"mesh": 3}})"),
+            "beam.json: simulation.mesh: expected a mesh file name or null, got 3");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": {"count": 3}})"), "beam.json: simulation.count: unknown key");
+  EXPECT_EQ(errorOf(R"({"mesh": "m.tet", "simulation": 3})"), "beam.json: simulation: expected an object, got 3");
+}
+
+TEST(Scene, SimulationOverrides) {
+  Scene s = parseScene(R"({"mesh": "m.tet"})", "x.json", "/data/scenes");
+  applyOverride(s, "simulation.points=2000");
+  EXPECT_EQ(s.simulation.points, 2000u);
+  const Scene before = s;
+  for (const char* bad : {"simulation.points=2.5", "simulation.points=-1", "simulation.points=many",
+                          "simulation.count=3", "simulation={\"points\": 5, \"mesh\": \"c.tet\"}", "simulation.points"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(applyOverride(s, bad), SceneError);
+    EXPECT_EQ(s.simulation, before.simulation);  // a rejected override changes nothing
+    EXPECT_EQ(s.settings.material.E, before.settings.material.E);
+  }
+  try {
+    applyOverride(s, "simulation.points=2.5");
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "--set: simulation.points: expected an integer >= 0, got 2.5");
+  }
+  applyOverride(s, "simulation.mesh=coarse.tet");  // the working directory's, not the file's folder
+  EXPECT_EQ(s.simulation.mesh, std::filesystem::path("coarse.tet"));
+  EXPECT_EQ(s.simulation.points, 0u);  // a mesh replaces the points
+  applyOverride(s, "simulation={\"points\": 500}");
+  EXPECT_EQ(s.simulation, (SimulationPoints{500, {}}));
+  applyOverride(s, "simulation=null");
+  EXPECT_TRUE(s.simulation.empty());
+  Settings settings;  // the settings alone have no simulation object
+  EXPECT_THROW(applyOverride(settings, "simulation.points=2000"), SceneError);
+}
+
+TEST(Scene, SimulationSaveRoundTrips) {
+  const auto dir = std::filesystem::temp_directory_path() / "mfem_scene_sim_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "s.json";
+  const auto textOf = [&] {
+    std::ifstream in(file);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  Scene none = parseScene(R"({"mesh": "m.tet"})", "in.json", dir);
+  saveScene(file, none, true);
+  EXPECT_EQ(textOf().find("simulation"), std::string::npos);  // files without it stay without it
+  EXPECT_TRUE(loadScene(file).simulation.empty());
+  Scene points = parseScene(R"({"mesh": "m.tet", "simulation": {"points": 1500}})", "in.json", dir);
+  saveScene(file, points, true);
+  EXPECT_EQ(loadScene(file).simulation, points.simulation);
+  Scene mesh = parseScene(R"({"mesh": "m.tet", "simulation": {"mesh": "sub/coarse.tet"}})", "in.json", dir);
+  saveScene(file, mesh, true);
+  EXPECT_NE(textOf().find("\"sub/coarse.tet\""), std::string::npos);  // relative to the file's folder
+  EXPECT_EQ(std::filesystem::weakly_canonical(loadScene(file).simulation.mesh),
+            std::filesystem::weakly_canonical(dir / "sub/coarse.tet"));
+  mesh.simulation.points = 10;  // both: not a scene saveScene can write
+  EXPECT_THROW(saveScene(file, mesh, true), SceneError);
   std::filesystem::remove_all(dir);
 }

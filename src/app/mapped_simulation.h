@@ -1,0 +1,76 @@
+#pragma once
+// MappedSimulation: a Simulation whose points are not the rendered mesh's vertices (scene key
+// simulation.points or simulation.mesh; docs/DESIGN.md section 7). It runs an inner Simulation
+// (either backend) on the simulation mesh and hands the frame loop the rendered mesh's state
+// through a mesh::VertexMap:
+//   drawing:  positionBuffer()/scalarBuffer() map the inner buffers in one compute pass
+//             (shaders/render/map_vertices.comp) after each frame, on the GPU, no readback;
+//   reading:  readPositions(), readPointFields(), summary() and (CPU backend) the folded-tet meter
+//             map the inner state on the host in double, so export and the meter see the rendered
+//             mesh.
+// Picking and the grab act on the simulation points (the nearest one to the ray); the grab marker
+// draws from markerPositionBuffer(), the inner positions its pick record indexes.
+#include "app/simulation.h"
+#include "gl/handles.h"
+#include "mesh/vertex_map.h"
+
+#include <memory>
+
+namespace mfem::app {
+
+class MappedSimulation final : public Simulation {
+ public:
+  // render: the rendered mesh (rest state), simulation: the mesh `inner` runs on, map: render
+  // vertices from simulation points (mesh::mapVertices). hostCounted: the inner backend's
+  // readPositions() is host memory (CPU backend), so the folded meter can count every frame.
+  MappedSimulation(std::unique_ptr<Simulation> inner, const mesh::TetMesh& render, mesh::TetMesh simulation,
+                   mesh::VertexMap map, bool hostCounted);
+  ~MappedSimulation() override;
+
+  const char* backendName() const override { return inner_->backendName(); }
+  std::size_t pointCount() const override { return inner_->pointCount(); }
+  void step(const sim::Settings& settings, int maxSubsteps) override;
+  void reset() override;
+  int substepsPerFrame() const override { return inner_->substepsPerFrame(); }
+  sim::SubstepPlan substepPlan(int maxSubsteps) const override { return inner_->substepPlan(maxSubsteps); }
+  void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override {
+    inner_->setPickRay(origin, dir, down);
+  }
+  const gl::Buffer& positionBuffer() override;
+  const gl::Buffer& markerPositionBuffer() override { return inner_->positionBuffer(); }
+  void setPointScalar(PointScalar which) override;
+  render::ScalarView scalarBuffer() override;
+  const gl::Buffer& pickRecord() override { return inner_->pickRecord(); }
+  std::size_t watchdogEvents() const override { return inner_->watchdogEvents(); }
+  std::optional<std::size_t> invertedTets() const override;
+  std::string watchdogCause() const override { return inner_->watchdogCause(); }
+  std::string stateProblem() const override { return inner_->stateProblem(); }
+  void settleWatchdog() override { inner_->settleWatchdog(); }
+  Summary summary() override;
+  std::vector<glm::dvec3> readPositions() override;
+  PointFields readPointFields(const std::vector<glm::dvec3>& position) override;
+  std::size_t renderVertexCount() const override { return map_.size(); }
+
+  const mesh::TetMesh& simulationMesh() const { return simulation_; }
+  const mesh::VertexMap& map() const { return map_; }
+
+ private:
+  // The compute pass and its buffers, made on first use: a headless CPU run has no GL context.
+  struct Gpu {
+    gl::Program program;
+    GLint count, mapScalar, stride, offset;
+    gl::Buffer points, weights, positions, scalars;
+  };
+  void mapOnGpu(bool withScalar);
+
+  std::unique_ptr<Simulation> inner_;
+  std::vector<glm::uvec4> renderTets_;
+  std::vector<glm::dvec3> renderRest_;
+  mesh::TetMesh simulation_;
+  mesh::VertexMap map_;
+  bool hostCounted_;
+  std::unique_ptr<Gpu> gpu_;
+  bool positionsFresh_ = false, scalarsFresh_ = false;
+};
+
+}  // namespace mfem::app
