@@ -1,6 +1,6 @@
 #pragma once
 // MappedSimulation: a Simulation whose points are not the rendered mesh's vertices (scene key
-// simulation.points or simulation.mesh; docs/DESIGN.md section 7). It runs an inner Simulation
+// simulation.points or simulation.mesh; docs/DESIGN.md section 6, Simulation resolution). It runs an inner Simulation
 // (either backend) on the simulation mesh and hands the frame loop the rendered mesh's state
 // through a mesh::VertexMap:
 //   drawing:  positionBuffer()/scalarBuffer() map the inner buffers in one compute pass

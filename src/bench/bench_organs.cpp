@@ -1,4 +1,4 @@
-// meshless-bench organs OUTDIR [--c c1,c2,...] [--cases substring] [--quick]: the organ cases of
+// meshless-bench organs OUTDIR [--c c1,c2,...] [--cases substring] [--points n1,n2,...] [--quick]: the organ cases of
 // report experiment 6 (organ_cases.h) against their refined CalculiX references: for each case the
 // native mesh's linear C3D4 tets and the meshless CPU reference at each stabilisation c, max |u|
 // and L2 error over the shared vertices. A table on stdout; references cached in OUTDIR/calculix.
@@ -22,16 +22,18 @@ std::vector<double> parseList(const std::string& s) {
 
 int benchOrgans(const std::vector<std::string>& args) {
   if (args.empty()) {
-    std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--quick] [--refs-only]\n");
+    std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--points n1,n2] [--quick] [--refs-only]\n");
     return 2;
   }
   report::Context ctx;
   ctx.outdir = args[0];
   std::vector<double> cs{0.0, sim::Material{}.stabilization};
   std::string filter;
+  std::vector<double> points{0.0};  // simulation points: 0 = the native vertices
   for (std::size_t a = 1; a < args.size(); ++a) {
     if (args[a] == "--c" && a + 1 < args.size()) cs = parseList(args[++a]);
     else if (args[a] == "--cases" && a + 1 < args.size()) filter = args[++a];
+    else if (args[a] == "--points" && a + 1 < args.size()) points = parseList(args[++a]);
     else if (args[a] == "--quick") ctx.quick = true;
     else if (args[a] == "--refs-only") cs.clear();
   }
@@ -55,12 +57,15 @@ int benchOrgans(const std::vector<std::string>& args) {
     const CalculixResult lin = calculixStatic(c.mesh, c.settings, report::fixedFlags(c.mesh, c.settings),
                                               ctx.outdir / "calculix", "c3d4_native", Element::C3D4);
     row("C3D4 native", lin.displacement, 0, lin.wallS);
-    for (double k : cs) {
-      sim::Settings s = c.settings;
-      s.material.stabilization = k;
-      const report::OrganRun r = report::settleOrgan(c, s, report::watchedVertex(c, *ref));
-      row("meshless c = " + report::num(k) + (r.converged ? "" : " (not settled)"), r.displacement, r.invertedTets, r.wallS);
-    }
+    for (double n : points)
+      for (double k : cs) {
+        sim::Settings s = c.settings;
+        s.material.stabilization = k;
+        const report::OrganRun r = report::settleOrgan(c, s, report::watchedVertex(c, *ref), std::size_t(n));
+        const std::string at = n > 0 ? " on " + std::to_string(r.points) + " simulation points" : "";
+        row("meshless c = " + report::num(k) + at + (r.converged ? "" : " (not settled)"), r.displacement, r.invertedTets,
+            r.wallS);
+      }
   }
   return 0;
 }

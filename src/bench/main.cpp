@@ -19,5 +19,10 @@ int main(int argc, char** argv) {
     for (const auto& [n, e] : commands) std::fprintf(stderr, "  %-8s %s\n", n.c_str(), e.help.c_str());
     return name == "--help" || name == "-h" ? 0 : 2;
   }
-  return it->second.run(std::vector<std::string>(argv + 2, argv + argc));
+  try {
+    return it->second.run(std::vector<std::string>(argv + 2, argv + argc));
+  } catch (const std::exception& e) {  // a failed solve, an unreadable mesh: said, not an abort
+    std::fprintf(stderr, "meshless-bench %s: %s\n", name.c_str(), e.what());
+    return 1;
+  }
 }

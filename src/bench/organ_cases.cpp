@@ -32,13 +32,15 @@ struct SharedCase {
   double E, nu;
 };
 
-// Chosen for a sag of a few per cent of each body's size; nu up to 0.49 (nearly incompressible).
+// Chosen for a sag of a few per cent of each body's size; nu up to 0.49 (nearly incompressible). The
+// tongue at 5 kPa and the PBD armadillo at 10 kPa bent so far that CalculiX's NLGEOM increments cut
+// back below 1e-3 of the load without converging.
 constexpr SharedCase kShared[] = {
     {"SOFA liver2", "liver/liver2.msh", 0.0, 1, true, 0.10, {0, -1, 0}, 3.0e4, 0.45},
     {"bunny", "bunny_sofa/Bunny.vtk", 0.15, 0, false, 0.15, {0, -1, 0}, 3.0e4, 0.30},
     {"armadillo (SOFA)", "armadillo_sofa/Armadillo_Tetra_4406.vtu", 0.20, 1, true, 0.10, {0, -1, 0}, 2.0e4, 0.49},
-    {"tongue", "tongue/volumetricTongue.vtu", 0.08, 2, false, 0.20, {0, -1, 0}, 5.0e3, 0.49},
-    {"armadillo (PBD)", "armadillo_pbd/armadillo_4k.node", 0.20, 1, false, 0.10, {1, 0, 0}, 1.0e4, 0.45},
+    {"tongue", "tongue/volumetricTongue.vtu", 0.08, 2, false, 0.20, {0, -1, 0}, 2.0e4, 0.49},
+    {"armadillo (PBD)", "armadillo_pbd/armadillo_4k.node", 0.20, 1, false, 0.10, {1, 0, 0}, 4.0e4, 0.45},
 };
 
 sim::Box slab(const mesh::Box& b, int axis, bool atMax, double fraction) {
@@ -243,6 +245,8 @@ OrganError organError(const OrganReference& ref, const std::vector<glm::dvec3>& 
 }  // namespace mfem::bench::report
 
 #include "bench/report_runs.h"
+#include "mesh/resample.h"
+#include "mesh/vertex_map.h"
 #include "sim/cpu/cpu_solver.h"
 
 namespace mfem::bench::report {
@@ -266,20 +270,32 @@ std::uint32_t watchedVertex(const OrganCase& c, const OrganReference& ref) {
   return ref.vertex.empty() ? 0 : ref.vertex[best];
 }
 
-OrganRun settleOrgan(const OrganCase& c, const sim::Settings& s, std::uint32_t watched) {
+OrganRun settleOrgan(const OrganCase& c, const sim::Settings& s, std::uint32_t watched, std::size_t simulationPoints) {
   constexpr double kRestTolerance = 1e-5, kMaxSettleTime = 12.0;
-  sim::cpu::CpuSolver solver(c.mesh, s, 0);
-  const glm::dvec3 rest = solver.pointData().restPosition[watched];
+  const mesh::TetMesh simulation = simulationPoints > 0 ? mesh::resampleBody(c.mesh, simulationPoints, c.source) : c.mesh;
+  const mesh::Box b = mesh::boundingBox(c.mesh.position);
+  const mesh::VertexMap map = mesh::mapVertices(simulation, c.mesh.position, 1e-9 * glm::length(b.max - b.min));
+  sim::cpu::CpuSolver solver(simulation, s, 0);
+  const glm::uvec4 wp = map.point[watched];
+  const glm::dvec4 ww = map.weight[watched];
+  const auto watchedPosition = [&] {
+    glm::dvec3 x(0.0);
+    for (int a = 0; a < 4; ++a) x += ww[a] * solver.position()[wp[a]];
+    return x;
+  };
+  const glm::dvec3 rest = c.mesh.position[watched];
   const Settled settled = settleFrames([&] { solver.step(); },
-                                       [&] { return glm::dvec3(0.0, 0.0, glm::length(solver.position()[watched] - rest)); },
+                                       [&] { return glm::dvec3(0.0, 0.0, glm::length(watchedPosition() - rest)); },
                                        s.dt, kRestTolerance, kMaxSettleTime);
   OrganRun r;
   r.converged = settled.converged && settled.finite;
   r.wallS = settled.wallS;
+  r.points = simulation.position.size();
   r.substepsPerFrame = solver.substepsPerFrame();
+  const std::vector<glm::dvec3> x = mesh::mapPositions(map, solver.position());
   r.displacement.resize(c.mesh.position.size());
-  for (std::size_t i = 0; i < r.displacement.size(); ++i) r.displacement[i] = solver.position()[i] - solver.pointData().restPosition[i];
-  r.invertedTets = mesh::invertedTets(c.mesh.tets, solver.position());
+  for (std::size_t i = 0; i < r.displacement.size(); ++i) r.displacement[i] = x[i] - c.mesh.position[i];
+  r.invertedTets = mesh::invertedTets(c.mesh.tets, x);
   return r;
 }
 

@@ -59,13 +59,17 @@ namespace mfem::bench::report {
 // threads): frame by frame until |u| of the reference's most displaced vertex (or, without one, the
 // point farthest from the clamp) changes by < 1e-5 relative over 5 frames, at most 12 s simulated.
 struct OrganRun {
-  std::vector<glm::dvec3> displacement;  // #native, m
+  std::vector<glm::dvec3> displacement;  // #native, m (mapped from the simulation points when resampled)
+  std::size_t points = 0;                // simulation points
   bool converged = false;
   double wallS = 0.0;
   int substepsPerFrame = 0;
   std::size_t invertedTets = 0;
 };
-OrganRun settleOrgan(const OrganCase& c, const sim::Settings& settings, std::uint32_t watched);
+// simulationPoints > 0: simulated on mesh::resampleBody(c.mesh, simulationPoints) and mapped back to
+// the native vertices (mesh::VertexMap), as the viewer's scene key simulation.points does.
+OrganRun settleOrgan(const OrganCase& c, const sim::Settings& settings, std::uint32_t watched,
+                     std::size_t simulationPoints = 0);
 // The native vertex a run watches: the reference's most displaced one (unsolved: the surface vertex
 // farthest from the clamped points' centroid).
 std::uint32_t watchedVertex(const OrganCase& c, const OrganReference& ref);

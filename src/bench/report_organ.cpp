@@ -182,13 +182,24 @@ std::string organStatics(const Context& ctx) {
     md << "CalculiX (`ccx`) is not installed here, so the rows have no reference and no linear-tet CalculiX run: "
           "install the Debian package calculix-ccx for the error columns.\n\n";
   }
-  const std::vector<OrganCase> cases = organCases(ctx);
+  std::vector<OrganCase> cases = organCases(ctx);
   std::vector<OrganReference> refs;
   std::vector<Row> rows;
-  for (const OrganCase& c : cases) {
-    refs.push_back(organReference(ctx, c));
-    organRows(ctx, c, refs.back(), rows);
+  std::string failed;
+  for (auto c = cases.begin(); c != cases.end();) {
+    try {  // one case's failed CalculiX solve drops that case, not the experiment
+      refs.push_back(organReference(ctx, *c));
+    } catch (const std::exception& e) {
+      progress(ctx, "exp6 " + c->name + ": no reference: " + e.what());
+      failed += "- " + c->name + ": no reference (`" + e.what() + "`), left out.\n";
+      c = cases.erase(c);
+      continue;
+    }
+    organRows(ctx, *c, refs.back(), rows);
+    ++c;
   }
+  if (cases.empty()) throw std::runtime_error("no organ case has a reference");
+  if (!failed.empty()) md << failed << "\n";
   const Table t = table(rows);
   t.writeCsv(ctx.outdir / "organ_static.csv");
   const std::string defaults = num(sim::Material{}.stabilization);

@@ -1,6 +1,6 @@
 #pragma once
 // The simulation points of a chosen resolution (scene key simulation.points; docs/DESIGN.md
-// section 7), made from the body a tet mesh fills, apart from the mesh the viewer renders.
+// section 6, Simulation resolution), made from the body a tet mesh fills, apart from the mesh the viewer renders.
 #include "tet_mesh.h"
 
 #include <cstddef>

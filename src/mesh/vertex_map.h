@@ -1,6 +1,6 @@
 #pragma once
 // How a rendered mesh follows simulation points of another resolution (scene key simulation.points,
-// docs/DESIGN.md section 7): every render vertex is an affine combination of at most four
+// docs/DESIGN.md section 6, Simulation resolution): every render vertex is an affine combination of at most four
 // simulation points, x_v = sum_a w_a x_{p_a}, precomputed once at rest. A render vertex at the
 // position of a simulation point takes it alone (weight 1: it moves exactly with it); one inside a
 // simulation tet takes that tet's barycentric weights; one outside every tet (a coarse body cuts

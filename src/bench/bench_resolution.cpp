@@ -1,0 +1,179 @@
+// meshless-bench resolution OUTDIR [--points n1,n2,...] [--cases liver,raptor] [--frames N]: the
+// simulation-resolution knob's trade (scene key simulation.points, docs/DESIGN.md section 6, Simulation resolution). For
+// each point count: static accuracy and the cost of a simulated frame on both backends.
+//   liver:  the organ experiment's liver case (report experiment 6) against its refined CalculiX
+//           C3D10 reference (cached in OUTDIR/calculix), max |u| and L2 error at the native vertices;
+//   raptor: raptor.json under gravity (feet clamped as shipped) with E = 10 MPa (the shipped 10 kPa and 1 MPa
+//           bodies fold under their own weight: 16 m long, no static shape to compare), against the run on
+//           all its vertices: the displacement of the head and the tail tip (the two vertices farthest
+//           apart along the body's longest axis).
+// Cost: ms per simulated frame of the shipped scene's own settings (gravity on), after 20 frames of
+// sag: the CPU reference (both threads) and the GPU path (GpuSolver + the mapping pass, glFinish per
+// batch) on whatever GL the EGL context gets. A table on stdout and OUTDIR/resolution_sweep.csv.
+#include "app/simulation.h"
+#include "app/paths.h"
+#include "bench/organ_cases.h"
+#include "bench/registry.h"
+#include "bench/report_runs.h"
+#include "gl/headless_context.h"
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_stats.h"
+#include "mesh/resample.h"
+#include "sim/scene.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace mfem::bench {
+namespace {
+
+std::vector<std::size_t> parseCounts(const std::string& s) {
+  std::vector<std::size_t> v;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) v.push_back(std::size_t(std::stoul(item)));
+  return v;
+}
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Cost {
+  std::size_t points = 0;
+  int substeps = 0;
+  double cpuMs = 0.0, gpuMs = 0.0, gpuMapMs = 0.0;
+};
+
+// ms per simulated frame on both backends, the rendered mesh mapped every frame as the viewer does.
+Cost frameCost(const mesh::TetMesh& render, const sim::Settings& settings, std::size_t points, const std::string& name,
+               int frames) {
+  Cost c;
+  const sim::SimulationPoints choice{points, {}};
+  constexpr int kSag = 20;  // frames into the sag before timing: the motion users watch
+  for (const app::Backend backend : {app::Backend::Cpu, app::Backend::Gpu}) {
+    std::unique_ptr<app::Simulation> sim = app::makeSimulation(backend, render, settings, choice, name);
+    for (int f = 0; f < kSag; ++f) sim->step(settings, 0);
+    glFinish();
+    const Clock::time_point t0 = Clock::now();
+    for (int f = 0; f < frames; ++f) {
+      sim->step(settings, 0);
+      if (backend == app::Backend::Gpu) sim->positionBuffer();  // the mapping pass, as a drawn frame runs it
+    }
+    glFinish();
+    const double ms = 1e3 * secondsSince(t0) / frames;
+    if (backend == app::Backend::Cpu) {
+      c.cpuMs = ms;
+      c.points = sim->pointCount();
+      c.substeps = sim->substepsPerFrame();
+      continue;
+    }
+    c.gpuMs = ms;
+    if (points == 0) continue;  // nothing is mapped
+    const Clock::time_point t1 = Clock::now();
+    for (int f = 0; f < frames; ++f) {
+      sim->reset();  // marks the mapped buffers stale; the next positionBuffer() maps again
+      sim->positionBuffer();
+    }
+    glFinish();
+    const Clock::time_point t2 = Clock::now();
+    for (int f = 0; f < frames; ++f) sim->reset();
+    glFinish();
+    c.gpuMapMs = 1e3 * (std::chrono::duration<double>(t2 - t1).count() - secondsSince(t2)) / frames;
+  }
+  return c;
+}
+
+// The two vertices farthest apart along the longest axis of the rest bounds.
+std::pair<std::uint32_t, std::uint32_t> extremes(const mesh::TetMesh& m) {
+  const mesh::Box b = mesh::boundingBox(m.position);
+  const glm::dvec3 e = b.max - b.min;
+  const int axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
+  std::uint32_t lo = 0, hi = 0;
+  for (std::uint32_t i = 0; i < m.position.size(); ++i) {
+    if (m.position[i][axis] < m.position[lo][axis]) lo = i;
+    if (m.position[i][axis] > m.position[hi][axis]) hi = i;
+  }
+  return {lo, hi};
+}
+
+int benchResolution(const std::vector<std::string>& args) {
+  if (args.empty()) {
+    std::fprintf(stderr, "usage: meshless-bench resolution OUTDIR [--points n1,n2] [--cases liver,raptor] [--frames N]\n");
+    return 2;
+  }
+  report::Context ctx;
+  ctx.outdir = args[0];
+  ctx.quick = true;  // organCases: the liver alone
+  std::vector<std::size_t> points{0, 500, 1000, 2000, 4000, 8000};
+  std::string cases = "liver,raptor";
+  int frames = 10;
+  for (std::size_t a = 1; a < args.size(); ++a) {
+    if (args[a] == "--points" && a + 1 < args.size()) points = parseCounts(args[++a]);
+    else if (args[a] == "--cases" && a + 1 < args.size()) cases = args[++a];
+    else if (args[a] == "--frames" && a + 1 < args.size()) frames = std::stoi(args[++a]);
+  }
+  std::filesystem::create_directories(ctx.outdir);
+  gl::HeadlessContext context(64, 64);
+  std::ofstream csv(ctx.outdir / "resolution_sweep.csv");
+  csv << "case,render_vertices,requested,points,substeps,cpu_ms_per_frame,gpu_ms_per_frame,gpu_map_ms,max_u_error_pct,l2,"
+         "second_error_pct,inverted\n";
+  std::printf("| case | rendered vertices | simulation points | substeps/frame | CPU ms/frame | GPU ms/frame | mapping ms | "
+              "static error | inverted render tets |\n|---|---:|---:|---:|---:|---:|---:|---|---:|\n");
+  const auto emit = [&](const std::string& name, std::size_t vertices, std::size_t requested, const Cost& c,
+                        double err, double l2, double second, std::size_t inverted, const std::string& words) {
+    std::printf("| %s | %zu | %zu%s | %d | %.1f | %.1f | %s | %s | %zu |\n", name.c_str(), vertices, c.points,
+                requested == 0 ? " (all)" : "", c.substeps, c.cpuMs, c.gpuMs,
+                requested == 0 ? "-" : report::fixed(c.gpuMapMs, 2).c_str(), words.c_str(), inverted);
+    std::fflush(stdout);
+    csv << name << ',' << vertices << ',' << requested << ',' << c.points << ',' << c.substeps << ',' << c.cpuMs << ','
+        << c.gpuMs << ',' << c.gpuMapMs << ',' << err << ',' << l2 << ',' << second << ',' << inverted << '\n';
+  };
+  if (cases.find("liver") != std::string::npos) {
+    const report::OrganCase liver = report::organCases(ctx).front();
+    const report::OrganReference ref = report::organReference(ctx, liver);
+    const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / "liver.json");
+    for (const std::size_t n : points) {
+      const report::OrganRun r = report::settleOrgan(liver, liver.settings, report::watchedVertex(liver, ref), n);
+      const report::OrganError e = report::organError(ref, r.displacement);
+      const Cost c = frameCost(liver.mesh, scene.settings, n, "liver.json", frames);
+      emit("liver", liver.mesh.position.size(), n, c, e.maxUErrorPct, e.l2, NAN, r.invertedTets,
+           "max|u| " + report::fixed(e.maxUErrorPct, 1) + " %, L2 " + report::fixed(e.l2, 3) + " vs C3D10");
+    }
+  }
+  if (cases.find("raptor") != std::string::npos) {
+    sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / "raptor.json");
+    if (!std::filesystem::exists(scene.mesh)) {
+      std::fprintf(stderr, "%s absent: raptor skipped\n", scene.mesh.string().c_str());
+      return 0;
+    }
+    const mesh::TetMesh raptor = mesh::loadMesh(scene.mesh);
+    scene.settings.gravity = {0.0, -9.81, 0.0};
+    report::OrganCase c{"raptor", "raptor/raptorTetra_19409.vtu", "feet clamped", raptor, scene.settings};
+    c.settings.material.E = 1e7;
+    c.settings.material.damping = 10.0;  // about critical for its first modes: settles within the run
+    c.settings.drag = false;
+    const auto [tail, head] = extremes(raptor);
+    std::vector<glm::dvec3> full;
+    for (const std::size_t n : points) {
+      const report::OrganRun r = report::settleOrgan(c, c.settings, head, n);
+      if (n == 0) full = r.displacement;
+      const auto rel = [&](std::uint32_t v) {
+        return full.empty() ? NAN : 100.0 * (glm::length(r.displacement[v]) - glm::length(full[v])) / glm::length(full[v]);
+      };
+      const Cost cost = frameCost(raptor, scene.settings, n, "raptor.json", frames);
+      emit("raptor", raptor.position.size(), n, cost, rel(head), NAN, rel(tail), r.invertedTets,
+           n == 0 ? "reference (all vertices)" + std::string(r.converged ? "" : ", not settled")
+                  : "head " + report::fixed(rel(head), 1) + " %, tail " + report::fixed(rel(tail), 1) + " % vs all" +
+                        (r.converged ? "" : ", not settled"));
+    }
+  }
+  return 0;
+}
+
+const bool registered = add("resolution", "the simulation-points knob: static error and ms per frame per point count",
+                            &benchResolution);
+
+}  // namespace
+}  // namespace mfem::bench
