@@ -10,6 +10,7 @@ add_library(mfem_app
   cpu_simulation.cpp
   make_simulation.cpp
   mapped_simulation.cpp
+  resolution_table.cpp
   point_fields.cpp
   vtu_writer.cpp
   export_state.cpp

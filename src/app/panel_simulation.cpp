@@ -1,4 +1,6 @@
 #include "app/panels.h"
+#include "app/paths.h"
+#include "app/resolution_table.h"
 
 #include <imgui.h>
 
@@ -65,6 +67,21 @@ void slowMotionNote(const ViewerStats& stats) {
                      stats.requiredSubsteps);
 }
 
+// The measured trade at about this many points (data/resolution_sweep.csv), for the bodies it has.
+static void resolutionNote(std::size_t points) {
+  static const std::vector<ResolutionRow> table = [] {
+    try {
+      return loadResolutionTable(dataDir() / "resolution_sweep.csv");
+    } catch (const std::exception&) {
+      return std::vector<ResolutionRow>{};  // a damaged table only loses the note
+    }
+  }();
+  for (const char* body : {"liver", "raptor"})
+    if (const std::optional<ResolutionRow> r = nearestRow(table, body, points))
+      ImGui::TextDisabled("measured, %s at %zu points: max|u| %+.1f %%%s, %.0f ms/frame CPU", body, r->points, r->errorPct,
+                          std::string(body) == "liver" ? " vs CalculiX C3D10" : " vs all its vertices", r->cpuMs);
+}
+
 void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
   sim::Settings& s = state.settings;
@@ -81,6 +98,7 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   if (ImGui::Button("Apply##points")) state.resample = sim::SimulationPoints{std::size_t(state.simulationPoints), {}};
   ImGui::TextDisabled("%zu simulation points for %zu rendered vertices\n(0: the mesh's own vertices; Apply restarts from rest)",
                       stats.points, stats.renderVertices);
+  resolutionNote(stats.points);
   precomputeControls(s);
   int model = int(m.model);  // keeps the state: same points and neighbourhoods (sim::needsRestart)
   const auto label = [](void*, int i, const char** text) {

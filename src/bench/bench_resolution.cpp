@@ -132,6 +132,7 @@ int benchResolution(const std::vector<std::string>& args) {
   };
   if (cases.find("liver") != std::string::npos) {
     const report::OrganCase liver = report::organCases(ctx).front();
+    ctx.quick = false;  // the refined reference, not the native mesh's C3D10 alone
     const report::OrganReference ref = report::organReference(ctx, liver);
     const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / "liver.json");
     for (const std::size_t n : points) {
@@ -139,7 +140,8 @@ int benchResolution(const std::vector<std::string>& args) {
       const report::OrganError e = report::organError(ref, r.displacement);
       const Cost c = frameCost(liver.mesh, scene.settings, n, "liver.json", frames);
       emit("liver", liver.mesh.position.size(), n, c, e.maxUErrorPct, e.l2, NAN, r.invertedTets,
-           "max|u| " + report::fixed(e.maxUErrorPct, 1) + " %, L2 " + report::fixed(e.l2, 3) + " vs C3D10");
+           "max|u| " + report::fixed(e.maxUErrorPct, 1) + " %, L2 " + report::fixed(e.l2, 3) + " vs C3D10" +
+               (r.converged ? "" : ", not settled"));
     }
   }
   if (cases.find("raptor") != std::string::npos) {

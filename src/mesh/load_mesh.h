@@ -25,6 +25,7 @@ struct LoadOptions {
   double tetgenQuality = 1.5;    // TetGen -q radius-edge bound for tetrahedralised surfaces
   double tetgenMaxVolume = 0.0;  // TetGen -a max tet volume (file units^3); 0 = none: the surface's
                                  // own resolution and the quality bound set the tet size
+  bool tetgenKeepSurface = false;  // TetGen -Y: no Steiner points on the surface (its faces stay as given)
 };
 
 TetMesh loadMesh(const std::filesystem::path& file, const LoadOptions& options = {});

@@ -11,7 +11,7 @@
 
 namespace mfem::mesh {
 
-TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name) {
+TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name, bool keepSurface) {
   const SurfaceMesh surface{mesh.position, boundaryFaces(mesh)};
   // A quality TetGen mesh has about 5.5 tets per vertex; the first guess fills the volume with
   // targetPoints vertices' worth of tets, later ones scale the bound by the count they missed by.
@@ -22,6 +22,7 @@ TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string&
   const std::vector<std::uint8_t> onSurface = boundaryVertices(surface.triangles, mesh.position.size());
   const double surfacePoints = double(std::count(onSurface.begin(), onSurface.end(), 1));
   LoadOptions options;
+  options.tetgenKeepSurface = keepSurface;
   options.tetgenMaxVolume = meshVolume(mesh) / (kTetsPerPoint * double(std::max<std::size_t>(targetPoints, 1)));
   TetMesh best = tetrahedralize(surface, options, name);
   TetMesh last = best;

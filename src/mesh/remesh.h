@@ -14,7 +14,11 @@ namespace mfem::mesh {
 // result has about targetPoints vertices (within 10 % after at most 6 tries; never fewer than the
 // surface's own vertices, which it keeps: TetGen may add Steiner points on the surface, it never
 // moves or drops the input's). name: for error messages. Throws MeshError where tetrahedralize does.
-TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name);
+// keepSurface: TetGen -Y, no Steiner points on the surface either, so every added point is inside
+// (the simulation points' refinement: a point set TetGen's quality bound had made 73 % surface
+// points at 2,000 for the liver sagged 20 % too little; the C3D10 references keep the surface
+// refinement, which a quadratic element uses).
+TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name, bool keepSurface = false);
 
 inline constexpr std::uint32_t kNoVertex = std::numeric_limits<std::uint32_t>::max();
 // For each vertex of `from`, the vertex of `to` at the same position (within `tolerance`, file

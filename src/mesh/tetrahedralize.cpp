@@ -74,9 +74,10 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const LoadOptions& options, c
   if (options.tetgenMaxVolume > 0.0) {
     constexpr double kMinUnitVolume = 1e-9;  // ~1e9 tets in the unit box: far beyond any use here
     const double unitVolume = options.tetgenMaxVolume / (fr.scale * fr.scale * fr.scale);
-    std::snprintf(switches, sizeof switches, "pq%.4fa%.12fQ", options.tetgenQuality, std::max(unitVolume, kMinUnitVolume));
+    std::snprintf(switches, sizeof switches, "p%sq%.4fa%.12fQ", options.tetgenKeepSurface ? "Y" : "",
+                  options.tetgenQuality, std::max(unitVolume, kMinUnitVolume));
   } else {
-    std::snprintf(switches, sizeof switches, "pq%.4fQ", options.tetgenQuality);
+    std::snprintf(switches, sizeof switches, "p%sq%.4fQ", options.tetgenKeepSurface ? "Y" : "", options.tetgenQuality);
   }
   std::vector<double> xyz;
   for (const auto& p : s.position)
