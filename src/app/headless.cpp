@@ -1,6 +1,7 @@
 #include "app/headless.h"
 
 #include "app/export_state.h"
+#include "app/mapped_simulation.h"
 #include "app/orbit_camera.h"
 #include "app/screenshot.h"
 #include "app/session.h"
@@ -105,6 +106,17 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
     for (const auto& file : options.exports) {
       exportState(file, session.input.mesh, x, fields);
       log << "wrote " << file.string() << '\n';
+    }
+  }
+  if (!options.simulationExports.empty()) {  // the simulation points themselves (explicit readback, once)
+    auto* mapped = dynamic_cast<MappedSimulation*>(session.simulation.get());
+    Simulation& sim = mapped ? mapped->inner() : *session.simulation;
+    const mesh::TetMesh& points = mapped ? mapped->simulationMesh() : session.input.mesh;
+    const std::vector<glm::dvec3> x = sim.readPositions();
+    const PointFields fields = sim.readPointFields(x);
+    for (const auto& file : options.simulationExports) {
+      exportState(file, points, x, fields);
+      log << "wrote " << file.string() << " (" << points.position.size() << " simulation points)\n";
     }
   }
   if (options.screenshot) {

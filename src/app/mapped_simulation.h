@@ -52,6 +52,7 @@ class MappedSimulation final : public Simulation {
   std::size_t renderVertexCount() const override { return map_.size(); }
 
   const mesh::TetMesh& simulationMesh() const { return simulation_; }
+  Simulation& inner() { return *inner_; }
   const mesh::VertexMap& map() const { return map_; }
 
  private:

@@ -32,6 +32,12 @@ void parseExport(Options& o, const std::string& value) {
   o.exports.emplace_back(value);
 }
 
+void parseSimulationExport(Options& o, const std::string& value) {
+  const std::string ext = std::filesystem::path(value).extension().string();
+  if (ext != ".tet" && ext != ".vtu") fail("--export-simulation: expected a .tet or .vtu file, got '" + value + "'");
+  o.simulationExports.emplace_back(value);
+}
+
 void parseScreenshot(Options& o, const std::string& value) {
   if (std::filesystem::path(value).extension() != ".png")
     fail("--screenshot: expected a .png file, got '" + value + "'");
@@ -58,6 +64,7 @@ const std::map<std::string, ValueHandler>& valueOptions() {
          o.overrides.push_back(v);
        }},
       {"--export", parseExport},
+      {"--export-simulation", parseSimulationExport},
       {"--render", [](Options& o, const std::string& v) {
          const auto mode = parseRenderMode(v);
          if (!mode) fail("--render: expected volume, volume+surface, surface, wireframe or points, got '" + v + "'");
@@ -128,6 +135,9 @@ Opens a scene (.json) or a mesh file (.tet .off .node/.ele .msh .vtk .vtu .mesh,
   --export OUT.tet|OUT.vtu
                         write the final state (repeatable); .vtu holds positions, displacement,
                         strain energy density, von Mises stress and det F per point
+  --export-simulation OUT.tet|OUT.vtu
+                        the same of the simulation points and their tets when the scene simulates
+                        points of its own (simulation.points / simulation.mesh); else as --export
   --render MODE         volume | volume+surface | surface | wireframe | points (default: the scene's render.mode,
                         else volume)
   --size WxH            window or offscreen image size (default 1280x800)

@@ -28,6 +28,7 @@ struct Options {
   Backend backend = Backend::Gpu;
   std::vector<std::string> overrides;          // "key.path=value", applied in order (sim/scene.h)
   std::vector<std::filesystem::path> exports;  // .tet and/or .vtu files written with the final state
+  std::vector<std::filesystem::path> simulationExports;  // the same of the simulation points (scene key simulation)
   std::optional<RenderMode> render;  // --render; absent: the scene's render.mode
   int width = 1280, height = 800;              // window or offscreen size, pixels
   std::optional<std::filesystem::path> screenshot;  // PNG of the last frame

@@ -92,6 +92,20 @@ double beamSag(const std::string& E, int frames) {
 }
 }  // namespace
 
+TEST(Cli, ExportsTheRenderedMeshAndOnRequestTheSimulationPoints) {
+  const auto rendered = test::scratch("liver_rendered.vtu"), points = test::scratch("liver_points.tet");
+  const std::string scene = std::string(MFEM_DATA_DIR) + "/scenes/liver.json";
+  const auto r = runApp(scene + " --headless --backend cpu --frames 3 --set simulation.points=600 --export " +
+                        rendered.string() + " --export-simulation " + points.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("simulated on "), std::string::npos) << r.output;
+  const mesh::TetMesh rest = mesh::loadMesh(std::string(MFEM_DATA_DIR) + "/liver.tet");
+  EXPECT_EQ(mesh::loadMesh(rendered).position.size(), rest.position.size());
+  const mesh::TetMesh sim = mesh::loadMesh(points);
+  EXPECT_NEAR(double(sim.position.size()), 600.0, 90.0);
+  EXPECT_LT(sim.position.size(), rest.position.size());
+}
+
 TEST(Cli, StifferBeamDeflectsLess) {
   // Heavily damped so both have settled near their static sag after 2 s; static sag ~ 1/E.
   const double soft = beamSag("1e6", 120), stiff = beamSag("4e6", 120);
