@@ -26,7 +26,9 @@ MappedSimulation::MappedSimulation(std::unique_ptr<Simulation> inner, const mesh
       renderRest_(render.position),
       simulation_(std::move(simulation)),
       map_(std::move(map)),
-      hostCounted_(hostCounted) {}
+      hostCounted_(hostCounted) {
+  if (!hostCounted_) makeGpu();  // the GPU backend has a context: the meter's mapped staging exists before any frame
+}
 
 MappedSimulation::~MappedSimulation() = default;
 
@@ -45,21 +47,33 @@ void MappedSimulation::setPointScalar(PointScalar which) {
   scalarsFresh_ = false;
 }
 
-void MappedSimulation::mapOnGpu(bool withScalar) {
-  if (!gpu_) {
-    gl::Program program = gl::buildProgram({{GL_COMPUTE_SHADER, "render/map_vertices.comp"}});
-    std::vector<glm::vec4> weights(map_.size());
-    for (std::size_t v = 0; v < map_.size(); ++v) weights[v] = glm::vec4(map_.weight[v]);
-    gl::Buffer scalars(GLsizeiptr(std::max<std::size_t>(map_.size(), 1) * sizeof(float)), nullptr, 0);
-    scalars.label("map.render.scalar");
-    gpu_ = std::make_unique<Gpu>(Gpu{std::move(program), 0, 0, 0, 0, vec4Buffer(map_.size(), map_.point.data(), 0, "map.points"),
-                                     vec4Buffer(map_.size(), weights.data(), 0, "map.weights"),
-                                     vec4Buffer(map_.size(), nullptr, 0, "map.render.position"), std::move(scalars)});
-    gpu_->count = gpu_->program.uniform("count");
-    gpu_->mapScalar = gpu_->program.uniform("mapScalar");
-    gpu_->stride = gpu_->program.uniform("scalarStride");
-    gpu_->offset = gpu_->program.uniform("scalarOffset");
+void MappedSimulation::makeGpu() {
+  gpu_ = std::make_unique<Gpu>();
+  gpu_->program = gl::buildProgram({{GL_COMPUTE_SHADER, "render/map_vertices.comp"}});
+  std::vector<glm::vec4> weights(map_.size());
+  for (std::size_t v = 0; v < map_.size(); ++v) weights[v] = glm::vec4(map_.weight[v]);
+  gpu_->points = vec4Buffer(map_.size(), map_.point.data(), 0, "map.points");
+  gpu_->weights = vec4Buffer(map_.size(), weights.data(), 0, "map.weights");
+  gpu_->positions = vec4Buffer(map_.size(), nullptr, 0, "map.render.position");
+  gpu_->scalars = gl::Buffer(GLsizeiptr(std::max<std::size_t>(map_.size(), 1) * sizeof(float)), nullptr, 0);
+  gpu_->scalars.label("map.render.scalar");
+  if (!hostCounted_) {
+    std::vector<glm::uvec4> tets(renderTets_);
+    gpu_->meter = gl::buildProgram({{GL_COMPUTE_SHADER, "render/count_inverted.comp"}});
+    gpu_->meterTets = gpu_->meter.uniform("tetCount");
+    gpu_->tets = vec4Buffer(tets.size(), tets.data(), 0, "map.render.tets");
+    gpu_->counter = gl::Buffer(sizeof(GLuint), nullptr, 0);
+    gpu_->counter.label("map.render.inverted");
+    gpu_->readback = std::make_unique<gl::StatusReadback>(1, "map.render.inverted.staging");
   }
+  gpu_->count = gpu_->program.uniform("count");
+  gpu_->mapScalar = gpu_->program.uniform("mapScalar");
+  gpu_->stride = gpu_->program.uniform("scalarStride");
+  gpu_->offset = gpu_->program.uniform("scalarOffset");
+}
+
+void MappedSimulation::mapOnGpu(bool withScalar) {
+  if (!gpu_) makeGpu();
   Gpu& g = *gpu_;
   // The inner buffers first: the CPU backend uploads its state when asked.
   const gl::Buffer& from = inner_->positionBuffer();
@@ -81,8 +95,24 @@ void MappedSimulation::mapOnGpu(bool withScalar) {
   glDispatchCompute(GLuint((map_.size() + kGroup - 1) / kGroup), 1, 1);
   // The renderer fetches both as texture buffers (and the surface pass as vertex attributes).
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+  if (g.readback) countInverted(g);
   positionsFresh_ = true;
   scalarsFresh_ = scalarsFresh_ || withScalar;
+}
+
+void MappedSimulation::countInverted(Gpu& g) {
+  if (g.readback->poll()) g.inverted = g.readback->words()[0];  // an earlier frame's count, arrived
+  if (g.readback->inFlight()) return;                          // one count in flight at a time
+  const GLuint zero = 0;
+  glClearNamedBufferData(g.counter.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glUseProgram(g.meter.id());
+  glProgramUniform1ui(g.meter.id(), g.meterTets, GLuint(renderTets_.size()));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, g.positions.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, g.tets.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, g.counter.id());
+  glDispatchCompute(GLuint((renderTets_.size() + kGroup - 1) / kGroup), 1, 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  g.readback->request(g.counter);
 }
 
 const gl::Buffer& MappedSimulation::positionBuffer() {
@@ -96,7 +126,7 @@ render::ScalarView MappedSimulation::scalarBuffer() {
 }
 
 std::optional<std::size_t> MappedSimulation::invertedTets() const {
-  if (!hostCounted_) return std::nullopt;  // the GPU's meter counts simulation tets: not shown for the rendered mesh
+  if (!hostCounted_) return gpu_ ? gpu_->inverted : std::nullopt;  // the newest count that has arrived
   return mesh::invertedTets(renderTets_, mesh::mapPositions(map_, inner_->readPositions()));
 }
 

@@ -7,11 +7,13 @@
 //             (shaders/render/map_vertices.comp) after each frame, on the GPU, no readback;
 //   reading:  readPositions(), readPointFields(), summary() and (CPU backend) the folded-tet meter
 //             map the inner state on the host in double, so export and the meter see the rendered
-//             mesh.
+//             mesh; the GPU backend's meter counts the mapped rendered tets on the GPU after each
+//             mapping and arrives through a fenced status readback, never waited for.
 // Picking and the grab act on the simulation points (the nearest one to the ray); the grab marker
 // draws from markerPositionBuffer(), the inner positions its pick record indexes.
 #include "app/simulation.h"
 #include "gl/handles.h"
+#include "gl/status_readback.h"
 #include "mesh/vertex_map.h"
 
 #include <memory>
@@ -59,10 +61,19 @@ class MappedSimulation final : public Simulation {
   // The compute pass and its buffers, made on first use: a headless CPU run has no GL context.
   struct Gpu {
     gl::Program program;
-    GLint count, mapScalar, stride, offset;
+    GLint count = -1, mapScalar = -1, stride = -1, offset = -1;
     gl::Buffer points, weights, positions, scalars;
+    // The folded meter of the GPU backend: count_inverted.comp into `counter` after each mapping,
+    // fetched through a fenced readback that is never waited for.
+    gl::Program meter;
+    GLint meterTets = -1;
+    gl::Buffer tets, counter;
+    std::unique_ptr<gl::StatusReadback> readback;
+    std::optional<std::size_t> inverted;
   };
+  void makeGpu();
   void mapOnGpu(bool withScalar);
+  void countInverted(Gpu& g);
 
   std::unique_ptr<Simulation> inner_;
   std::vector<glm::uvec4> renderTets_;

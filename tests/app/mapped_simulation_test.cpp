@@ -75,6 +75,14 @@ TEST_P(MappedSimulation, ExportSummaryAndMeterDescribeTheRenderedMesh) {
   EXPECT_DOUBLE_EQ(s.maxDisplacement, maxU);
   if (GetParam() == app::Backend::Cpu) {
     EXPECT_EQ(sim.invertedTets(), s.invertedTets);  // counted on the host every frame
+  } else {  // counted on the GPU after each mapping, arriving a frame later
+    EXPECT_FALSE(sim.invertedTets().has_value()) << "a count before any mapping";
+    sim.positionBuffer();  // maps the state x was read from and requests its count
+    glFinish();
+    sim.step(session.input.scene.settings, 0);
+    sim.positionBuffer();  // polls the arrived count
+    ASSERT_TRUE(sim.invertedTets().has_value());
+    EXPECT_EQ(*sim.invertedTets(), s.invertedTets);
   }
 }
 
