@@ -9,11 +9,13 @@
 //           apart along the body's longest axis).
 // Cost: ms per simulated frame of the shipped scene's own settings (gravity on), after 20 frames of
 // sag: the CPU reference (both threads) and the GPU path (GpuSolver + the mapping pass, glFinish per
-// batch) on whatever GL the EGL context gets. A table on stdout and OUTDIR/resolution_sweep.csv.
+// batch) on whatever GL the EGL context gets. A table on stdout, OUTDIR/resolution_sweep.csv and .png;
+// --plot CSV only re-draws OUTDIR/resolution_sweep.png from a sweep's CSV.
 #include "app/simulation.h"
 #include "app/paths.h"
 #include "bench/organ_cases.h"
 #include "bench/registry.h"
+#include "bench/report_plot.h"
 #include "bench/report_runs.h"
 #include "gl/headless_context.h"
 #include "mesh/load_mesh.h"
@@ -21,6 +23,7 @@
 #include "mesh/resample.h"
 #include "sim/scene.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -98,6 +101,43 @@ std::pair<std::uint32_t, std::uint32_t> extremes(const mesh::TetMesh& m) {
   return {lo, hi};
 }
 
+// The knob's trade in one figure from the sweep's CSV: |static error| against CPU ms per simulated
+// frame, a line per body (its full-resolution reference row has no error and is left out).
+void plotSweep(const std::filesystem::path& csv, const std::filesystem::path& png) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error(csv.string() + ": cannot open");
+  std::string line;
+  std::getline(in, line);
+  std::vector<report::Series> series;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
+    if (f.size() < 9) continue;
+    if (f[0] != "liver" && f[2] == "0") continue;  // the body's own reference run: no error of its own
+    const std::string label = f[0] == "liver" ? "liver: max |u| vs CalculiX C3D10" : f[0] + ": head vs all its vertices";
+    if (series.empty() || series.back().label != label) series.push_back({label, {}, {}});
+    series.back().x.push_back(std::stod(f[5]));
+    series.back().y.push_back(std::abs(std::stod(f[8])));
+  }
+  for (report::Series& s : series) {  // along the cost axis: the line then reads as the trade
+    std::vector<std::size_t> order(s.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
+    report::Series sorted{s.label, {}, {}};
+    for (const std::size_t i : order) sorted.x.push_back(s.x[i]), sorted.y.push_back(s.y[i]);
+    s = std::move(sorted);
+  }
+  report::Plot plot;
+  plot.logY = false;
+  plot.title = "Simulation points: static error against cost (meshless-bench resolution)";
+  plot.xLabel = "CPU ms per simulated frame (shipped scene)";
+  plot.yLabel = "|static error| (%)";
+  plot.footer = {"StVK statics, c = 0.3, h = 2; each marker one simulation-point count (" + csv.filename().string() + ")"};
+  plot.series = std::move(series);
+  report::writePlot(png, plot);
+}
+
 int benchResolution(const std::vector<std::string>& args) {
   if (args.empty()) {
     std::fprintf(stderr, "usage: meshless-bench resolution OUTDIR [--points n1,n2] [--cases liver,raptor] [--frames N]\n");
@@ -109,6 +149,11 @@ int benchResolution(const std::vector<std::string>& args) {
   std::vector<std::size_t> points{0, 500, 1000, 2000, 4000, 8000};
   std::string cases = "liver,raptor";
   int frames = 10;
+  for (std::size_t a = 1; a + 1 < args.size(); ++a)
+    if (args[a] == "--plot") {  // re-plot a sweep's CSV without re-running it
+      plotSweep(args[a + 1], ctx.outdir / "resolution_sweep.png");
+      return 0;
+    }
   for (std::size_t a = 1; a < args.size(); ++a) {
     if (args[a] == "--points" && a + 1 < args.size()) points = parseCounts(args[++a]);
     else if (args[a] == "--cases" && a + 1 < args.size()) cases = args[++a];
@@ -171,6 +216,8 @@ int benchResolution(const std::vector<std::string>& args) {
                         (r.converged ? "" : ", not settled"));
     }
   }
+  csv.close();
+  plotSweep(ctx.outdir / "resolution_sweep.csv", ctx.outdir / "resolution_sweep.png");
   return 0;
 }
 
