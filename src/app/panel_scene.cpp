@@ -54,7 +54,11 @@ void scenePanel(ViewerState& state, const ViewerStats& stats) {
 
 void statsPanel(const ViewerStats& stats) {
   if (!ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::Text("%zu points, %zu tets, backend %s", stats.points, stats.tets, stats.backend.c_str());
+  if (stats.renderVertices != stats.points)  // simulated on points of its own (scene key simulation)
+    ImGui::Text("%zu simulation points, %zu rendered vertices, %zu tets, backend %s", stats.points, stats.renderVertices,
+                stats.tets, stats.backend.c_str());
+  else
+    ImGui::Text("%zu points, %zu tets, backend %s", stats.points, stats.tets, stats.backend.c_str());
   ImGui::Text("substeps per frame: %d (real time needs %d)", stats.substeps, stats.requiredSubsteps);
   slowMotionNote(stats);
   const auto ms = [](const std::optional<double>& v) { return v ? *v : -1.0; };
