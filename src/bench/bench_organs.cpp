@@ -55,7 +55,7 @@ int benchOrgans(const std::vector<std::string>& args) {
                 c.mesh.position.size(), ref->points.back(), 100 * ref->change, 1e3 * ref->maxU.back(), ref->wallS);
     if (cs.empty()) continue;
     const CalculixResult lin = calculixStatic(c.mesh, c.settings, report::fixedFlags(c.mesh, c.settings),
-                                              ctx.outdir / "calculix", "c3d4_native", Element::C3D4);
+                                              ctx.outdir / "calculix", report::slug(c.name) + "_c3d4", Element::C3D4);
     row("C3D4 native", lin.displacement, 0, lin.wallS);
     for (double n : points)
       for (double k : cs) {

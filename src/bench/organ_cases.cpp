@@ -98,14 +98,14 @@ std::vector<OrganCase> organCases(const Context& ctx) {
   return out;
 }
 
-namespace {
-
 std::string slug(const std::string& name) {
   std::string s;
   for (char ch : name)
     if (std::isalnum(static_cast<unsigned char>(ch))) s += char(std::tolower(static_cast<unsigned char>(ch)));
   return s;
 }
+
+namespace {
 
 std::string cacheKey(const Context& ctx, const OrganCase& c) {
   std::ostringstream k;

@@ -24,6 +24,8 @@ struct OrganCase {
 // Every case whose file is present (the shared ones are skipped with a progress line when
 // ../shared/data is absent); quick: the shipped liver only.
 std::vector<OrganCase> organCases(const Context& ctx);
+// A case's name as a CalculiX job stem: its letters and digits, lower case ("SOFA liver2" -> "sofaliver2").
+std::string slug(const std::string& name);
 
 inline constexpr double kConvergedChange = 0.005;  // max |u| change between two refinements
 

@@ -58,7 +58,7 @@ Row meshlessRow(const OrganCase& c, const OrganReference& ref, double stabilizat
 
 Row linearTetRows(const Context& ctx, const OrganCase& c, const OrganReference& ref, std::vector<Row>& rows) {
   const CalculixResult lin = calculixStatic(c.mesh, c.settings, fixedFlags(c.mesh, c.settings), ctx.outdir / "calculix",
-                                            "c3d4_native", Element::C3D4);
+                                            slug(c.name) + "_c3d4", Element::C3D4);
   Row r = scored(c, "CalculiX C3D4 (same mesh)", ref, lin.displacement);
   r.wallS = lin.wallS;
   rows.push_back(r);
