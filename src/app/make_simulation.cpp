@@ -2,7 +2,6 @@
 #include "app/gpu_simulation.h"
 #include "app/mapped_simulation.h"
 #include "mesh/load_mesh.h"
-#include "mesh/mesh_stats.h"
 #include "mesh/resample.h"
 
 namespace mfem::app {
@@ -22,9 +21,7 @@ std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh&
                                            const sim::SimulationPoints& points, const std::string& name) {
   if (points.empty()) return makeSimulation(backend, render, settings);
   mesh::TetMesh simulation = simulationMesh(render, points, name);
-  const mesh::Box b = mesh::boundingBox(render.position);
-  constexpr double kCoincide = 1e-9;  // of the body's diagonal: the same vertex, up to TetGen's rounding
-  mesh::VertexMap map = mesh::mapVertices(simulation, render.position, kCoincide * glm::length(b.max - b.min));
+  mesh::VertexMap map = mesh::mapVertices(simulation, render);
   std::unique_ptr<Simulation> inner = makeSimulation(backend, simulation, settings);
   return std::make_unique<MappedSimulation>(std::move(inner), render, std::move(simulation), std::move(map),
                                             backend == Backend::Cpu);

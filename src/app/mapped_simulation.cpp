@@ -2,14 +2,18 @@
 
 #include "gl/shader.h"
 #include "mesh/mesh_stats.h"
+#include "sim/gpu/layout.h"
+#include "sim/gpu/records.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <utility>
 
 namespace mfem::app {
 namespace {
 
 constexpr GLuint kGroup = 256;  // map_vertices.comp's local_size_x
+constexpr std::size_t kStatusWords = sizeof(sim::gpu::StatusWords) / sizeof(std::uint32_t);
 
 gl::Buffer vec4Buffer(std::size_t count, const void* data, GLbitfield flags, const char* label) {
   gl::Buffer b(GLsizeiptr(std::max<std::size_t>(count, 1) * 4 * sizeof(float)), data, flags);
@@ -58,13 +62,14 @@ void MappedSimulation::makeGpu() {
   gpu_->scalars = gl::Buffer(GLsizeiptr(std::max<std::size_t>(map_.size(), 1) * sizeof(float)), nullptr, 0);
   gpu_->scalars.label("map.render.scalar");
   if (!hostCounted_) {
-    std::vector<glm::uvec4> tets(renderTets_);
-    gpu_->meter = gl::buildProgram({{GL_COMPUTE_SHADER, "render/count_inverted.comp"}});
+    gpu_->meter = gl::buildProgram({{GL_COMPUTE_SHADER, "sim/inverted.comp"}});
     gpu_->meterTets = gpu_->meter.uniform("tetCount");
-    gpu_->tets = vec4Buffer(tets.size(), tets.data(), 0, "map.render.tets");
-    gpu_->counter = gl::Buffer(sizeof(GLuint), nullptr, 0);
-    gpu_->counter.label("map.render.inverted");
-    gpu_->readback = std::make_unique<gl::StatusReadback>(1, "map.render.inverted.staging");
+    gpu_->tets = vec4Buffer(renderTets_.size(), renderTets_.data(), 0, "map.render.tets");
+    gpu_->status = gl::Buffer(sizeof(sim::gpu::StatusWords), nullptr, 0);
+    gpu_->status.label("map.render.status");
+    gpu_->positionView = gl::Texture::bufferView(gpu_->positions, GL_RGBA32F);
+    gpu_->tetView = gl::Texture::bufferView(gpu_->tets, GL_RGBA32UI);
+    gpu_->readback = std::make_unique<gl::StatusReadback>(kStatusWords, "map.render.status.staging");
   }
   gpu_->count = gpu_->program.uniform("count");
   gpu_->mapScalar = gpu_->program.uniform("mapScalar");
@@ -101,18 +106,22 @@ void MappedSimulation::mapOnGpu(bool withScalar) {
 }
 
 void MappedSimulation::countInverted(Gpu& g) {
-  if (g.readback->poll()) g.inverted = g.readback->words()[0];  // an earlier frame's count, arrived
-  if (g.readback->inFlight()) return;                          // one count in flight at a time
+  constexpr std::size_t kInvertedWord = offsetof(sim::gpu::StatusWords, inverted) / sizeof(std::uint32_t);
+  if (g.readback->poll()) g.inverted = g.readback->words()[kInvertedWord];  // an earlier frame's count, arrived
+  if (g.readback->inFlight()) return;                                      // one count in flight at a time
   const GLuint zero = 0;
-  glClearNamedBufferData(g.counter.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glClearNamedBufferData(g.status.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   glUseProgram(g.meter.id());
-  glProgramUniform1ui(g.meter.id(), g.meterTets, GLuint(renderTets_.size()));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, g.positions.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, g.tets.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, g.counter.id());
-  glDispatchCompute(GLuint((renderTets_.size() + kGroup - 1) / kGroup), 1, 1);
+  glProgramUniform1i(g.meter.id(), g.meterTets, GLint(renderTets_.size()));
+  glBindTextureUnit(sim::gpu::layout::kUnitPosition, g.positionView.id());
+  glBindTextureUnit(sim::gpu::layout::kUnitTetCorners, g.tetView.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, sim::gpu::layout::kSsboStatus, g.status.id());
+  glDispatchCompute(GLuint((renderTets_.size() + sim::gpu::layout::kComputeGroup - 1) / sim::gpu::layout::kComputeGroup), 1, 1);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  g.readback->request(g.counter);
+  glBindTextureUnit(sim::gpu::layout::kUnitPosition, 0);
+  glBindTextureUnit(sim::gpu::layout::kUnitTetCorners, 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, sim::gpu::layout::kSsboStatus, 0);
+  g.readback->request(g.status);
 }
 
 const gl::Buffer& MappedSimulation::positionBuffer() {

@@ -63,11 +63,13 @@ class MappedSimulation final : public Simulation {
     gl::Program program;
     GLint count = -1, mapScalar = -1, stride = -1, offset = -1;
     gl::Buffer points, weights, positions, scalars;
-    // The folded meter of the GPU backend: count_inverted.comp into `counter` after each mapping,
-    // fetched through a fenced readback that is never waited for.
+    // The folded meter of the GPU backend: the solver's own meter pass (shaders/sim/inverted.comp) on
+    // the rendered tets and the mapped positions after each mapping, into a status block fetched
+    // through a fenced readback that is never waited for.
     gl::Program meter;
     GLint meterTets = -1;
-    gl::Buffer tets, counter;
+    gl::Buffer tets, status;
+    gl::Texture positionView, tetView;
     std::unique_ptr<gl::StatusReadback> readback;
     std::optional<std::size_t> inverted;
   };

@@ -7,18 +7,9 @@
 #include "bench/registry.h"
 
 #include <cstdio>
-#include <sstream>
 
 namespace mfem::bench {
 namespace {
-
-std::vector<double> parseList(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) v.push_back(std::stod(item));
-  return v;
-}
 
 int benchOrgans(const std::vector<std::string>& args) {
   if (args.empty()) {
@@ -31,9 +22,9 @@ int benchOrgans(const std::vector<std::string>& args) {
   std::string filter;
   std::vector<double> points{0.0};  // simulation points: 0 = the native vertices
   for (std::size_t a = 1; a < args.size(); ++a) {
-    if (args[a] == "--c" && a + 1 < args.size()) cs = parseList(args[++a]);
+    if (args[a] == "--c" && a + 1 < args.size()) cs = report::numberList(args[++a]);
     else if (args[a] == "--cases" && a + 1 < args.size()) filter = args[++a];
-    else if (args[a] == "--points" && a + 1 < args.size()) points = parseList(args[++a]);
+    else if (args[a] == "--points" && a + 1 < args.size()) points = report::numberList(args[++a]);
     else if (args[a] == "--quick") ctx.quick = true;
     else if (args[a] == "--refs-only") cs.clear();
   }

@@ -27,18 +27,9 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 namespace mfem::bench {
 namespace {
-
-std::vector<std::size_t> parseCounts(const std::string& s) {
-  std::vector<std::size_t> v;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) v.push_back(std::size_t(std::stoul(item)));
-  return v;
-}
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -110,9 +101,7 @@ void plotSweep(const std::filesystem::path& csv, const std::filesystem::path& pn
   std::getline(in, line);
   std::vector<report::Series> series;
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
+    const std::vector<std::string> f = report::splitCommas(line);
     if (f.size() < 9) continue;
     if (f[0] != "liver" && f[2] == "0") continue;  // the body's own reference run: no error of its own
     const std::string label = f[0] == "liver" ? "liver: max |u| vs CalculiX C3D10" : f[0] + ": head vs all its vertices";
@@ -155,7 +144,10 @@ int benchResolution(const std::vector<std::string>& args) {
       return 0;
     }
   for (std::size_t a = 1; a < args.size(); ++a) {
-    if (args[a] == "--points" && a + 1 < args.size()) points = parseCounts(args[++a]);
+    if (args[a] == "--points" && a + 1 < args.size()) {
+      points.clear();
+      for (const std::string& n : report::splitCommas(args[++a])) points.push_back(std::size_t(std::stoul(n)));
+    }
     else if (args[a] == "--cases" && a + 1 < args.size()) cases = args[++a];
     else if (args[a] == "--frames" && a + 1 < args.size()) frames = std::stoi(args[++a]);
   }

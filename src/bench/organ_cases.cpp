@@ -273,19 +273,11 @@ std::uint32_t watchedVertex(const OrganCase& c, const OrganReference& ref) {
 OrganRun settleOrgan(const OrganCase& c, const sim::Settings& s, std::uint32_t watched, std::size_t simulationPoints) {
   constexpr double kRestTolerance = 1e-5, kMaxSettleTime = 12.0;
   const mesh::TetMesh simulation = simulationPoints > 0 ? mesh::resampleBody(c.mesh, simulationPoints, c.source) : c.mesh;
-  const mesh::Box b = mesh::boundingBox(c.mesh.position);
-  const mesh::VertexMap map = mesh::mapVertices(simulation, c.mesh.position, 1e-9 * glm::length(b.max - b.min));
+  const mesh::VertexMap map = mesh::mapVertices(simulation, c.mesh);
   sim::cpu::CpuSolver solver(simulation, s, 0);
-  const glm::uvec4 wp = map.point[watched];
-  const glm::dvec4 ww = map.weight[watched];
-  const auto watchedPosition = [&] {
-    glm::dvec3 x(0.0);
-    for (int a = 0; a < 4; ++a) x += ww[a] * solver.position()[wp[a]];
-    return x;
-  };
   const glm::dvec3 rest = c.mesh.position[watched];
-  const Settled settled = settleFrames([&] { solver.step(); },
-                                       [&] { return glm::dvec3(0.0, 0.0, glm::length(watchedPosition() - rest)); },
+  const auto watchedU = [&] { return glm::length(mesh::mappedPosition(map, solver.position(), watched) - rest); };
+  const Settled settled = settleFrames([&] { solver.step(); }, [&] { return glm::dvec3(0.0, 0.0, watchedU()); },
                                        s.dt, kRestTolerance, kMaxSettleTime);
   OrganRun r;
   r.converged = settled.converged && settled.finite;

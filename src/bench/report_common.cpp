@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -35,6 +36,19 @@ std::string fixed(double v, int decimals) {
   char text[48];
   std::snprintf(text, sizeof text, "%.*f", decimals, v);
   return text;
+}
+
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) items.push_back(item);
+  return items;
+}
+
+std::vector<double> numberList(const std::string& text) {
+  std::vector<double> v;
+  for (const std::string& item : splitCommas(text)) v.push_back(std::stod(item));
+  return v;
 }
 
 std::string signedPercent(double pct) {

@@ -31,6 +31,10 @@ void progress(const Context& ctx, const std::string& message);
 
 std::string num(double v, int digits = 4);   // %.{digits}g, "nan"/"inf" for non-finite values
 std::string fixed(double v, int decimals);   // %.{decimals}f
+// The comma-separated items of a command-line list ("0,0.3") or a CSV line, as written.
+std::vector<std::string> splitCommas(const std::string& text);
+// The same items as numbers (std::stod; throws std::invalid_argument on a non-number).
+std::vector<double> numberList(const std::string& text);
 std::string signedPercent(double pct);       // "+1.2 %", "-0.4 %"; "-" for a non-finite value
 
 // Scene facts in words, so that the prose follows the loaded scene: "30 kPa", "100 MPa", "10 GPa"

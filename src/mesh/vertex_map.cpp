@@ -1,5 +1,6 @@
 #include "vertex_map.h"
 
+#include "mesh_stats.h"
 #include "remesh.h"
 #include "tet_locator.h"
 
@@ -29,18 +30,36 @@ VertexMap mapVertices(const TetMesh& simulation, const std::vector<glm::dvec3>& 
   return map;
 }
 
-std::vector<glm::dvec3> mapPositions(const VertexMap& map, const std::vector<glm::dvec3>& x) {
-  std::vector<glm::dvec3> out(map.size());
-  for (std::size_t v = 0; v < map.size(); ++v)
-    for (int a = 0; a < 4; ++a) out[v] += map.weight[v][a] * x.at(map.point[v][a]);
+VertexMap mapVertices(const TetMesh& simulation, const TetMesh& render) {
+  const Box b = boundingBox(render.position);
+  return mapVertices(simulation, render.position, kCoincide * glm::length(b.max - b.min));
+}
+
+namespace {
+
+// sum_a w_a values[p_a] of render vertex v.
+template <class T>
+T combine(const VertexMap& map, const std::vector<T>& values, std::size_t v) {
+  T out(0);
+  for (int a = 0; a < 4; ++a) out += map.weight[v][a] * values.at(map.point[v][a]);
   return out;
 }
 
-std::vector<double> mapScalars(const VertexMap& map, const std::vector<double>& s) {
-  std::vector<double> out(map.size(), 0.0);
-  for (std::size_t v = 0; v < map.size(); ++v)
-    for (int a = 0; a < 4; ++a) out[v] += map.weight[v][a] * s.at(map.point[v][a]);
+template <class T>
+std::vector<T> combineAll(const VertexMap& map, const std::vector<T>& values) {
+  std::vector<T> out(map.size());
+  for (std::size_t v = 0; v < map.size(); ++v) out[v] = combine(map, values, v);
   return out;
 }
+
+}  // namespace
+
+glm::dvec3 mappedPosition(const VertexMap& map, const std::vector<glm::dvec3>& x, std::size_t v) {
+  return combine(map, x, v);
+}
+
+std::vector<glm::dvec3> mapPositions(const VertexMap& map, const std::vector<glm::dvec3>& x) { return combineAll(map, x); }
+
+std::vector<double> mapScalars(const VertexMap& map, const std::vector<double>& s) { return combineAll(map, s); }
 
 }  // namespace mfem::mesh

@@ -23,7 +23,13 @@ struct VertexMap {
 // render: rest positions of the rendered mesh; simulation: the simulation points' rest mesh.
 // tolerance: how close (file units) a render vertex must be to a simulation point to coincide.
 VertexMap mapVertices(const TetMesh& simulation, const std::vector<glm::dvec3>& render, double tolerance);
-// The same map applied to a per-point quantity of the simulation (positions, scalars).
+// The same with the tolerance every resampled body uses: kCoincide of the rendered mesh's bounding-box
+// diagonal (the same vertex up to TetGen's unit-frame rounding).
+inline constexpr double kCoincide = 1e-9;
+VertexMap mapVertices(const TetMesh& simulation, const TetMesh& render);
+// The same map applied to a per-point quantity of the simulation (positions, scalars); mappedPosition
+// for one render vertex v.
+glm::dvec3 mappedPosition(const VertexMap& map, const std::vector<glm::dvec3>& simulation, std::size_t v);
 std::vector<glm::dvec3> mapPositions(const VertexMap& map, const std::vector<glm::dvec3>& simulation);
 std::vector<double> mapScalars(const VertexMap& map, const std::vector<double>& simulation);
 
