@@ -11,7 +11,6 @@ layout(std430, binding = 4) readonly buffer SimulationScalars { float simulation
 layout(std430, binding = 5) writeonly buffer RenderScalars { float renderScalar[]; };
 
 uniform uint count;         // render vertices
-uniform bool mapScalar;     // also map the scalar view (bindings 4 and 5)
 uniform int scalarStride;   // the view's stride and offset, floats
 uniform int scalarOffset;
 
@@ -22,15 +21,15 @@ void main() {
   vec4 w = mapWeight[v];
   if (w.yzw == vec3(0.0)) {  // a coinciding vertex: an exact copy
     renderPosition[v] = vec4(simulationPosition[p.x].xyz, 1.0);
-    if (mapScalar) renderScalar[v] = simulationScalar[int(p.x) * scalarStride + scalarOffset];
+    renderScalar[v] = simulationScalar[int(p.x) * scalarStride + scalarOffset];
     return;
   }
   vec3 x = vec3(0.0);
   float s = 0.0;
   for (int a = 0; a < 4; ++a) {
     x += w[a] * simulationPosition[p[a]].xyz;
-    if (mapScalar) s += w[a] * simulationScalar[int(p[a]) * scalarStride + scalarOffset];
+    s += w[a] * simulationScalar[int(p[a]) * scalarStride + scalarOffset];
   }
   renderPosition[v] = vec4(x, 1.0);
-  if (mapScalar) renderScalar[v] = s;
+  renderScalar[v] = s;
 }

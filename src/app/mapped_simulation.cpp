@@ -38,17 +38,17 @@ MappedSimulation::~MappedSimulation() = default;
 
 void MappedSimulation::step(const sim::Settings& settings, int maxSubsteps) {
   inner_->step(settings, maxSubsteps);
-  positionsFresh_ = scalarsFresh_ = false;
+  mapped_ = false;
 }
 
 void MappedSimulation::reset() {
   inner_->reset();
-  positionsFresh_ = scalarsFresh_ = false;
+  mapped_ = false;
 }
 
 void MappedSimulation::setPointScalar(PointScalar which) {
   inner_->setPointScalar(which);
-  scalarsFresh_ = false;
+  mapped_ = false;
 }
 
 void MappedSimulation::makeGpu() {
@@ -72,37 +72,32 @@ void MappedSimulation::makeGpu() {
     gpu_->readback = std::make_unique<gl::StatusReadback>(kStatusWords, "map.render.status.staging");
   }
   gpu_->count = gpu_->program.uniform("count");
-  gpu_->mapScalar = gpu_->program.uniform("mapScalar");
   gpu_->stride = gpu_->program.uniform("scalarStride");
   gpu_->offset = gpu_->program.uniform("scalarOffset");
 }
 
-void MappedSimulation::mapOnGpu(bool withScalar) {
+void MappedSimulation::mapOnGpu() {
   if (!gpu_) makeGpu();
   Gpu& g = *gpu_;
   // The inner buffers first: the CPU backend uploads its state when asked.
   const gl::Buffer& from = inner_->positionBuffer();
-  const render::ScalarView view = withScalar ? inner_->scalarBuffer() : render::ScalarView{};
+  const render::ScalarView view = inner_->scalarBuffer();
   const GLuint program = g.program.id();
   glUseProgram(program);
   glProgramUniform1ui(program, g.count, GLuint(map_.size()));
-  glProgramUniform1i(program, g.mapScalar, withScalar ? 1 : 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, from.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, g.points.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, g.weights.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, g.positions.id());
-  if (withScalar) {
-    glProgramUniform1i(program, g.stride, view.stride);
-    glProgramUniform1i(program, g.offset, view.offset);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, view.buffer->id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, g.scalars.id());
-  }
+  glProgramUniform1i(program, g.stride, view.stride);
+  glProgramUniform1i(program, g.offset, view.offset);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, view.buffer->id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, g.scalars.id());
   glDispatchCompute(GLuint((map_.size() + kGroup - 1) / kGroup), 1, 1);
   // The renderer fetches both as texture buffers (and the surface pass as vertex attributes).
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
   if (g.readback) countInverted(g);
-  positionsFresh_ = true;
-  scalarsFresh_ = scalarsFresh_ || withScalar;
+  mapped_ = true;
 }
 
 void MappedSimulation::countInverted(Gpu& g) {
@@ -125,12 +120,12 @@ void MappedSimulation::countInverted(Gpu& g) {
 }
 
 const gl::Buffer& MappedSimulation::positionBuffer() {
-  if (!positionsFresh_) mapOnGpu(false);
+  if (!mapped_) mapOnGpu();
   return gpu_->positions;
 }
 
 render::ScalarView MappedSimulation::scalarBuffer() {
-  if (!scalarsFresh_) mapOnGpu(true);
+  if (!mapped_) mapOnGpu();
   return {&gpu_->scalars, 1, 0};
 }
 

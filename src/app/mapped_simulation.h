@@ -61,7 +61,7 @@ class MappedSimulation final : public Simulation {
   // The compute pass and its buffers, made on first use: a headless CPU run has no GL context.
   struct Gpu {
     gl::Program program;
-    GLint count = -1, mapScalar = -1, stride = -1, offset = -1;
+    GLint count = -1, stride = -1, offset = -1;
     gl::Buffer points, weights, positions, scalars;
     // The folded meter of the GPU backend: the solver's own meter pass (shaders/sim/inverted.comp) on
     // the rendered tets and the mapped positions after each mapping, into a status block fetched
@@ -74,7 +74,8 @@ class MappedSimulation final : public Simulation {
     std::optional<std::size_t> inverted;
   };
   void makeGpu();
-  void mapOnGpu(bool withScalar);
+  // Positions and the shown scalar in one dispatch, once per state (the scalar costs one fetch a vertex).
+  void mapOnGpu();
   void countInverted(Gpu& g);
 
   std::unique_ptr<Simulation> inner_;
@@ -84,7 +85,7 @@ class MappedSimulation final : public Simulation {
   mesh::VertexMap map_;
   bool hostCounted_;
   std::unique_ptr<Gpu> gpu_;
-  bool positionsFresh_ = false, scalarsFresh_ = false;
+  bool mapped_ = false;  // the GPU buffers hold the current state's map
 };
 
 }  // namespace mfem::app
