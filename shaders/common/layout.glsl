@@ -28,6 +28,9 @@
 #define MFEM_UNIT_GRADIENT 15             // samplerBuffer RGBA32F: F_i, 3 texels per point (columns, w 0)
 #define MFEM_UNIT_TET_DIFFERENCE 16       // samplerBuffer RGBA32F: V_t (F_t - Fbar_t), 3 texels per tet
 #define MFEM_UNIT_TET_FORCE 17            // samplerBuffer RGBA32F: (tet force h_p N, 0) per point
+// A pick among shown vertices that are not the simulation points (pick.comp, src/sim/gpu/picker.h).
+#define MFEM_UNIT_PICK_CARRIER 18     // usamplerBuffer R32UI: the simulation point carrying each shown vertex
+#define MFEM_UNIT_PICK_SIMULATION 19  // samplerBuffer RGBA32F: the simulation points' positions
 
 // Shader storage bindings (compute passes; the clock also STRAIN and FORCE).
 #define MFEM_SSBO_PICK 0    // the pick record (pick_record.glsl)

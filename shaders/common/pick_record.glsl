@@ -1,7 +1,7 @@
 // The pick record (src/sim/gpu/records.h PickRecord; src/sim/gpu/picker.h), 48 bytes: pick.comp
 // finds the point nearest the mouse ray, drag_centroid.comp adds the dragged neighbourhood's
-// centroid. FORCE and the grab marker read it as an RGBA32UI texture buffer (fetchPickRecord,
-// fetchPickHit); the compute passes that write it #define MFEM_PICK_RECORD_STORAGE before the
+// centroid. FORCE and the grab marker read it as an RGBA32UI texture buffer (fetchPickRecord); the
+// compute passes that write it #define MFEM_PICK_RECORD_STORAGE before the
 // include to get the storage block `record`.
 #ifndef MFEM_PICK_RECORD_GLSL
 #define MFEM_PICK_RECORD_GLSL
@@ -17,23 +17,17 @@ struct PickRecord {
   uint offsetSet;     // 1 once offset is stored, 0 after a reset or a new grab
   vec3 centre;        // c: the weighted centroid of p and its forward neighbours, world m (not
                       // "centroid": a GLSL qualifier)
+  uint shown;         // the picked vertex among those searched: p, or the rendered vertex p carries
 };
 
 // The record from its RGBA32UI texture-buffer view: texel 0 holds the first four fields, texel 1
-// offset and offsetSet, texel 2 centre. fetchPickHit reads texel 0 only (offset and centre 0), all
-// that a 16-byte record (the grab marker's view, the CPU backend's upload) holds.
-PickRecord fetchPickHit(usamplerBuffer texels) {
-  uvec4 hit = texelFetch(texels, 0);
-  return PickRecord(hit.x, hit.y, uintBitsToFloat(hit.z), hit.w, vec3(0.0), 0u, vec3(0.0));
-}
-
+// offset and offsetSet, texel 2 centre and shown.
 PickRecord fetchPickRecord(usamplerBuffer texels) {
-  PickRecord r = fetchPickHit(texels);
+  uvec4 hit = texelFetch(texels, 0);
   uvec4 offsetTexel = texelFetch(texels, 1);
-  r.offset = uintBitsToFloat(offsetTexel.xyz);
-  r.offsetSet = offsetTexel.w;
-  r.centre = uintBitsToFloat(texelFetch(texels, 2).xyz);
-  return r;
+  uvec4 centreTexel = texelFetch(texels, 2);
+  return PickRecord(hit.x, hit.y, uintBitsToFloat(hit.z), hit.w, uintBitsToFloat(offsetTexel.xyz), offsetTexel.w,
+                    uintBitsToFloat(centreTexel.xyz), centreTexel.w);
 }
 
 #ifdef MFEM_PICK_RECORD_STORAGE

@@ -2,8 +2,9 @@
 // substep while dragging. For the picked point p of the pick record it sums w_j m_j x_j and w_j m_j
 // over p and its forward neighbours j (w_p = 1, w_j = W(|X_j - X_p|, h_p) / W(0, h_p), the weights
 // FORCE gives them), and writes the weighted centroid c into the record. On the first dispatch of
-// a grab (record.offsetSet == 0) it also stores offset = c - x_p, so FORCE's pull
-// k w_j (target + offset - c) starts at zero. Built with FORCE's variant defines (the kernel).
+// a grab (record.offsetSet == 0) it also adds c - x_p to the offset (0, or x_p - x_shown from a pick
+// among shown vertices), so FORCE's pull k w_j (target + offset - c) starts at target - x_shown:
+// zero along the ray. Built with FORCE's variant defines (the kernel).
 #include "../common/layout.glsl"
 #include "../common/kernels.glsl"
 #include "../common/point_response.glsl"
@@ -43,7 +44,7 @@ void main() {
   vec3 c = partial[0].xyz / partial[0].w;
   record.centre = c;
   if (record.offsetSet == 0u) {
-    record.offset = c - texelFetch(positions, int(record.index)).xyz;
+    record.offset += c - texelFetch(positions, int(record.index)).xyz;
     record.offsetSet = 1u;
   }
 }

@@ -34,6 +34,7 @@ class GpuSimulation final : public Simulation {
   std::vector<glm::dvec3> readPositions() override { return solver_.readPositions(); }
   PointFields readPointFields(const std::vector<glm::dvec3>& position) override;
   const sim::gpu::GpuSolver& solver() const { return solver_; }
+  sim::gpu::GpuSolver& solver() { return solver_; }
 
  private:
   sim::gpu::GpuSolver solver_;

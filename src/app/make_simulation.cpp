@@ -23,8 +23,7 @@ std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh&
   mesh::TetMesh simulation = simulationMesh(render, points, name);
   mesh::VertexMap map = mesh::mapVertices(simulation, render);
   std::unique_ptr<Simulation> inner = makeSimulation(backend, simulation, settings);
-  return std::make_unique<MappedSimulation>(std::move(inner), render, std::move(simulation), std::move(map),
-                                            backend == Backend::Cpu);
+  return std::make_unique<MappedSimulation>(std::move(inner), render, std::move(simulation), std::move(map));
 }
 
 }  // namespace mfem::app

@@ -1,5 +1,6 @@
 #include "app/mapped_simulation.h"
 
+#include "app/gpu_simulation.h"
 #include "gl/shader.h"
 #include "mesh/mesh_stats.h"
 #include "sim/gpu/layout.h"
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
 #include <utility>
 
 namespace mfem::app {
@@ -24,17 +26,19 @@ gl::Buffer vec4Buffer(std::size_t count, const void* data, GLbitfield flags, con
 }  // namespace
 
 MappedSimulation::MappedSimulation(std::unique_ptr<Simulation> inner, const mesh::TetMesh& render,
-                                   mesh::TetMesh simulation, mesh::VertexMap map, bool hostCounted)
+                                   mesh::TetMesh simulation, mesh::VertexMap map)
     : inner_(std::move(inner)),
+      cpu_(dynamic_cast<CpuSimulation*>(inner_.get())),
       renderTets_(render.tets),
       renderRest_(render.position),
       simulation_(std::move(simulation)),
-      map_(std::move(map)),
-      hostCounted_(hostCounted) {
-  if (!hostCounted_) makeGpu();  // the GPU backend has a context: the meter's mapped staging exists before any frame
+      map_(std::move(map)) {
+  if (!cpu_) makeGpu();  // the GPU backend has a context: the meter's mapped staging exists before any frame
 }
 
-MappedSimulation::~MappedSimulation() = default;
+MappedSimulation::~MappedSimulation() {
+  if (auto* gpu = dynamic_cast<GpuSimulation*>(inner_.get())) gpu->solver().pickAmong({});  // our textures go first
+}
 
 void MappedSimulation::step(const sim::Settings& settings, int maxSubsteps) {
   inner_->step(settings, maxSubsteps);
@@ -43,43 +47,113 @@ void MappedSimulation::step(const sim::Settings& settings, int maxSubsteps) {
 
 void MappedSimulation::reset() {
   inner_->reset();
+  grab_.reset();
+  buttonDown_ = false;
   mapped_ = false;
 }
 
 void MappedSimulation::setPointScalar(PointScalar which) {
   inner_->setPointScalar(which);
+  scalar_ = which;
   mapped_ = false;
+}
+
+void MappedSimulation::setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) {
+  if (cpu_) return grabOnHost(glm::dvec3(origin), glm::dvec3(dir), down);
+  if (down && !mapped_) mapOnGpu();  // the press searches what is on screen: this state's mapped vertices
+  inner_->setPickRay(origin, dir, down);
+}
+
+void MappedSimulation::grabOnHost(const glm::dvec3& origin, const glm::dvec3& direction, bool down) {
+  sim::cpu::CpuSolver& solver = cpu_->solver();
+  if (!solver.settings().drag) return;
+  if (!(glm::length(direction) > 0.0)) throw std::invalid_argument("MappedSimulation::setPickRay: zero direction");
+  const glm::dvec3 d = glm::normalize(direction);
+  const bool press = down && !buttonDown_;
+  buttonDown_ = down;
+  if (!down) {
+    if (grab_) solver.setDrag(grab_->point, solver.position()[grab_->point], false);
+    grab_.reset();
+    return;
+  }
+  if (press) {  // the rendered vertex nearest the ray, as CpuSolver::setPickRay chooses among its points
+    grab_.reset();
+    const std::vector<glm::dvec3> x = mesh::mapPositions(map_, solver.position());
+    double best = sim::kPickRadius * solver.pointData().meanEdge;
+    for (std::uint32_t v = 0; v < x.size(); ++v) {
+      const double t = glm::dot(x[v] - origin, d);
+      const double off = glm::length(x[v] - (origin + t * d));
+      if (t > 0.0 && off < best) {
+        best = off;
+        const std::uint32_t p = mesh::carrier(map_, v);
+        grab_ = HostGrab{v, p, t, solver.position()[p] - x[v]};
+      }
+    }
+  }
+  if (grab_) solver.setDrag(grab_->point, origin + grab_->depth * d + grab_->offset, true);
+}
+
+const gl::Buffer& MappedSimulation::pickRecord() {
+  if (!cpu_) return inner_->pickRecord();  // the pick pass wrote the shown vertex and its carrier
+  const std::optional<std::uint32_t> point = grab_ ? std::optional(grab_->point) : std::nullopt;
+  return uploadPickRecord(hostPickRecord_, point, grab_ ? grab_->vertex : 0u, grab_ ? grab_->depth : 0.0,
+                          "map.pickRecord");
 }
 
 void MappedSimulation::makeGpu() {
   gpu_ = std::make_unique<Gpu>();
-  gpu_->program = gl::buildProgram({{GL_COMPUTE_SHADER, "render/map_vertices.comp"}});
-  std::vector<glm::vec4> weights(map_.size());
-  for (std::size_t v = 0; v < map_.size(); ++v) weights[v] = glm::vec4(map_.weight[v]);
-  gpu_->points = vec4Buffer(map_.size(), map_.point.data(), 0, "map.points");
-  gpu_->weights = vec4Buffer(map_.size(), weights.data(), 0, "map.weights");
-  gpu_->positions = vec4Buffer(map_.size(), nullptr, 0, "map.render.position");
-  gpu_->scalars = gl::Buffer(GLsizeiptr(std::max<std::size_t>(map_.size(), 1) * sizeof(float)), nullptr, 0);
+  const GLbitfield written = cpu_ ? GL_DYNAMIC_STORAGE_BIT : 0;  // the CPU backend uploads, the GPU's pass writes
+  gpu_->positions = vec4Buffer(map_.size(), nullptr, written, "map.render.position");
+  gpu_->scalars = gl::Buffer(GLsizeiptr(std::max<std::size_t>(map_.size(), 1) * sizeof(float)), nullptr, written);
   gpu_->scalars.label("map.render.scalar");
-  if (!hostCounted_) {
-    gpu_->meter = gl::buildProgram({{GL_COMPUTE_SHADER, "sim/inverted.comp"}});
-    gpu_->meterTets = gpu_->meter.uniform("tetCount");
-    gpu_->tets = vec4Buffer(renderTets_.size(), renderTets_.data(), 0, "map.render.tets");
-    gpu_->status = gl::Buffer(sizeof(sim::gpu::StatusWords), nullptr, 0);
-    gpu_->status.label("map.render.status");
-    gpu_->positionView = gl::Texture::bufferView(gpu_->positions, GL_RGBA32F);
-    gpu_->tetView = gl::Texture::bufferView(gpu_->tets, GL_RGBA32UI);
-    gpu_->readback = std::make_unique<gl::StatusReadback>(kStatusWords, "map.render.status.staging");
-  }
+  auto* gpu = dynamic_cast<GpuSimulation*>(inner_.get());
+  if (!gpu) return;  // the CPU backend maps on the host: two uploads a frame
+  gpu_->program = gl::buildProgram({{GL_COMPUTE_SHADER, "render/map_vertices.comp"}});
   gpu_->count = gpu_->program.uniform("count");
   gpu_->stride = gpu_->program.uniform("scalarStride");
   gpu_->offset = gpu_->program.uniform("scalarOffset");
+  std::vector<glm::vec4> weights(map_.size());
+  std::vector<std::uint32_t> carrier(map_.size());
+  for (std::size_t v = 0; v < map_.size(); ++v) {
+    weights[v] = glm::vec4(map_.weight[v]);
+    carrier[v] = mesh::carrier(map_, v);
+  }
+  gpu_->points = vec4Buffer(map_.size(), map_.point.data(), 0, "map.points");
+  gpu_->weights = vec4Buffer(map_.size(), weights.data(), 0, "map.weights");
+  gpu_->carrier = gl::Buffer(GLsizeiptr(std::max<std::size_t>(carrier.size(), 1) * sizeof(std::uint32_t)), carrier.data(), 0);
+  gpu_->carrier.label("map.render.carrier");
+  gpu_->carrierView = gl::Texture::bufferView(gpu_->carrier, GL_R32UI);
+  gpu_->positionView = gl::Texture::bufferView(gpu_->positions, GL_RGBA32F);
+  gpu_->meter = gl::buildProgram({{GL_COMPUTE_SHADER, "sim/inverted.comp"}});
+  gpu_->meterTets = gpu_->meter.uniform("tetCount");
+  gpu_->tets = vec4Buffer(renderTets_.size(), renderTets_.data(), 0, "map.render.tets");
+  gpu_->tetView = gl::Texture::bufferView(gpu_->tets, GL_RGBA32UI);
+  gpu_->status = gl::Buffer(sizeof(sim::gpu::StatusWords), nullptr, 0);
+  gpu_->status.label("map.render.status");
+  gpu_->readback = std::make_unique<gl::StatusReadback>(kStatusWords, "map.render.status.staging");
+  gpu->solver().pickAmong({&gpu_->positionView, GLsizei(map_.size()), &gpu_->carrierView});
+}
+
+void MappedSimulation::mapState() {
+  if (cpu_) mapOnHost();
+  else mapOnGpu();
+}
+
+void MappedSimulation::mapOnHost() {
+  if (!gpu_) makeGpu();  // made on first draw: a headless CPU run has no context
+  const std::vector<glm::dvec3> x = mesh::mapPositions(map_, cpu_->solver().position());
+  const std::vector<double> s = mesh::mapScalars(map_, cpu_->solver().scalar(scalar_));
+  std::vector<glm::vec4> p(x.size());
+  std::transform(x.begin(), x.end(), p.begin(), [](const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 1.0f); });
+  const std::vector<float> f(s.begin(), s.end());
+  glNamedBufferSubData(gpu_->positions.id(), 0, GLsizeiptr(p.size() * sizeof(glm::vec4)), p.data());
+  glNamedBufferSubData(gpu_->scalars.id(), 0, GLsizeiptr(f.size() * sizeof(float)), f.data());
+  mapped_ = true;
 }
 
 void MappedSimulation::mapOnGpu() {
   if (!gpu_) makeGpu();
   Gpu& g = *gpu_;
-  // The inner buffers first: the CPU backend uploads its state when asked.
   const gl::Buffer& from = inner_->positionBuffer();
   const render::ScalarView view = inner_->scalarBuffer();
   const GLuint program = g.program.id();
@@ -96,7 +170,7 @@ void MappedSimulation::mapOnGpu() {
   glDispatchCompute(GLuint((map_.size() + kGroup - 1) / kGroup), 1, 1);
   // The renderer fetches both as texture buffers (and the surface pass as vertex attributes).
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-  if (g.readback) countInverted(g);
+  countInverted(g);
   mapped_ = true;
 }
 
@@ -120,17 +194,17 @@ void MappedSimulation::countInverted(Gpu& g) {
 }
 
 const gl::Buffer& MappedSimulation::positionBuffer() {
-  if (!mapped_) mapOnGpu();
+  if (!mapped_) mapState();
   return gpu_->positions;
 }
 
 render::ScalarView MappedSimulation::scalarBuffer() {
-  if (!mapped_) mapOnGpu();
+  if (!mapped_) mapState();
   return {&gpu_->scalars, 1, 0};
 }
 
 std::optional<std::size_t> MappedSimulation::invertedTets() const {
-  if (!hostCounted_) return gpu_ ? gpu_->inverted : std::nullopt;  // the newest count that has arrived
+  if (!cpu_) return gpu_ ? gpu_->inverted : std::nullopt;  // the newest count that has arrived
   return mesh::invertedTets(renderTets_, mesh::mapPositions(map_, inner_->readPositions()));
 }
 

@@ -3,14 +3,18 @@
 // simulation.points or simulation.mesh; docs/DESIGN.md section 6, Simulation resolution). It runs an inner Simulation
 // (either backend) on the simulation mesh and hands the frame loop the rendered mesh's state
 // through a mesh::VertexMap:
-//   drawing:  positionBuffer()/scalarBuffer() map the inner buffers in one compute pass
-//             (shaders/render/map_vertices.comp) after each frame, on the GPU, no readback;
+//   drawing:  positionBuffer()/scalarBuffer() map the state once per frame: the GPU backend's in one
+//             compute pass (shaders/render/map_vertices.comp), no readback; the CPU backend's on
+//             the host in double (mesh::mapPositions), then uploaded;
 //   reading:  readPositions(), readPointFields(), summary() and (CPU backend) the folded-tet meter
 //             map the inner state on the host in double, so export and the meter see the rendered
 //             mesh; the GPU backend's meter counts the mapped rendered tets on the GPU after each
 //             mapping and arrives through a fenced status readback, never waited for.
-// Picking and the grab act on the simulation points (the nearest one to the ray); the grab marker
-// draws from markerPositionBuffer(), the inner positions its pick record indexes.
+// Picking acts on what the user sees: the press grabs the rendered vertex nearest the ray (the GPU
+// backend's pick pass searches the mapped positions, sim::gpu::GpuSolver::pickAmong; the CPU
+// backend's search runs on the host) and drags the simulation point carrying it
+// (mesh::carrier) so that the rendered vertex follows the ray; the grab marker draws that vertex.
+#include "app/cpu_simulation.h"
 #include "app/simulation.h"
 #include "gl/handles.h"
 #include "gl/status_readback.h"
@@ -22,11 +26,10 @@ namespace mfem::app {
 
 class MappedSimulation final : public Simulation {
  public:
-  // render: the rendered mesh (rest state), simulation: the mesh `inner` runs on, map: render
-  // vertices from simulation points (mesh::mapVertices). hostCounted: the inner backend's
-  // readPositions() is host memory (CPU backend), so the folded meter can count every frame.
+  // render: the rendered mesh (rest state), simulation: the mesh `inner` (a CpuSimulation or a
+  // GpuSimulation) runs on, map: render vertices from simulation points (mesh::mapVertices).
   MappedSimulation(std::unique_ptr<Simulation> inner, const mesh::TetMesh& render, mesh::TetMesh simulation,
-                   mesh::VertexMap map, bool hostCounted);
+                   mesh::VertexMap map);
   ~MappedSimulation() override;
 
   const char* backendName() const override { return inner_->backendName(); }
@@ -35,14 +38,11 @@ class MappedSimulation final : public Simulation {
   void reset() override;
   int substepsPerFrame() const override { return inner_->substepsPerFrame(); }
   sim::SubstepPlan substepPlan(int maxSubsteps) const override { return inner_->substepPlan(maxSubsteps); }
-  void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override {
-    inner_->setPickRay(origin, dir, down);
-  }
+  void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) override;
   const gl::Buffer& positionBuffer() override;
-  const gl::Buffer& markerPositionBuffer() override { return inner_->positionBuffer(); }
   void setPointScalar(PointScalar which) override;
   render::ScalarView scalarBuffer() override;
-  const gl::Buffer& pickRecord() override { return inner_->pickRecord(); }
+  const gl::Buffer& pickRecord() override;
   std::size_t watchdogEvents() const override { return inner_->watchdogEvents(); }
   std::optional<std::size_t> invertedTets() const override;
   std::string watchdogCause() const override { return inner_->watchdogCause(); }
@@ -58,11 +58,15 @@ class MappedSimulation final : public Simulation {
   const mesh::VertexMap& map() const { return map_; }
 
  private:
-  // The compute pass and its buffers, made on first use: a headless CPU run has no GL context.
+  // The mapped buffers (both backends) and the GPU backend's passes, made on first use: a headless
+  // CPU run has no GL context.
   struct Gpu {
-    gl::Program program;
+    gl::Program program;  // the mapping pass (GPU backend)
     GLint count = -1, stride = -1, offset = -1;
     gl::Buffer points, weights, positions, scalars;
+    // What the GPU backend's pick searches: the mapped positions and each vertex's carrier.
+    gl::Buffer carrier;
+    gl::Texture carrierView;
     // The folded meter of the GPU backend: the solver's own meter pass (shaders/sim/inverted.comp) on
     // the rendered tets and the mapped positions after each mapping, into a status block fetched
     // through a fenced readback that is never waited for.
@@ -74,18 +78,34 @@ class MappedSimulation final : public Simulation {
     std::optional<std::size_t> inverted;
   };
   void makeGpu();
-  // Positions and the shown scalar in one dispatch, once per state (the scalar costs one fetch a vertex).
+  // Positions and the shown scalar, once per state: the GPU backend's in one dispatch (the scalar
+  // costs one fetch a vertex), the CPU backend's on the host in double, uploaded.
+  void mapState();
   void mapOnGpu();
+  void mapOnHost();
   void countInverted(Gpu& g);
+  // The CPU backend's pick and drag of a rendered vertex (the GPU backend's run in its pick pass).
+  void grabOnHost(const glm::dvec3& origin, const glm::dvec3& direction, bool down);
 
   std::unique_ptr<Simulation> inner_;
+  CpuSimulation* cpu_ = nullptr;  // inner_ when it is the CPU backend (host memory, host picking)
   std::vector<glm::uvec4> renderTets_;
   std::vector<glm::dvec3> renderRest_;
   mesh::TetMesh simulation_;
   mesh::VertexMap map_;
-  bool hostCounted_;
   std::unique_ptr<Gpu> gpu_;
   bool mapped_ = false;  // the GPU buffers hold the current state's map
+  PointScalar scalar_ = PointScalar::StrainEnergy;
+  // The CPU backend's grab: rendered vertex, the point carrying it, the vertex's ray depth (m) and
+  // x_point - x_vertex at the press (m), so the point is pulled to where the vertex follows the ray.
+  struct HostGrab {
+    std::uint32_t vertex = 0, point = 0;
+    double depth = 0.0;
+    glm::dvec3 offset{0.0};
+  };
+  std::optional<HostGrab> grab_;
+  bool buttonDown_ = false;
+  gl::Buffer hostPickRecord_;
 };
 
 }  // namespace mfem::app

@@ -31,7 +31,7 @@ void drawFrame(Session& session, const render::Camera& camera, const ViewerState
     session.renderer->draw(camera, sim.positionBuffer(), state.render);
   if (input && input->dragging() && session.marker) {
     const Ray ray = input->cursorRay();
-    session.marker->draw(camera, sim.markerPositionBuffer(), sim.pickRecord(), ray.origin, ray.dir);
+    session.marker->draw(camera, sim.positionBuffer(), sim.pickRecord(), ray.origin, ray.dir);
   }
 }
 

@@ -46,24 +46,21 @@ class Simulation {
   virtual int substepsPerFrame() const = 0;  // what a real-time frame needs (no cap)
   virtual sim::SubstepPlan substepPlan(int maxSubsteps) const = 0;  // the next frame's, under a cap
   // World-space mouse ray (dir normalised) and left-button state, every frame. Pressing grabs the
-  // point nearest the ray (the GPU solver finds it on the GPU), holding pulls it toward the ray at
-  // the grab depth, releasing lets go. Needs settings.drag.
+  // drawn vertex nearest the ray (the GPU solver finds it on the GPU), holding pulls it toward the
+  // ray at the grab depth, releasing lets go. Needs settings.drag.
   virtual void setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) = 0;
   // GL buffers of the current state: vec4 (x, y, z, 1) per point, and the chosen scalar (strain
   // energy density, J/m^3, or von Mises, Pa) per point as a view the renderer reads: the CPU
   // backend uploads #N packed floats (stride 1, offset 0; needs a current GL context), the GPU
   // backend hands out its solver's view into the force-matrix buffer (GpuSolver::scalarView).
   virtual const gl::Buffer& positionBuffer() = 0;
-  // The positions the pick record's index refers to (the grab marker's): the simulation points'.
-  // The same buffer unless the simulation runs on points of its own (MappedSimulation).
-  virtual const gl::Buffer& markerPositionBuffer() { return positionBuffer(); }
   // Vertices positionBuffer() holds: the rendered mesh's (pointCount() unless mapped).
   virtual std::size_t renderVertexCount() const { return pointCount(); }
   virtual void setPointScalar(PointScalar) {}
   virtual render::ScalarView scalarBuffer() = 0;
-  // The grab for the marker (render::GrabMarker): a GL buffer whose first 16 bytes are
-  // {distanceBits, index, depthBits, found} (sim/gpu/picker.h). The GPU backend hands out its
-  // picker's record; the CPU backend uploads its grab there. Never reads back.
+  // The grab for the marker (render::GrabMarker): a sim::gpu::PickRecord whose `shown` indexes
+  // positionBuffer() (sim/gpu/picker.h). The GPU backend hands out its picker's record; the CPU
+  // backend uploads its grab there. Never reads back.
   virtual const gl::Buffer& pickRecord() = 0;
   // Numerical watchdog (both backends, sim::runawaySpeedLimit): how many times a non-finite or
   // runaway state was restored, and why (last).

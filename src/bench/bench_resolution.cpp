@@ -1,10 +1,11 @@
 // meshless-bench resolution OUTDIR [--points n1,n2,...] [--cases liver,raptor] [--frames N]: the
 // simulation-resolution knob's trade (scene key simulation.points, docs/DESIGN.md section 6, Simulation resolution). For
-// each point count: static accuracy and the cost of a simulated frame on both backends.
-//   liver:  the organ experiment's liver case (report experiment 6) against its refined CalculiX
-//           C3D10 reference (cached in OUTDIR/calculix), max |u| and L2 error at the native vertices;
+// each point count: static accuracy and the cost of a simulated frame on both backends. Statics are
+// StVK (CalculiX's material) against the case's CalculiX C3D10 NLGEOM reference (report::organReference,
+// cached in OUTDIR/calculix), max |u| and L2 error at the native surface vertices:
+//   liver:  the organ experiment's liver case (report experiment 6);
 //   raptor: raptor.json under gravity (feet clamped as shipped) with E = 10 MPa (the shipped 10 kPa and 1 MPa
-//           bodies fold under their own weight: 16 m long, no static shape to compare), against the run on
+//           bodies fold under their own weight: 16 m long, no static shape to compare); also against the run on
 //           all its vertices: the displacement of the head and the tail tip (the two vertices farthest
 //           apart along the body's longest axis).
 // Cost: ms per simulated frame of the shipped scene's own settings (gravity on), after 20 frames of
@@ -25,6 +26,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -103,8 +105,8 @@ void plotSweep(const std::filesystem::path& csv, const std::filesystem::path& pn
   while (std::getline(in, line)) {
     const std::vector<std::string> f = report::splitCommas(line);
     if (f.size() < 9) continue;
-    if (f[0] != "liver" && f[2] == "0") continue;  // the body's own reference run: no error of its own
-    const std::string label = f[0] == "liver" ? "liver: max |u| vs CalculiX C3D10" : f[0] + ": head vs all its vertices";
+    if (!std::isfinite(std::stod(f[8]))) continue;  // no CalculiX reference for this row
+    const std::string label = f[0] + ": max |u| vs CalculiX C3D10";
     if (series.empty() || series.back().label != label) series.push_back({label, {}, {}});
     series.back().x.push_back(std::stod(f[5]));
     series.back().y.push_back(std::abs(std::stod(f[8])));
@@ -155,17 +157,17 @@ int benchResolution(const std::vector<std::string>& args) {
   gl::HeadlessContext context(64, 64);
   std::ofstream csv(ctx.outdir / "resolution_sweep.csv");
   csv << "case,render_vertices,requested,points,substeps,cpu_ms_per_frame,gpu_ms_per_frame,gpu_map_ms,max_u_error_pct,l2,"
-         "second_error_pct,inverted\n";
+         "head_vs_all_pct,tail_vs_all_pct,inverted\n";
   std::printf("| case | rendered vertices | simulation points | substeps/frame | CPU ms/frame | GPU ms/frame | mapping ms | "
               "static error | inverted render tets |\n|---|---:|---:|---:|---:|---:|---:|---|---:|\n");
   const auto emit = [&](const std::string& name, std::size_t vertices, std::size_t requested, const Cost& c,
-                        double err, double l2, double second, std::size_t inverted, const std::string& words) {
+                        double err, double l2, double head, double tail, std::size_t inverted, const std::string& words) {
     std::printf("| %s | %zu | %zu%s | %d | %.1f | %.1f | %s | %s | %zu |\n", name.c_str(), vertices, c.points,
                 requested == 0 ? " (all)" : "", c.substeps, c.cpuMs, c.gpuMs,
                 requested == 0 ? "-" : report::fixed(c.gpuMapMs, 2).c_str(), words.c_str(), inverted);
     std::fflush(stdout);
     csv << name << ',' << vertices << ',' << requested << ',' << c.points << ',' << c.substeps << ',' << c.cpuMs << ','
-        << c.gpuMs << ',' << c.gpuMapMs << ',' << err << ',' << l2 << ',' << second << ',' << inverted << '\n';
+        << c.gpuMs << ',' << c.gpuMapMs << ',' << err << ',' << l2 << ',' << head << ',' << tail << ',' << inverted << '\n';
   };
   if (cases.find("liver") != std::string::npos) {
     const report::OrganCase liver = report::organCases(ctx).front();
@@ -176,7 +178,7 @@ int benchResolution(const std::vector<std::string>& args) {
       const report::OrganRun r = report::settleOrgan(liver, liver.settings, report::watchedVertex(liver, ref), n);
       const report::OrganError e = report::organError(ref, r.displacement);
       const Cost c = frameCost(liver.mesh, scene.settings, n, "liver.json", frames);
-      emit("liver", liver.mesh.position.size(), n, c, e.maxUErrorPct, e.l2, NAN, r.invertedTets,
+      emit("liver", liver.mesh.position.size(), n, c, e.maxUErrorPct, e.l2, NAN, NAN, r.invertedTets,
            "max|u| " + report::fixed(e.maxUErrorPct, 1) + " %, L2 " + report::fixed(e.l2, 3) + " vs C3D10" +
                (r.converged ? "" : ", not settled"));
     }
@@ -192,20 +194,27 @@ int benchResolution(const std::vector<std::string>& args) {
     report::OrganCase c{"raptor", "raptor/raptorTetra_19409.vtu", "feet clamped", raptor, scene.settings};
     c.settings.material.E = 1e7;
     c.settings.material.damping = 10.0;  // about critical for its first modes: settles within the run
+    c.settings.material.model = sim::MaterialModel::StVK;  // CalculiX's material under NLGEOM
     c.settings.drag = false;
+    ctx.quick = false;
+    const report::OrganReference ref = report::organReference(ctx, c);
     const auto [tail, head] = extremes(raptor);
     std::vector<glm::dvec3> full;
     for (const std::size_t n : points) {
-      const report::OrganRun r = report::settleOrgan(c, c.settings, head, n);
+      const report::OrganRun r = report::settleOrgan(c, c.settings, report::watchedVertex(c, ref), n);
       if (n == 0) full = r.displacement;
       const auto rel = [&](std::uint32_t v) {
         return full.empty() ? NAN : 100.0 * (glm::length(r.displacement[v]) - glm::length(full[v])) / glm::length(full[v]);
       };
+      const report::OrganError e = report::organError(ref, r.displacement);
       const Cost cost = frameCost(raptor, scene.settings, n, "raptor.json", frames);
-      emit("raptor", raptor.position.size(), n, cost, rel(head), NAN, rel(tail), r.invertedTets,
-           n == 0 ? "reference (all vertices)" + std::string(r.converged ? "" : ", not settled")
-                  : "head " + report::fixed(rel(head), 1) + " %, tail " + report::fixed(rel(tail), 1) + " % vs all" +
-                        (r.converged ? "" : ", not settled"));
+      std::string words = ref.solved ? "max|u| " + report::fixed(e.maxUErrorPct, 1) + " %, L2 " + report::fixed(e.l2, 3) +
+                                           " vs C3D10; "
+                                     : "";
+      words += n == 0 ? "the reference of the head and tail columns"
+                      : "head " + report::fixed(rel(head), 1) + " %, tail " + report::fixed(rel(tail), 1) + " % vs all";
+      emit("raptor", raptor.position.size(), n, cost, e.maxUErrorPct, e.l2, rel(head), rel(tail), r.invertedTets,
+           words + (r.converged ? "" : ", not settled"));
     }
   }
   csv.close();

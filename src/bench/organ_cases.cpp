@@ -215,6 +215,15 @@ OrganReference organReference(const Context& ctx, const OrganCase& c) {
     last = std::move(next);
     if (r.change < kConvergedChange) break;
   }
+  // A native mesh above half the cap cannot be refined here: its convergence is checked from below,
+  // against a TetGen mesh of its surface with half its points (the reference stays the native solve).
+  if (!ctx.quick && r.points.size() == 1 && 2 * last.points > kMaxReferencePoints) {
+    const Level coarse = solveLevel(ctx, c, last.points / 2);
+    r.points.insert(r.points.begin(), coarse.points);
+    r.maxU.insert(r.maxU.begin(), coarse.maxU);
+    r.wallS += coarse.wallS;
+    r.change = std::abs(last.maxU - coarse.maxU) / last.maxU;
+  }
   r.vertex = last.vertex;
   r.displacement = last.displacement;
   writeCache(cache, key, r);

@@ -58,6 +58,13 @@ glm::dvec3 mappedPosition(const VertexMap& map, const std::vector<glm::dvec3>& x
   return combine(map, x, v);
 }
 
+std::uint32_t carrier(const VertexMap& map, std::size_t v) {
+  int best = 0;
+  for (int a = 1; a < 4; ++a)
+    if (map.weight[v][a] > map.weight[v][best]) best = a;
+  return map.point[v][best];
+}
+
 std::vector<glm::dvec3> mapPositions(const VertexMap& map, const std::vector<glm::dvec3>& x) { return combineAll(map, x); }
 
 std::vector<double> mapScalars(const VertexMap& map, const std::vector<double>& s) { return combineAll(map, s); }

@@ -30,6 +30,9 @@ VertexMap mapVertices(const TetMesh& simulation, const TetMesh& render);
 // The same map applied to a per-point quantity of the simulation (positions, scalars); mappedPosition
 // for one render vertex v.
 glm::dvec3 mappedPosition(const VertexMap& map, const std::vector<glm::dvec3>& simulation, std::size_t v);
+// The simulation point that carries render vertex v: the one it coincides with, else its largest
+// weight's (what a grab of v drags).
+std::uint32_t carrier(const VertexMap& map, std::size_t v);
 std::vector<glm::dvec3> mapPositions(const VertexMap& map, const std::vector<glm::dvec3>& simulation);
 std::vector<double> mapScalars(const VertexMap& map, const std::vector<double>& simulation);
 

@@ -25,7 +25,7 @@ void GrabMarker::draw(const Camera& camera, const gl::Buffer& positions, const g
   // Re-attached every draw (cheap): a buffer name freed and reused by GL would otherwise leave the
   // view on the deleted buffer.
   glTextureBuffer(positionView_.id(), GL_RGBA32F, positions.id());
-  glTextureBufferRange(recordView_.id(), GL_RGBA32UI, pickRecord.id(), 0, GLsizeiptr(sim::gpu::kPickHitBytes));
+  glTextureBufferRange(recordView_.id(), GL_RGBA32UI, pickRecord.id(), 0, GLsizeiptr(sizeof(sim::gpu::PickRecord)));
   const GLuint p = program_.id();
   glProgramUniformMatrix4fv(p, view_, 1, GL_FALSE, &camera.view[0][0]);
   glProgramUniformMatrix4fv(p, projection_, 1, GL_FALSE, &camera.projection[0][0]);

@@ -2,8 +2,8 @@
 // GrabMarker: draws what the user holds while dragging, the grabbed point (its current, deformed
 // position) and the drag target (the mouse ray at the grab depth) with the pull line between them,
 // on top of the image (no depth test: the volume has no depth). Both come from the solver's pick
-// record on the GPU (sim::gpu::PickRecord in sim/gpu/records.h, only its first kPickHitBytes:
-// index, depth and found, all that the CPU backend uploads), so nothing is read back. Nothing is
+// record on the GPU (sim::gpu::PickRecord in sim/gpu/records.h: shown, depth and found; the CPU
+// backend uploads the same record), so nothing is read back. Nothing is
 // drawn while found = 0. Needs a current GL 4.5 context; the target is the bound draw framebuffer.
 #include "gl/handles.h"
 #include "render/camera.h"
@@ -21,7 +21,7 @@ struct GrabMarkerStyle {
 class GrabMarker {
  public:
   GrabMarker();  // throws gl::ShaderError
-  // positions: #V vec4 (the renderer's input); pickRecord: >= kPickHitBytes (16) of a PickRecord;
+  // positions: #V vec4 (the renderer's input, which record.shown indexes); pickRecord: a PickRecord;
   // rayOrigin / rayDirection (unit): the current mouse ray, world metres.
   void draw(const Camera& camera, const gl::Buffer& positions, const gl::Buffer& pickRecord, const glm::vec3& rayOrigin,
             const glm::vec3& rayDirection, const GrabMarkerStyle& style = {});

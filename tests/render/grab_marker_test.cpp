@@ -39,8 +39,9 @@ TEST_F(GrabMarkerTest, DrawsTheGrabbedPointAndTheTargetFromThePickRecord) {
     return pixels[std::size_t(p.y * kSize + p.x)];
   };
   for (const std::uint32_t found : {1u, 0u}) {
-    const sim::gpu::PickRecord record{.distanceBits = 0, .index = 1, .depth = depth, .found = found};
-    const gl::Buffer pick(GLsizeiptr(sim::gpu::kPickHitBytes), &record, 0);  // the CPU backend's upload
+    // index: the simulation point dragged (not drawn); shown: the drawn vertex it carries
+    const sim::gpu::PickRecord record{.distanceBits = 0, .index = 7, .depth = depth, .found = found, .shown = 1};
+    const gl::Buffer pick(GLsizeiptr(sizeof(record)), &record, 0);
     image.bind();
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);

@@ -108,7 +108,13 @@ void GpuSolver::step() { step(substepPlan()); }
 
 void GpuSolver::step(const SubstepPlan& plan) {
   watchdog_->poll(ping_, static_.rest);
-  if (pickPending_) picker_->find(ping_, GLsizei(size()), rayOrigin_, rayDirection_, float(kPickRadius * data_.meanEdge));
+  if (pickPending_) {
+    const float radius = float(kPickRadius * data_.meanEdge);
+    if (shown_.positions)
+      picker_->find(*shown_.positions, shown_.count, rayOrigin_, rayDirection_, radius, shown_.carrier, &ping_.positionView);
+    else
+      picker_->find(ping_.positionView, GLsizei(size()), rayOrigin_, rayDirection_, radius);
+  }
   pickPending_ = false;
   if (!(plan.dt > 0.0)) throw std::invalid_argument("GpuSolver::step: plan.dt must be > 0");
   const StepPolicy rule = policy();

@@ -102,6 +102,17 @@ class GpuSolver {
   // FORCE pulls that point and its neighbours towards origin + direction * (pick depth). Ignored
   // unless settings().drag. Only the ray and the state go to the GPU.
   void setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown);
+  // What the pick searches: the simulation points (positions null, the default), or vertices the
+  // user sees that simulation points carry (src/app/mapped_simulation.h): #count positions (vec4
+  // texture buffer, current when the button goes down) and the point carrying each (R32UI texture
+  // buffer). The grab then drags the carrier so that the shown vertex follows the ray. The textures
+  // must outlive their use here.
+  struct ShownVertices {
+    const gl::Texture* positions = nullptr;
+    GLsizei count = 0;
+    const gl::Texture* carrier = nullptr;
+  };
+  void pickAmong(const ShownVertices& shown) { shown_ = shown; }
   // CpuSolver's form (tests): drag `point` towards `target`. Throws std::out_of_range.
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active);
 
@@ -174,6 +185,7 @@ class GpuSolver {
   glm::vec3 rayOrigin_{0.0f}, rayDirection_{0.0f, 0.0f, -1.0f};
   bool buttonDown_ = false, pickPending_ = false, dragActive_ = false;
   std::uint32_t dragPoint_ = 0;  // setDrag's point (a new one is a new grab)
+  ShownVertices shown_;          // pickAmong's
 };
 
 }  // namespace mfem::sim::gpu

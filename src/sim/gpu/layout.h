@@ -27,6 +27,8 @@ inline constexpr int kUnitPointTets = 14;          // MFEM_UNIT_POINT_TETS
 inline constexpr int kUnitGradient = 15;           // MFEM_UNIT_GRADIENT
 inline constexpr int kUnitTetDifference = 16;      // MFEM_UNIT_TET_DIFFERENCE
 inline constexpr int kUnitTetForce = 17;           // MFEM_UNIT_TET_FORCE
+inline constexpr int kUnitPickCarrier = 18;        // MFEM_UNIT_PICK_CARRIER
+inline constexpr int kUnitPickSimulation = 19;     // MFEM_UNIT_PICK_SIMULATION
 
 inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
 inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS

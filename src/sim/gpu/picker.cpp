@@ -15,6 +15,7 @@ Picker::Picker()
       count_(program_.uniform("count")),
       stage_(program_.uniform("stage")),
       maxDistance_(program_.uniform("maxDistance")),
+      carried_(program_.uniform("carried")),
       record_(GLsizeiptr(sizeof(PickRecord)), nullptr) {
   record_.label("pick.record");
   view_ = gl::Texture::bufferView(record_, GL_RGBA32UI);
@@ -27,21 +28,27 @@ void Picker::clear() const {
 }
 
 void Picker::set(std::uint32_t index, float depth, bool newGrab) const {
-  const PickRecord r{.distanceBits = 0, .index = index, .depth = depth, .found = 1};  // offset unset: taken anew
-  const std::size_t bytes = newGrab ? offsetof(PickRecord, centre) : kPickHitBytes;
+  // A new grab clears the offset (taken anew); centre is rewritten before FORCE reads it.
+  const PickRecord r{.distanceBits = 0, .index = index, .depth = depth, .found = 1, .shown = index};
+  const std::size_t bytes = newGrab ? sizeof(PickRecord) : kPickHitBytes;
   glNamedBufferSubData(record_.id(), 0, GLsizeiptr(bytes), &r);
 }
 
-void Picker::find(const PointState& read, GLsizei count, const glm::vec3& origin, const glm::vec3& direction,
-                  float maxDistance) const {
+void Picker::find(const gl::Texture& searched, GLsizei count, const glm::vec3& origin, const glm::vec3& direction,
+                  float maxDistance, const gl::Texture* carrier, const gl::Texture* simulation) const {
   clear();
   const GLuint p = program_.id();
   glProgramUniform1f(p, maxDistance_, maxDistance);
   glProgramUniform3f(p, origin_, origin.x, origin.y, origin.z);
   glProgramUniform3f(p, direction_, direction.x, direction.y, direction.z);
   glProgramUniform1i(p, count_, count);
+  glProgramUniform1i(p, carried_, carrier ? 1 : 0);
   glUseProgram(p);
-  glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
+  glBindTextureUnit(layout::kUnitPosition, searched.id());
+  if (carrier) {
+    glBindTextureUnit(layout::kUnitPickCarrier, carrier->id());
+    glBindTextureUnit(layout::kUnitPickSimulation, simulation->id());
+  }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboPick, record_.id());
   const GLuint groups = GLuint((count + layout::kComputeGroup - 1) / layout::kComputeGroup);
   for (int stage = 0; stage < 3; ++stage) {
@@ -50,6 +57,10 @@ void Picker::find(const PointState& read, GLsizei count, const glm::vec3& origin
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboPick, 0);
+  if (carrier) {
+    glBindTextureUnit(layout::kUnitPickCarrier, 0);
+    glBindTextureUnit(layout::kUnitPickSimulation, 0);
+  }
 }
 
 }  // namespace mfem::sim::gpu

@@ -24,12 +24,14 @@ struct PickRecord {
   glm::vec3 offset{0.0f};                          // c - x_p at the grab's first centroid dispatch, m
   std::uint32_t offsetSet = 0;                     // 1 once drag_centroid.comp stored offset
   glm::vec3 centre{0.0f};                          // c: p's weighted neighbourhood centroid, world m
-  std::uint32_t padding = 0;                       // std430 rounds the struct up to 16 bytes
+  std::uint32_t shown = layout::kPickNone;         // the picked vertex among those searched: p itself, or
+                                                   // the rendered vertex p carries (a pick among shown vertices)
 };
 static_assert(sizeof(PickRecord) == 48 && offsetof(PickRecord, index) == 4 && offsetof(PickRecord, depth) == 8 &&
               offsetof(PickRecord, found) == 12 && offsetof(PickRecord, offset) == 16 &&
-              offsetof(PickRecord, offsetSet) == 28 && offsetof(PickRecord, centre) == 32);
-// The first texel (distanceBits .. found): all the grab marker reads, all the CPU backend uploads.
+              offsetof(PickRecord, offsetSet) == 28 && offsetof(PickRecord, centre) == 32 &&
+              offsetof(PickRecord, shown) == 44);
+// The first texel (distanceBits .. found): what a continued grab rewrites (Picker::set).
 inline constexpr std::size_t kPickHitBytes = offsetof(PickRecord, offset);
 
 // shaders/common/status_block.glsl (watchdog.h): 16 bytes, cleared before each check.

@@ -33,6 +33,8 @@ TEST(Layout, GlslDefinesMatchTheConstexprs) {
       {"MFEM_UNIT_GRADIENT", layout::kUnitGradient},
       {"MFEM_UNIT_TET_DIFFERENCE", layout::kUnitTetDifference},
       {"MFEM_UNIT_TET_FORCE", layout::kUnitTetForce},
+      {"MFEM_UNIT_PICK_CARRIER", layout::kUnitPickCarrier},
+      {"MFEM_UNIT_PICK_SIMULATION", layout::kUnitPickSimulation},
       {"MFEM_SSBO_PICK", layout::kSsboPick},
       {"MFEM_SSBO_STATUS", layout::kSsboStatus},
       {"MFEM_SSBO_CLOCK", layout::kSsboClock},

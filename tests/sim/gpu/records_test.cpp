@@ -48,7 +48,8 @@ TEST_F(Records, PickRecordMatchesTheStorageBlock) {
                 {"record.found", offsetof(PickRecord, found)},
                 {"record.offset", offsetof(PickRecord, offset)},
                 {"record.offsetSet", offsetof(PickRecord, offsetSet)},
-                {"record.centre", offsetof(PickRecord, centre)}});
+                {"record.centre", offsetof(PickRecord, centre)},
+                {"record.shown", offsetof(PickRecord, shown)}});
 }
 
 TEST_F(Records, StatusWordsMatchTheStorageBlock) {
