@@ -148,6 +148,18 @@ float modelStiffening(int model, float lambda, float mu, float e) {
   return 1.0 + 2.5 * e;
 }
 
+// sim::stretchStiffening (core/step_policy.cpp): the bound on the tangent modulus at stretch s over
+// the rest P-wave modulus, in float. STRAIN and the watchdog apply it per point (core/stiffness_rows.h).
+float stretchStiffening(int model, float lambda, float mu, float kv, float stretch) {
+  const float kRoundingSlack = 1e-6;  // F of the rest state is I up to the float MLS sum's rounding
+  if (!(stretch > 1.0 + kRoundingSlack)) return 1.0;
+  float e = stretch * stretch - 1.0;  // max_i |sigma_i^2 - 1|
+  float elastic = lambda + 2.0 * mu;
+  float volumeChange = max(pow(1.0 + e, 1.5) - 1.0, 1.0 - pow(max(0.0, 1.0 - e), 1.5));
+  float volume = (1.0 + e) * (1.0 + e) + sqrt(1.0 + e) * volumeChange;
+  return (elastic * modelStiffening(model, lambda, mu, e) + kv * volume) / (elastic + kv);
+}
+
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).
 struct PointResponse {
   mat3 F;

@@ -31,6 +31,8 @@
 // A pick among shown vertices that are not the simulation points (pick.comp, src/sim/gpu/picker.h).
 #define MFEM_UNIT_PICK_CARRIER 18     // usamplerBuffer R32UI: the simulation point carrying each shown vertex
 #define MFEM_UNIT_PICK_SIMULATION 19  // samplerBuffer RGBA32F: the simulation points' positions
+// The substep rule's per-point share of the spectrum (src/sim/core/stiffness_rows.h; STRAIN, the watchdog).
+#define MFEM_UNIT_STIFFNESS_ROWS 20  // samplerBuffer RGBA32F: (weight V_i D_i m^2, row scale, guard r_i, 0)
 
 // Shader storage bindings (compute passes; the clock also STRAIN and FORCE).
 #define MFEM_SSBO_PICK 0    // the pick record (pick_record.glsl)
@@ -38,6 +40,8 @@
 // The substep clock (clock.comp): SubstepClock {uint stretchBits, float dt, elapsed, fraction}, also
 // written by STRAIN (vertex-shader atomics) and read by FORCE.
 #define MFEM_SSBO_CLOCK 2
+// The watchdog's per-point stiffening (watchdog.comp writes, row_stiffening.comp gathers), #N floats.
+#define MFEM_SSBO_POINT_STIFFENING 3
 
 // Watchdog status bits.
 #define MFEM_STATUS_NONFINITE 1u

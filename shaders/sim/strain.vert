@@ -7,8 +7,9 @@
 //      MFEM_MATERIAL_MODEL: the MaterialModel as an integer (elasticity.glsl kModel*; absent: StVK).
 //      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 (w 0),
 //      captured interleaved into the second buffer (after gl_NextBuffer), for pass TET.
-//      clocked (the automatic substep rule): also atomicMax-es equivalentStretch(F) (float bits:
-//      non-negative floats order like their bits) into the substep clock, for clock.comp.
+//      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
+//      r_i stretchStiffening(equivalentStretch(F)) (core::guardStiffening; float bits: non-negative
+//      floats order like their bits) into the substep clock, for clock.comp.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
 #include "../common/substep_clock.glsl"
@@ -20,11 +21,12 @@
 layout(location = MFEM_LOC_POSITION) in vec4 position;
 
 layout(binding = MFEM_UNIT_SELF_VECTOR_VOLUME) uniform samplerBuffer selfVectorVolume;  // (d_i, V_i)
+layout(binding = MFEM_UNIT_STIFFNESS_ROWS) uniform samplerBuffer stiffnessRows;  // (weight, scale, guard r_i, 0)
 
 uniform float lambda;  // Lamé lambda, Pa
 uniform float mu;      // Lamé mu, Pa
 uniform float kv;      // volume stiffness, Pa
-uniform bool clocked;  // measure the stretch for the substep clock (false: the clock is not used)
+uniform bool clocked;  // measure the stiffening for the substep clock (false: the clock is not used)
 
 out vec4 g0;
 out vec4 g1;
@@ -43,8 +45,10 @@ void main() {
   g1 = vec4(r.forceMatrix[1], r.vonMises);
   g2 = vec4(r.forceMatrix[2], r.detF);
   if (clocked && r.stretch >= 0.0 && !isinf(r.stretch)) {  // a non-finite state is the watchdog's
-    uint bits = floatBitsToUint(r.stretch);
-    if (bits > clockStretchBits) atomicMax(clockStretchBits, bits);  // the word only grows: most skip the atomic
+    // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening
+    float s = texelFetch(stiffnessRows, i).z * stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, r.stretch);
+    uint bits = floatBitsToUint(s);
+    if (bits > clockStiffeningBits) atomicMax(clockStiffeningBits, bits);  // the word only grows: most skip the atomic
   }
 #ifdef MFEM_STABILIZE
   gradient0 = vec4(F[0], 0.0);

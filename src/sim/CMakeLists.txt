@@ -11,6 +11,7 @@ add_library(mfem_sim_core
   core/neighbour_grid.cpp
   core/point_response.cpp
   core/rest_spectrum.cpp
+  core/stiffness_rows.cpp
   core/thread_pool.cpp)
 add_library(mfem::sim_core ALIAS mfem_sim_core)
 target_include_directories(mfem_sim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

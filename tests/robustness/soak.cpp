@@ -60,7 +60,7 @@ double maxSpeed(const std::vector<glm::dvec3>& v) {
 int cflSubsteps(const SoakBody& body) {
   sim::Settings automatic = body.settings();
   automatic.substeps = 0;
-  return sim::substepsPerFrame(automatic, body.stabilityScale(), body.maxStretch());
+  return sim::substepsPerFrameAt(automatic, body.stabilityScale(), body.stiffening());
 }
 
 // Tries a random slider change; keeps it unless it needs more than the substep budget. A manual
@@ -106,6 +106,7 @@ class CpuSoakBody final : public SoakBody {
   void setSettings(const sim::Settings& s) override { solver_.setSettings(s); }
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
   double maxStretch() const override { return solver_.maxStretch(); }
+  double stiffening() const override { return solver_.stiffening(); }
   sim::StabilityScale stabilityScale() const override { return solver_.stabilityScale(); }
   double restDiagonal() const override { return solver_.pointData().restDiagonal; }
   const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }

@@ -93,6 +93,7 @@ class SoakBody {
   virtual void setSettings(const sim::Settings& s) = 0;  // a new precompute restarts from rest
   virtual int substepsPerFrame() const = 0;              // what the next frame runs
   virtual double maxStretch() const = 0;                 // measured (CPU) or assumed 1 (GPU)
+  virtual double stiffening() const = 0;                 // the substep rule's (the solver's stiffening())
   virtual sim::StabilityScale stabilityScale() const = 0;  // what the substep rule needs (settings.h)
   virtual double restDiagonal() const = 0;               // m (sim::runawaySpeedLimit's D)
   virtual const std::vector<glm::dvec3>& restPosition() const = 0;

@@ -12,6 +12,7 @@ class GpuSoakBody final : public SoakBody {
   void setSettings(const sim::Settings& s) override { solver_.setSettings(s); }
   int substepsPerFrame() const override { return solver_.substepsPerFrame(); }
   double maxStretch() const override { return solver_.maxStretch(); }  // the watchdog's, a frame or two old
+  double stiffening() const override { return solver_.stiffening(); }
   std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }  // the watchdog's last clean check
   sim::StabilityScale stabilityScale() const override { return solver_.stabilityScale(); }
   double restDiagonal() const override { return solver_.pointData().restDiagonal; }

@@ -68,7 +68,7 @@ TEST(StepPolicy, TheGuardCarriesTheSettingsAtTheLimitAndResplitsNeverExceedIt) {
   const StabilityScale scale{0.002, 4.0e6};
   const InFrameGuard g = inFrameGuard(s, scale);
   EXPECT_EQ(g.spectralSafety, kInFrameSpectralSafety);
-  EXPECT_EQ(g.modelId, glslId(s.material.model));
+  EXPECT_EQ(stiffeningMaterial(s.material).modelId, glslId(s.material.model));
   EXPECT_EQ(g.dragOmegaSquared, s.dragStiffness);
   EXPECT_EQ(g.restOmegaSquared, scale.restOmegaSquared);
   EXPECT_DOUBLE_EQ(g.pWaveSpeed, pWaveSpeed(s.material));

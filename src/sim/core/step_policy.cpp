@@ -21,7 +21,14 @@ double stableDt(const Settings& s, const StabilityScale& scale, double maxStretc
   if (!std::isfinite(maxStretch))
     throw std::runtime_error("substep rule: the state is not finite (largest stretch " + std::to_string(maxStretch) +
                              "); reset the body");
-  const double stiffening = stretchStiffening(s.material, maxStretch);
+  return stableDtAt(s, scale, stretchStiffening(s.material, maxStretch));
+}
+
+double stableDtAt(const Settings& s, const StabilityScale& scale, double stiffening) {
+  if (!std::isfinite(stiffening))
+    throw std::runtime_error("substep rule: the state is not finite (stiffening " + std::to_string(stiffening) +
+                             "); reset the body");
+  stiffening = std::max(1.0, stiffening);
   if (s.substepRule == SubstepRule::Geometric)
     return s.cflSafety * scale.minSpacing / (pWaveSpeed(s.material) * std::sqrt(stiffening));
   const double omega2 = scale.restOmegaSquared * stiffening + (s.drag ? s.dragStiffness : 0.0);
@@ -30,25 +37,31 @@ double stableDt(const Settings& s, const StabilityScale& scale, double maxStretc
   return s.spectralSafety * (std::sqrt(c * c + 4.0 * omega2) - c) / omega2;
 }
 
-double inFrameStableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {
+double inFrameStableDt(const Settings& s, const StabilityScale& scale, double stiffening) {
   Settings limit = s;
   limit.spectralSafety = kInFrameSpectralSafety;
-  return stableDt(limit, scale, maxStretch);
+  return stableDtAt(limit, scale, stiffening);
+}
+
+int substepsPerFrameAt(const Settings& s, const StabilityScale& scale, double stiffening) {
+  if (s.substeps > 0) return s.substeps;
+  constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion
+  return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDtAt(s, scale, stiffening)), kMaxCount)));
 }
 
 int substepsPerFrame(const Settings& s, const StabilityScale& scale, double maxStretch) {
   if (s.substeps > 0) return s.substeps;
-  constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion
-  return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDt(s, scale, maxStretch)), kMaxCount)));
+  if (!std::isfinite(maxStretch)) stableDt(s, scale, maxStretch);  // throws, naming the stretch
+  return substepsPerFrameAt(s, scale, stretchStiffening(s.material, maxStretch));
+}
+
+StiffeningMaterial stiffeningMaterial(const Material& m) {
+  return {lameLambda(m), lameMu(m), m.kv, glslId(m.model)};
 }
 
 InFrameGuard inFrameGuard(const Settings& s, const StabilityScale& scale) {
   InFrameGuard g;
   g.geometric = s.substepRule == SubstepRule::Geometric;
-  g.lambda = lameLambda(s.material);
-  g.mu = lameMu(s.material);
-  g.kv = s.material.kv;
-  g.modelId = glslId(s.material.model);
   g.restOmegaSquared = scale.restOmegaSquared;
   g.dragOmegaSquared = s.drag ? s.dragStiffness : 0.0;
   g.damping = s.material.damping;

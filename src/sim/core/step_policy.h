@@ -23,34 +23,38 @@ struct StabilityScale {
                                   // (core::RestSpectrum; spectral rule)
 };
 
-// The substep rule both solvers use (docs/DESIGN.md section 2). maxStretch = the largest principal
-// stretch of any point's F (1 at rest; the CPU solver measures it every strain pass, the GPU solver
-// in its watchdog pass: see gpu_solver.h); the stiffening s = stretchStiffening(material, maxStretch).
+// The substep rule both solvers use (docs/DESIGN.md section 2) at a state's stiffening s >= 1, how
+// much the state's omega_max^2 grew since rest: the solvers measure it per point
+// (core/stiffness_rows.h: each point's stretchStiffening applied to its own rows of the spectrum;
+// the CPU solver every strain pass, the GPU solver in its watchdog pass and STRAIN, see
+// gpu_solver.h). The maxStretch forms take s = stretchStiffening(material, maxStretch), the bound of
+// a body stretched by maxStretch everywhere.
 //   spectral:  omega^2 = restOmegaSquared s + (settings.drag ? dragStiffness : 0), and with damping
 //              c the leap-frog step with a = f/m - c v is stable for dt^2 omega^2 < 4 - 2 c dt, so
 //              stableDt = spectralSafety (sqrt(c^2 + 4 omega^2) - c) / omega^2 (2 / omega at c = 0);
 //   geometric: stableDt = C a / (c_p sqrt(s)) (C = settings.cflSafety, c_p = pWaveSpeed);
 //   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
-// Throws std::runtime_error ("the state is not finite ...") when maxStretch is not finite: a
+// Throws std::runtime_error ("the state is not finite ...") when maxStretch or s is not finite: a
 // blown-up state has no meaningful stable step, and counting one from it gave 2^30 substeps.
 double stableDt(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
 int substepsPerFrame(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
-// The in-frame guard both solvers apply after each substep's stretch measurement (the CPU re-splits
-// the rest of the frame, the GPU's substep clock caps the step): the stability limit itself, i.e.
-// stableDt with spectralSafety = kInFrameSpectralSafety (1) under the spectral rule, stableDt under the
-// geometric one. The plan keeps spectralSafety's margin for the stretch a frame-old measurement
+double stableDtAt(const Settings& settings, const StabilityScale& scale, double stiffening);
+int substepsPerFrameAt(const Settings& settings, const StabilityScale& scale, double stiffening);
+// The in-frame guard both solvers apply after each substep's measurement (the CPU re-splits the rest
+// of the frame, the GPU's substep clock caps the step), at the guard's stiffening
+// (core::guardStiffening, an upper bound of the plan's that needs no gather): the stability limit
+// itself, i.e. stableDtAt with spectralSafety = kInFrameSpectralSafety (1) under the spectral rule,
+// stableDtAt under the geometric one. The plan keeps spectralSafety's margin for the stretch a frame-old measurement
 // misses; guarding at the margin instead made every sagging frame re-plan (the liver scene's GPU run
 // fell 15 % behind the CPU's in kinetic energy after 1 s, simulating less than real time).
 inline constexpr double kInFrameSpectralSafety = 1.0;
-double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double maxStretch);
+double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double stiffening);
 
 // The in-frame guard's inputs for one frame, in the units stableDt uses: the GPU's substep clock
 // (sim/gpu/substep_clock.h) uploads exactly these, so its float twin of inFrameStableDt evaluates
-// the same rule as the CPU runner's re-split.
+// the same rule as the CPU runner's re-split (STRAIN measures the stiffening).
 struct InFrameGuard {
   bool geometric = false;         // SubstepRule::Geometric, else Spectral
-  double lambda = 0.0, mu = 0.0, kv = 0.0;  // Pa
-  int modelId = 0;                // glslId(material.model)
   double restOmegaSquared = 0.0;  // 1/s^2
   double dragOmegaSquared = 0.0;  // settings.drag ? dragStiffness : 0, 1/s^2
   double damping = 0.0;           // 1/s
@@ -59,6 +63,13 @@ struct InFrameGuard {
   double minSpacing = 0.0;        // m
   double pWaveSpeed = 0.0;        // m/s at rest
 };
+// The per-point stiffening's inputs (stretchStiffening's material scalars), which STRAIN and the
+// GPU watchdog evaluate in float.
+struct StiffeningMaterial {
+  double lambda = 0.0, mu = 0.0, kv = 0.0;  // Pa
+  int modelId = 0;                           // glslId(material.model)
+};
+StiffeningMaterial stiffeningMaterial(const Material& material);
 InFrameGuard inFrameGuard(const Settings& settings, const StabilityScale& scale);
 // The CPU runner's re-split after a guard: the rest of the frame, `left` s, in equal substeps no
 // longer than min(dt, stable). The GPU cannot add draws without a readback, so its clock instead
@@ -85,14 +96,16 @@ class StepPolicy {
   StepPolicy(const Settings& settings, const StabilityScale& scale) : settings_(settings), scale_(scale) {}
   // Whether the rule is automatic (settings.substeps == 0): only then is a frame guarded in flight.
   bool automatic() const { return settings_.substeps == 0; }
-  double stableDt(double maxStretch) const { return sim::stableDt(settings_, scale_, maxStretch); }
-  int substepsPerFrame(double maxStretch) const { return sim::substepsPerFrame(settings_, scale_, maxStretch); }
-  SubstepPlan plan(double maxStretch, int maxSubsteps) const {
-    return planSubsteps(settings_, substepsPerFrame(maxStretch), maxSubsteps);
+  // At the state's stiffening (the plan's: core::rowStiffening).
+  double stableDt(double stiffening) const { return sim::stableDtAt(settings_, scale_, stiffening); }
+  int substepsPerFrame(double stiffening) const { return sim::substepsPerFrameAt(settings_, scale_, stiffening); }
+  SubstepPlan plan(double stiffening, int maxSubsteps) const {
+    return planSubsteps(settings_, substepsPerFrame(stiffening), maxSubsteps);
   }
-  // The CPU runner's guard: the substep for the rest (`left` s) of the frame after a measurement.
-  double resplit(double dt, double left, double maxStretch) const {
-    return resplitDt(dt, left, inFrameStableDt(settings_, scale_, maxStretch));
+  // The CPU runner's guard: the substep for the rest (`left` s) of the frame after a measurement
+  // (the guard's stiffening: core::guardStiffening).
+  double resplit(double dt, double left, double guardStiffening) const {
+    return resplitDt(dt, left, inFrameStableDt(settings_, scale_, guardStiffening));
   }
   // The GPU runner's guard: the same rule's scalars, which its substep clock evaluates in float.
   InFrameGuard guard() const { return inFrameGuard(settings_, scale_); }

@@ -6,6 +6,7 @@
 #include "sim/core/thread_pool.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,7 @@ void CpuSolver::rebuild() {
   vonMises_.assign(n, 0.0);
   detF_.assign(n, 1.0);
   stretch_.assign(n, 1.0);
+  pointStiffening_.assign(n, 1.0);
   gradient_.assign(n, Mat3(1.0));
   tetForce_.assign(n, Vec3(0.0));
   dragWeight_.assign(n, 0.0);
@@ -40,7 +42,11 @@ void CpuSolver::rebuild() {
   markFixed();
 }
 
-void CpuSolver::markFixed() { fixed_ = fixedPoints(data_, settings_); }
+void CpuSolver::markFixed() {
+  fixed_ = fixedPoints(data_, settings_);
+  rows_ = stiffnessRows(data_, fixed_);
+  planStiffening_.reset();
+}
 
 void CpuSolver::setSettings(const Settings& settings) {
   validateSettings(settings);
@@ -69,7 +75,10 @@ void CpuSolver::reset() {
   std::fill(vonMises_.begin(), vonMises_.end(), 0.0);
   std::fill(detF_.begin(), detF_.end(), 1.0);
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
+  std::fill(pointStiffening_.begin(), pointStiffening_.end(), 1.0);
   maxStretch_ = 1.0;
+  guardStiffening_ = 1.0;
+  planStiffening_ = 1.0;
   dragActive_ = false;
   picked_.reset();
   buttonDown_ = false;  // a button still held grabs afresh, from the rested body (as GpuSolver::reset)
@@ -99,12 +108,17 @@ StepPolicy CpuSolver::policy() const {
   return {settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale()};  // a manual count needs no scale
 }
 
-double CpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(maxStretch_); }
+double CpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(stiffening()); }
 
-int CpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(maxStretch_); }
+int CpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(stiffening()); }
 
 SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const {
-  return policy().plan(maxStretch_, maxSubsteps);
+  return policy().plan(stiffening(), maxSubsteps);
+}
+
+double CpuSolver::stiffening() const {
+  if (!planStiffening_) planStiffening_ = rowStiffening(data_, rows_, pointStiffening_, pool_.get());
+  return *planStiffening_;
 }
 
 void CpuSolver::step() { step(substepPlan()); }
@@ -123,8 +137,8 @@ void CpuSolver::step(const SubstepPlan& plan) {
     substep(h);
     left -= h;
     ++substepsRun_;
-    if (!replan || !std::isfinite(maxStretch_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
-    dt = policy().resplit(dt, left, maxStretch_);
+    if (!replan || !std::isfinite(guardStiffening_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
+    dt = policy().resplit(dt, left, guardStiffening_);
   }
   if (watchdog_) watchdog_->check(*this);
 }
@@ -210,10 +224,15 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       vonMises_[i] = r.vonMises;
       detF_[i] = r.detF;
       stretch_[i] = r.stretch;
+      // A non-finite stretch makes the state's stiffening non-finite: the rule then refuses to count.
+      pointStiffening_[i] = std::isfinite(r.stretch) ? stretchStiffening(settings_.material, r.stretch)
+                                                     : std::numeric_limits<Real>::infinity();
       gradient_[i] = r.F;
     }
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
+  guardStiffening_ = guardStiffening(rows_, pointStiffening_);
+  planStiffening_.reset();  // gathered when the next plan asks
   if (const Real k = stabilizationModulus(settings_.material); k > 0.0)
     addStabilization(data_, x, gradient_, k, tetDifference_, forceMatrix_, tetForce_, &energyDensity_, pool_.get());
 }

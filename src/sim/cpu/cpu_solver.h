@@ -15,6 +15,7 @@
 #include "sim/core/rest_spectrum.h"
 #include "sim/core/settings.h"
 #include "sim/core/step_policy.h"
+#include "sim/core/stiffness_rows.h"
 
 #include <cstdint>
 #include <memory>
@@ -66,8 +67,8 @@ class CpuSolver {
   // snapshot taken before the count changed belongs to another start (sim/cpu/state_watchdog.h).
   std::size_t restarts() const { return restarts_; }
 
-  // sim::stableDt / sim::substepsPerFrame (settings.h) of settings() with stabilityScale() and
-  // maxStretch(): settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
+  // sim::stableDtAt / sim::substepsPerFrameAt (step_policy.h) of settings() with stabilityScale()
+  // and stiffening(): settings().substeps when > 0, else max(1, ceil(dt / stableDt())).
   double stableDt() const;
   int substepsPerFrame() const;
   // a = pointData().minSpacing and, under the spectral rule, omega_max^2 at rest (core::RestSpectrum:
@@ -79,6 +80,10 @@ class CpuSolver {
   // Largest principal stretch of any point's F (1 at rest): from the last strain pass, 1 after a
   // reset (a new precompute restarts from rest), re-measured by setState (a strain pass).
   double maxStretch() const { return maxStretch_; }
+  // The state's stiffening for the plan (core::rowStiffening of the last strain pass's per-point
+  // stretchStiffening; 1 at rest, at most stretchStiffening(maxStretch())), gathered on first use
+  // after each strain pass; the in-frame re-split uses core::guardStiffening, its per-point bound.
+  double stiffening() const;
 
   // Drag `point` (and its neighbours, kernel-weighted) toward `target` (world, m) with
   // settings().dragStiffness, as Settings::dragStiffness describes: a new point (or the first call
@@ -140,6 +145,10 @@ class CpuSolver {
   std::vector<Mat3> tetDifference_;  // per tet, V_t (F_t - Fbar_t) (point_response.h), when stabilised
   std::vector<Vec3> tetForce_;       // per point, the stabilisation's tet force, N
   Real maxStretch_ = 1.0;
+  std::vector<Real> pointStiffening_;  // per point, stretchStiffening of stretch_ (last strain pass)
+  StiffnessRows rows_;                 // of the precompute and the fixed set (markFixed)
+  Real guardStiffening_ = 1.0;         // core::guardStiffening of the last strain pass
+  mutable std::optional<double> planStiffening_;  // stiffening(), once gathered
   std::vector<std::uint8_t> fixed_;
   std::vector<Real> dragWeight_;     // per point, 0 = not dragged
   std::vector<std::uint32_t> dragHood_;  // the dragged point and its neighbours

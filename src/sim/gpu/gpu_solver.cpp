@@ -54,6 +54,7 @@ void GpuSolver::rebuild() {
     G_ = makeForceMatrices(n);
     picker_ = std::make_unique<Picker>();
     watchdog_ = std::make_unique<Watchdog>(n, data_.tets.size(), deriveSpeedLimit());
+    watchdog_->setMaterial(stiffeningMaterial(settings_.material));
     clock_ = std::make_unique<SubstepClock>();
     reset();
   }
@@ -97,11 +98,12 @@ void GpuSolver::setSettings(const Settings& settings) {
     if (restart) reset();  // a new stabilisation coefficient (sim::needsRestart)
   }
   watchdog_->setSpeedLimit(deriveSpeedLimit());
+  watchdog_->setMaterial(stiffeningMaterial(settings_.material));
   if (!settings_.drag) dragActive_ = pickPending_ = false;
 }
 
 SubstepPlan GpuSolver::substepPlan(int maxSubsteps) const {
-  return policy().plan(maxStretch(), maxSubsteps);
+  return policy().plan(stiffening(), maxSubsteps);
 }
 
 void GpuSolver::step() { step(substepPlan()); }
@@ -172,11 +174,13 @@ StepPolicy GpuSolver::policy() const {
   return {settings_, settings_.substeps > 0 ? StabilityScale{} : stabilityScale()};  // a manual count needs no scale
 }
 
-double GpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(maxStretch()); }
+double GpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(stiffening()); }
 
-int GpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(maxStretch()); }
+int GpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(stiffening()); }
 
 double GpuSolver::maxStretch() const { return watchdog_->measuredStretch(); }
+
+double GpuSolver::stiffening() const { return watchdog_->measuredStiffening(); }
 
 std::optional<std::size_t> GpuSolver::invertedTets() const { return watchdog_->invertedTets(); }
 

@@ -75,18 +75,19 @@ class GpuSolver {
   void substep(double dt);              // STRAIN, FORCE, swap; dt > 0 s (throws otherwise); no clock
   void reset();                         // rest positions, zero velocity, drag released
 
-  // sim::stableDt / sim::substepsPerFrame with maxStretch(), as CpuSolver's rule. The stretch
-  // comes from the watchdog's last clean check (its second status word, read only once signalled):
-  // a frame or two old where the CPU solver's is one substep old, and 1 after a reset, a restore
-  // or a new precompute until the next check arrives. A state that stretches faster than that is
-  // caught by the watchdog.
-  double stableDt() const;      // sim::stableDt of stabilityScale() and maxStretch(), s
+  // sim::stableDtAt / sim::substepsPerFrameAt with stiffening(), as CpuSolver's rule. The
+  // stiffening comes from the watchdog's last clean check (its fifth status word, read only once
+  // signalled): a frame or two old where the CPU solver's is one substep old, and 1 after a reset,
+  // a restore or a new precompute until the next check arrives. Within a frame the substep clock
+  // guards against a state that stiffens faster than that (substep_clock.h).
+  double stableDt() const;      // sim::stableDtAt of stabilityScale() and stiffening(), s
   // As CpuSolver::stabilityScale: the same estimate, made on the CPU from the same precompute (no
   // GPU readback), so both backends count the same substeps for the same state.
   StabilityScale stabilityScale() const;
   // The step policy (sim/core/step_policy.h) of settings() and this discretisation.
   StepPolicy policy() const;
   double maxStretch() const;    // largest principal stretch of the last checked state (1 = rest)
+  double stiffening() const;    // core::rowStiffening of the last checked state (1 = rest)
   // The folded-mesh meter of the last clean watchdog check (render tets with negative deformed
   // volume, counted on the GPU; a frame or two old, nothing before the first check arrives).
   std::optional<std::size_t> invertedTets() const;

@@ -29,10 +29,12 @@ inline constexpr int kUnitTetDifference = 16;      // MFEM_UNIT_TET_DIFFERENCE
 inline constexpr int kUnitTetForce = 17;           // MFEM_UNIT_TET_FORCE
 inline constexpr int kUnitPickCarrier = 18;        // MFEM_UNIT_PICK_CARRIER
 inline constexpr int kUnitPickSimulation = 19;     // MFEM_UNIT_PICK_SIMULATION
+inline constexpr int kUnitStiffnessRows = 20;      // MFEM_UNIT_STIFFNESS_ROWS
 
 inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
 inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS
 inline constexpr int kSsboClock = 2;   // MFEM_SSBO_CLOCK (substep_clock.h)
+inline constexpr int kSsboPointStiffening = 3;  // MFEM_SSBO_POINT_STIFFENING (watchdog.h)
 
 inline constexpr std::uint32_t kStatusNonFinite = 1u;  // MFEM_STATUS_NONFINITE
 inline constexpr std::uint32_t kStatusTooFast = 2u;    // MFEM_STATUS_TOO_FAST

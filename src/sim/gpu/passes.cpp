@@ -118,6 +118,7 @@ void StrainPass::run(const PointState& read, const StaticData& data, const gl::T
   glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
   glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
   glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
+  glBindTextureUnit(layout::kUnitStiffnessRows, data.stiffnessRows.view.id());
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // G is being captured: keep it off every unit
   glBindTextureUnit(layout::kUnitGradient, 0);     // so is F, when stabilised
   runCapture(program_, read.vao, capture, count);

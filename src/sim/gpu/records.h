@@ -34,14 +34,17 @@ static_assert(sizeof(PickRecord) == 48 && offsetof(PickRecord, index) == 4 && of
 // The first texel (distanceBits .. found): what a continued grab rewrites (Picker::set).
 inline constexpr std::size_t kPickHitBytes = offsetof(PickRecord, offset);
 
-// shaders/common/status_block.glsl (watchdog.h): 16 bytes, cleared before each check.
+// shaders/common/status_block.glsl (watchdog.h): 32 bytes, cleared before each check.
 struct StatusWords {
   std::uint32_t status = 0;       // layout::kStatus* bits
   std::uint32_t stretchBits = 0;  // largest principal stretch of any point's F (no unit), float bits
   std::uint32_t inverted = 0;     // render tets with negative deformed volume
   float simulatedFraction = 1.0f;  // of the frame's planned time, copied from the substep clock
+  std::uint32_t stiffeningBits = 0;  // the plan's stiffening (core::rowStiffening), float bits
+  std::uint32_t padding[3] = {};     // the block's size rounded to 16 bytes, as drivers report it
 };
-static_assert(sizeof(StatusWords) == 16 && offsetof(StatusWords, stretchBits) == 4 &&
-              offsetof(StatusWords, inverted) == 8 && offsetof(StatusWords, simulatedFraction) == 12);
+static_assert(sizeof(StatusWords) == 32 && offsetof(StatusWords, stretchBits) == 4 &&
+              offsetof(StatusWords, inverted) == 8 && offsetof(StatusWords, simulatedFraction) == 12 &&
+              offsetof(StatusWords, stiffeningBits) == 16);
 
 }  // namespace mfem::sim::gpu

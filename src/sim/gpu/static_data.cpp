@@ -1,5 +1,7 @@
 #include "sim/gpu/static_data.h"
 
+#include "sim/core/stiffness_rows.h"
+
 #include <bit>
 #include <stdexcept>
 #include <string>
@@ -41,6 +43,13 @@ std::vector<glm::vec4> supportFixedTexels(const core::PointData& data, const std
   return c;
 }
 
+std::vector<glm::vec4> stiffnessRowTexels(const core::PointData& data, const std::vector<std::uint8_t>& fixed) {
+  const core::StiffnessRows rows = core::stiffnessRows(data, fixed);
+  std::vector<glm::vec4> r(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) r[i] = glm::vec4(float(rows.weight[i]), float(rows.scale[i]), float(rows.guard[i]), 0.0f);
+  return r;
+}
+
 GLint maxTextureBufferTexels() {
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
@@ -71,11 +80,12 @@ StaticData uploadStaticData(const core::PointData& data, const std::vector<std::
   s.selfVectorVolume = makeTextureBuffer(a, GL_RGBA32F, "static.selfVectorVolume");
   s.restPositionMass = makeTextureBuffer(restPositionMassTexels(data), GL_RGBA32F, "static.restPositionMass");
   s.supportFixed = makeTextureBuffer(supportFixedTexels(data, fixed), GL_RGBA32F, "static.supportFixed");
+  s.stiffnessRows = makeTextureBuffer(stiffnessRowTexels(data, fixed), GL_RGBA32F, "static.stiffnessRows");
   s.tetCorners = makeTextureBuffer(data.tets, GL_RGBA32UI, "static.tetCorners");
   s.rest = gl::Buffer(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data());
   s.rest.label("static.rest");
   for (const TextureBuffer* t : {&s.neighbours, &s.neighbourOffset, &s.reverse, &s.reverseOffset, &s.selfVectorVolume,
-                                 &s.restPositionMass, &s.supportFixed, &s.tetCorners})
+                                 &s.restPositionMass, &s.supportFixed, &s.stiffnessRows, &s.tetCorners})
     s.bytes += std::size_t(t->buffer.size());
   s.bytes += std::size_t(s.rest.size());
   return s;
@@ -104,6 +114,8 @@ void updateMassAndFixed(StaticData& gpu, const core::PointData& data, const std:
   const std::vector<glm::vec4> b = restPositionMassTexels(data), c = supportFixedTexels(data, fixed);
   glNamedBufferSubData(gpu.restPositionMass.buffer.id(), 0, GLsizeiptr(b.size() * sizeof(glm::vec4)), b.data());
   glNamedBufferSubData(gpu.supportFixed.buffer.id(), 0, GLsizeiptr(c.size() * sizeof(glm::vec4)), c.data());
+  const std::vector<glm::vec4> r = stiffnessRowTexels(data, fixed);
+  glNamedBufferSubData(gpu.stiffnessRows.buffer.id(), 0, GLsizeiptr(r.size() * sizeof(glm::vec4)), r.data());
 }
 
 }  // namespace mfem::sim::gpu

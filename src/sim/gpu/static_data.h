@@ -8,6 +8,7 @@
 //   selfVectorVolume          RGBA32F,  #N:      (d_i.xyz 1/m, volume m^3)
 //   restPositionMass          RGBA32F,  #N:      (rest position m, mass kg)
 //   supportFixed          RGBA32F,  #N:      (support h_i m, fixed 0/1, 0, 0)
+//   stiffnessRows         RGBA32F,  #N:      (weight m^2, row scale, guard r_i, 0) (core::stiffnessRows)
 //   rest            RGBA32F,  #N:      (rest position m, 0): the source of reset and of fixed points
 //   tetCorners      RGBA32UI, #T:      the render tets' corner indices (the folded-mesh meter, TET)
 // and, only while the tet stabilisation is on (TetData, uploadTetData):
@@ -31,7 +32,7 @@ struct TextureBuffer {
 
 struct StaticData {
   TextureBuffer neighbours, neighbourOffset, reverse, reverseOffset, selfVectorVolume, restPositionMass, supportFixed,
-      tetCorners;
+      stiffnessRows, tetCorners;
   gl::Buffer rest;
   std::size_t bytes = 0;  // total GPU storage of the above
 };
@@ -49,7 +50,8 @@ StaticData uploadStaticData(const core::PointData& data, const std::vector<std::
 // std::invalid_argument for more than GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T).
 TetData uploadTetData(const core::PointData& data);
 
-// Updates restPositionMass's masses and supportFixed's fixed flags in place (density or fixed-set change, same mesh).
+// Updates restPositionMass's masses, supportFixed's fixed flags and the stiffness rows in place
+// (density or fixed-set change, same mesh).
 void updateMassAndFixed(StaticData& gpu, const core::PointData& data, const std::vector<std::uint8_t>& fixed);
 
 }  // namespace mfem::sim::gpu

@@ -11,7 +11,7 @@ namespace mfem::sim::gpu {
 namespace {
 
 struct ClockWords {  // the buffer's layout (substep_clock.glsl)
-  std::uint32_t stretchBits = 0;
+  std::uint32_t stiffeningBits = 0;
   float dt = 0.0f;
   float elapsed = 0.0f;
   float fraction = 1.0f;
@@ -32,9 +32,7 @@ SubstepClock::SubstepClock()
     : program_((requireVertexStorageBlocks(), gl::buildProgram({{GL_COMPUTE_SHADER, "sim/clock.comp"}}))),
       buffer_(sizeof(ClockWords), nullptr),
       uniforms_{program_.uniform("planDt"),           program_.uniform("frameTime"),
-                program_.uniform("geometric"),        program_.uniform("lambda"),
-                program_.uniform("mu"),               program_.uniform("kv"),
-                program_.uniform("model"),
+                program_.uniform("geometric"),
                 program_.uniform("restOmegaSquared"), program_.uniform("dragOmegaSquared"),
                 program_.uniform("damping"),          program_.uniform("spectralSafety"),
                 program_.uniform("cflSafety"),        program_.uniform("minSpacing"),
@@ -52,10 +50,6 @@ void SubstepClock::beginFrame(const SubstepPlan& plan, const InFrameGuard& g) co
   set(u.planDt, plan.dt);
   set(u.frameTime, plan.count * plan.dt);
   glProgramUniform1i(p, u.geometric, g.geometric ? 1 : 0);
-  set(u.lambda, g.lambda);
-  set(u.mu, g.mu);
-  set(u.kv, g.kv);
-  glProgramUniform1i(p, u.model, g.modelId);
   set(u.restOmegaSquared, g.restOmegaSquared);
   set(u.dragOmegaSquared, g.dragOmegaSquared);
   set(u.damping, g.damping);
@@ -70,7 +64,7 @@ void SubstepClock::tick() const {
   glUseProgram(program_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, buffer_.id());
   glDispatchCompute(1, 1, 1);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // FORCE reads the dt, the next STRAIN the cleared stretch
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // FORCE reads the dt, the next STRAIN the cleared stiffening
 }
 
 }  // namespace mfem::sim::gpu

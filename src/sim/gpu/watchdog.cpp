@@ -38,16 +38,24 @@ Watchdog::Watchdog(std::size_t count, std::size_t tets, float speedLimit)
       tets_(tets),
       program_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}})),
       inverted_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/inverted.comp"}})),
+      rows_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/row_stiffening.comp"}})),
       countLocation_(program_.uniform("count")),
       speedLimitLocation_(program_.uniform("speedLimit")),
       tetCountLocation_(inverted_.uniform("tetCount")),
+      rowCountLocation_(rows_.uniform("count")),
+      lambdaLocation_(program_.uniform("lambda")),
+      muLocation_(program_.uniform("mu")),
+      kvLocation_(program_.uniform("kv")),
+      modelLocation_(program_.uniform("model")),
       status_(sizeof(StatusWords), nullptr),
+      pointStiffening_(GLsizeiptr(std::max<std::size_t>(count, 1) * sizeof(float)), nullptr, 0),
       readback_(kStatusWords, "watchdog.staging"),
       candidatePosition_(snapshotBuffer(count, "snapshot.candidate.position")),
       candidateVelocity_(snapshotBuffer(count, "snapshot.candidate.velocity")),
       goodPosition_(snapshotBuffer(count, "snapshot.good.position")),
       goodVelocity_(snapshotBuffer(count, "snapshot.good.velocity")) {
   status_.label("watchdog.status");
+  pointStiffening_.label("watchdog.pointStiffening");
 }
 
 void Watchdog::check(const PointState& state, const StaticData& data, const gl::Buffer* clock) {
@@ -56,6 +64,10 @@ void Watchdog::check(const PointState& state, const StaticData& data, const gl::
   glClearNamedBufferData(status_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   glProgramUniform1i(program_.id(), countLocation_, GLint(count_));
   glProgramUniform1f(program_.id(), speedLimitLocation_, speedLimit_);
+  glProgramUniform1f(program_.id(), lambdaLocation_, float(material_.lambda));
+  glProgramUniform1f(program_.id(), muLocation_, float(material_.mu));
+  glProgramUniform1f(program_.id(), kvLocation_, float(material_.kv));
+  glProgramUniform1i(program_.id(), modelLocation_, material_.modelId);
   glUseProgram(program_.id());
   glBindTextureUnit(layout::kUnitPosition, state.positionView.id());
   glBindTextureUnit(layout::kUnitVelocity, state.velocityView.id());
@@ -63,7 +75,18 @@ void Watchdog::check(const PointState& state, const StaticData& data, const gl::
   glBindTextureUnit(layout::kUnitNeighbourOffset, data.neighbourOffset.view.id());
   glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboStatus, status_.id());
-  glDispatchCompute(GLuint((count_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboPointStiffening, pointStiffening_.id());
+  const GLuint groups = GLuint((count_ + layout::kComputeGroup - 1) / layout::kComputeGroup);
+  glDispatchCompute(groups, 1, 1);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // every point's stiffening before the gather
+  glProgramUniform1i(rows_.id(), rowCountLocation_, GLint(count_));
+  glUseProgram(rows_.id());
+  glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
+  glBindTextureUnit(layout::kUnitReverse, data.reverse.view.id());
+  glBindTextureUnit(layout::kUnitReverseOffset, data.reverseOffset.view.id());
+  glBindTextureUnit(layout::kUnitStiffnessRows, data.stiffnessRows.view.id());
+  glDispatchCompute(groups, 1, 1);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboPointStiffening, 0);
   if (tets_ > 0) {
     glProgramUniform1i(inverted_.id(), tetCountLocation_, GLint(tets_));
     glUseProgram(inverted_.id());
@@ -96,6 +119,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
   std::memcpy(static_cast<void*>(&words), readback_.words(), sizeof(words));
   if (words.status == 0) {
     measuredStretch_ = std::max(1.0f, std::bit_cast<float>(words.stretchBits));
+    measuredStiffening_ = std::max(1.0f, std::bit_cast<float>(words.stiffeningBits));
     invertedTets_ = words.inverted;
     simulatedFraction_ = words.simulatedFraction;
     if (candidateInFlight_) {
@@ -107,6 +131,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
   }
   lastCause_ = describeStatus(words.status, speedLimit_);
   measuredStretch_ = 1.0f;  // of the restored state: unknown until its check
+  measuredStiffening_ = 1.0f;
   simulatedFraction_ = 1.0f;
   invertedTets_.reset();
   restore(state, rest, policy_.flagged());
@@ -126,7 +151,7 @@ void Watchdog::restore(const PointState& state, const gl::Buffer& rest, Watchdog
 
 std::size_t Watchdog::bytes() const {
   std::size_t b = 0;
-  for (const gl::Buffer* buffer : {&status_, &candidatePosition_, &candidateVelocity_, &goodPosition_, &goodVelocity_})
+  for (const gl::Buffer* buffer : {&status_, &pointStiffening_, &candidatePosition_, &candidateVelocity_, &goodPosition_, &goodVelocity_})
     b += std::size_t(buffer->size());
   b += readback_.bytes();
   return b;
@@ -136,6 +161,7 @@ void Watchdog::forget() {
   readback_.forget();
   candidateInFlight_ = false;
   measuredStretch_ = 1.0f;
+  measuredStiffening_ = 1.0f;
   simulatedFraction_ = 1.0f;
   invertedTets_.reset();
   policy_.forget();

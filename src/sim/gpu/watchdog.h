@@ -1,10 +1,11 @@
 #pragma once
 // Numerical watchdog of the GPU state, with no stalls: once per frame (when the previous check has
 // been read) a compute pass ORs status bits into a GPU word (non-finite x or v; a speed above the
-// limit) and atomicMax-es the largest principal stretch (float bits) into a second, and a second pass
-// (inverted.comp) counts the render tets with negative deformed volume into a third (the
-// folded-mesh meter), a fourth word is copied from the substep clock (the simulated fraction of the
-// frame); the words (StatusWords in records.h) come back through a gl::StatusReadback (a
+// limit), atomicMax-es the largest principal stretch (float bits) into a second and writes every
+// point's stretchStiffening, a second pass (row_stiffening.comp) gathers those into the substep
+// rule's stiffening (core::rowStiffening, a fifth word), a third (inverted.comp) counts the render
+// tets with negative deformed volume into a third word (the folded-mesh meter), a fourth word is
+// copied from the substep clock (the simulated fraction of the frame); the words (StatusWords in records.h) come back through a gl::StatusReadback (a
 // persistently mapped staging buffer behind a fence): poll() reads them only once the fence has
 // signalled, never waits. Every WatchdogPolicy::kSnapshotInterval checks, the checked state itself
 // is copied GPU-to-GPU into a candidate snapshot; when that check reads clean, the candidate
@@ -14,6 +15,7 @@
 #include "gl/handles.h"
 #include "gl/status_readback.h"
 #include "sim/gpu/passes.h"
+#include "sim/core/step_policy.h"
 #include "sim/core/watchdog_policy.h"
 
 #include <cstddef>
@@ -27,6 +29,8 @@ class Watchdog {
  public:
   // count points, tets render tets; speedLimit in m/s (> 0). Throws gl::ShaderError.
   Watchdog(std::size_t count, std::size_t tets, float speedLimit);
+  // The material the per-point stiffening is measured with (sim::stiffeningMaterial).
+  void setMaterial(const StiffeningMaterial& material) { material_ = material; }
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
 
@@ -48,6 +52,9 @@ class Watchdog {
   // forget() and after a restore): the GPU solver's substep rule reads it, as the CPU one reads its
   // own strain pass's. A frame or two old, like every status word.
   float measuredStretch() const { return measuredStretch_; }
+  // The substep rule's stiffening of the last clean check (core::rowStiffening; 1 before any, after
+  // forget() and after a restore), which the GPU solver's plan reads. A frame or two old.
+  float measuredStiffening() const { return measuredStiffening_; }
   // The folded-mesh meter of the last clean check: render tets with negative deformed volume
   // (nothing before the first, after forget() and after a restore).
   std::optional<std::size_t> invertedTets() const { return invertedTets_; }
@@ -61,15 +68,18 @@ class Watchdog {
   std::size_t count_;
   float speedLimit_;
   std::size_t tets_;
-  gl::Program program_, inverted_;
-  GLint countLocation_, speedLimitLocation_, tetCountLocation_;
-  gl::Buffer status_;
+  gl::Program program_, inverted_, rows_;
+  GLint countLocation_, speedLimitLocation_, tetCountLocation_, rowCountLocation_;
+  GLint lambdaLocation_, muLocation_, kvLocation_, modelLocation_;
+  StiffeningMaterial material_;
+  gl::Buffer status_, pointStiffening_;
   gl::StatusReadback readback_;
   bool candidateInFlight_ = false;
   WatchdogPolicy policy_;
   gl::Buffer candidatePosition_, candidateVelocity_, goodPosition_, goodVelocity_;
   std::string lastCause_;
   float measuredStretch_ = 1.0f;
+  float measuredStiffening_ = 1.0f;
   float simulatedFraction_ = 1.0f;
   std::optional<std::size_t> invertedTets_;
 };

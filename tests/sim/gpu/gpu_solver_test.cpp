@@ -385,7 +385,8 @@ TEST_F(GpuSolverTest, SwitchingTheMaterialModelKeepsTheStateAndMatchesCpu) {
 TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
   // One clocked substep of an over-long plan from an affinely stretched state (stretch exactly 1.5):
   // clock.comp's dt, read back as the frame's simulated fraction, is sim::inFrameStableDt of the
-  // model at that stretch.
+  // model's stiffening at that stretch (every point stretched alike: the guard's largest share, 1,
+  // times it).
   for (mfem::sim::MaterialModel m : kModels) {
     Settings settings;
     settings.material.E = 1.0e6;
@@ -396,7 +397,8 @@ TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
     std::vector<glm::dvec3> x = gpu.pointData().restPosition;
     for (glm::dvec3& p : x) p *= 1.5;
     gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
-    const double expected = mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), 1.5);
+    const double expected =
+        mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), mfem::sim::stretchStiffening(settings.material, 1.5));
     const mfem::sim::SubstepPlan plan{1, 4.0 * expected, 1};
     gpu.step(plan);
     gpu.settleWatchdog();

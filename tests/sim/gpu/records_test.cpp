@@ -57,5 +57,6 @@ TEST_F(Records, StatusWordsMatchTheStorageBlock) {
                {{"status", offsetof(StatusWords, status)},
                 {"stretchBits", offsetof(StatusWords, stretchBits)},
                 {"inverted", offsetof(StatusWords, inverted)},
-                {"simulatedFraction", offsetof(StatusWords, simulatedFraction)}});
+                {"simulatedFraction", offsetof(StatusWords, simulatedFraction)},
+                {"stiffeningBits", offsetof(StatusWords, stiffeningBits)}});
 }

@@ -91,7 +91,8 @@ TEST(WatchdogStatus, DescribesEveryCause) {
 
 TEST_F(WatchdogTest, MeasuresTheStretchTheCpuSolverMeasures) {
   // A non-uniformly stretched and sheared beam (no readback in the measurement: it arrives with
-  // the status word). The GPU's substep count then follows the stretch as the CPU's does.
+  // the status words). The GPU's stiffening (row_stiffening.comp) and so its substep count then
+  // follow the state as the CPU's do.
   const mfem::sim::Settings settings = mfem::test::cantileverSettings();
   GpuSolver gpu(mfem::test::beamMesh(), settings);
   mfem::sim::cpu::CpuSolver cpu(mfem::test::beamMesh(), settings);
@@ -106,10 +107,15 @@ TEST_F(WatchdogTest, MeasuresTheStretchTheCpuSolverMeasures) {
   ASSERT_GT(cpu.maxStretch(), 1.5);
   constexpr double kFloatTolerance = 1e-5;  // relative: float32 F and eigenvalue form
   EXPECT_NEAR(gpu.maxStretch(), cpu.maxStretch(), kFloatTolerance * cpu.maxStretch());
+  ASSERT_GT(cpu.stiffening(), 1.5);
+  EXPECT_LT(cpu.stiffening(), mfem::sim::stretchStiffening(settings.material, cpu.maxStretch()))
+      << "non-uniform: below the worst point's";
+  EXPECT_NEAR(gpu.stiffening(), cpu.stiffening(), 1e-4 * cpu.stiffening());
   EXPECT_EQ(gpu.substepsPerFrame(), cpu.substepsPerFrame());
   EXPECT_GT(gpu.substepsPerFrame(), mfem::sim::substepsPerFrame(settings, gpu.stabilityScale()));
   gpu.reset();
   EXPECT_EQ(gpu.maxStretch(), 1.0) << "reset forgets the measurement";
+  EXPECT_EQ(gpu.stiffening(), 1.0);
 }
 
 TEST_F(WatchdogTest, FoldedMeshMeterCountsAsTheCpuDoes) {

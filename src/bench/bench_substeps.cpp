@@ -1,0 +1,187 @@
+// meshless-bench substeps [--scenes liver,spx-drop,beam,raptor] [--frames N] [--backends cpu,gpu]
+// [--size PIXELS]: how close the automatic substep rule runs to the state's real stability limit
+// (docs/DESIGN.md section 2, Substeps and stability), per shipped scene and backend:
+//   automatic: the shipped scene for N frames (its own motion: sag, fall, bend), then N / 2 frames of
+//              a scripted drag (the free point farthest from the clamp pulled 15 % of the body's
+//              diagonal up): the largest and mean plan per frame in each phase, ms per substep
+//              (CPU: substeps run, re-splits included) and ms per frame (glFinish per frame on the GPU);
+//   limit:     the smallest fixed count that stays stable undamped (damping 0, no drag) for N frames:
+//              no watchdog event and a finite state, found by bisection between 1 and the largest
+//              automatic plan;
+//   HAPT:      the volume draw of the rest mesh at PIXELS^2 (default 1024), ms, for the frame's total.
+// The ratio automatic / limit is what the rule wastes (1 would be no margin at all).
+#include "app/paths.h"
+#include "bench/registry.h"
+#include "bench/render_timing.h"
+#include "bench/report_common.h"
+#include "gl/headless_context.h"
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_stats.h"
+#include "render/offscreen.h"
+#include "sim/cpu/cpu_solver.h"
+#include "sim/gpu/gpu_solver.h"
+#include "sim/scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace mfem::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Either solver behind the few calls the bench needs.
+struct Body {
+  std::unique_ptr<sim::cpu::CpuSolver> cpu;
+  std::unique_ptr<sim::gpu::GpuSolver> gpu;
+  Body(bool onGpu, const mesh::TetMesh& m, const sim::Settings& s) {
+    if (onGpu) gpu = std::make_unique<sim::gpu::GpuSolver>(m, s);
+    else cpu = std::make_unique<sim::cpu::CpuSolver>(m, s, 0, true);
+  }
+  // One frame; returns the substeps it ran.
+  int step() {
+    if (cpu) {
+      cpu->step();
+      return cpu->substepsRun();
+    }
+    const sim::SubstepPlan plan = gpu->substepPlan();
+    gpu->step(plan);
+    glFinish();
+    return plan.count;
+  }
+  int planned() const { return cpu ? cpu->substepsPerFrame() : gpu->substepsPerFrame(); }
+  void drag(std::uint32_t p, const glm::dvec3& target) {
+    if (cpu) cpu->setDrag(p, target, true);
+    else gpu->setDrag(p, target, true);
+  }
+  // No watchdog event and a finite state (the GPU's last check waited for).
+  bool stable() {
+    if (cpu) {
+      if (cpu->watchdogEvents() > 0) return false;
+      for (const glm::dvec3& x : cpu->position())
+        if (!std::isfinite(x.x + x.y + x.z)) return false;
+      return true;
+    }
+    gpu->settleWatchdog();
+    if (gpu->watchdogEvents() > 0) return false;
+    for (const glm::dvec3& x : gpu->readPositions())
+      if (!std::isfinite(x.x + x.y + x.z)) return false;
+    return true;
+  }
+};
+
+struct Phase {
+  int most = 0;
+  double mean = 0.0;
+};
+
+bool stableAt(bool onGpu, const mesh::TetMesh& m, sim::Settings s, int substeps, int frames) {
+  s.material.damping = 0.0;
+  s.drag = false;
+  s.substeps = substeps;
+  Body b(onGpu, m, s);
+  for (int f = 0; f < frames; ++f) b.step();
+  return b.stable();
+}
+
+// The free point farthest from the fixed points' centroid (none fixed: the highest point).
+std::uint32_t dragPoint(const mesh::TetMesh& m, const sim::Settings& s) {
+  const sim::core::PointData d = sim::core::initPointData(m, s.kernel, s.support, s.material.density);
+  const std::vector<std::uint8_t> fixed = sim::core::fixedPoints(d, s);
+  glm::dvec3 c(0.0);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < fixed.size(); ++i)
+    if (fixed[i]) c += m.position[i], ++n;
+  std::uint32_t best = 0;
+  double far = -1.0;
+  for (std::uint32_t i = 0; i < m.position.size(); ++i) {
+    if (fixed[i]) continue;
+    const double score = n ? glm::length(m.position[i] - c / double(n)) : m.position[i].y;
+    if (score > far) far = score, best = i;
+  }
+  return best;
+}
+
+int benchSubsteps(const std::vector<std::string>& args) {
+  std::vector<std::string> scenes{"liver", "spx-drop", "beam", "raptor"}, backends{"cpu", "gpu"};
+  int frames = 120, size = 1024;
+  for (std::size_t a = 0; a < args.size(); a += 2) {
+    const bool valued = a + 1 < args.size();
+    if (valued && args[a] == "--scenes") scenes = report::splitCommas(args[a + 1]);
+    else if (valued && args[a] == "--backends") backends = report::splitCommas(args[a + 1]);
+    else if (valued && args[a] == "--frames") frames = std::stoi(args[a + 1]);
+    else if (valued && args[a] == "--size") size = std::stoi(args[a + 1]);
+    else {
+      std::fprintf(stderr, "usage: meshless-bench substeps [--scenes a,b] [--backends cpu,gpu] [--frames N] [--size PIXELS]\n");
+      return 2;
+    }
+  }
+  gl::HeadlessContext context(64, 64);
+  std::printf("| scene | backend | automatic, motion (max / mean) | automatic, drag (max / mean) | smallest stable fixed | "
+              "automatic / limit | ms per substep | sim ms per frame | HAPT ms at %d^2 | frame ms |\n"
+              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n", size);
+  for (const std::string& name : scenes) {
+    const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / (name + ".json"));
+    if (!std::filesystem::exists(scene.mesh)) {
+      std::fprintf(stderr, "%s absent: %s skipped\n", scene.mesh.string().c_str(), name.c_str());
+      continue;
+    }
+    const mesh::TetMesh m = mesh::loadMesh(scene.mesh);
+    const mesh::Box box = mesh::boundingBox(m.position);
+    const double diagonal = glm::length(box.max - box.min);
+    double hapt = NAN;
+    {
+      render::OffscreenTarget target(size, size, GL_RGBA16F);
+      target.bind();
+      hapt = timeRestMesh(m, size, 3).volume.wall;
+    }
+    for (const std::string& backend : backends) {
+      const bool onGpu = backend == "gpu";
+      sim::Settings s = scene.settings;
+      s.substeps = 0;
+      s.drag = true;
+      Body body(onGpu, m, s);
+      Phase motion, drag;
+      long substeps = 0;
+      const Clock::time_point t0 = Clock::now();
+      for (int f = 0; f < frames; ++f) {
+        motion.most = std::max(motion.most, body.planned());
+        motion.mean += body.planned() / double(frames);
+        substeps += body.step();
+      }
+      const std::uint32_t p = dragPoint(m, s);
+      const glm::dvec3 target = m.position[p] + glm::dvec3(0.0, 0.15 * diagonal, 0.0);
+      for (int f = 0; f < frames / 2; ++f) {
+        body.drag(p, target);
+        drag.most = std::max(drag.most, body.planned());
+        drag.mean += body.planned() / double(frames / 2);
+        substeps += body.step();
+      }
+      const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+      const int most = std::max(motion.most, drag.most);
+      int lo = 0, hi = most;  // lo unstable (0: none tried), hi stable
+      const bool autoStable = stableAt(onGpu, m, scene.settings, hi, frames);
+      while (autoStable && hi - lo > 1) {
+        const int mid = (lo + hi) / 2;
+        (stableAt(onGpu, m, scene.settings, mid, frames) ? hi : lo) = mid;
+      }
+      const std::string limit = autoStable ? std::to_string(hi) : "> " + std::to_string(most);
+      const double frameMs = ms / (frames + frames / 2);
+      std::printf("| %s | %s | %d / %.1f | %d / %.1f | %s | %s | %.3f | %.1f | %.1f | %.1f |\n", name.c_str(), backend.c_str(),
+                  motion.most, motion.mean, drag.most, drag.mean, limit.c_str(),
+                  autoStable ? report::fixed(double(most) / hi, 2).c_str() : "-", ms / double(substeps), frameMs, hapt,
+                  frameMs + hapt);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+const bool registered = add("substeps", "automatic substeps against the smallest stable fixed count, per shipped scene",
+                            &benchSubsteps);
+
+}  // namespace
+}  // namespace mfem::bench
