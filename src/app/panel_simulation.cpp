@@ -78,8 +78,9 @@ static void resolutionNote(std::size_t points) {
   }();
   for (const char* body : {"liver", "raptor"})
     if (const std::optional<ResolutionRow> r = nearestRow(table, body, points))
-      ImGui::TextDisabled("measured, %s at %zu points: max|u| %+.1f %%%s, %.0f ms/frame CPU", body, r->points, r->errorPct,
-                          std::string(body) == "liver" ? " vs CalculiX C3D10" : " vs all its vertices", r->cpuMs);
+      ImGui::TextDisabled("measured, %s at %zu points: %s %+.1f %%%s, %.0f ms/frame CPU", body, r->points,
+                          r->againstCalculix ? "max|u|" : "head", r->errorPct,
+                          r->againstCalculix ? " vs CalculiX C3D10" : " vs all its vertices", r->cpuMs);
 }
 
 void simulationPanel(ViewerState& state, const ViewerStats& stats) {

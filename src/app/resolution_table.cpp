@@ -26,6 +26,10 @@ std::vector<ResolutionRow> loadResolutionTable(const std::filesystem::path& csv)
       r.cpuMs = std::stod(f[5]);
       r.gpuMs = std::stod(f[6]);
       r.errorPct = std::stod(f[8]);
+      if (!std::isfinite(r.errorPct) && f.size() > 10) {  // no C3D10 reference: the head against all vertices
+        r.errorPct = std::stod(f[10]);
+        r.againstCalculix = false;
+      }
       if (std::isfinite(r.errorPct)) rows.push_back(r);
     } catch (const std::exception& e) {
       throw std::runtime_error(csv.string() + ":" + std::to_string(number) + ": " + e.what());

@@ -1,4 +1,4 @@
-// meshless-bench report OUTDIR [--quick] [--only LIST]: the evidence report. Runs the five
+// meshless-bench report OUTDIR [--quick] [--only LIST]: the evidence report. Runs the
 // experiments (report_*.cpp), writes their CSV files and PNG plots into OUTDIR and REPORT.md
 // beside them. --quick is the CI size (a few minutes on 2 cores); --only 1,3 runs a subset.
 #include "bench/registry.h"

@@ -1,4 +1,4 @@
-// meshless-bench resolution OUTDIR [--points n1,n2,...] [--cases liver,raptor] [--frames N]: the
+// meshless-bench resolution OUTDIR [--points n1,n2,...] [--cases liver,raptor] [--frames N] [--cost-only]: the
 // simulation-resolution knob's trade (scene key simulation.points, docs/DESIGN.md section 6, Simulation resolution). For
 // each point count: static accuracy and the cost of a simulated frame on both backends. Statics are
 // StVK (CalculiX's material) against the case's CalculiX C3D10 NLGEOM reference (report::organReference,
@@ -10,7 +10,8 @@
 //           apart along the body's longest axis).
 // Cost: ms per simulated frame of the shipped scene's own settings (gravity on), after 20 frames of
 // sag: the CPU reference (both threads) and the GPU path (GpuSolver + the mapping pass, glFinish per
-// batch) on whatever GL the EGL context gets. A table on stdout, OUTDIR/resolution_sweep.csv and .png;
+// batch) on whatever GL the EGL context gets. --cost-only: the cost columns alone (no statics, no
+// CalculiX), to re-time a sweep on a quiet or another machine. A table on stdout, OUTDIR/resolution_sweep.csv and .png;
 // --plot CSV only re-draws OUTDIR/resolution_sweep.png from a sweep's CSV.
 #include "app/simulation.h"
 #include "app/paths.h"
@@ -140,6 +141,7 @@ int benchResolution(const std::vector<std::string>& args) {
   std::vector<std::size_t> points{0, 500, 1000, 2000, 4000, 8000};
   std::string cases = "liver,raptor";
   int frames = 10;
+  bool costOnly = false;
   for (std::size_t a = 1; a + 1 < args.size(); ++a)
     if (args[a] == "--plot") {  // re-plot a sweep's CSV without re-running it
       plotSweep(args[a + 1], ctx.outdir / "resolution_sweep.png");
@@ -152,6 +154,7 @@ int benchResolution(const std::vector<std::string>& args) {
     }
     else if (args[a] == "--cases" && a + 1 < args.size()) cases = args[++a];
     else if (args[a] == "--frames" && a + 1 < args.size()) frames = std::stoi(args[++a]);
+    else if (args[a] == "--cost-only") costOnly = true;
   }
   std::filesystem::create_directories(ctx.outdir);
   gl::HeadlessContext context(64, 64);
@@ -172,9 +175,14 @@ int benchResolution(const std::vector<std::string>& args) {
   if (cases.find("liver") != std::string::npos) {
     const report::OrganCase liver = report::organCases(ctx).front();
     ctx.quick = false;  // the refined reference, not the native mesh's C3D10 alone
-    const report::OrganReference ref = report::organReference(ctx, liver);
     const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / "liver.json");
     for (const std::size_t n : points) {
+      if (costOnly) {
+        const Cost c = frameCost(liver.mesh, scene.settings, n, "liver.json", frames);
+        emit("liver", liver.mesh.position.size(), n, c, NAN, NAN, NAN, NAN, 0, "(cost only)");
+        continue;
+      }
+      const report::OrganReference ref = report::organReference(ctx, liver);
       const report::OrganRun r = report::settleOrgan(liver, liver.settings, report::watchedVertex(liver, ref), n);
       const report::OrganError e = report::organError(ref, r.displacement);
       const Cost c = frameCost(liver.mesh, scene.settings, n, "liver.json", frames);
@@ -197,10 +205,15 @@ int benchResolution(const std::vector<std::string>& args) {
     c.settings.material.model = sim::MaterialModel::StVK;  // CalculiX's material under NLGEOM
     c.settings.drag = false;
     ctx.quick = false;
-    const report::OrganReference ref = report::organReference(ctx, c);
+    const report::OrganReference ref = costOnly ? report::OrganReference{} : report::organReference(ctx, c);
     const auto [tail, head] = extremes(raptor);
     std::vector<glm::dvec3> full;
     for (const std::size_t n : points) {
+      if (costOnly) {
+        const Cost cost = frameCost(raptor, scene.settings, n, "raptor.json", frames);
+        emit("raptor", raptor.position.size(), n, cost, NAN, NAN, NAN, NAN, 0, "(cost only)");
+        continue;
+      }
       const report::OrganRun r = report::settleOrgan(c, c.settings, report::watchedVertex(c, ref), n);
       if (n == 0) full = r.displacement;
       const auto rel = [&](std::uint32_t v) {
@@ -213,7 +226,8 @@ int benchResolution(const std::vector<std::string>& args) {
                                      : "";
       words += n == 0 ? "the reference of the head and tail columns"
                       : "head " + report::fixed(rel(head), 1) + " %, tail " + report::fixed(rel(tail), 1) + " % vs all";
-      emit("raptor", raptor.position.size(), n, cost, e.maxUErrorPct, e.l2, rel(head), rel(tail), r.invertedTets,
+      emit("raptor", raptor.position.size(), n, cost, e.maxUErrorPct, e.l2, n == 0 ? NAN : rel(head), n == 0 ? NAN : rel(tail),
+           r.invertedTets,
            words + (r.converged ? "" : ", not settled"));
     }
   }

@@ -133,11 +133,14 @@ int benchSubsteps(const std::vector<std::string>& args) {
     const mesh::Box box = mesh::boundingBox(m.position);
     const double diagonal = glm::length(box.max - box.min);
     double hapt = NAN;
-    {
+    if (size > 0) {  // --size 0: no HAPT timing
       render::OffscreenTarget target(size, size, GL_RGBA16F);
       target.bind();
       hapt = timeRestMesh(m, size, 3).volume.wall;
     }
+    // The target's framebuffer is gone: without the context's own, every transform-feedback draw
+    // of the solver fails (GL_INVALID_FRAMEBUFFER_OPERATION; EGL without a surface has no default one).
+    context.bindFramebuffer();
     for (const std::string& backend : backends) {
       const bool onGpu = backend == "gpu";
       sim::Settings s = scene.settings;
