@@ -106,11 +106,15 @@ void plotSweep(const std::filesystem::path& csv, const std::filesystem::path& pn
   while (std::getline(in, line)) {
     const std::vector<std::string> f = report::splitCommas(line);
     if (f.size() < 9) continue;
-    if (!std::isfinite(std::stod(f[8]))) continue;  // no CalculiX reference for this row
-    const std::string label = f[0] + ": max |u| vs CalculiX C3D10";
+    // Against CalculiX where the body has a reference, else its head against all its vertices
+    // (the reference row itself has neither).
+    const bool calculix = std::isfinite(std::stod(f[8]));
+    const double error = calculix ? std::stod(f[8]) : f.size() > 10 ? std::stod(f[10]) : NAN;
+    if (!std::isfinite(error)) continue;
+    const std::string label = f[0] + (calculix ? ": max |u| vs CalculiX C3D10" : ": head vs all its vertices");
     if (series.empty() || series.back().label != label) series.push_back({label, {}, {}});
     series.back().x.push_back(std::stod(f[5]));
-    series.back().y.push_back(std::abs(std::stod(f[8])));
+    series.back().y.push_back(std::abs(error));
   }
   for (report::Series& s : series) {  // along the cost axis: the line then reads as the trade
     std::vector<std::size_t> order(s.x.size());
