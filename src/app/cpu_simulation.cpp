@@ -52,26 +52,21 @@ render::ScalarView CpuSimulation::scalarBuffer() {
   return {&scalars_, 1, 0};
 }
 
-const gl::Buffer& uploadPickRecord(gl::Buffer& buffer, std::optional<std::uint32_t> point, std::uint32_t shown,
-                                   double depth, const char* label) {
-  sim::gpu::PickRecord record;  // the GPU solver's layout (sim/gpu/records.h)
-  record.distanceBits = 0u;
-  record.index = point.value_or(0u);
-  record.depth = float(depth);
-  record.found = point ? 1u : 0u;
-  record.shown = shown;
-  if (!buffer) {
-    buffer = gl::Buffer(sizeof(record), &record);
-    buffer.label(label);
-  } else {
-    glNamedBufferSubData(buffer.id(), 0, sizeof(record), &record);
-  }
-  return buffer;
-}
-
 const gl::Buffer& CpuSimulation::pickRecord() {
   const auto picked = solver_.pickedPoint();
-  return uploadPickRecord(pickRecord_, picked, picked.value_or(0u), solver_.pickDepth(), "cpu.pickRecord");
+  sim::gpu::PickRecord record;  // the GPU solver's layout (sim/gpu/records.h)
+  record.distanceBits = 0u;
+  record.index = picked.value_or(0u);
+  record.depth = float(solver_.pickDepth());
+  record.found = picked ? 1u : 0u;
+  record.shown = solver_.pickedShown().value_or(0u);
+  if (!pickRecord_) {
+    pickRecord_ = gl::Buffer(sizeof(record), &record);
+    pickRecord_.label("cpu.pickRecord");
+  } else {
+    glNamedBufferSubData(pickRecord_.id(), 0, sizeof(record), &record);
+  }
+  return pickRecord_;
 }
 
 PointFields CpuSimulation::readPointFields(const std::vector<glm::dvec3>& position) {

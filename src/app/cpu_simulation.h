@@ -7,16 +7,7 @@
 #include "gl/handles.h"
 #include "sim/cpu/cpu_solver.h"
 
-#include <cstdint>
-#include <optional>
-
 namespace mfem::app {
-
-// A grab made on the host as the GPU solver's pick record (sim::gpu::PickRecord), the grab marker's
-// input: `point` the simulation point dragged (none: nothing grabbed), `shown` the drawn vertex the
-// marker shows, depth its ray parameter (m). Makes `buffer` on first use, else rewrites it.
-const gl::Buffer& uploadPickRecord(gl::Buffer& buffer, std::optional<std::uint32_t> point, std::uint32_t shown,
-                                   double depth, const char* label);
 
 class CpuSimulation final : public Simulation {
  public:
@@ -43,7 +34,6 @@ class CpuSimulation final : public Simulation {
   PointFields readPointFields(const std::vector<glm::dvec3>& position) override;
   const sim::cpu::CpuSolver& solver() const { return solver_; }
   sim::cpu::CpuSolver& solver() { return solver_; }
-  PointScalar pointScalar() const { return scalar_; }
 
  private:
   void upload();

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <stdexcept>
 #include <utility>
 
 namespace mfem::app {
@@ -33,11 +32,13 @@ MappedSimulation::MappedSimulation(std::unique_ptr<Simulation> inner, const mesh
       renderRest_(render.position),
       simulation_(std::move(simulation)),
       map_(std::move(map)) {
-  if (!cpu_) makeGpu();  // the GPU backend has a context: the meter's mapped staging exists before any frame
+  if (cpu_) cpu_->solver().pickAmong(&map_);  // the press grabs a rendered vertex; the destructor takes it back
+  else makeGpu();  // the GPU backend has a context: the meter's mapped staging exists before any frame
 }
 
-MappedSimulation::~MappedSimulation() {
-  if (auto* gpu = dynamic_cast<GpuSimulation*>(inner_.get())) gpu->solver().pickAmong({});  // our textures go first
+MappedSimulation::~MappedSimulation() {  // our map and textures go first
+  if (cpu_) cpu_->solver().pickAmong(nullptr);
+  else if (auto* gpu = dynamic_cast<GpuSimulation*>(inner_.get())) gpu->solver().pickAmong({});
 }
 
 void MappedSimulation::step(const sim::Settings& settings, int maxSubsteps) {
@@ -47,8 +48,6 @@ void MappedSimulation::step(const sim::Settings& settings, int maxSubsteps) {
 
 void MappedSimulation::reset() {
   inner_->reset();
-  grab_.reset();
-  buttonDown_ = false;
   mapped_ = false;
 }
 
@@ -59,45 +58,10 @@ void MappedSimulation::setPointScalar(PointScalar which) {
 }
 
 void MappedSimulation::setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) {
-  if (cpu_) return grabOnHost(glm::dvec3(origin), glm::dvec3(dir), down);
-  if (down && !mapped_) mapOnGpu();  // the press searches what is on screen: this state's mapped vertices
+  // The GPU backend's press searches what is on screen: this state's mapped vertices (the CPU
+  // backend maps its own positions at the press).
+  if (!cpu_ && down && !mapped_) mapOnGpu();
   inner_->setPickRay(origin, dir, down);
-}
-
-void MappedSimulation::grabOnHost(const glm::dvec3& origin, const glm::dvec3& direction, bool down) {
-  sim::cpu::CpuSolver& solver = cpu_->solver();
-  if (!solver.settings().drag) return;
-  if (!(glm::length(direction) > 0.0)) throw std::invalid_argument("MappedSimulation::setPickRay: zero direction");
-  const glm::dvec3 d = glm::normalize(direction);
-  const bool press = down && !buttonDown_;
-  buttonDown_ = down;
-  if (!down) {
-    if (grab_) solver.setDrag(grab_->point, solver.position()[grab_->point], false);
-    grab_.reset();
-    return;
-  }
-  if (press) {  // the rendered vertex nearest the ray, as CpuSolver::setPickRay chooses among its points
-    grab_.reset();
-    const std::vector<glm::dvec3> x = mesh::mapPositions(map_, solver.position());
-    double best = sim::kPickRadius * solver.pointData().meanEdge;
-    for (std::uint32_t v = 0; v < x.size(); ++v) {
-      const double t = glm::dot(x[v] - origin, d);
-      const double off = glm::length(x[v] - (origin + t * d));
-      if (t > 0.0 && off < best) {
-        best = off;
-        const std::uint32_t p = mesh::carrier(map_, v);
-        grab_ = HostGrab{v, p, t, solver.position()[p] - x[v]};
-      }
-    }
-  }
-  if (grab_) solver.setDrag(grab_->point, origin + grab_->depth * d + grab_->offset, true);
-}
-
-const gl::Buffer& MappedSimulation::pickRecord() {
-  if (!cpu_) return inner_->pickRecord();  // the pick pass wrote the shown vertex and its carrier
-  const std::optional<std::uint32_t> point = grab_ ? std::optional(grab_->point) : std::nullopt;
-  return uploadPickRecord(hostPickRecord_, point, grab_ ? grab_->vertex : 0u, grab_ ? grab_->depth : 0.0,
-                          "map.pickRecord");
 }
 
 void MappedSimulation::makeGpu() {

@@ -10,10 +10,10 @@
 //             map the inner state on the host in double, so export and the meter see the rendered
 //             mesh; the GPU backend's meter counts the mapped rendered tets on the GPU after each
 //             mapping and arrives through a fenced status readback, never waited for.
-// Picking acts on what the user sees: the press grabs the rendered vertex nearest the ray (the GPU
-// backend's pick pass searches the mapped positions, sim::gpu::GpuSolver::pickAmong; the CPU
-// backend's search runs on the host) and drags the simulation point carrying it
-// (mesh::carrier) so that the rendered vertex follows the ray; the grab marker draws that vertex.
+// Picking acts on what the user sees: the press grabs the rendered vertex nearest the ray (both
+// solvers search the mapped positions: GpuSolver::pickAmong in its pick pass, CpuSolver::pickAmong
+// on the host) and drags the simulation point carrying it (mesh::carrier) so that the rendered
+// vertex follows the ray; the grab marker draws that vertex.
 #include "app/cpu_simulation.h"
 #include "app/simulation.h"
 #include "gl/handles.h"
@@ -42,7 +42,7 @@ class MappedSimulation final : public Simulation {
   const gl::Buffer& positionBuffer() override;
   void setPointScalar(PointScalar which) override;
   render::ScalarView scalarBuffer() override;
-  const gl::Buffer& pickRecord() override;
+  const gl::Buffer& pickRecord() override { return inner_->pickRecord(); }
   std::size_t watchdogEvents() const override { return inner_->watchdogEvents(); }
   std::optional<std::size_t> invertedTets() const override;
   std::string watchdogCause() const override { return inner_->watchdogCause(); }
@@ -84,8 +84,6 @@ class MappedSimulation final : public Simulation {
   void mapOnGpu();
   void mapOnHost();
   void countInverted(Gpu& g);
-  // The CPU backend's pick and drag of a rendered vertex (the GPU backend's run in its pick pass).
-  void grabOnHost(const glm::dvec3& origin, const glm::dvec3& direction, bool down);
 
   std::unique_ptr<Simulation> inner_;
   CpuSimulation* cpu_ = nullptr;  // inner_ when it is the CPU backend (host memory, host picking)
@@ -96,16 +94,6 @@ class MappedSimulation final : public Simulation {
   std::unique_ptr<Gpu> gpu_;
   bool mapped_ = false;  // the GPU buffers hold the current state's map
   PointScalar scalar_ = PointScalar::StrainEnergy;
-  // The CPU backend's grab: rendered vertex, the point carrying it, the vertex's ray depth (m) and
-  // x_point - x_vertex at the press (m), so the point is pulled to where the vertex follows the ray.
-  struct HostGrab {
-    std::uint32_t vertex = 0, point = 0;
-    double depth = 0.0;
-    glm::dvec3 offset{0.0};
-  };
-  std::optional<HostGrab> grab_;
-  bool buttonDown_ = false;
-  gl::Buffer hostPickRecord_;
 };
 
 }  // namespace mfem::app

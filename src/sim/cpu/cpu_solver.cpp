@@ -65,6 +65,7 @@ void CpuSolver::setSettings(const Settings& settings) {
   if (!settings_.drag) {
     dragActive_ = false;
     picked_.reset();
+    shown_.reset();
   }
 }
 
@@ -81,6 +82,7 @@ void CpuSolver::reset() {
   planStiffening_ = 1.0;
   dragActive_ = false;
   picked_.reset();
+  shown_.reset();
   buttonDown_ = false;  // a button still held grabs afresh, from the rested body (as GpuSolver::reset)
   ++restarts_;
 }
@@ -191,22 +193,31 @@ void CpuSolver::setPickRay(const glm::dvec3& origin, const glm::dvec3& direction
   if (!buttonDown) {
     if (picked_) setDrag(*picked_, position_[*picked_], false);
     picked_.reset();
+    shown_.reset();
     return;
   }
   if (press) {  // the point nearest the ray, as the GPU solver's pick pass chooses
     picked_.reset();
+    shown_.reset();
+    const std::vector<Vec3>* searched = &position_;
+    std::vector<Vec3> mapped;  // the shown vertices, when they are not the simulation points
+    if (shownMap_) searched = &(mapped = mesh::mapPositions(*shownMap_, position_));
     double best = kPickRadius * data_.meanEdge;
-    for (std::uint32_t i = 0; i < data_.size(); ++i) {
-      const double t = glm::dot(position_[i] - origin, d);
-      const double off = glm::length(position_[i] - (origin + t * d));
+    for (std::uint32_t v = 0; v < searched->size(); ++v) {
+      const double t = glm::dot((*searched)[v] - origin, d);
+      const double off = glm::length((*searched)[v] - (origin + t * d));
       if (t > 0.0 && off < best) {
         best = off;
-        picked_ = i;
+        shown_ = v;
         pickDepth_ = t;
       }
     }
+    if (shown_) {
+      picked_ = shownMap_ ? mesh::carrier(*shownMap_, *shown_) : *shown_;
+      pickOffset_ = position_[*picked_] - (*searched)[*shown_];  // 0 unless a carrier is dragged for its vertex
+    }
   }
-  if (picked_) setDrag(*picked_, origin + pickDepth_ * d, true);
+  if (picked_) setDrag(*picked_, origin + pickDepth_ * d + pickOffset_, true);
 }
 
 void CpuSolver::substep(double dt) {

@@ -10,6 +10,7 @@
 //              then fixed points (x = X, v = 0), floor and sphere contacts.
 // Each point writes only its own outputs, so results are bitwise identical for any thread count.
 #include "mesh/tet_mesh.h"
+#include "mesh/vertex_map.h"
 #include "sim/core/precision.h"
 #include "sim/core/precompute.h"
 #include "sim/core/rest_spectrum.h"
@@ -97,6 +98,12 @@ class CpuSolver {
   // depth); releasing lets go. Ignored unless settings().drag.
   void setPickRay(const glm::dvec3& origin, const glm::dvec3& direction, bool buttonDown);
   std::optional<std::uint32_t> pickedPoint() const { return picked_; }  // setPickRay's grab
+  // What the press searches, as GpuSolver::pickAmong: the simulation points (null, the default), or
+  // the rendered vertices `map` carries (app::MappedSimulation; mapped from the current positions at
+  // the press, in double). The grab then drags the vertex's carrier (mesh::carrier) so that the
+  // vertex follows the ray. map must outlive its use here.
+  void pickAmong(const mesh::VertexMap* map) { shownMap_ = map; }
+  std::optional<std::uint32_t> pickedShown() const { return shown_; }  // the grabbed vertex among those searched
   double pickDepth() const { return pickDepth_; }  // its ray parameter at the grab, m
 
   // The watchdog's events (a flagged state restored from its last good snapshot or rest) and the
@@ -159,7 +166,10 @@ class CpuSolver {
   int substepsRun_ = 0;               // substeps of the last step(plan)
   Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
   std::optional<std::uint32_t> picked_;  // setPickRay's grab
-  double pickDepth_ = 0.0;               // distance along the ray at the grab, m
+  std::optional<std::uint32_t> shown_;   // the searched vertex it grabbed (picked_ itself unless mapped)
+  double pickDepth_ = 0.0;               // shown_'s distance along the ray at the grab, m
+  glm::dvec3 pickOffset_{0.0};           // x_picked - x_shown at the grab, m
+  const mesh::VertexMap* shownMap_ = nullptr;  // pickAmong's
   bool buttonDown_ = false;
   std::unique_ptr<StateWatchdog> watchdog_;  // null when off
   mutable RestSpectrum spectrum_;            // the spectral rule's estimate, made on first use
