@@ -2,7 +2,7 @@
 // What the Simulation panel says beside its simulation-points control: the static error measured
 // at nearby point counts by `meshless-bench resolution OUT` (OUT/resolution_sweep.csv, committed as
 // data/resolution_sweep.csv; docs/report/REPORT.md section 7), so the user reads the knob's trade
-// where they turn it.
+// where they turn it. The bench's plot of the sweep reads the same rows.
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -15,6 +15,7 @@
 // --plot CSV only re-draws OUTDIR/resolution_sweep.png from a sweep's CSV.
 #include "app/simulation.h"
 #include "app/paths.h"
+#include "app/resolution_table.h"
 #include "bench/organ_cases.h"
 #include "bench/registry.h"
 #include "bench/report_plot.h"
@@ -98,23 +99,15 @@ std::pair<std::uint32_t, std::uint32_t> extremes(const mesh::TetMesh& m) {
 // The knob's trade in one figure from the sweep's CSV: |static error| against CPU ms per simulated
 // frame, a line per body (its full-resolution reference row has no error and is left out).
 void plotSweep(const std::filesystem::path& csv, const std::filesystem::path& png) {
-  std::ifstream in(csv);
-  if (!in) throw std::runtime_error(csv.string() + ": cannot open");
-  std::string line;
-  std::getline(in, line);
+  if (!std::filesystem::exists(csv)) throw std::runtime_error(csv.string() + ": cannot open");
   std::vector<report::Series> series;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = report::splitCommas(line);
-    if (f.size() < 9) continue;
-    // Against CalculiX where the body has a reference, else its head against all its vertices
-    // (the reference row itself has neither).
-    const bool calculix = std::isfinite(std::stod(f[8]));
-    const double error = calculix ? std::stod(f[8]) : f.size() > 10 ? std::stod(f[10]) : NAN;
-    if (!std::isfinite(error)) continue;
-    const std::string label = f[0] + (calculix ? ": max |u| vs CalculiX C3D10" : ": head vs all its vertices");
+  // The rows with an error, as the viewer's note reads them: against CalculiX where the body has a
+  // reference, else its head against all its vertices.
+  for (const app::ResolutionRow& r : app::loadResolutionTable(csv)) {
+    const std::string label = r.body + (r.againstCalculix ? ": max |u| vs CalculiX C3D10" : ": head vs all its vertices");
     if (series.empty() || series.back().label != label) series.push_back({label, {}, {}});
-    series.back().x.push_back(std::stod(f[5]));
-    series.back().y.push_back(std::abs(error));
+    series.back().x.push_back(r.cpuMs);
+    series.back().y.push_back(std::abs(r.errorPct));
   }
   for (report::Series& s : series) {  // along the cost axis: the line then reads as the trade
     std::vector<std::size_t> order(s.x.size());

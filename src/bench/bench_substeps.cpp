@@ -53,6 +53,7 @@ struct Body {
     return plan.count;
   }
   int planned() const { return cpu ? cpu->substepsPerFrame() : gpu->substepsPerFrame(); }
+  const sim::core::PointData& data() const { return cpu ? cpu->pointData() : gpu->pointData(); }
   void drag(std::uint32_t p, const glm::dvec3& target) {
     if (cpu) cpu->setDrag(p, target, true);
     else gpu->setDrag(p, target, true);
@@ -87,19 +88,20 @@ bool stableAt(bool onGpu, const mesh::TetMesh& m, sim::Settings s, int substeps,
   return b.stable();
 }
 
-// The free point farthest from the fixed points' centroid (none fixed: the highest point).
-std::uint32_t dragPoint(const mesh::TetMesh& m, const sim::Settings& s) {
-  const sim::core::PointData d = sim::core::initPointData(m, s.kernel, s.support, s.material.density);
+// The free point farthest from the fixed points' centroid (none fixed: the highest point), of the
+// body's own precompute.
+std::uint32_t dragPoint(const sim::core::PointData& d, const sim::Settings& s) {
   const std::vector<std::uint8_t> fixed = sim::core::fixedPoints(d, s);
+  const std::vector<glm::dvec3>& x = d.restPosition;
   glm::dvec3 c(0.0);
   std::size_t n = 0;
   for (std::size_t i = 0; i < fixed.size(); ++i)
-    if (fixed[i]) c += m.position[i], ++n;
+    if (fixed[i]) c += x[i], ++n;
   std::uint32_t best = 0;
   double far = -1.0;
-  for (std::uint32_t i = 0; i < m.position.size(); ++i) {
+  for (std::uint32_t i = 0; i < x.size(); ++i) {
     if (fixed[i]) continue;
-    const double score = n ? glm::length(m.position[i] - c / double(n)) : m.position[i].y;
+    const double score = n ? glm::length(x[i] - c / double(n)) : x[i].y;
     if (score > far) far = score, best = i;
   }
   return best;
@@ -155,7 +157,7 @@ int benchSubsteps(const std::vector<std::string>& args) {
         motion.mean += body.planned() / double(frames);
         substeps += body.step();
       }
-      const std::uint32_t p = dragPoint(m, s);
+      const std::uint32_t p = dragPoint(body.data(), s);
       const glm::dvec3 target = m.position[p] + glm::dvec3(0.0, 0.15 * diagonal, 0.0);
       for (int f = 0; f < frames / 2; ++f) {
         body.drag(p, target);

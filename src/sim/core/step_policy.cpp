@@ -17,11 +17,20 @@ double stretchStiffening(const Material& m, double maxStretch) {
   return (elastic * info(m.model).elasticStiffening(lameLambda(m), lameMu(m), e) + m.kv * volume) / pWaveModulus(m);
 }
 
-double stableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {
+namespace {
+
+// The stiffening of a body stretched by maxStretch everywhere (the maxStretch forms' s).
+double uniformStiffening(const Material& m, double maxStretch) {
   if (!std::isfinite(maxStretch))
     throw std::runtime_error("substep rule: the state is not finite (largest stretch " + std::to_string(maxStretch) +
                              "); reset the body");
-  return stableDtAt(s, scale, stretchStiffening(s.material, maxStretch));
+  return stretchStiffening(m, maxStretch);
+}
+
+}  // namespace
+
+double stableDt(const Settings& s, const StabilityScale& scale, double maxStretch) {
+  return stableDtAt(s, scale, uniformStiffening(s.material, maxStretch));
 }
 
 double stableDtAt(const Settings& s, const StabilityScale& scale, double stiffening) {
@@ -51,8 +60,7 @@ int substepsPerFrameAt(const Settings& s, const StabilityScale& scale, double st
 
 int substepsPerFrame(const Settings& s, const StabilityScale& scale, double maxStretch) {
   if (s.substeps > 0) return s.substeps;
-  if (!std::isfinite(maxStretch)) stableDt(s, scale, maxStretch);  // throws, naming the stretch
-  return substepsPerFrameAt(s, scale, stretchStiffening(s.material, maxStretch));
+  return substepsPerFrameAt(s, scale, uniformStiffening(s.material, maxStretch));
 }
 
 StiffeningMaterial stiffeningMaterial(const Material& m) {
