@@ -14,7 +14,7 @@ layout(binding = MFEM_UNIT_POINT_TETS) uniform usamplerBuffer pointTets;        
 layout(binding = MFEM_UNIT_TET_GRADIENT_VOLUME) uniform samplerBuffer tetGradientVolume;  // (g_a, V_t)
 layout(binding = MFEM_UNIT_TET_DIFFERENCE) uniform samplerBuffer tetDifferences;          // VD_t columns
 
-uniform float stiffness;  // k = cpu::stabilizationModulus = c (4 mu + lambda) / 3, Pa
+uniform float stiffness;  // k = core::stabilizationModulus = 2 c mu, Pa
 
 out vec4 g0;
 out vec4 g1;

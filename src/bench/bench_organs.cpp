@@ -1,19 +1,42 @@
-// meshless-bench organs OUTDIR [--c c1,c2,...] [--cases substring] [--points n1,n2,...] [--quick]: the organ cases of
+// meshless-bench organs OUTDIR [--c c1,c2,...] [--cases substring] [--points n1,n2,...] [--quick] [--beams b20,...]: the organ cases of
 // report experiment 6 (organ_cases.h) against their refined CalculiX references: for each case the
 // native mesh's linear C3D4 tets and the meshless CPU reference at each stabilisation c, max |u|
 // and L2 error over the shared vertices. A table on stdout; references cached in OUTDIR/calculix.
 #include "bench/calculix.h"
 #include "bench/organ_cases.h"
 #include "bench/registry.h"
+#include "bench/report_runs.h"
+#include "sim/cpu/cpu_solver.h"
 
 #include <cstdio>
 
 namespace mfem::bench {
 namespace {
 
+// --beams: the REFERENCE.md cantilevers (normal kernel, h = 2, damped to rest as in report
+// experiment 1) at each c, tip sag against CalculiX's brick answer, instead of the organs.
+int beamRows(const std::vector<std::string>& names, const std::vector<double>& cs) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::printf("| beam | points | method | tip sag mm | vs CalculiX | wall s |\n|---|---:|---|---:|---:|---:|\n");
+  for (const std::string& name : names) {
+    const report::Beam beam = report::loadBeam(name);
+    for (double k : cs) {
+      sim::Settings s = report::beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0 * 2.0 * kPi * beam.calculixF1Hz);
+      s.material.stabilization = k;
+      sim::cpu::CpuSolver solver(beam.mesh, s, 0);
+      const report::Settled r = report::settleMeshless(solver, beam.tip, 1e-5, 3.0);
+      const double sag = -1e3 * r.u.z;
+      std::printf("| %s | %zu | meshless c = %g%s | %.3f | %+.2f %% | %.1f |\n", name.c_str(), beam.mesh.position.size(), k,
+                  r.converged ? "" : " (not settled)", sag, 100 * (sag - beam.calculixSagMm) / beam.calculixSagMm, r.wallS);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 int benchOrgans(const std::vector<std::string>& args) {
   if (args.empty()) {
-    std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--points n1,n2] [--quick] [--refs-only]\n");
+    std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--points n1,n2] [--quick] [--refs-only] [--beams b20,b40]\n");
     return 2;
   }
   report::Context ctx;
@@ -21,13 +44,16 @@ int benchOrgans(const std::vector<std::string>& args) {
   std::vector<double> cs{0.0, sim::Material{}.stabilization};
   std::string filter;
   std::vector<double> points{0.0};  // simulation points: 0 = the native vertices
+  std::vector<std::string> beams;
   for (std::size_t a = 1; a < args.size(); ++a) {
     if (args[a] == "--c" && a + 1 < args.size()) cs = report::numberList(args[++a]);
     else if (args[a] == "--cases" && a + 1 < args.size()) filter = args[++a];
     else if (args[a] == "--points" && a + 1 < args.size()) points = report::numberList(args[++a]);
     else if (args[a] == "--quick") ctx.quick = true;
     else if (args[a] == "--refs-only") cs.clear();
+    else if (args[a] == "--beams" && a + 1 < args.size()) beams = report::splitCommas(args[++a]);
   }
+  if (!beams.empty()) return beamRows(beams, cs);
   std::printf("| case | points | method | max|u| mm | vs ref | L2 | inverted | wall s |\n|---|---:|---|---:|---:|---:|---:|---:|\n");
   for (const report::OrganCase& c : report::organCases(ctx)) {
     if (!filter.empty() && c.name.find(filter) == std::string::npos) continue;

@@ -122,7 +122,7 @@ void plotSweep(const std::filesystem::path& csv, const std::filesystem::path& pn
   plot.title = "Simulation points: static error against cost (meshless-bench resolution)";
   plot.xLabel = "CPU ms per simulated frame (shipped scene)";
   plot.yLabel = "|static error| (%)";
-  plot.footer = {"StVK statics, c = 0.3, h = 2; each marker one simulation-point count (" + csv.filename().string() + ")"};
+  plot.footer = {"StVK statics, c = " + report::num(sim::Material{}.stabilization) + ", h = 2; each marker one simulation-point count (" + csv.filename().string() + ")"};
   plot.series = std::move(series);
   report::writePlot(png, plot);
 }

@@ -33,14 +33,16 @@ struct SharedCase {
 };
 
 // Chosen for a sag of a few per cent of each body's size; nu up to 0.49 (nearly incompressible). The
-// tongue at 5 kPa and the PBD armadillo at 10 kPa bent so far that CalculiX's NLGEOM increments cut
-// back below 1e-3 of the load without converging.
+// bunny at 30 kPa (10 % sag) stalled CalculiX at 85 % of the load on its 7,457-point refinement. The
+// tongue cantilevered from its root (5 and 20 kPa) and the PBD armadillo at 10 and 40 kPa (bent sideways over its feet) bent so far
+// that CalculiX's NLGEOM increments cut back below 1e-3 of the load without converging.
 constexpr SharedCase kShared[] = {
     {"SOFA liver2", "liver/liver2.msh", 0.0, 1, true, 0.10, {0, -1, 0}, 3.0e4, 0.45},
-    {"bunny", "bunny_sofa/Bunny.vtk", 0.15, 0, false, 0.15, {0, -1, 0}, 3.0e4, 0.30},
+    {"bunny", "bunny_sofa/Bunny.vtk", 0.15, 0, false, 0.15, {0, -1, 0}, 1.0e5, 0.30},
     {"armadillo (SOFA)", "armadillo_sofa/Armadillo_Tetra_4406.vtu", 0.20, 1, true, 0.10, {0, -1, 0}, 2.0e4, 0.49},
-    {"tongue", "tongue/volumetricTongue.vtu", 0.08, 2, false, 0.20, {0, -1, 0}, 2.0e4, 0.49},
-    {"armadillo (PBD)", "armadillo_pbd/armadillo_4k.node", 0.20, 1, false, 0.10, {1, 0, 0}, 4.0e4, 0.45},
+    {"tongue", "tongue/volumetricTongue.vtu", 0.08, 2, true, 0.20, {0, 0, -1}, 2.0e4, 0.49},
+    {"armadillo (PBD)", "armadillo_pbd/armadillo_4k.node", 0.20, 1, false, 0.10, {1, 0, 0}, 2.0e5, 0.45},
+    {"ossicles", "ossicles/Ossicles.vtu", 0.10, 1, true, 0.15, {0, -1, 0}, 2.0e5, 0.40},
 };
 
 sim::Box slab(const mesh::Box& b, int axis, bool atMax, double fraction) {
@@ -54,7 +56,8 @@ sim::Box slab(const mesh::Box& b, int axis, bool atMax, double fraction) {
 std::string describe(const SharedCase& c) {
   static const char* axes = "xyz";
   std::ostringstream s;
-  const bool hanging = c.atMax && c.axis == 1 && c.gravityDirection.y < 0;
+  // Hanging: gravity along the clamp's axis, away from the clamp.
+  const bool hanging = c.gravityDirection[c.axis] == (c.atMax ? -1.0 : 1.0);
   s << (hanging ? "hanging" : "cantilevered") << ", " << (c.atMax ? "top" : "bottom") << " " << num(100 * c.fraction, 2)
     << " % of " << axes[c.axis] << " clamped";
   return s.str();

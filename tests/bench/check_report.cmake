@@ -57,13 +57,13 @@ foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "sta
   mfem_csv_rows("${OUT}/${csv}" ${minRows} unused)
 endforeach()
 
-# The organ statics (experiment 6): the default formulation (c = 0.3, h = 2, liver.json's model) leaves
+# The organ statics (experiment 6): the default formulation (c = 0.4, h = 2, liver.json's model) leaves
 # the hanging liver scene with no folded render tet and a sag of the right size (the liver
-# hanging from y >= 0.066 m: CalculiX 14.63 mm; the paper's c = 0 gives 18.8, the default 13.6). The
+# hanging from y >= 0.066 m: CalculiX 14.63 mm; the paper's c = 0 gives 18.8, the default 14.5). The
 # error columns need ccx, which the tests do not.
-file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.3,2,")
+file(STRINGS "${OUT}/organ_static.csv" organRow REGEX "^liver scene,meshless CPU,0.4,2,")
 if(NOT organRow)
-  message(FATAL_ERROR "${OUT}/organ_static.csv: no default row (liver scene, c = 0.3, h = 2)")
+  message(FATAL_ERROR "${OUT}/organ_static.csv: no default row (liver scene, c = 0.4, h = 2)")
 endif()
 string(REPLACE "," ";" organCells "${organRow}")
 list(GET organCells 4 organMaxU)

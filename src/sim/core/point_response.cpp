@@ -36,7 +36,7 @@ Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p
   return f;
 }
 
-double stabilizationModulus(const Material& m) { return m.stabilization * (4.0 * lameMu(m) + lameLambda(m)) / 3.0; }
+double stabilizationModulus(const Material& m) { return 2.0 * m.stabilization * lameMu(m); }
 
 Mat3 tetDifference(const PointData& d, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t) {
   const glm::uvec4 c = d.tets[t];

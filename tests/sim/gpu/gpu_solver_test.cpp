@@ -47,7 +47,7 @@ Settings liverSettings(const mfem::mesh::TetMesh& mesh) {
   return settings;
 }
 
-// The tet stabilisation factors c the stabilised tests run (k = c (4 mu + lambda) / 3).
+// The tet stabilisation factors c the stabilised tests run (k = 2 c mu).
 constexpr double kStabilizations[] = {0.7, 0.3};
 
 }  // namespace
