@@ -35,8 +35,8 @@ struct SharedCase {
 // Chosen for a sag of a few per cent of each body's size; nu up to 0.49 (nearly incompressible).
 // Loads CalculiX's NLGEOM could not finish (increments cut back below 1e-3 of the load): the bunny
 // at 30 kPa (stalled at 85 % on its 7,457-point refinement), the tongue cantilevered from its root
-// at 5 and 20 kPa, the PBD armadillo bent sideways over its feet at 10 and 40 kPa, and the ossicles
-// at 10 kPa (a 42 % sag).
+// at 5 and 20 kPa, and the PBD armadillo bent sideways over its feet at 10 and 40 kPa. The ossicles
+// at 10 kPa solved but sagged 42 % of their size, so they take 200 kPa.
 constexpr SharedCase kShared[] = {
     {"SOFA liver2", "liver/liver2.msh", 0.0, 1, true, 0.10, {0, -1, 0}, 3.0e4, 0.45},
     {"bunny", "bunny_sofa/Bunny.vtk", 0.15, 0, false, 0.15, {0, -1, 0}, 1.0e5, 0.30},
