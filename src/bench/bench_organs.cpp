@@ -16,15 +16,14 @@ namespace {
 // --beams: the REFERENCE.md cantilevers (normal kernel, h = 2, damped to rest as in report
 // experiment 1) at each c, tip sag against CalculiX's brick answer, instead of the organs.
 int beamRows(const std::vector<std::string>& names, const std::vector<double>& cs) {
-  constexpr double kPi = 3.14159265358979323846;
   std::printf("| beam | points | method | tip sag mm | vs CalculiX | wall s |\n|---|---:|---|---:|---:|---:|\n");
   for (const std::string& name : names) {
     const report::Beam beam = report::loadBeam(name);
     for (double k : cs) {
-      sim::Settings s = report::beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0 * 2.0 * kPi * beam.calculixF1Hz);
+      sim::Settings s = report::beamSettleSettings(beam, sim::Kernel::Normal, 2.0);
       s.material.stabilization = k;
       sim::cpu::CpuSolver solver(beam.mesh, s, 0);
-      const report::Settled r = report::settleMeshless(solver, beam.tip, 1e-5, 3.0);
+      const report::Settled r = report::settleMeshless(solver, beam.tip, report::kBeamRestTolerance, report::kBeamMaxSettleTime);
       const double sag = -1e3 * r.u.z;
       std::printf("| %s | %zu | meshless c = %g%s | %.3f | %+.2f %% | %.1f |\n", name.c_str(), beam.mesh.position.size(), k,
                   r.converged ? "" : " (not settled)", sag, 100 * (sag - beam.calculixSagMm) / beam.calculixSagMm, r.wallS);

@@ -135,6 +135,11 @@ sim::Material beamMaterial() {
   return m;
 }
 
+sim::Settings beamSettleSettings(const Beam& beam, sim::Kernel kernel, double support) {
+  constexpr double kPi = 3.14159265358979323846;
+  return beamSettings(beam, kernel, support, 2.0 * 2.0 * kPi * beam.calculixF1Hz);
+}
+
 sim::Settings beamSettings(const Beam& beam, sim::Kernel kernel, double support, double damping) {
   sim::Settings s;
   s.material = beamMaterial();

@@ -76,6 +76,14 @@ sim::Material beamMaterial();
 // Meshless settings for the beam: beamMaterial() with `damping` (1/s), gravity -z, fixed vertices by
 // index, frame dt 1/60, automatic substeps.
 sim::Settings beamSettings(const Beam& beam, sim::Kernel kernel, double support, double damping);
+// The static runs' settings (report experiment 1, meshless-bench organs --beams): beamSettings with
+// mass-proportional damping c = 2 omega_1, so the first bending mode is critically damped and every
+// higher mode decays at c/2; the beam comes to rest in ~0.5 s and the equilibrium is unchanged.
+sim::Settings beamSettleSettings(const Beam& beam, sim::Kernel kernel, double support);
+// Their rest criterion: tip u_z changes by < kBeamRestTolerance relative in each of 5 frames (1/60 s);
+// the residual motion is then ~1e-5 of the sag, far below the percent-level differences measured.
+// A run that has not settled after kBeamMaxSettleTime simulated seconds is flagged.
+inline constexpr double kBeamRestTolerance = 1e-5, kBeamMaxSettleTime = 3.0;
 
 // The corotated FEM baseline's material for a meshless one: E, nu and density. The damping and the
 // meshless-only terms (kv, stabilization, model) are not carried: the FEM baselines run undamped.

@@ -15,12 +15,6 @@
 namespace mfem::bench::report {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-// Rest criterion: tip u_z changes by < 1e-5 relative in each of 5 frames (1/60 s); the residual
-// motion is then ~1e-5 of the sag, far below the percent-level differences being measured.
-constexpr double kRestTolerance = 1e-5;
-constexpr double kMaxSettleTime = 3.0;  // s simulated; a run that has not settled by then is flagged
-
 struct Row {
   std::string method, kernel, mesh, model = "-";  // model: the meshless rows' material.model
   double support = 0, points = 0, sagMm = 0, errorPct = 0, simS = 0, wallS = 0;
@@ -28,26 +22,20 @@ struct Row {
   bool converged = false;
 };
 
-// Mass-proportional damping c = 2 omega_1: the first bending mode is critically damped and every
-// higher mode decays at c/2, so the beam comes to rest in ~0.5 s; the equilibrium is unchanged.
-sim::Settings settleSettings(const Beam& beam, sim::Kernel kernel, double support) {
-  return beamSettings(beam, kernel, support, 2.0 * 2.0 * kPi * beam.calculixF1Hz);
-}
-
 // seed: the paper's formulation (no tet stabilisation, material.stabilization = 0) instead of the default.
 // A model other than StVK (the default) is named in the method by its key: "meshless CPU (corotated)".
 Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, bool seed = false,
                 sim::MaterialModel model = sim::MaterialModel::StVK) {
   Settled s;
-  sim::Settings settings = settleSettings(beam, kernel, support);
+  sim::Settings settings = beamSettleSettings(beam, kernel, support);
   if (seed) settings.material.stabilization = 0.0;
   settings.material.model = model;
   if (gpu) {
     sim::gpu::GpuSolver solver(beam.mesh, settings);
-    s = settleMeshlessGpu(solver, beam.tip, kRestTolerance, kMaxSettleTime);
+    s = settleMeshlessGpu(solver, beam.tip, kBeamRestTolerance, kBeamMaxSettleTime);
   } else {
     sim::cpu::CpuSolver solver(beam.mesh, settings, 0);
-    s = settleMeshless(solver, beam.tip, kRestTolerance, kMaxSettleTime);
+    s = settleMeshless(solver, beam.tip, kBeamRestTolerance, kBeamMaxSettleTime);
   }
   const std::string modelTag = model == sim::MaterialModel::StVK ? "" : std::string(" (") + modelName(model) + ")";
   Row r{std::string(gpu ? "meshless GPU" : "meshless CPU") + (seed ? " (seed, c = 0)" : "") + modelTag, kernelName(kernel), beam.name, modelName(model), support,
@@ -207,7 +195,7 @@ std::string staticAccuracy(const Context& ctx) {
         "solve: it runs the dynamic solver (automatic substeps) with "
         "mass-proportional damping c = 2 omega_1 (critical for the first bending mode, which leaves the "
         "equilibrium unchanged) frame by frame (1/60 s) until the tip u_z changes by less than "
-        << num(kRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kMaxSettleTime)
+        << num(kBeamRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kBeamMaxSettleTime)
         << " s simulated). The FEM baseline is the corotated linear-tet static solve (re-rotation until the "
         "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference at the defaults (StVK, tet stabilisation c = "
      << num(sim::Material{}.stabilization) << "; the '(seed, c = 0)' rows are the paper's formulation without it; "
