@@ -20,7 +20,7 @@
 #define MFEM_UNIT_FORCE_MATRIX 8      // samplerBuffer RGBA32F: G, 3 texels per point (see strain.vert)
 #define MFEM_UNIT_PICK 9              // usamplerBuffer RGBA32UI: the pick record (pick_record.glsl)
 #define MFEM_UNIT_VELOCITY 10         // samplerBuffer RGBA32F: read-set velocities (watchdog)
-// The tet stabilisation (bound only when it is on; tet_difference.vert, stabilize.vert).
+// The tet stabilisation (bound only when it is on; stabilize.vert, tet_difference.vert, stabilize_energy.vert).
 #define MFEM_UNIT_TET_CORNERS 11          // usamplerBuffer RGBA32UI: #T corner indices
 #define MFEM_UNIT_TET_GRADIENT_VOLUME 12  // samplerBuffer RGBA32F: texel 4t+a = (g_a 1/m, V_t m^3)
 #define MFEM_UNIT_POINT_TET_OFFSET 13     // usamplerBuffer R32UI: point -> tet CSR offsets, #N + 1
@@ -28,6 +28,9 @@
 #define MFEM_UNIT_GRADIENT 15             // samplerBuffer RGBA32F: F_i, 3 texels per point (columns, w 0)
 #define MFEM_UNIT_TET_DIFFERENCE 16       // samplerBuffer RGBA32F: V_t (F_t - Fbar_t), 3 texels per tet
 #define MFEM_UNIT_TET_FORCE 17            // samplerBuffer RGBA32F: (tet force h_p N, 0) per point
+#define MFEM_UNIT_TET_PAIR_OFFSET 21      // usamplerBuffer R32UI: point -> tet pair CSR offsets, #N + 1
+#define MFEM_UNIT_TET_PAIRS 22            // usamplerBuffer R32UI: q per tet pair (PointData::tetPairs)
+#define MFEM_UNIT_TET_PAIR_DATA 23        // samplerBuffer RGBA32F: 2 texels per tet pair, (a_pq, w_pq), (c_pq, b_pq)
 // A pick among shown vertices that are not the simulation points (pick.comp, src/sim/gpu/picker.h).
 #define MFEM_UNIT_PICK_CARRIER 18     // usamplerBuffer R32UI: the simulation point carrying each shown vertex
 #define MFEM_UNIT_PICK_SIMULATION 19  // samplerBuffer RGBA32F: the simulation points' positions

@@ -16,39 +16,48 @@ CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& set
 void CpuSimulation::step(const sim::Settings& settings, int maxSubsteps) {
   if (!(settings == solver_.settings())) solver_.setSettings(settings);
   solver_.step(solver_.substepPlan(maxSubsteps));
-  uploaded_ = false;
+  positionsUploaded_ = scalarsUploaded_ = false;
 }
 
 void CpuSimulation::reset() {
   solver_.reset();
-  uploaded_ = false;
+  positionsUploaded_ = scalarsUploaded_ = false;
 }
 
-void CpuSimulation::upload() {
+void CpuSimulation::uploadPositions() {
   const auto& x = solver_.position();
-  const std::vector<double>& e = solver_.scalar(scalar_);  // the last strain pass's, no recomputation
   std::vector<glm::vec4> p(x.size());
   std::transform(x.begin(), x.end(), p.begin(), [](const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 1.0f); });
-  std::vector<float> s(e.begin(), e.end());
   if (!positions_) {
     positions_ = gl::Buffer(GLsizeiptr(p.size() * sizeof(glm::vec4)), p.data());
-    scalars_ = gl::Buffer(GLsizeiptr(s.size() * sizeof(float)), s.data());
     positions_.label("cpu.position");
-    scalars_.label("cpu.strainEnergy");
   } else {
     glNamedBufferSubData(positions_.id(), 0, positions_.size(), p.data());
+  }
+  positionsUploaded_ = true;
+}
+
+// Only when a frame draws the scalar: under the tet stabilisation the strain energy's share is
+// computed when asked for (CpuSolver::strainEnergyDensity).
+void CpuSimulation::uploadScalars() {
+  const std::vector<double>& e = solver_.scalar(scalar_);  // the last strain pass's
+  std::vector<float> s(e.begin(), e.end());
+  if (!scalars_) {
+    scalars_ = gl::Buffer(GLsizeiptr(s.size() * sizeof(float)), s.data());
+    scalars_.label("cpu.pointScalar");
+  } else {
     glNamedBufferSubData(scalars_.id(), 0, scalars_.size(), s.data());
   }
-  uploaded_ = true;
+  scalarsUploaded_ = true;
 }
 
 const gl::Buffer& CpuSimulation::positionBuffer() {
-  if (!uploaded_) upload();
+  if (!positionsUploaded_) uploadPositions();
   return positions_;
 }
 
 render::ScalarView CpuSimulation::scalarBuffer() {
-  if (!uploaded_) upload();
+  if (!scalarsUploaded_) uploadScalars();
   return {&scalars_, 1, 0};
 }
 
@@ -75,7 +84,7 @@ PointFields CpuSimulation::readPointFields(const std::vector<glm::dvec3>& positi
 }
 
 void CpuSimulation::setPointScalar(PointScalar which) {
-  uploaded_ = uploaded_ && which == scalar_;
+  scalarsUploaded_ = scalarsUploaded_ && which == scalar_;
   scalar_ = which;
 }
 

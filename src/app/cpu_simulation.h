@@ -36,12 +36,13 @@ class CpuSimulation final : public Simulation {
   sim::cpu::CpuSolver& solver() { return solver_; }
 
  private:
-  void upload();
+  void uploadPositions();
+  void uploadScalars();
 
   sim::cpu::CpuSolver solver_;
   gl::Buffer positions_, scalars_, pickRecord_;
   PointScalar scalar_ = PointScalar::StrainEnergy;
-  bool uploaded_ = false;   // GL buffers hold the current state
+  bool positionsUploaded_ = false, scalarsUploaded_ = false;  // the GL buffers hold the current state's
 };
 
 }  // namespace mfem::app

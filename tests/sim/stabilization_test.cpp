@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -122,4 +123,64 @@ TEST(FoldedMeshMeter, CountsTetsWithNegativeDeformedVolume) {
   for (Vec3& p : x) p.x = -p.x;
   solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
   EXPECT_EQ(solver.invertedTets(), solver.pointData().tets.size());
+}
+
+TEST(Stabilization, PairFormIsTheTetForm) {
+  // The substeps' pair form (stabilizationForces, one loop over each point's tet pairs) against the
+  // tet form (tetDifference, stabilizationResponse) at a deformed state: the same sums regrouped.
+  CpuSolver solver(mfem::test::beamMesh(), freeSettings(0.5));
+  const PointData& d = solver.pointData();
+  const auto x = jittered(d, 0.03, 11);
+  std::vector<Mat3> F(d.size());
+  for (std::uint32_t i = 0; i < d.size(); ++i) F[i] = core::deformationGradient(d, x, i);
+  std::vector<Mat3> VD(d.tets.size());
+  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = core::tetDifference(d, x, F, t);
+  const double k = core::stabilizationModulus(solver.settings().material);
+  double matrixScale = 0.0, forceScale = 0.0, matrixWorst = 0.0, forceWorst = 0.0;
+  for (std::uint32_t p = 0; p < d.size(); ++p) {
+    const core::StabilizationResponse tet = core::stabilizationResponse(d, VD, p, k);
+    const core::StabilizationResponse pair = core::stabilizationForces(d, x, F, p, k);
+    for (int c = 0; c < 3; ++c) {
+      matrixScale = std::max(matrixScale, glm::length(tet.forceMatrix[c]));
+      matrixWorst = std::max(matrixWorst, glm::length(pair.forceMatrix[c] - tet.forceMatrix[c]));
+    }
+    forceScale = std::max(forceScale, glm::length(tet.tetForce));
+    forceWorst = std::max(forceWorst, glm::length(pair.tetForce - tet.tetForce));
+  }
+  ASSERT_GT(matrixScale, 0.0);
+  ASSERT_GT(forceScale, 0.0);
+  constexpr double kRoundOff = 1e-11;  // relative: double sums of O(10) terms in another order
+  EXPECT_LT(matrixWorst, kRoundOff * matrixScale);
+  EXPECT_LT(forceWorst, kRoundOff * forceScale);
+}
+
+TEST(Stabilization, TetPairsAreEachPointsTetNeighbourhood) {
+  // Every point lists itself and each corner of its tets once, sorted, and the pair sums of the
+  // gradients vanish (sum_a g_{t,a} = 0), which is what lets the pair form use u_q - u_p.
+  CpuSolver solver(mfem::test::beamMesh(), freeSettings(0.5));
+  const PointData& d = solver.pointData();
+  ASSERT_EQ(d.tetPairOffset.size(), d.size() + 1);
+  for (std::uint32_t p = 0; p < d.size(); ++p) {
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e)
+      for (int a = 0; a < 4; ++a) expected.push_back(d.tets[d.pointTets[e] / 4][a]);
+    std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    const std::vector<std::uint32_t> listed(d.tetPairs.begin() + d.tetPairOffset[p], d.tetPairs.begin() + d.tetPairOffset[p + 1]);
+    ASSERT_EQ(listed, expected) << "point " << p;
+    glm::dvec4 a(0.0), c(0.0), aScale(0.0);
+    double bScale = 0.0;
+    for (std::uint32_t e = d.tetPairOffset[p]; e < d.tetPairOffset[p + 1]; ++e) {
+      a += d.tetPairA[e];
+      c += d.tetPairC[e];
+      aScale = glm::max(aScale, glm::abs(d.tetPairA[e]));
+      bScale = std::max(bScale, std::abs(d.tetPairC[e].w));
+    }
+    double volume = 0.0;  // w sums each tet's volume once per corner
+    for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) volume += d.tetVolume[d.pointTets[e] / 4];
+    constexpr double kRoundOff = 1e-12;
+    EXPECT_LT(glm::length(glm::dvec3(a)), kRoundOff * glm::length(glm::dvec3(aScale))) << "sum_q a_pq, point " << p;
+    EXPECT_NEAR(a.w, 4.0 * volume, kRoundOff * volume) << "sum_q w_pq, point " << p;
+    EXPECT_NEAR(c.w, 0.0, kRoundOff * bScale) << "sum_q b_pq, point " << p;
+  }
 }

@@ -85,6 +85,35 @@ void addStabilization(const PointData& data, const std::vector<Vec3>& x, const s
   });
 }
 
+StabilizationResponse stabilizationForces(const PointData& d, const std::vector<Vec3>& x, const std::vector<Mat3>& F,
+                                          std::uint32_t p, Real k) {
+  StabilizationResponse r;
+  const Vec3 up = x[p] - d.restPosition[p];
+  for (std::uint32_t e = d.tetPairOffset[p]; e < d.tetPairOffset[p + 1]; ++e) {
+    const std::uint32_t q = d.tetPairs[e];
+    const glm::dvec4& A = d.tetPairA[e];
+    const glm::dvec4& C = d.tetPairC[e];
+    const Vec3 du = x[q] - d.restPosition[q] - up;
+    const Mat3 Fq = F[q] - Mat3(1.0);
+    r.forceMatrix += glm::outerProduct(du, Vec3(A)) - 0.25 * A.w * Fq;
+    r.tetForce += C.w * du - Fq * Vec3(C);
+  }
+  r.forceMatrix *= 0.25 * k;
+  r.tetForce *= -k;
+  return r;
+}
+
+void addStabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+                            std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool) {
+  forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
+    for (auto p = std::uint32_t(begin); p < end; ++p) {
+      const StabilizationResponse r = stabilizationForces(data, x, F, p, k);
+      G[p] += r.forceMatrix;
+      tetForce[p] = r.tetForce;
+    }
+  });
+}
+
 std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>& x, const Material& material,
                                  ThreadPool* pool) {
   const std::size_t n = data.size();
@@ -97,10 +126,7 @@ std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>&
     }
   });
   std::vector<Vec3> tetForce(n, Vec3(0.0)), f(n);
-  if (const Real k = stabilizationModulus(material); k > 0.0) {
-    std::vector<Mat3> VD;
-    addStabilization(data, x, F, k, VD, G, tetForce, nullptr, pool);
-  }
+  if (const Real k = stabilizationModulus(material); k > 0.0) addStabilizationForces(data, x, F, k, G, tetForce, pool);
   forEach(pool, n, [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) f[p] = gatherForce(data, G, p) + tetForce[p];
   });

@@ -62,6 +62,15 @@ void addStabilization(const PointData& data, const std::vector<Vec3>& x, const s
                       std::vector<Mat3>& VD, std::vector<Mat3>& G, std::vector<Vec3>& tetForce,
                       std::vector<double>* energyDensity, ThreadPool* pool);
 
+// The same forces in pair form, what the substeps run (one sweep over each point's tet pairs,
+// PointData::tetPairs, instead of one over the tets and one over the points): G[p] += k/4 sum_{t at p}
+// V_t D_t and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to addStabilization's up to
+// rounding, without the energy. F: #N MLS gradients at x; pool: optional (null: serial).
+StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F,
+                                          std::uint32_t p, Real k);
+void addStabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+                            std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool);
+
 // Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i) plus the
 // tet stabilisation when material.stabilization > 0, N, #N.
 // pool: optional, parallel over points (null: serial).

@@ -212,6 +212,43 @@ void tetShapeData(PointData& d, const mesh::TetMesh& mesh) {
     for (int k = 0; k < 4; ++k) d.pointTets[count[mesh.tets[t][k]]++] = std::uint32_t(4 * t + k);
 }
 
+// PointData::tetPairs from the point -> tet lists: each point's tets summed per corner q.
+void tetPairData(PointData& d) {
+  const std::size_t n = d.size();
+  d.tetPairOffset.assign(n + 1, 0);
+  d.tetPairs.clear();
+  d.tetPairA.clear();
+  d.tetPairC.clear();
+  std::vector<std::uint32_t> corners;
+  for (std::size_t p = 0; p < n; ++p) {
+    corners.clear();
+    for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) {
+      const std::uint32_t t = d.pointTets[e] / 4;
+      if (!(d.tetVolume[t] > 0.0)) continue;
+      for (int a = 0; a < 4; ++a) corners.push_back(d.tets[t][a]);
+    }
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    const std::size_t first = d.tetPairs.size();
+    d.tetPairs.insert(d.tetPairs.end(), corners.begin(), corners.end());
+    d.tetPairA.resize(d.tetPairs.size(), glm::dvec4(0.0));
+    d.tetPairC.resize(d.tetPairs.size(), glm::dvec4(0.0));
+    for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) {
+      const std::uint32_t t = d.pointTets[e] / 4, self = d.pointTets[e] % 4;
+      const Real V = d.tetVolume[t];
+      if (!(V > 0.0)) continue;
+      const Vec3& gp = d.tetGradient[t][self];
+      for (int a = 0; a < 4; ++a) {
+        const auto at = std::lower_bound(corners.begin(), corners.end(), d.tets[t][a]) - corners.begin();
+        const Vec3& gq = d.tetGradient[t][a];
+        d.tetPairA[first + at] += glm::dvec4(V * gq, V);
+        d.tetPairC[first + at] += glm::dvec4(0.25 * V * gp, V * glm::dot(gq, gp));
+      }
+    }
+    d.tetPairOffset[p + 1] = std::uint32_t(d.tetPairs.size());
+  }
+}
+
 }  // namespace
 
 PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double supportFactor,
@@ -232,6 +269,7 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
   d.mass.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) d.mass[i] = density * d.volume[i];
   tetShapeData(d, mesh);
+  tetPairData(d);
   return d;
 }
 

@@ -52,6 +52,17 @@ struct PointData {
   // that is p, sorted.
   std::vector<std::uint32_t> pointTetOffset;  // #N + 1
   std::vector<std::uint32_t> pointTets;       // 4 #T
+  // The same tets in pair form, what the substeps use (point_response.h, stabilizationForces): for
+  // point p the points q sharing a non-degenerate tet with it (p itself included, sorted) in
+  // tetPairs[tetPairOffset[p] .. [p+1]), each with, summed over the tets t at both p and q,
+  //   tetPairA = (a_pq, w_pq) = (sum V_t g_{t,q} (m^2), sum V_t (m^3)),
+  //   tetPairC = (c_pq, b_pq) = (1/4 sum V_t g_{t,p} (m^2), sum V_t g_{t,q} . g_{t,p} (m)),
+  // so that sum_{t at p} V_t D_t = sum_q (u_q - u_p) a_pq^T - w_pq / 4 (F_q - I) and
+  // sum_{t at p} V_t D_t g_{t,p} = sum_q b_pq (u_q - u_p) - (F_q - I) c_pq (sum_q a_pq = 0 and
+  // sum_q b_pq = 0 because sum_a g_{t,a} = 0).
+  std::vector<std::uint32_t> tetPairOffset;  // #N + 1
+  std::vector<std::uint32_t> tetPairs;       // #tet pairs
+  std::vector<glm::dvec4> tetPairA, tetPairC;  // #tet pairs each
 
   // Diagnostics.
   Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)

@@ -1,9 +1,26 @@
 #include "sim/core/thread_pool.h"
 
 #include <algorithm>
+#include <chrono>
 #include <utility>
 
 namespace mfem::sim::core {
+namespace {
+
+// Spins until done() or `microseconds` have passed; true when done() held.
+template <typename Done>
+bool spinUntil(Done done, int microseconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::microseconds(microseconds);
+  for (int i = 0;; ++i) {
+    if (done()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+    if ((i & 63) == 63 && std::chrono::steady_clock::now() > end) return done();
+  }
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(unsigned threads) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -34,15 +51,18 @@ void ThreadPool::runChunk(unsigned index) {
 void ThreadPool::work(unsigned index) {
   unsigned seen = 0;
   for (;;) {
-    {
+    const auto dispatched = [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; };
+    if (!spinUntil(dispatched, kSpinMicroseconds)) {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+      wake_.wait(lock, dispatched);
     }
+    if (stop_) return;
+    seen = generation_.load(std::memory_order_acquire);
     runChunk(index);
-    std::lock_guard lock(mutex_);
-    if (--pending_ == 0) done_.notify_one();
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      std::lock_guard lock(mutex_);  // the caller checks pending_ under the mutex before it sleeps
+      done_.notify_one();
+    }
   }
 }
 
@@ -56,14 +76,18 @@ void ThreadPool::parallelFor(std::size_t n,
     std::lock_guard lock(mutex_);
     body_ = &body;
     n_ = n;
-    pending_ = static_cast<unsigned>(workers_.size());
     error_ = nullptr;
-    ++generation_;
+    pending_.store(static_cast<unsigned>(workers_.size()), std::memory_order_relaxed);
+    generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
   runChunk(0);
-  std::unique_lock lock(mutex_);
-  done_.wait(lock, [&] { return pending_ == 0; });
+  const auto finished = [&] { return pending_.load(std::memory_order_acquire) == 0; };
+  if (!spinUntil(finished, kSpinMicroseconds)) {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, finished);
+  }
+  std::lock_guard lock(mutex_);
   body_ = nullptr;
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }

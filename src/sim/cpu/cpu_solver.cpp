@@ -73,6 +73,8 @@ void CpuSolver::reset() {
   position_ = data_.restPosition;
   velocity_.assign(data_.size(), Vec3(0.0));
   std::fill(energyDensity_.begin(), energyDensity_.end(), 0.0);
+  strainPosition_.clear();
+  shownEnergyCurrent_ = false;
   std::fill(vonMises_.begin(), vonMises_.end(), 0.0);
   std::fill(detF_.begin(), detF_.end(), 1.0);
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
@@ -97,7 +99,7 @@ void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity)
 
 const std::vector<double>& CpuSolver::scalar(PointScalar which) const {
   switch (which) {
-    case PointScalar::StrainEnergy: return energyDensity_;
+    case PointScalar::StrainEnergy: return strainEnergyDensity();
     case PointScalar::VonMises: return vonMises_;
     case PointScalar::DetF: return detF_;
   }
@@ -244,8 +246,26 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
   guardStiffening_ = guardStiffening(rows_, pointStiffening_);
   planStiffening_.reset();  // gathered when the next plan asks
-  if (const Real k = stabilizationModulus(settings_.material); k > 0.0)
-    addStabilization(data_, x, gradient_, k, tetDifference_, forceMatrix_, tetForce_, &energyDensity_, pool_.get());
+  shownEnergyCurrent_ = false;
+  if (const Real k = stabilizationModulus(settings_.material); k > 0.0) {
+    addStabilizationForces(data_, x, gradient_, k, forceMatrix_, tetForce_, pool_.get());
+    strainPosition_ = x;  // for the energy's stabilisation share, when it is asked for
+  }
+}
+
+const std::vector<double>& CpuSolver::strainEnergyDensity() const {
+  const Real k = stabilizationModulus(settings_.material);
+  if (!(k > 0.0)) return energyDensity_;
+  if (!shownEnergyCurrent_) {
+    shownEnergy_ = energyDensity_;
+    if (strainPosition_.size() == data_.size()) {  // else at rest since reset(): no share
+      std::vector<Mat3> G(data_.size()), VD;
+      std::vector<Vec3> tetForce(data_.size());
+      addStabilization(data_, strainPosition_, gradient_, k, VD, G, tetForce, &shownEnergy_, pool_.get());
+    }
+    shownEnergyCurrent_ = true;
+  }
+  return shownEnergy_;
 }
 
 void CpuSolver::forcePass(double dt) {

@@ -130,7 +130,8 @@ class CpuSolver {
   // after a reset), #N, the same the GPU solver's readScalar gives: the strain energy density incl.
   // the kv term and the point's share of the stabilisation energy (J/m^3), the von Mises stress of
   // the model's stress (Pa), det F.
-  const std::vector<double>& strainEnergyDensity() const { return energyDensity_; }
+  // The stabilisation's share is added when asked for (the substeps' pair form has no energy).
+  const std::vector<double>& strainEnergyDensity() const;
   const std::vector<double>& scalar(PointScalar which) const;
 
  private:
@@ -149,7 +150,9 @@ class CpuSolver {
   std::vector<double> energyDensity_, vonMises_, detF_;  // per point, the last strain pass's
   std::vector<Real> stretch_;        // per point, largest principal stretch of F (last strain pass)
   std::vector<Mat3> gradient_;       // per point, F of the last strain pass
-  std::vector<Mat3> tetDifference_;  // per tet, V_t (F_t - Fbar_t) (point_response.h), when stabilised
+  std::vector<Vec3> strainPosition_;  // the positions of the last strain pass, when stabilised
+  mutable std::vector<double> shownEnergy_;  // energyDensity_ plus the stabilisation's share
+  mutable bool shownEnergyCurrent_ = false;  // shownEnergy_ is of the last strain pass
   std::vector<Vec3> tetForce_;       // per point, the stabilisation's tet force, N
   Real maxStretch_ = 1.0;
   std::vector<Real> pointStiffening_;  // per point, stretchStiffening of stretch_ (last strain pass)

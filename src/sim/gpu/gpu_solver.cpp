@@ -154,6 +154,18 @@ void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
   force_->run(ping_, pong_, static_, G_, stabilization_ ? &stabilization_->tetForce() : nullptr, dragInput(), n, dt,
               settings_, clock);
   std::swap(ping_, pong_);
+  energyPending_ = stabilization_ != nullptr;
+}
+
+void GpuSolver::addStabilizationEnergy() const {
+  if (!energyPending_ || !stabilization_) return;
+  stabilization_->addEnergy(pong_, static_, core::stabilizationModulus(settings_.material));
+  energyPending_ = false;
+}
+
+gl::StridedFloats GpuSolver::scalarView(PointScalar which) const {
+  if (which == PointScalar::StrainEnergy) addStabilizationEnergy();
+  return {&G_.storage.buffer, kForceMatrixFloats, scalarFloat(which)};
 }
 
 void GpuSolver::reset() {
@@ -166,6 +178,7 @@ void GpuSolver::reset() {
   // toward a target up to half a diagonal away.
   dragActive_ = pickPending_ = buttonDown_ = false;
   watchdog_->forget();
+  energyPending_ = false;
 }
 
 StabilityScale GpuSolver::stabilityScale() const { return spectrum_.scale(data_, settings_); }
@@ -221,8 +234,8 @@ std::size_t GpuSolver::bytesPerSubstep() const {
   const std::size_t pairs = data_.neighbours.size();
   const std::size_t bytes = size() * (kStrainPerPoint + kForcePerPoint) + pairs * (kStrainPerPair + kForcePerPair);
   if (!stabilization_) return bytes;
-  constexpr std::size_t kStabilizedPerPoint = 200, kStabilizedPerTet = 720;
-  return bytes + size() * kStabilizedPerPoint + data_.tets.size() * kStabilizedPerTet;
+  constexpr std::size_t kStabilizedPerPoint = 216, kStabilizedPerTetPair = 116;
+  return bytes + size() * kStabilizedPerPoint + data_.tetPairs.size() * kStabilizedPerTetPair;
 }
 
 std::vector<glm::dvec3> GpuSolver::readPositions() const {
@@ -244,6 +257,7 @@ std::vector<glm::dmat3> GpuSolver::readForceMatrices() const {
 }
 
 std::vector<double> GpuSolver::readScalar(PointScalar which) const {
+  if (which == PointScalar::StrainEnergy) addStabilizationEnergy();
   std::vector<float> g(kForceMatrixFloats * size());
   glGetNamedBufferSubData(G_.storage.buffer.id(), 0, GLsizeiptr(g.size() * sizeof(float)), g.data());
   std::vector<double> e(size());
@@ -267,6 +281,7 @@ void GpuSolver::setState(const std::vector<glm::dvec3>& position, const std::vec
   const std::vector<glm::vec4> x = toVec4(position), v = toVec4(velocity);
   glNamedBufferSubData(ping_.position.id(), 0, GLsizeiptr(x.size() * sizeof(glm::vec4)), x.data());
   glNamedBufferSubData(ping_.velocity.id(), 0, GLsizeiptr(v.size() * sizeof(glm::vec4)), v.data());
+  energyPending_ = false;  // pong_ no longer holds the last strain state's positions
 }
 
 void GpuSolver::poisonOutputs() const {

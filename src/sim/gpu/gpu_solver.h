@@ -1,7 +1,7 @@
 #pragma once
 // GpuSolver: the meshless FEM step of docs/DESIGN.md sections 2-3 on the GPU in float32, as two
-// transform-feedback vertex passes per substep (STRAIN -> FORCE, then swap ping/pong; four with the
-// tet stabilisation on: STRAIN -> TET -> STABILIZE -> FORCE, stabilization.h), with GPU
+// transform-feedback vertex passes per substep (STRAIN -> FORCE, then swap ping/pong; three with the
+// tet stabilisation on: STRAIN -> STABILIZE -> FORCE, stabilization.h), with GPU
 // picking and a stall-free numerical watchdog. Same precompute (core::initPointData), same forces,
 // same order of operations as cpu::CpuSolver, whose method names it shares.
 //
@@ -18,7 +18,8 @@
 //     before that substep's FORCE): texel 3i+0 .w = strain energy density (J/m^3),
 //     texel 3i+1 .w = von Mises stress of S (Pa), texel 3i+2 .w = det F (1). With the tet
 //     stabilisation on it holds STABILIZE's G' = G + k/4 sum VD_t, and the energy density includes
-//     the point's share of the stabilisation energy (as CpuSolver::strainEnergyDensity). RGBA32F view:
+//     the point's share of the stabilisation energy (as CpuSolver::strainEnergyDensity) once
+//     scalarView(PointScalar::StrainEnergy) or readScalar has been asked for it. RGBA32F view:
 //     forceMatrixTexture(). The same buffer object for the solver's whole life. After reset() it
 //     holds zeros until the next substep.
 #include "gl/handles.h"
@@ -132,20 +133,20 @@ class GpuSolver {
   const gl::Buffer& forceMatrixBuffer() const { return G_.storage.buffer; }
   const gl::Texture& forceMatrixTexture() const { return G_.storage.view; }
   // Where `which` of every point sits in forceMatrixBuffer() (the layout above): for the renderer.
-  gl::StridedFloats scalarView(PointScalar which) const {
-    return {&G_.storage.buffer, kForceMatrixFloats, scalarFloat(which)};
-  }
+  // For the strain energy under the tet stabilisation the first call after a substep adds each
+  // point's share of the stabilisation energy first (Stabilization::addEnergy: two passes, GL
+  // commands only), which the substeps' pair form leaves out.
+  gl::StridedFloats scalarView(PointScalar which) const;
   const gl::Buffer& pickRecordBuffer() const { return picker_->record(); }  // see picker.h
   // Bytes of GPU buffer storage the solver owns (state, G, static data, pick, watchdog), total.
   std::size_t gpuBytes() const;
   // Bytes one substep moves (STRAIN + FORCE, no drag), every texel fetch and captured output counted
   // once, caches ignored: per point 104 (STRAIN: x_i, offsets, X_i, d_i and V_i, G_i written) + 168
   // (FORCE: x, v, X and m, h and fixed, d_i, G_p, offsets, x and v written); per pair 48 (STRAIN: the
-  // pair texel, x_j, X_j) + 64 (FORCE: the reverse pair texel, G_k). Stabilised, also per point 200
-  // (STRAIN: F written 48; STABILIZE: offsets 8, G 48, V_p 16, G' and h written 64; FORCE: h 16) and
-  // per tet 720 (TET: corners 16, 4 (g_a, V_t) 64, 4 x (x, X, F) 320, VD written 48; STABILIZE's 4
-  // entries: 4 x (entry 4, (g_a, V_t) 16, VD 48)). Divided by the device's bandwidth it is the
-  // floor under a substep's time.
+  // pair texel, x_j, X_j) + 64 (FORCE: the reverse pair texel, G_k). Stabilised, also per point 216
+  // (STRAIN: F written 48; STABILIZE: offsets 8, G 48, x_p and X_p 32, G' and h written 64; FORCE: h
+  // 16) and per tet pair 116 (STABILIZE: q 4, (a, w) and (c, b) 32, x_q and X_q 32, F_q 48). Divided
+  // by the device's bandwidth it is the floor under a substep's time.
   std::size_t bytesPerSubstep() const;
 
   // Readbacks (stall; tests and export only). #N each, world frame.
@@ -154,7 +155,7 @@ class GpuSolver {
   std::vector<glm::dmat3> readForceMatrices() const;  // G_i of the last substep (G' when stabilised)
   std::vector<double> readStrainEnergyDensity() const;  // J/m^3
   std::vector<double> readVonMises() const;             // Pa
-  std::vector<double> readScalar(PointScalar which) const;  // the last STRAIN pass's, #N
+  std::vector<double> readScalar(PointScalar which) const;  // the last STRAIN pass's, #N (as scalarView)
   std::uint32_t readPickedPoint() const;  // layout::kPickNone when nothing is picked
   // Upload a state (tests); throws std::invalid_argument on a size mismatch.
   void setState(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& velocity);
@@ -166,6 +167,7 @@ class GpuSolver {
   void rebuildForcePass();
   void updateStabilization();  // makes or drops stabilization_ and picks STRAIN's variant to match
   void runSubstep(double dt, const gl::Buffer* clock);  // substep(); clock: dt is the clock's instead
+  void addStabilizationEnergy() const;  // Stabilization::addEnergy once after a substep, if stabilised
   float deriveSpeedLimit() const;
   DragInput dragInput() const;
   mutable core::RestSpectrum spectrum_;  // the spectral rule's estimate, made on first use
@@ -187,6 +189,9 @@ class GpuSolver {
   bool buttonDown_ = false, pickPending_ = false, dragActive_ = false;
   std::uint32_t dragPoint_ = 0;  // setDrag's point (a new one is a new grab)
   ShownVertices shown_;          // pickAmong's
+  // A substep ran since the last reset, setState or addStabilizationEnergy: G's energy density
+  // lacks the stabilisation's share, and pong_ and STRAIN's F are still that substep's strain state.
+  mutable bool energyPending_ = false;
 };
 
 }  // namespace mfem::sim::gpu

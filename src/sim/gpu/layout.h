@@ -30,6 +30,9 @@ inline constexpr int kUnitTetForce = 17;           // MFEM_UNIT_TET_FORCE
 inline constexpr int kUnitPickCarrier = 18;        // MFEM_UNIT_PICK_CARRIER
 inline constexpr int kUnitPickSimulation = 19;     // MFEM_UNIT_PICK_SIMULATION
 inline constexpr int kUnitStiffnessRows = 20;      // MFEM_UNIT_STIFFNESS_ROWS
+inline constexpr int kUnitTetPairOffset = 21;      // MFEM_UNIT_TET_PAIR_OFFSET
+inline constexpr int kUnitTetPairs = 22;           // MFEM_UNIT_TET_PAIRS
+inline constexpr int kUnitTetPairData = 23;        // MFEM_UNIT_TET_PAIR_DATA
 
 inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
 inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS

@@ -20,11 +20,14 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
       tetCapture_(gl::TransformFeedback::create()),
       stabilizeCapture_(gl::TransformFeedback::create()),
       noAttributes_(gl::VertexArray::create()),
-      tetPass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/tet_difference.vert"}}, {}, {"vd0", "vd1", "vd2"},
-                                GL_INTERLEAVED_ATTRIBS)),
       stabilizePass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/stabilize.vert"}}, {},
                                       {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"}, GL_INTERLEAVED_ATTRIBS)),
-      stiffness_(stabilizePass_.uniform("stiffness")) {
+      tetPass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/tet_difference.vert"}}, {}, {"vd0", "vd1", "vd2"},
+                                GL_INTERLEAVED_ATTRIBS)),
+      energyPass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/stabilize_energy.vert"}}, {},
+                                   {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"}, GL_INTERLEAVED_ATTRIBS)),
+      stiffness_(stabilizePass_.uniform("stiffness")),
+      energyStiffness_(energyPass_.uniform("stiffness")) {
   glTransformFeedbackBufferBase(strainCapture_.id(), 0, strainForceMatrices_.buffer.id());
   glTransformFeedbackBufferBase(strainCapture_.id(), 1, gradient_.buffer.id());
   glTransformFeedbackBufferBase(tetCapture_.id(), 0, tetDifference_.buffer.id());
@@ -33,7 +36,21 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
 }
 
 void Stabilization::run(const PointState& read, const StaticData& data, double k) const {
+  glProgramUniform1f(stabilizePass_.id(), stiffness_, float(k));
   glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
+  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
+  glBindTextureUnit(layout::kUnitForceMatrix, strainForceMatrices_.view.id());
+  glBindTextureUnit(layout::kUnitGradient, gradient_.view.id());
+  glBindTextureUnit(layout::kUnitTetPairOffset, tets_.pairOffset.view.id());
+  glBindTextureUnit(layout::kUnitTetPairs, tets_.pairs.view.id());
+  glBindTextureUnit(layout::kUnitTetPairData, tets_.pairData.view.id());
+  glBindTextureUnit(layout::kUnitTetForce, 0);  // h is being captured
+  runCapture(stabilizePass_, noAttributes_, stabilizeCapture_, points_);
+  glBindTextureUnit(layout::kUnitForceMatrix, 0);  // FORCE binds G' there
+}
+
+void Stabilization::addEnergy(const PointState& strained, const StaticData& data, double k) const {
+  glBindTextureUnit(layout::kUnitPosition, strained.positionView.id());
   glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
   glBindTextureUnit(layout::kUnitTetCorners, data.tetCorners.view.id());
   glBindTextureUnit(layout::kUnitTetGradientVolume, tets_.gradientVolume.view.id());
@@ -41,15 +58,15 @@ void Stabilization::run(const PointState& read, const StaticData& data, double k
   glBindTextureUnit(layout::kUnitTetDifference, 0);  // VD is being captured
   runCapture(tetPass_, noAttributes_, tetCapture_, tetCount_);
 
-  glProgramUniform1f(stabilizePass_.id(), stiffness_, float(k));
+  glProgramUniform1f(energyPass_.id(), energyStiffness_, float(k));
   glBindTextureUnit(layout::kUnitForceMatrix, strainForceMatrices_.view.id());
   glBindTextureUnit(layout::kUnitSelfVectorVolume, data.selfVectorVolume.view.id());
   glBindTextureUnit(layout::kUnitPointTetOffset, tets_.pointTetOffset.view.id());
   glBindTextureUnit(layout::kUnitPointTets, tets_.pointTets.view.id());
   glBindTextureUnit(layout::kUnitTetDifference, tetDifference_.view.id());
-  glBindTextureUnit(layout::kUnitTetForce, 0);  // h is being captured
-  runCapture(stabilizePass_, noAttributes_, stabilizeCapture_, points_);
-  glBindTextureUnit(layout::kUnitForceMatrix, 0);  // FORCE binds G' there
+  glBindTextureUnit(layout::kUnitTetForce, 0);
+  runCapture(energyPass_, noAttributes_, stabilizeCapture_, points_);
+  glBindTextureUnit(layout::kUnitForceMatrix, 0);
 }
 
 std::size_t Stabilization::bytes() const {

@@ -1,12 +1,15 @@
 #pragma once
-// The tet stabilisation on the GPU (docs/DESIGN.md sections 2-3), the twin of core::tetDifference and
-// core::stabilizationResponse: its tet data, buffers and the two passes that run between STRAIN and
-// FORCE while core::stabilizationModulus(material) > 0. A stabilised substep is
+// The tet stabilisation on the GPU (docs/DESIGN.md sections 2-3), the twin of
+// core::stabilizationForces (and, for the energy, core::tetDifference and
+// core::stabilizationResponse): its tet data, buffers and passes. While
+// core::stabilizationModulus(material) > 0 a substep is
 //   STRAIN    (G -> strainForceMatrices, F -> gradient; capture strainCapture())
-//   TET       one vertex per tet: VD_t = V_t (F_t - Fbar_t) -> tetDifference
-//   STABILIZE one vertex per point: G' = G + k/4 sum VD_t -> the solver's ForceMatrices, and the tet
-//             force h_p = -k sum VD_t g_{t,p} -> tetForce
+//   STABILIZE one vertex per point, over its tet pairs: G' = G + k/4 sum_{t at p} VD_t -> the
+//             solver's ForceMatrices, and the tet force h_p = -k sum_{t at p} VD_t g_{t,p} -> tetForce
 //   FORCE     (MFEM_STABILIZE) gathers G' and adds h_p.
+// The pair form has no energy; addEnergy() adds each point's share of it to the energy density when
+// it is asked for (once per drawn frame at most): TET (one vertex per tet, VD_t = V_t (F_t - Fbar_t))
+// then STABILIZE_ENERGY, which rewrites G' and h with the share in g0.w.
 // Needs a current GL 4.5 context for its whole life.
 #include "gl/handles.h"
 #include "sim/core/precompute.h"
@@ -27,9 +30,13 @@ class Stabilization {
 
   // STRAIN's capture while stabilised: binding 0 = G (3 #N texels), binding 1 = F (3 #N texels).
   const gl::TransformFeedback& strainCapture() const { return strainCapture_; }
-  // TET then STABILIZE from the read set `read`, after STRAIN has filled strainCapture(); k =
+  // STABILIZE from the read set `read`, after STRAIN has filled strainCapture(); k =
   // core::stabilizationModulus(material) in Pa.
   void run(const PointState& read, const StaticData& data, double k) const;
+  // TET then STABILIZE_ENERGY: the energy density in `out`'s g0.w gains each point's share of the
+  // stabilisation energy, from `strained` (the positions STRAIN last read) and STRAIN's F, which
+  // must still be in place (no substep since).
+  void addEnergy(const PointState& strained, const StaticData& data, double k) const;
   // h_p of the last run: RGBA32F, #N texels (h N, 0), for FORCE.
   const gl::Texture& tetForce() const { return tetForce_.view; }
 
@@ -45,8 +52,8 @@ class Stabilization {
   TextureBuffer tetForce_;             // h_p, #N texels
   gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_;
   gl::VertexArray noAttributes_;       // TET and STABILIZE read everything through texture buffers
-  gl::Program tetPass_, stabilizePass_;
-  GLint stiffness_ = -1;
+  gl::Program stabilizePass_, tetPass_, energyPass_;
+  GLint stiffness_ = -1, energyStiffness_ = -1;
 };
 
 }  // namespace mfem::sim::gpu

@@ -101,11 +101,23 @@ TetData uploadTetData(const core::PointData& data) {
   for (std::size_t t = 0; t < tets; ++t)
     for (std::size_t a = 0; a < 4; ++a)
       gradientVolume[4 * t + a] = glm::vec4(glm::vec3(data.tetGradient[t][a]), float(data.tetVolume[t]));
+  const std::size_t pairs = data.tetPairs.size();
+  if (2 * pairs > std::size_t(maxTexels))
+    throw std::invalid_argument("uploadTetData: 2 x " + std::to_string(pairs) +
+                                " tet pairs exceed GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(maxTexels));
+  std::vector<glm::vec4> pairData(2 * pairs);
+  for (std::size_t e = 0; e < pairs; ++e) {
+    pairData[2 * e] = glm::vec4(data.tetPairA[e]);
+    pairData[2 * e + 1] = glm::vec4(data.tetPairC[e]);
+  }
   TetData d;
   d.gradientVolume = makeTextureBuffer(gradientVolume, GL_RGBA32F, "static.tetGradientVolume");
   d.pointTetOffset = makeTextureBuffer(data.pointTetOffset, GL_R32UI, "static.pointTetOffset");
   d.pointTets = makeTextureBuffer(data.pointTets, GL_R32UI, "static.pointTets");
-  for (const TextureBuffer* t : {&d.gradientVolume, &d.pointTetOffset, &d.pointTets})
+  d.pairOffset = makeTextureBuffer(data.tetPairOffset, GL_R32UI, "static.tetPairOffset");
+  d.pairs = makeTextureBuffer(data.tetPairs, GL_R32UI, "static.tetPairs");
+  d.pairData = makeTextureBuffer(pairData, GL_RGBA32F, "static.tetPairData");
+  for (const TextureBuffer* t : {&d.gradientVolume, &d.pointTetOffset, &d.pointTets, &d.pairOffset, &d.pairs, &d.pairData})
     d.bytes += std::size_t(t->buffer.size());
   return d;
 }

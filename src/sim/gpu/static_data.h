@@ -15,6 +15,9 @@
 //   gradientVolume  RGBA32F,  4 #T:    texel 4t+a = (rest gradient g_a 1/m, V_t m^3)
 //   pointTetOffset  R32UI,    #N + 1   point -> tet CSR
 //   pointTets       R32UI,    4 #T:    4 t + a for every corner a of tet t at the point, sorted
+//   pairOffset      R32UI,    #N + 1   point -> tet pair CSR (PointData::tetPairOffset)
+//   pairs           R32UI,    #tet pairs: q
+//   pairData        RGBA32F,  2 #tet pairs: (a_pq m^2, w_pq m^3), (c_pq m^2, b_pq m)
 // Needs a current GL 4.5 context.
 #include "gl/handles.h"
 #include "sim/core/precompute.h"
@@ -38,7 +41,7 @@ struct StaticData {
 };
 
 struct TetData {
-  TextureBuffer gradientVolume, pointTetOffset, pointTets;
+  TextureBuffer gradientVolume, pointTetOffset, pointTets, pairOffset, pairs, pairData;
   std::size_t bytes = 0;  // total GPU storage of the above
 };
 
@@ -46,8 +49,9 @@ struct TetData {
 // or more pairs than GL_MAX_TEXTURE_BUFFER_SIZE texels.
 StaticData uploadStaticData(const core::PointData& data, const std::vector<std::uint8_t>& fixed);
 
-// data's render tets (PointData::tets, tetVolume, tetGradient, pointTetOffset, pointTets). Throws
-// std::invalid_argument for more than GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T).
+// data's render tets (PointData::tets, tetVolume, tetGradient, pointTetOffset, pointTets, the tet
+// pairs). Throws std::invalid_argument for more than GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T or 2
+// #tet pairs).
 TetData uploadTetData(const core::PointData& data);
 
 // Updates restPositionMass's masses, supportFixed's fixed flags and the stiffness rows in place

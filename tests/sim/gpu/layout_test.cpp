@@ -36,6 +36,9 @@ TEST(Layout, GlslDefinesMatchTheConstexprs) {
       {"MFEM_UNIT_PICK_CARRIER", layout::kUnitPickCarrier},
       {"MFEM_UNIT_PICK_SIMULATION", layout::kUnitPickSimulation},
       {"MFEM_UNIT_STIFFNESS_ROWS", layout::kUnitStiffnessRows},
+      {"MFEM_UNIT_TET_PAIR_OFFSET", layout::kUnitTetPairOffset},
+      {"MFEM_UNIT_TET_PAIRS", layout::kUnitTetPairs},
+      {"MFEM_UNIT_TET_PAIR_DATA", layout::kUnitTetPairData},
       {"MFEM_SSBO_PICK", layout::kSsboPick},
       {"MFEM_SSBO_STATUS", layout::kSsboStatus},
       {"MFEM_SSBO_CLOCK", layout::kSsboClock},
@@ -95,6 +98,16 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
       {{GL_VERTEX_SHADER, "sim/stabilize.vert"}}, {}, {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"},
       GL_INTERLEAVED_ATTRIBS);
   expectUnits(stabilize, {{"forceMatrices", layout::kUnitForceMatrix},
+                          {"gradients", layout::kUnitGradient},
+                          {"positions", layout::kUnitPosition},
+                          {"restPositionMass", layout::kUnitRestPositionMass},
+                          {"tetPairOffset", layout::kUnitTetPairOffset},
+                          {"tetPairs", layout::kUnitTetPairs},
+                          {"tetPairData", layout::kUnitTetPairData}});
+  const mfem::gl::Program stabilizeEnergy = mfem::gl::buildProgram(
+      {{GL_VERTEX_SHADER, "sim/stabilize_energy.vert"}}, {}, {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"},
+      GL_INTERLEAVED_ATTRIBS);
+  expectUnits(stabilizeEnergy, {{"forceMatrices", layout::kUnitForceMatrix},
                           {"selfVectorVolume", layout::kUnitSelfVectorVolume},
                           {"pointTetOffset", layout::kUnitPointTetOffset},
                           {"pointTets", layout::kUnitPointTets},
