@@ -195,6 +195,39 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   expectSameSubstep(gpu, cpuSolver);
 }
 
+TEST_F(Passes, AskingForTheEnergyLeavesTheMotionAlone) {
+  // The energy's stabilisation share is added on request (TET + STABILIZE_ENERGY after a substep,
+  // which rewrite G' and h): the next substeps must not see it, and the share must be there each time
+  // it is asked for after a substep, and only then.
+  mfem::sim::Settings settings = mfem::test::cantileverSettings();
+  settings.material.stabilization = 0.7;
+  GpuSolver asked(mfem::test::beamMesh(), settings), plain(mfem::test::beamMesh(), settings);
+  const std::vector<glm::dvec3> x = deformed(asked.pointData().restPosition);
+  const std::vector<glm::dvec3> v(x.size(), glm::dvec3(0.0));
+  asked.setState(x, v);
+  plain.setState(x, v);
+  const double dt = asked.stableDt();
+  cpu::CpuSolver reference(mfem::test::beamMesh(), settings);
+  reference.setState(x, v);
+  for (int s = 0; s < 3; ++s) {
+    asked.substep(dt);
+    plain.substep(dt);
+    reference.substep(dt);
+    const std::vector<double> first = asked.readStrainEnergyDensity(), again = asked.readStrainEnergyDensity();
+    const std::vector<double>& expected = reference.strainEnergyDensity();
+    double scale = 0.0, worst = 0.0, repeat = 0.0;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      scale = std::max(scale, std::abs(expected[i]));
+      worst = std::max(worst, std::abs(first[i] - expected[i]));
+      repeat = std::max(repeat, std::abs(again[i] - first[i]));
+    }
+    EXPECT_LT(worst, 1e-4 * scale) << "substep " << s;  // as StabilizedSubstepMatchesCpu
+    EXPECT_EQ(repeat, 0.0) << "the share was added twice";
+  }
+  EXPECT_EQ(mfem::test::maxDifference(asked.readPositions(), plain.readPositions()), 0.0);
+  EXPECT_EQ(mfem::test::maxDifference(asked.readVelocities(), plain.readVelocities()), 0.0);
+}
+
 TEST_F(Passes, EveryOutputElementIsWritten) {
   for (double c : {0.0, 0.7}) {  // without and with the tet stabilisation
     mfem::sim::Settings settings = mfem::test::cantileverSettings();
