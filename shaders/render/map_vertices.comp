@@ -13,6 +13,7 @@ layout(std430, binding = 5) writeonly buffer RenderScalars { float renderScalar[
 uniform uint count;         // render vertices
 uniform int scalarStride;   // the view's stride and offset, floats
 uniform int scalarOffset;
+uniform bool withScalars;   // false: positions only (the frame does not draw the scalar)
 
 void main() {
   uint v = gl_GlobalInvocationID.x;
@@ -21,15 +22,15 @@ void main() {
   vec4 w = mapWeight[v];
   if (w.yzw == vec3(0.0)) {  // a coinciding vertex: an exact copy
     renderPosition[v] = vec4(simulationPosition[p.x].xyz, 1.0);
-    renderScalar[v] = simulationScalar[int(p.x) * scalarStride + scalarOffset];
+    if (withScalars) renderScalar[v] = simulationScalar[int(p.x) * scalarStride + scalarOffset];
     return;
   }
   vec3 x = vec3(0.0);
   float s = 0.0;
   for (int a = 0; a < 4; ++a) {
     x += w[a] * simulationPosition[p[a]].xyz;
-    s += w[a] * simulationScalar[int(p[a]) * scalarStride + scalarOffset];
+    if (withScalars) s += w[a] * simulationScalar[int(p[a]) * scalarStride + scalarOffset];
   }
   renderPosition[v] = vec4(x, 1.0);
-  renderScalar[v] = s;
+  if (withScalars) renderScalar[v] = s;
 }

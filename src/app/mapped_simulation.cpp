@@ -43,24 +43,24 @@ MappedSimulation::~MappedSimulation() {  // our map and textures go first
 
 void MappedSimulation::step(const sim::Settings& settings, int maxSubsteps) {
   inner_->step(settings, maxSubsteps);
-  mapped_ = false;
+  mapped_ = scalarsMapped_ = false;
 }
 
 void MappedSimulation::reset() {
   inner_->reset();
-  mapped_ = false;
+  mapped_ = scalarsMapped_ = false;
 }
 
 void MappedSimulation::setPointScalar(PointScalar which) {
   inner_->setPointScalar(which);
+  scalarsMapped_ = scalarsMapped_ && which == scalar_;
   scalar_ = which;
-  mapped_ = false;
 }
 
 void MappedSimulation::setPickRay(const glm::vec3& origin, const glm::vec3& dir, bool down) {
   // The GPU backend's press searches what is on screen: this state's mapped vertices (the CPU
   // backend maps its own positions at the press).
-  if (!cpu_ && down && !mapped_) mapOnGpu();
+  if (!cpu_ && down && !mapped_) mapOnGpu(false);
   inner_->setPickRay(origin, dir, down);
 }
 
@@ -76,6 +76,7 @@ void MappedSimulation::makeGpu() {
   gpu_->count = gpu_->program.uniform("count");
   gpu_->stride = gpu_->program.uniform("scalarStride");
   gpu_->offset = gpu_->program.uniform("scalarOffset");
+  gpu_->withScalars = gpu_->program.uniform("withScalars");
   std::vector<glm::vec4> weights(map_.size());
   std::vector<std::uint32_t> carrier(map_.size());
   for (std::size_t v = 0; v < map_.size(); ++v) {
@@ -98,50 +99,62 @@ void MappedSimulation::makeGpu() {
   gpu->solver().pickAmong({&gpu_->positionView, GLsizei(map_.size()), &gpu_->carrierView});
 }
 
-void MappedSimulation::mapState() {
-  if (cpu_) mapOnHost();
-  else mapOnGpu();
+void MappedSimulation::mapState(bool scalars) {
+  if (cpu_) mapOnHost(scalars);
+  else mapOnGpu(scalars);
 }
 
-void MappedSimulation::mapOnHost() {
+void MappedSimulation::mapOnHost(bool scalars) {
   if (!gpu_) makeGpu();  // made on first draw: a headless CPU run has no context
-  const std::vector<glm::dvec3> x = mesh::mapPositions(map_, cpu_->solver().position());
-  const std::vector<double> s = mesh::mapScalars(map_, cpu_->solver().scalar(scalar_));
-  std::vector<glm::vec4> p(x.size());
-  std::transform(x.begin(), x.end(), p.begin(), [](const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 1.0f); });
-  const std::vector<float> f(s.begin(), s.end());
-  glNamedBufferSubData(gpu_->positions.id(), 0, GLsizeiptr(p.size() * sizeof(glm::vec4)), p.data());
-  glNamedBufferSubData(gpu_->scalars.id(), 0, GLsizeiptr(f.size() * sizeof(float)), f.data());
-  mapped_ = true;
+  if (!mapped_) {
+    const std::vector<glm::dvec3> x = mesh::mapPositions(map_, cpu_->solver().position());
+    std::vector<glm::vec4> p(x.size());
+    std::transform(x.begin(), x.end(), p.begin(), [](const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 1.0f); });
+    glNamedBufferSubData(gpu_->positions.id(), 0, GLsizeiptr(p.size() * sizeof(glm::vec4)), p.data());
+    mapped_ = true;
+  }
+  if (scalars) {
+    const std::vector<double> s = mesh::mapScalars(map_, cpu_->solver().scalar(scalar_));
+    const std::vector<float> f(s.begin(), s.end());
+    glNamedBufferSubData(gpu_->scalars.id(), 0, GLsizeiptr(f.size() * sizeof(float)), f.data());
+    scalarsMapped_ = true;
+  }
 }
 
-void MappedSimulation::mapOnGpu() {
+void MappedSimulation::mapOnGpu(bool scalars) {
   if (!gpu_) makeGpu();
   Gpu& g = *gpu_;
   const gl::Buffer& from = inner_->positionBuffer();
-  const render::ScalarView view = inner_->scalarBuffer();
   const GLuint program = g.program.id();
   glUseProgram(program);
   glProgramUniform1ui(program, g.count, GLuint(map_.size()));
+  glProgramUniform1i(program, g.withScalars, scalars ? 1 : 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, from.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, g.points.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, g.weights.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, g.positions.id());
-  glProgramUniform1i(program, g.stride, view.stride);
-  glProgramUniform1i(program, g.offset, view.offset);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, view.buffer->id());
+  if (scalars) {
+    const render::ScalarView view = inner_->scalarBuffer();  // may run the solver's energy passes first
+    glUseProgram(program);
+    glProgramUniform1i(program, g.stride, view.stride);
+    glProgramUniform1i(program, g.offset, view.offset);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, view.buffer->id());
+  } else {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, from.id());  // bound, not read
+  }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, g.scalars.id());
   glDispatchCompute(GLuint((map_.size() + kGroup - 1) / kGroup), 1, 1);
   // The renderer fetches both as texture buffers (and the surface pass as vertex attributes).
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-  countInverted(g);
+  countInverted(g, !mapped_);  // a new count once per state
   mapped_ = true;
+  scalarsMapped_ = scalarsMapped_ || scalars;
 }
 
-void MappedSimulation::countInverted(Gpu& g) {
+void MappedSimulation::countInverted(Gpu& g, bool request) {
   constexpr std::size_t kInvertedWord = offsetof(sim::gpu::StatusWords, inverted) / sizeof(std::uint32_t);
   if (g.readback->poll()) g.inverted = g.readback->words()[kInvertedWord];  // an earlier frame's count, arrived
-  if (g.readback->inFlight()) return;                                      // one count in flight at a time
+  if (!request || g.readback->inFlight()) return;                          // one count in flight at a time
   const GLuint zero = 0;
   glClearNamedBufferData(g.status.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   glUseProgram(g.meter.id());
@@ -158,12 +171,12 @@ void MappedSimulation::countInverted(Gpu& g) {
 }
 
 const gl::Buffer& MappedSimulation::positionBuffer() {
-  if (!mapped_) mapState();
+  if (!mapped_) mapState(false);
   return gpu_->positions;
 }
 
 render::ScalarView MappedSimulation::scalarBuffer() {
-  if (!mapped_) mapState();
+  if (!scalarsMapped_) mapState(true);
   return {&gpu_->scalars, 1, 0};
 }
 

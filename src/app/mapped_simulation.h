@@ -62,7 +62,7 @@ class MappedSimulation final : public Simulation {
   // CPU run has no GL context.
   struct Gpu {
     gl::Program program;  // the mapping pass (GPU backend)
-    GLint count = -1, stride = -1, offset = -1;
+    GLint count = -1, stride = -1, offset = -1, withScalars = -1;
     gl::Buffer points, weights, positions, scalars;
     // What the GPU backend's pick searches: the mapped positions and each vertex's carrier.
     gl::Buffer carrier;
@@ -78,12 +78,14 @@ class MappedSimulation final : public Simulation {
     std::optional<std::size_t> inverted;
   };
   void makeGpu();
-  // Positions and the shown scalar, once per state: the GPU backend's in one dispatch (the scalar
-  // costs one fetch a vertex), the CPU backend's on the host in double, uploaded.
-  void mapState();
-  void mapOnGpu();
-  void mapOnHost();
-  void countInverted(Gpu& g);
+  // Positions once per state, and the shown scalar only when a frame draws it (scalarBuffer()):
+  // the GPU backend's in one dispatch (the scalar costs one fetch a vertex, and under the tet
+  // stabilisation the strain energy's share two solver passes), the CPU backend's on the host in
+  // double, uploaded.
+  void mapState(bool scalars);
+  void mapOnGpu(bool scalars);
+  void mapOnHost(bool scalars);
+  void countInverted(Gpu& g, bool request);  // polls the count in flight; request: count this state
 
   std::unique_ptr<Simulation> inner_;
   CpuSimulation* cpu_ = nullptr;  // inner_ when it is the CPU backend (host memory, host picking)
@@ -92,7 +94,8 @@ class MappedSimulation final : public Simulation {
   mesh::TetMesh simulation_;
   mesh::VertexMap map_;
   std::unique_ptr<Gpu> gpu_;
-  bool mapped_ = false;  // the GPU buffers hold the current state's map
+  bool mapped_ = false;         // the GPU buffers hold the current state's mapped positions
+  bool scalarsMapped_ = false;  // and its mapped scalar
   PointScalar scalar_ = PointScalar::StrainEnergy;
 };
 

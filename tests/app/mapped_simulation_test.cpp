@@ -117,8 +117,7 @@ TEST_P(MappedSimulation, FoldedMeterCountsEveryRenderedTetOfAMirroredBody) {
   if (GetParam() == app::Backend::Gpu) {
     mapped.positionBuffer();  // maps this state and requests its count
     glFinish();
-    mapped.setPointScalar(app::PointScalar::StrainEnergy);  // the same state, mapped again: polls the count
-    mapped.positionBuffer();
+    mapped.scalarBuffer();  // the same state, its scalar mapped: polls the count
   }
   ASSERT_TRUE(mapped.invertedTets().has_value());
   EXPECT_EQ(*mapped.invertedTets(), tets);
