@@ -4,10 +4,11 @@
 // StVK (CalculiX's material) against the case's CalculiX C3D10 NLGEOM reference (report::organReference,
 // cached in OUTDIR/calculix), max |u| and L2 error at the native surface vertices:
 //   liver:  the organ experiment's liver case (report experiment 6);
-//   raptor: raptor.json under gravity (feet clamped as shipped) with E = 10 MPa (the shipped 10 kPa and 1 MPa
-//           bodies fold under their own weight: 16 m long, no static shape to compare); also against the run on
-//           all its vertices: the displacement of the head and the tail tip (the two vertices farthest
-//           apart along the body's longest axis).
+//   raptor: raptor.json under gravity (feet clamped as shipped) with E = 1 GPa: the body is 16 m long, and
+//           the shipped 10 kPa body folds under its own weight while at 10 MPa its tail sags so far that
+//           CalculiX NLGEOM cuts its first increment to 1/64 and the meshless run does not settle; also
+//           against the run on all its vertices: the displacement of the head and the tail tip (the two
+//           vertices farthest apart along the body's longest axis).
 // Cost: ms per simulated frame of the shipped scene's own settings (gravity on), after 20 frames of
 // sag: the CPU reference (both threads) and the GPU path (GpuSolver + the mapping pass, glFinish per
 // batch) on whatever GL the EGL context gets. --cost-only: the cost columns alone (no statics, no
@@ -18,6 +19,7 @@
 #include "app/resolution_table.h"
 #include "bench/organ_cases.h"
 #include "bench/registry.h"
+#include "bench/resolution_sweep.h"
 #include "bench/report_plot.h"
 #include "bench/report_runs.h"
 #include "gl/headless_context.h"
@@ -127,6 +129,16 @@ void plotSweep(const std::filesystem::path& csv, const std::filesystem::path& pn
   report::writePlot(png, plot);
 }
 
+// The sweep's plot when a row has an error to draw (a cost-only sweep has none); true when drawn.
+bool plotIfAny(const std::filesystem::path& outdir) {
+  for (const app::ResolutionRow& r : app::loadResolutionTable(outdir / "resolution_sweep.csv"))
+    if (std::isfinite(r.errorPct)) {
+      plotSweep(outdir / "resolution_sweep.csv", outdir / "resolution_sweep.png");
+      return true;
+    }
+  return false;
+}
+
 int benchResolution(const std::vector<std::string>& args) {
   if (args.empty()) {
     std::fprintf(stderr, "usage: meshless-bench resolution OUTDIR [--points n1,n2] [--cases liver,raptor] [--frames N]\n");
@@ -153,19 +165,34 @@ int benchResolution(const std::vector<std::string>& args) {
     else if (args[a] == "--frames" && a + 1 < args.size()) frames = std::stoi(args[++a]);
     else if (args[a] == "--cost-only") costOnly = true;
   }
+  resolutionSweep(ctx, points, cases, frames, costOnly);
+  return 0;
+}
+
+}  // namespace
+
+ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size_t>& points, const std::string& cases,
+                                int frames, bool costOnly) {
+  ResolutionSweep sweep;
   std::filesystem::create_directories(ctx.outdir);
   gl::HeadlessContext context(64, 64);
   std::ofstream csv(ctx.outdir / "resolution_sweep.csv");
   csv << "case,render_vertices,requested,points,substeps,cpu_ms_per_frame,gpu_ms_per_frame,gpu_map_ms,max_u_error_pct,l2,"
          "head_vs_all_pct,tail_vs_all_pct,inverted\n";
-  std::printf("| case | rendered vertices | simulation points | substeps/frame | CPU ms/frame | GPU ms/frame | mapping ms | "
-              "static error | inverted render tets |\n|---|---:|---:|---:|---:|---:|---:|---|---:|\n");
+  sweep.markdown = "| case | rendered vertices | simulation points | substeps/frame | CPU ms/frame | GPU ms/frame | mapping ms | "
+                   "static error | inverted render tets |\n|---|---:|---:|---:|---:|---:|---:|---|---:|\n";
+  std::fputs(sweep.markdown.c_str(), stdout);
   const auto emit = [&](const std::string& name, std::size_t vertices, std::size_t requested, const Cost& c,
                         double err, double l2, double head, double tail, std::size_t inverted, const std::string& words) {
-    std::printf("| %s | %zu | %zu%s | %d | %.1f | %.1f | %s | %s | %zu |\n", name.c_str(), vertices, c.points,
-                requested == 0 ? " (all)" : "", c.substeps, c.cpuMs, c.gpuMs,
-                requested == 0 ? "-" : report::fixed(c.gpuMapMs, 2).c_str(), words.c_str(), inverted);
+    char line[512];
+    std::snprintf(line, sizeof line, "| %s | %zu | %zu%s | %d | %.1f | %.1f | %s | %s | %zu |\n", name.c_str(), vertices,
+                  c.points, requested == 0 ? " (all)" : "", c.substeps, c.cpuMs, c.gpuMs,
+                  requested == 0 ? "-" : report::fixed(c.gpuMapMs, 2).c_str(), words.c_str(), inverted);
+    sweep.markdown += line;
+    std::fputs(line, stdout);
     std::fflush(stdout);
+    sweep.rows.push_back({name, vertices, requested, c.points, c.substeps, c.cpuMs, c.gpuMs, c.gpuMapMs, err, l2, head,
+                          tail, inverted});
     csv << name << ',' << vertices << ',' << requested << ',' << c.points << ',' << c.substeps << ',' << c.cpuMs << ','
         << c.gpuMs << ',' << c.gpuMapMs << ',' << err << ',' << l2 << ',' << head << ',' << tail << ',' << inverted << '\n';
   };
@@ -192,13 +219,16 @@ int benchResolution(const std::vector<std::string>& args) {
     sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / "raptor.json");
     if (!std::filesystem::exists(scene.mesh)) {
       std::fprintf(stderr, "%s absent: raptor skipped\n", scene.mesh.string().c_str());
-      return 0;
+      sweep.skipped = scene.mesh.string() + " absent: raptor skipped";
+      csv.close();
+      sweep.plotted = plotIfAny(ctx.outdir);
+      return sweep;
     }
     const mesh::TetMesh raptor = mesh::loadMesh(scene.mesh);
     scene.settings.gravity = {0.0, -9.81, 0.0};
     report::OrganCase c{"raptor", "raptor/raptorTetra_19409.vtu", "feet clamped", raptor, scene.settings};
-    c.settings.material.E = 1e7;
-    c.settings.material.damping = 10.0;  // about critical for its first modes: settles within the run
+    c.settings.material.E = 1e9;
+    c.settings.material.damping = 100.0;  // about critical for its first modes: settles within the run
     c.settings.material.model = sim::MaterialModel::StVK;  // CalculiX's material under NLGEOM
     c.settings.drag = false;
     ctx.quick = false;
@@ -229,9 +259,11 @@ int benchResolution(const std::vector<std::string>& args) {
     }
   }
   csv.close();
-  plotSweep(ctx.outdir / "resolution_sweep.csv", ctx.outdir / "resolution_sweep.png");
-  return 0;
+  sweep.plotted = plotIfAny(ctx.outdir);
+  return sweep;
 }
+
+namespace {
 
 const bool registered = add("resolution", "the simulation-points knob: static error and ms per frame per point count",
                             &benchResolution);

@@ -11,6 +11,7 @@
 //   HAPT:      the volume draw of the rest mesh at PIXELS^2 (default 1024), ms, for the frame's total.
 // The ratio automatic / limit is what the rule wastes (1 would be no margin at all).
 #include "app/paths.h"
+#include "bench/frame_cost.h"
 #include "bench/registry.h"
 #include "bench/render_timing.h"
 #include "bench/report_common.h"
@@ -107,24 +108,20 @@ std::uint32_t dragPoint(const sim::core::PointData& d, const sim::Settings& s) {
   return best;
 }
 
-int benchSubsteps(const std::vector<std::string>& args) {
-  std::vector<std::string> scenes{"liver", "spx-drop", "beam", "raptor"}, backends{"cpu", "gpu"};
-  int frames = 120, size = 1024;
-  for (std::size_t a = 0; a < args.size(); a += 2) {
-    const bool valued = a + 1 < args.size();
-    if (valued && args[a] == "--scenes") scenes = report::splitCommas(args[a + 1]);
-    else if (valued && args[a] == "--backends") backends = report::splitCommas(args[a + 1]);
-    else if (valued && args[a] == "--frames") frames = std::stoi(args[a + 1]);
-    else if (valued && args[a] == "--size") size = std::stoi(args[a + 1]);
-    else {
-      std::fprintf(stderr, "usage: meshless-bench substeps [--scenes a,b] [--backends cpu,gpu] [--frames N] [--size PIXELS]\n");
-      return 2;
-    }
-  }
-  gl::HeadlessContext context(64, 64);
-  std::printf("| scene | backend | automatic, motion (max / mean) | automatic, drag (max / mean) | smallest stable fixed | "
-              "automatic / limit | ms per substep | sim ms per frame | HAPT ms at %d^2 | frame ms |\n"
-              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n", size);
+}  // namespace
+
+double SubstepRow::ratio() const { return limit > 0 ? double(std::max(motionMost, dragMost)) / limit : NAN; }
+
+SubstepTable substepRows(gl::HeadlessContext& context, const std::vector<std::string>& scenes,
+                         const std::vector<std::string>& backends, int frames, int size) {
+  SubstepTable t;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "| scene | backend | automatic, motion (max / mean) | automatic, drag (max / mean) | smallest stable fixed | "
+                "automatic / limit | ms per substep | sim ms per frame | HAPT ms at %d^2 | frame ms |\n"
+                "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n", size);
+  t.markdown += line;
+  std::fputs(line, stdout);
   for (const std::string& name : scenes) {
     const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / (name + ".json"));
     if (!std::filesystem::exists(scene.mesh)) {
@@ -173,15 +170,40 @@ int benchSubsteps(const std::vector<std::string>& args) {
         const int mid = (lo + hi) / 2;
         (stableAt(onGpu, m, scene.settings, mid, frames) ? hi : lo) = mid;
       }
+      SubstepRow r{name, backend, motion.most, drag.most, motion.mean, drag.mean, autoStable ? hi : 0,
+                   ms / double(substeps), ms / (frames + frames / 2), hapt};
       const std::string limit = autoStable ? std::to_string(hi) : "> " + std::to_string(most);
-      const double frameMs = ms / (frames + frames / 2);
-      std::printf("| %s | %s | %d / %.1f | %d / %.1f | %s | %s | %.3f | %.1f | %.1f | %.1f |\n", name.c_str(), backend.c_str(),
-                  motion.most, motion.mean, drag.most, drag.mean, limit.c_str(),
-                  autoStable ? report::fixed(double(most) / hi, 2).c_str() : "-", ms / double(substeps), frameMs, hapt,
-                  frameMs + hapt);
+      std::snprintf(line, sizeof line, "| %s | %s | %d / %.1f | %d / %.1f | %s | %s | %.3f | %.1f | %.1f | %.1f |\n",
+                    name.c_str(), backend.c_str(), r.motionMost, r.motionMean, r.dragMost, r.dragMean, limit.c_str(),
+                    autoStable ? report::fixed(r.ratio(), 2).c_str() : "-", r.msPerSubstep, r.simMsPerFrame, hapt,
+                    r.simMsPerFrame + hapt);
+      t.markdown += line;
+      std::fputs(line, stdout);
       std::fflush(stdout);
+      t.rows.push_back(r);
     }
   }
+  return t;
+}
+
+namespace {
+
+int benchSubsteps(const std::vector<std::string>& args) {
+  std::vector<std::string> scenes{"liver", "spx-drop", "beam", "raptor"}, backends{"cpu", "gpu"};
+  int frames = 120, size = 1024;
+  for (std::size_t a = 0; a < args.size(); a += 2) {
+    const bool valued = a + 1 < args.size();
+    if (valued && args[a] == "--scenes") scenes = report::splitCommas(args[a + 1]);
+    else if (valued && args[a] == "--backends") backends = report::splitCommas(args[a + 1]);
+    else if (valued && args[a] == "--frames") frames = std::stoi(args[a + 1]);
+    else if (valued && args[a] == "--size") size = std::stoi(args[a + 1]);
+    else {
+      std::fprintf(stderr, "usage: meshless-bench substeps [--scenes a,b] [--backends cpu,gpu] [--frames N] [--size PIXELS]\n");
+      return 2;
+    }
+  }
+  gl::HeadlessContext context(64, 64);
+  substepRows(context, scenes, backends, frames, size);
   return 0;
 }
 

@@ -23,6 +23,8 @@ struct Context {
   bool quick = false;            // CI size: fewer meshes, coarser grids, shorter runs
   std::string command;           // the command line that made the report (printed on every figure)
   std::string machine;           // one line: CPU model, cores, GL renderer or "no GPU"
+  std::string stamp;             // the running section's line: command, commit, machine, date (bench_report.cpp)
+  std::filesystem::path baseline;  // --baseline: another build's meshless-fem for experiment 8's user timing
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 

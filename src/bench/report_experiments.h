@@ -15,5 +15,7 @@ std::string stabilityOnMeshes(const Context& ctx); // 3b. the automatic dt again
 std::string extremeCases(const Context& ctx);     // 4. drag, drop, compression, inversion, stiff
 std::string framesAndScaling(const Context& ctx); // 5. the paper's Table 1 / Figure 7 counterparts
 std::string organStatics(const Context& ctx);     // 6. organ statics vs refined CalculiX C3D10 NLGEOM
+std::string simulationResolution(const Context& ctx);  // 7. static error and cost per simulation-point count
+std::string frameCost(const Context& ctx);        // 8. substeps against the limit, stabilisation cost, a user's frame
 
 }  // namespace mfem::bench::report
