@@ -7,7 +7,7 @@
 //   render   HAPT alone at 1024^2 and 2048^2;
 //   scaling  lattice beams 256 .. 1,000,188 points: substeps/s, points/s, bytes per substep,
 //            effective bandwidth and the bandwidth floor;
-//   seed     the paper's 176-point beam per frame, meshless GPU against the corotated FEM on the CPU;
+//   paper    the paper's 176-point beam per frame, meshless GPU against the corotated FEM on the CPU;
 //   readback the frame-loop readback counter's verdict, from the GL test log of scripts/gpu-evidence.sh.
 // Benchmarks wait for their queries and call glFinish; the viewer never does.
 #include "bench/registry.h"
@@ -156,19 +156,19 @@ struct ScalingRow {
   GpuResult gpu;
 };
 
-struct SeedRow {
+struct PaperBeamRow {
   std::size_t points = 0;
   int substeps = 0;
   double meshlessGpuMs = 0, meshlessWallMs = 0, femMs = 0;
 };
 
-SeedRow seedBeam(const Device& device, int frames) {
+PaperBeamRow paperBeam(const Device& device, int frames) {
   const fs::path scene = fs::path(MFEM_DATA_DIR) / "scenes" / "beam.json";
   app::Session session = app::openSession(scene, app::Backend::Gpu, {});
   const app::ViewerState state = app::initialState(session, app::Options{});
   app::OrbitCamera camera;
   app::InputController input(camera);
-  SeedRow r;
+  PaperBeamRow r;
   gl::Query q(GL_TIME_ELAPSED);
   for (int f = -3; f < frames; ++f) {
     const auto t0 = Clock::now();
@@ -321,17 +321,17 @@ int benchGpu(const std::vector<std::string>& args) {
     progress("scaling " + std::to_string(r.points) + " points: " + num(r.gpu.msPerSubstep, 3) + " ms per substep");
   }
 
-  const SeedRow seed = seedBeam(device, quick ? 5 : 60);
-  progress("seed beam: meshless " + num(seed.meshlessGpuMs, 3) + " ms GPU, FEM " + num(seed.femMs, 3) + " ms");
+  const PaperBeamRow beam = paperBeam(device, quick ? 5 : 60);
+  progress("the paper's beam: meshless " + num(beam.meshlessGpuMs, 3) + " ms GPU, FEM " + num(beam.femMs, 3) + " ms");
 
   const report::Table frameTable = framesTable(frameRows), renderTable = rendersTable(renderRows),
                       scalingTable = scalingsTable(scaling, device);
   frameTable.writeCsv(out / "frame.csv");
   renderTable.writeCsv(out / "render.csv");
   scalingTable.writeCsv(out / "scaling.csv");
-  report::Table seedTable({{"substeps_per_frame"}, {"meshless_gpu_ms"}, {"meshless_wall_ms"}, {"fem_cpu_ms"}});
-  seedTable.add({seed.substeps, seed.meshlessGpuMs, seed.meshlessWallMs, seed.femMs});
-  seedTable.writeCsv(out / "seed_beam.csv");
+  report::Table beamTable({{"substeps_per_frame"}, {"meshless_gpu_ms"}, {"meshless_wall_ms"}, {"fem_cpu_ms"}});
+  beamTable.add({beam.substeps, beam.meshlessGpuMs, beam.meshlessWallMs, beam.femMs});
+  beamTable.writeCsv(out / "paper_beam.csv");
 
   std::ostringstream md;
   md << "# meshless-fem: GPU evidence" << (quick ? " (--quick)" : "") << "\n\n"
@@ -358,22 +358,22 @@ int benchGpu(const std::vector<std::string>& args) {
         "(GpuSolver::bytesPerSubstep, caches ignored); the floor is those bytes at the peak bandwidth above. Target: "
         "the 1M-point substep within 3x of its floor.\n\n"
      << scalingTable.markdown();
-  md << "\n## The paper's " << seed.points << "-point beam, per 1/60 s frame\n\n"
-     << "`data/scenes/beam.json`: meshless on the GPU at " << seed.substeps << " automatic substeps per frame: "
-     << num(seed.meshlessGpuMs, 3) << (device.software ? " ms (wall, software GL; " : " ms GPU (") << num(seed.meshlessWallMs, 3) << " ms wall); the corotated FEM "
+  md << "\n## The paper's " << beam.points << "-point beam, per 1/60 s frame\n\n"
+     << "`data/scenes/beam.json`: meshless on the GPU at " << beam.substeps << " automatic substeps per frame: "
+     << num(beam.meshlessGpuMs, 3) << (device.software ? " ms (wall, software GL; " : " ms GPU (") << num(beam.meshlessWallMs, 3) << " ms wall); the corotated FEM "
         "(backward Euler at the frame step, one Newton step, CG, one CPU thread) on the same mesh: "
-     << num(seed.femMs, 3) << " ms. Meshless / FEM = " << num(seed.meshlessGpuMs / seed.femMs, 3)
+     << num(beam.femMs, 3) << " ms. Meshless / FEM = " << num(beam.meshlessGpuMs / beam.femMs, 3)
      << " (the paper reports 1.25 ms against 40 ms = 0.031).\n\n"
      << "## Readback per frame\n\nGL calls that read GPU memory back during the viewer's frame loop: "
      << readbackVerdict(testsLog) << ".\n\n"
      << skipped.str() << (skipped.str().empty() ? "" : "\n")
-     << "Data: `frame.csv`, `render.csv`, `scaling.csv`, `seed_beam.csv`.\n";
+     << "Data: `frame.csv`, `render.csv`, `scaling.csv`, `paper_beam.csv`.\n";
   std::ofstream(out / "REPORT.md") << md.str();
   progress("wrote " + (out / "REPORT.md").string());
   return 0;
 }
 
-const bool registered = add("gpu", "OUTDIR [--quick] [--tests LOG]: the GPU evidence (frame, render, scaling, seed beam)", &benchGpu);
+const bool registered = add("gpu", "OUTDIR [--quick] [--tests LOG]: the GPU evidence (frame, render, scaling, the paper's beam)", &benchGpu);
 
 }  // namespace
 }  // namespace mfem::bench

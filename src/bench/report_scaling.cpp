@@ -88,11 +88,11 @@ double cellNumber(const ParsedTable& t, std::size_t row, int col) {
   return end == t[row][col].c_str() ? std::nan("") : v;
 }
 
-struct SeedFrameRate {
+struct PaperFrameRate {
   const char* mesh;
-  const char* seed;
+  const char* paper;
 };
-constexpr SeedFrameRate kSeedTable1[] = {
+constexpr PaperFrameRate kPaperTable1[] = {
     {"liver", "1204 points / 3912 tets: 249-331 fps"}, {"spx", "2896 / 12936: 125-128 fps"}, {"raptor", "19409 tets: 71 fps"}};
 
 std::string renderSection(const Context& ctx) {
@@ -112,10 +112,10 @@ std::string renderSection(const Context& ctx) {
               {"", "ours: fps", Align::Right}, {"", "the paper (Quadro FX 5800, 1024^2, with simulation)"}});
   for (std::size_t r = 1; r < t.size(); ++r) {
     const double ms = cellNumber(t, r, wall);
-    std::string seed = "-";
-    for (const auto& s : kSeedTable1)
-      if (t[r][0] == s.mesh) seed = s.seed;
-    ours.add({t[r][0], cell(r, pts) + " / " + cell(r, tets), num(ms, 4), num(1e3 / ms, 3), seed});
+    std::string paper = "-";
+    for (const auto& s : kPaperTable1)
+      if (t[r][0] == s.mesh) paper = s.paper;
+    ours.add({t[r][0], cell(r, pts) + " / " + cell(r, tets), num(ms, 4), num(1e3 / ms, 3), paper});
   }
   md << ours.markdown();
   md << "\nOur liver is the project's generated organ (the paper's is not public). " << (ctx.quick ? "(--quick renders at 256^2.) " : "")
@@ -126,7 +126,7 @@ std::string renderSection(const Context& ctx) {
 
 void plotScaling(const Context& ctx, const ParsedTable& t) {
   Plot p;
-  p.title = "Exp. 5: ms per substep vs points (lattice beams, seed Figure 7 counterpart)";
+  p.title = "Exp. 5: ms per substep vs points (lattice beams, the paper's Figure 7 counterpart)";
   p.xLabel = "points";
   p.yLabel = "ms per substep";
   const int pts = column(t, "points");

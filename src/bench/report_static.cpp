@@ -22,13 +22,13 @@ struct Row {
   bool converged = false;
 };
 
-// seed: the paper's formulation (no tet stabilisation, material.stabilization = 0) instead of the default.
+// paper: the paper's formulation (no tet stabilisation, material.stabilization = 0) instead of the default.
 // A model other than StVK (the default) is named in the method by its key: "meshless CPU (corotated)".
-Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, bool seed = false,
+Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, bool paper = false,
                 sim::MaterialModel model = sim::MaterialModel::StVK) {
   Settled s;
   sim::Settings settings = beamSettleSettings(beam, kernel, support);
-  if (seed) settings.material.stabilization = 0.0;
+  if (paper) settings.material.stabilization = 0.0;
   settings.material.model = model;
   if (gpu) {
     sim::gpu::GpuSolver solver(beam.mesh, settings);
@@ -38,7 +38,7 @@ Row meshlessRow(const Beam& beam, sim::Kernel kernel, double support, bool gpu, 
     s = settleMeshless(solver, beam.tip, kBeamRestTolerance, kBeamMaxSettleTime);
   }
   const std::string modelTag = model == sim::MaterialModel::StVK ? "" : std::string(" (") + modelName(model) + ")";
-  Row r{std::string(gpu ? "meshless GPU" : "meshless CPU") + (seed ? " (seed, c = 0)" : "") + modelTag, kernelName(kernel), beam.name, modelName(model), support,
+  Row r{std::string(gpu ? "meshless GPU" : "meshless CPU") + (paper ? " (paper, c = 0)" : "") + modelTag, kernelName(kernel), beam.name, modelName(model), support,
         double(beam.mesh.position.size()), -1e3 * s.u.z, 0, s.time, s.wallS, s.substepsPerFrame,
         s.converged && s.finite};
   r.errorPct = 100.0 * (r.sagMm - beam.calculixSagMm) / beam.calculixSagMm;
@@ -198,7 +198,7 @@ std::string staticAccuracy(const Context& ctx) {
         << num(kBeamRestTolerance) << " relative in each of 5 consecutive frames (at most " << num(kBeamMaxSettleTime)
         << " s simulated). The FEM baseline is the corotated linear-tet static solve (re-rotation until the "
         "force residual is 1e-6 of the load). 'meshless CPU' is the double-precision reference at the defaults (StVK, tet stabilisation c = "
-     << num(sim::Material{}.stabilization) << "; the '(seed, c = 0)' rows are the paper's formulation without it; "
+     << num(sim::Material{}.stabilization) << "; the '(paper, c = 0)' rows are the paper's formulation without it; "
         "the rows tagged with another model key (" << otherModelLabels() << ") the other material models at the defaults, normal kernel, h = 2) "
         "(`sim::cpu::CpuSolver`, both threads), 'meshless GPU' the float32 transform-feedback solver "
         "(`sim::gpu::GpuSolver`) on "

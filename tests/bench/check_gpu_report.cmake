@@ -17,7 +17,7 @@ foreach(section "**Device.**" "## Viewer frame" "## Render only" "## Simulation 
   endif()
 endforeach()
 # csv;minimum data rows;columns that must hold positive numbers (0-based)
-foreach(spec "frame.csv;1;4 8 9" "render.csv;2;5 7" "scaling.csv;2;2 4 6 7" "seed_beam.csv;1;1 3")
+foreach(spec "frame.csv;1;4 8 9" "render.csv;2;5 7" "scaling.csv;2;2 4 6 7" "paper_beam.csv;1;1 3")
   list(GET spec 0 csv)
   list(GET spec 1 minRows)
   list(GET spec 2 columns)
