@@ -6,7 +6,7 @@
 
 using namespace mfem;
 
-TEST(GenerateBeam, SeedBeamCountsAndVolume) {
+TEST(GenerateBeam, PaperBeamCountsAndVolume) {
   const mesh::TetMesh m = mesh::generateBeam(4, 4, 11, 0.3, 0.3, 1.0);
   EXPECT_EQ(m.position.size(), 176u);
   EXPECT_EQ(m.tets.size(), 450u);

@@ -36,7 +36,7 @@ TEST(GenerateLiver, SurfaceIsClosedAndOutward) {
   }
 }
 
-TEST(GenerateLiver, CountsLikeTheSeedLiver) {
+TEST(GenerateLiver, CountsLikeThePaperLiver) {
   const mesh::TetMesh m = mesh::generateLiver();
   EXPECT_GE(m.position.size(), 1000u);
   EXPECT_LE(m.position.size(), 1400u);

@@ -1,4 +1,4 @@
-// The seed's cantilever (4 x 4 x 11 points, 0.3 x 0.3 x 1.0 m along +z, clamped at z = 0) against
+// The paper's cantilever (4 x 4 x 11 points, 0.3 x 0.3 x 1.0 m along +z, clamped at z = 0) against
 // beam theory (docs/DESIGN.md section 7), kernel sensitivity and automatic substepping of a stiff material.
 #include "sim/cpu/cpu_solver.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Tet meshes for the sim tests: a box lattice of n.x * n.y * n.z points spanning `size` from the
 // origin, 5 tets per cube (mesh::generateBeam, the same generator as `meshless-mesh beam`).
-// beamMesh() is the seed's beam: 4 x 4 x 11 points, 0.3 x 0.3 x 1.0 m along +z, 176 points, 450 tets.
+// beamMesh() is the paper's beam: 4 x 4 x 11 points, 0.3 x 0.3 x 1.0 m along +z, 176 points, 450 tets.
 #include "mesh/generate_beam.h"
 #include "sim/core/precompute.h"
 

@@ -18,7 +18,7 @@ Mat3 gradientAt(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i)
 
 }  // namespace
 
-TEST(Precompute, BeamHasSeedCountsAndExactTotals) {
+TEST(Precompute, BeamHasPaperCountsAndExactTotals) {
   const auto mesh = mfem::test::beamMesh();
   ASSERT_EQ(mesh.position.size(), 176u);
   ASSERT_EQ(mesh.tets.size(), 450u);

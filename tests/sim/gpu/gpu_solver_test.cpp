@@ -253,7 +253,7 @@ TEST_F(GpuSolverTest, BodyAtRestStaysAtRest) {
 
 TEST_F(GpuSolverTest, ShippedScenesDoNotFoldAtTheDefaults) {
   // The folded-mesh meter after 2 s (120 frames) of beam.json and liver.json as shipped, on both
-  // backends: 0 render tets inverted. The seed's formulation (c = 0) on the CPU is the control that
+  // backends: 0 render tets inverted. The paper's formulation (c = 0) on the CPU is the control that
   // shows the meter can fail: the beam's saw-tooth folds dozens of tets by then.
   for (const char* name : {"beam.json", "liver.json"}) {
     const mfem::sim::Scene scene = mfem::sim::loadScene(mfem::test::projectDataDir() / "scenes" / name);
@@ -270,11 +270,11 @@ TEST_F(GpuSolverTest, ShippedScenesDoNotFoldAtTheDefaults) {
     EXPECT_EQ(*gpu.invertedTets(), 0u) << name;
     EXPECT_EQ(gpu.watchdogEvents(), 0u) << name << ": " << gpu.watchdogCause();
     if (std::string(name) == "beam.json") {
-      Settings seed = scene.settings;
-      seed.material.stabilization = 0.0;
-      cpu::CpuSolver control(mesh, seed, 0);
+      Settings paper = scene.settings;
+      paper.material.stabilization = 0.0;
+      cpu::CpuSolver control(mesh, paper, 0);
       for (int f = 0; f < 120; ++f) control.step();
-      EXPECT_GT(control.invertedTets(), 10u) << "the seed's formulation folds the beam (67 of 450 measured)";
+      EXPECT_GT(control.invertedTets(), 10u) << "the paper's formulation folds the beam (67 of 450 measured)";
     }
   }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Shared helpers of the GPU solver tests: the seed's beam, scene settings, and comparisons of the
+// Shared helpers of the GPU solver tests: the paper's beam, scene settings, and comparisons of the
 // GPU state with the CPU reference.
 #include "../lattice.h"
 #include "sim/core/settings.h"

@@ -250,7 +250,7 @@ TEST_F(Passes, EveryOutputElementIsWritten) {
 
 TEST_F(Passes, VariantWithoutFloorCompilesNoFloorCode) {
   mfem::sim::Settings settings;
-  settings.material.stabilization = 0.0;  // the seed's formulation: no MFEM_STABILIZE
+  settings.material.stabilization = 0.0;  // the paper's formulation: no MFEM_STABILIZE
   const std::vector<mfem::gl::Define> none = mfem::sim::gpu::variantDefines(settings, false);
   ASSERT_EQ(none.size(), 1u);
   EXPECT_EQ(none[0].name, "MFEM_KERNEL_NORMAL");
