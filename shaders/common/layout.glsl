@@ -40,7 +40,7 @@
 // Shader storage bindings (compute passes; the clock also STRAIN and FORCE).
 #define MFEM_SSBO_PICK 0    // the pick record (pick_record.glsl)
 #define MFEM_SSBO_STATUS 1  // the watchdog's status words (status_block.glsl)
-// The substep clock (clock.comp): SubstepClock {uint stretchBits, float dt, elapsed, fraction}, also
+// The substep clock (clock.comp): SubstepClock {uint stiffeningBits, float dt, elapsed, fraction}, also
 // written by STRAIN (vertex-shader atomics) and read by FORCE.
 #define MFEM_SSBO_CLOCK 2
 // The watchdog's per-point stiffening (watchdog.comp writes, row_stiffening.comp gathers), #N floats.

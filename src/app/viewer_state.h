@@ -17,10 +17,10 @@ namespace mfem::app {
 // Which per-point scalar the volume shows; Simulation* need a backend scalar buffer.
 enum class ScalarChoice { Dataset, StrainEnergy, VonMises, Distance };
 
-// The viewer's default cap on substeps per frame (ViewerState::maxSubstepsPerFrame). One liver
-// substep costs ~0.7 ms of CPU on llvmpipe (2 cores) and ~10 us on a desktop GPU, so 500 keeps a
-// frame near 0.35 s in software and a few ms on a GPU; E near 1e10 Pa would otherwise ask for
-// 1e4 to 1e6 substeps per frame and freeze the window. Headless runs have no cap (--max-substeps).
+// The viewer's default cap on substeps per frame (ViewerState::maxSubstepsPerFrame): enough for the
+// shipped scenes in real time, and few enough that a frame stays interactive in software GL (the
+// cost per substep: meshless-bench sim); E near 1e10 Pa would otherwise ask for 1e4 to 1e6
+// substeps per frame and freeze the window. Headless runs have no cap (--max-substeps).
 inline constexpr int kViewerMaxSubsteps = 500;
 
 struct ViewerState {

@@ -206,7 +206,7 @@ OrganReference organReference(const Context& ctx, const OrganCase& c) {
   r.maxU.push_back(last.maxU);
   r.wallS = last.wallS;
   r.change = 1.0;
-  // --quick (CI): the native mesh's C3D10 alone (the liver's is within 0.7 % of its refinements).
+  // --quick (CI): the native mesh's C3D10 alone (for the liver close to its refinements: report section 6).
   // Each refinement asks for twice the points the last one had (TetGen's quality bound may give a
   // coarse surface's first refinement far more than asked).
   while (!ctx.quick && 2 * last.points <= kMaxReferencePoints) {

@@ -43,7 +43,7 @@ struct OrganReference {
 // count (at most kMaxReferencePoints) with CalculiX until max |u| changes less than
 // kConvergedChange between the last two; cached in ctx.outdir/calculix/<case>.ref (keyed by the case's settings and
 // vertex count). ctx.quick: the native mesh's solve alone. Without ccx: solved = false.
-inline constexpr std::size_t kMaxReferencePoints = 8000;  // ccx: ~5-8 min on this machine
+inline constexpr std::size_t kMaxReferencePoints = 8000;  // ccx: minutes per solve at this size
 OrganReference organReference(const Context& ctx, const OrganCase& c);
 
 // Max |u| and sqrt(sum |u - ref|^2 / sum |ref|^2) over the reference's vertices; u: #native. The

@@ -282,7 +282,7 @@ std::string extremeCases(const Context& ctx) {
     const bool full = !ctx.quick || !v.kvIsE;
     if (full) add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30, v), v);
     // The liver runs 4 s after the release: the models with a J term stretch more under the drag than StVK
-    // (1.5 against 1.28) and swing longer; at 2 s their cap-edge points were still above |det F - 1| = 0.1.
+    // and swing longer, and 2 s leaves their cap-edge points above |det F - 1| = kRecovered.
     const int liverFrames = ctx.quick ? 40 : 300, liverHold = ctx.quick ? 20 : 60;
     if (full) add(liverDragCase(liverFrames, liverHold, sim::Material{}.stabilization, v), v);
     if (v.model == sim::MaterialModel::StVK && !v.kvIsE)  // the paper's formulation as the control

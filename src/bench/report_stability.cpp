@@ -207,7 +207,7 @@ std::string stabilityMap(const Context& ctx) {
   const Beam beam = loadBeam("b20");
   const Limits lim = limits(ctx);
   std::vector<MapCell> cells;
-  // The new models' reduced grids first, then StVK's full map (the table and CSV list StVK first).
+  // The other models' reduced grids first, then StVK's full map (the table and CSV list StVK first).
   std::vector<sim::MaterialModel> order = materialModelList();
   std::rotate(order.begin(), order.begin() + 1, order.end());  // StVK last
   for (sim::MaterialModel model : order)
@@ -237,7 +237,7 @@ std::string stabilityMap(const Context& ctx) {
         "state's stretch frame by frame, so a soft beam collapsing under its weight takes more substeps as it goes; "
         "'smallest automatic dt' is the rule's tightest dt in it). 'automatic' is the solver's rule: " << num(sim::Settings{}.spectralSafety)
      << " x 2 / omega_max, omega_max^2 the largest eigenvalue of M^-1 K at rest (Lanczos, " << sim::core::kLanczosSteps
-     << " steps); the geometric column is the former rule 0.3 a / c_p (a = smallest neighbour spacing). The FEM columns "
+     << " steps); the geometric column is the fallback rule (substepRule geometric) 0.3 a / c_p (a = smallest neighbour spacing). The FEM columns "
         "run the implicit corotated FEM at dt = 1/60 for the same time; its ms / frame is one step. Meshless ms / frame "
         "is measured with both threads; anything above 16.7 ms is not interactive on this machine.\n\n"
      << "Every material model (`material.model`): StVK (the default) on the full grid; " << otherModelLabels() << " on a reduced "

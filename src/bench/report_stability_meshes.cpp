@@ -146,7 +146,7 @@ std::string stabilityOnMeshes(const Context& ctx) {
         "material and at E = " << modulus(kSweptE[0]) << " / " << modulus(kSweptE[1]) << " x nu = " << num(kSweptNu[0])
      << " / " << num(kSweptNu[1]) << (ctx.quick ? " (--quick: the last E with the first nu only)" : "") << ". The largest stable fixed dt is found as in the map above "
         "(perturbed rest, at most " << steps << " steps per trial, " << bisections << " bisections, so resolved to a factor "
-        "2^(1/" << (1 << bisections) << ")). The geometric column is the former rule 0.3 a / c_p.\n\n"
+        "2^(1/" << (1 << bisections) << ")). The geometric column is the fallback rule 0.3 a / c_p.\n\n"
      << "Over the " << rows.size() << " cases the automatic dt is " << num(lo, 3) << " to " << num(hi, 3)
      << " of the largest stable fixed dt (" << outside << " outside [0.5, 1]).\n\n"
      << t.markdown();

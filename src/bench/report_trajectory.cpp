@@ -65,7 +65,7 @@ std::vector<Case> runAll(const Context& ctx, std::map<std::string, Run>& referen
   std::vector<Case> cases;
   for (const auto& name : p.meshes) {
     const Beam beam = loadBeam(name);
-    if (name != "b80") {  // b80's dt = 1e-4 run would take ~35 min single-threaded
+    if (name != "b80") {  // b80's dt = 1e-4 run would take tens of minutes single-threaded
       references[name] = femRun(beam, fem::Integrator::Newmark, kReferenceDt);
       writeTrajectory(ctx.outdir / ("traj_fem_newmark_" + name + "_ref_1e-4.csv"), references[name]);
       progress(ctx, "exp2 " + name + " reference FEM Newmark dt=1e-4: " + fixed(references[name].wallS, 1) + " s");

@@ -15,9 +15,9 @@ namespace mfem::mesh {
 // surface's own vertices, which it keeps: TetGen may add Steiner points on the surface, it never
 // moves or drops the input's). name: for error messages. Throws MeshError where tetrahedralize does.
 // keepSurface: TetGen -Y, no Steiner points on the surface either, so every added point is inside
-// (the simulation points' refinement: a point set TetGen's quality bound had made 73 % surface
-// points at 2,000 for the liver sagged 20 % too little; the C3D10 references keep the surface
-// refinement, which a quadratic element uses).
+// (the simulation points' refinement: without it TetGen's quality bound puts most of a refined
+// body's points on its surface, and such a point set sags too little; the C3D10 references keep the
+// surface refinement, which a quadratic element uses).
 TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name, bool keepSurface = false);
 
 inline constexpr std::uint32_t kNoVertex = std::numeric_limits<std::uint32_t>::max();

@@ -48,9 +48,8 @@ double meanRatio(const glm::dvec3 (&p)[4]) {
 }
 
 // Delaunay tets below this mean ratio are dropped: slivers hold almost no volume but, in the tet
-// stabilisation, a stiffness that grows as 1 / height and would cut the stable substep 10x (a
-// liver coarsened to 611 points kept every Delaunay tet and needed 927 substeps per frame, the
-// body's own 1,207 need 85). TetGen's own quality meshes of the shared organs reach ~0.05-0.2.
+// stabilisation, a stiffness that grows as 1 / height and would cut the stable substep by an order
+// of magnitude. TetGen's own quality meshes of the shared organs reach ~0.05-0.2.
 constexpr double kMinMeanRatio = 0.2;
 
 TetMesh coarsen(const TetMesh& body, std::size_t target, const std::string& name) {

@@ -12,8 +12,8 @@ double jMax(double e) { return std::pow(1.0 + e, 1.5); }
 double jMin(double e) { return std::pow(std::max(0.0, 1.0 - e), 1.5); }
 
 // StVK: dP = dF S + F dS: the material part is at most s^2 M_el, the geometric part |S| at most
-// (3 lambda / 2 + mu) e <= 1.5 M_el e. (The uniaxial (3 s^2 - 1) / 2 misses the geometric part: a
-// beam released from twice its size then blew up at 0.9 of the limit.)
+// (3 lambda / 2 + mu) e <= 1.5 M_el e. (The uniaxial (3 s^2 - 1) / 2 misses the geometric part: with
+// it, a beam released from twice its size blows up below the limit.)
 double stvkStiffening(double, double, double e) { return 1.0 + 2.5 * e; }
 
 // Stable neo-Hookean: T(s) = mu + lam s^4 + lam s max|J - alpha| (mu F, lam cof F (x) cof F,

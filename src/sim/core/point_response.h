@@ -33,10 +33,10 @@ Vec3 gatherForce(const PointData& data, const std::vector<Mat3>& G, std::uint32_
 // The tet stabilisation (docs/DESIGN.md section 2, Zero-energy modes). Per render tet t, F_t =
 // I + sum_a u_a g_a^T is the tet's own gradient (exact for its linear field) and Fbar_t the mean of
 // the MLS F of its four corners; the energy is 1/2 k sum_t V_t |F_t - Fbar_t|^2 with k =
-// stabilizationModulus(material) = 2 c mu, the shear modulus only: lambda in k (the former
-// c (4 mu + lambda) / 3, the elasticity tensor's mean) imported the volumetric locking of linear
-// tets, 17.7 c mu at nu = 0.49, and stiffened nearly incompressible bodies by 20-35 % (docs/DESIGN.md
-// section 2, Tet stabilisation; REPORT section 6). Both gradients are exact for every linear displacement
+// stabilizationModulus(material) = 2 c mu, the shear modulus only: lambda in k (as in
+// c (4 mu + lambda) / 3, the elasticity tensor's mean, 17.7 c mu at nu = 0.49) imports the volumetric
+// locking of linear tets and stiffens nearly incompressible bodies (docs/DESIGN.md section 2, Tet
+// stabilisation). Both gradients are exact for every linear displacement
 // field, so the rest state, rigid motions and the patch test feel nothing; the energy depends on
 // differences of u only and |Q D| = |D| for a rotation Q, so linear and angular momentum are kept.
 // Its force is -dE/dx in the gather form: Fbar_t depends on F_v, which adds k/4 sum_{t at v} V_t D_t

@@ -85,11 +85,10 @@ struct Settings {
   Material material;
   Kernel kernel = Kernel::Normal;
   // Support radius h as a multiple of the mean tet edge length of the mesh (docs/DESIGN.md section 6's
-  // 2.0). On the 5-tets-per-cube beam the mean edge is 1.25 lattice spacings, so h = 2.5 spacings:
-  // 41 neighbours per point on average (80 inside, 19 at a corner), no point needs its h grown,
-  // and the beam tolerated C up to 1.0 (vs 0.7 at support 1.5, which has 17 per point and sags
-  // closer to Euler-Bernoulli: 1.01 vs 1.20). 2.0 buys stability margin; no point of the
-  // generated TetGen liver needs growth at 2.0 either. 1.5 is the faster choice on regular meshes.
+  // 2.0, and why). On the 5-tets-per-cube beam the mean edge is 1.25 lattice spacings, so h = 2.5 spacings:
+  // 41 neighbours per point on average (80 inside, 19 at a corner), and no point needs its h grown
+  // (a lattice at 2.0 grows none: Precompute.SmallSupportGrowsForConditioning). 2.0 buys stability
+  // margin; 1.5 (17 neighbours per point) is the faster choice on regular meshes.
   double support = 2.0;
   double dt = 1.0 / 60.0;  // frame step, s (> 0)
   int substeps = 0;        // substeps per frame; 0 = automatic: ceil(dt / stable dt)
@@ -103,21 +102,23 @@ struct Settings {
   // / W(0, h_p), w_p = 1) feel a_j = dragStiffness * w_j * (target + o - c), c = sum w m x / sum w m
   // their weighted centroid and o = c - x_p at the grab (so nothing jumps when it starts). This is
   // the gradient of 1/2 k M_w |target + o - c|^2: a conservative spring that can only hold the
-  // energy it stores. (Pulling every neighbour by the grabbed point's own offset, target - x_p, is
-  // not conservative: on a soft liver it pumped energy in until points flew at runaway speeds.)
+  // energy it stores (Drag.SpringIsConservative). (Pulling every neighbour by the grabbed point's own
+  // offset, target - x_p, is not conservative: on a soft liver it pumps energy in until points fly at
+  // runaway speeds.)
   // 400 1/s^2 is a 20 rad/s (~3 Hz) spring, stiff enough to follow the mouse, stable for any
   // substep below 0.1 s (explicit spring limit dt < 2 / 20 s).
   double dragStiffness = 400.0;
   SubstepRule substepRule = SubstepRule::Spectral;
   // Safety factor of the spectral rule: dt = spectralSafety x the damped leap-frog limit at omega_max
-  // (2 / omega_max undamped). The linear limit is exact (Lanczos matches a dense eigen-solve), but
-  // StVK is not linear: on the liver, perturbed by 1e-6 / 1e-3 / 1e-2 mean edges, undamped runs are
-  // stable up to >= 0.9 / 0.88 / 0.85 of it. 0.8 keeps that margin (docs/report/REPORT.md section 3).
+  // (2 / omega_max undamped). The linear limit is exact (RestSpectrum.LanczosBracketsTheDenseLargestEigenvalue,
+  // RestSpectrum.PredictedLimitSeparatesStableFromUnstableSteps), but StVK is not linear: a perturbed
+  // body's stable step lies below that limit, and 0.8 keeps a margin for it
+  // (CpuSolver.UndampedBeamEnergyStaysBoundedAtTheAutomaticDt; docs/report/REPORT.md section 3).
   double spectralSafety = 0.8;
-  // Geometric rule's factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing). Measured on
-  // the beam (E = 1 MPa, nu = 0.3, 3000 undamped substeps): stable up to C = 1.0 / 0.9 / 1.1
-  // (normal / spiky / blobby) at support 2.0, and 0.7 / 0.6 / 0.8 at support 1.5; on a TetGen mesh
-  // with a few close points it is 6-10x too conservative (the liver's a is 1/4 of its median spacing).
+  // Geometric rule's factor C in dt_stable = C * a / c_p (a = smallest neighbour spacing): well below
+  // the C the beam stands at either support (docs/DESIGN.md section 6). On a TetGen mesh with a few
+  // close points a is far below the typical spacing, so the rule is several times too conservative
+  // there (the geometric column of docs/report/REPORT.md section 3).
   double cflSafety = 0.3;
   // Field by field: the app applies settings to a solver only when they differ from its own.
   bool operator==(const Settings&) const = default;
@@ -132,14 +133,13 @@ void validateSettings(const Settings& settings);
 
 // Whether going from `before` to `after` redoes the precompute (kernel or support changed). Both
 // solvers then restart the body from rest: a deformed state of one discretisation is not a state of
-// another. The same positions read with new neighbourhoods have another elastic energy, up to 10x
-// to 100x higher on a tangled liver (measured in the soak, tests/robustness/soak.h), which kept the
-// body flailing at runaway speeds.
+// another. The same positions read with new neighbourhoods have another elastic energy, many times
+// higher on a tangled body, which keeps it flailing at runaway speeds.
 bool needsPrecompute(const Settings& before, const Settings& after);
 // Whether the change restarts the body from rest: a precompute, or a new tet stabilisation
-// coefficient. The state of one c is not a state of another either: after 200 substeps of a beam
-// at c = 0 its tets' differences held ~400x its elastic energy under c = 0.7 (25 J -> 11 kJ the
-// moment c came on, stretch 1.4-1.9, the planned step unstable).
+// coefficient. The state of one c is not a state of another either: the saw-tooth modes a beam
+// builds at c = 0 hold many times its elastic energy the moment c comes on, and the planned step
+// is then unstable.
 // material.model is neither: the three models read the same points and neighbourhoods, so a
 // switch keeps the state (the energy changes only where the strain is large).
 bool needsRestart(const Settings& before, const Settings& after);

@@ -35,7 +35,7 @@ struct StabilityScale {
 //   geometric: stableDt = C a / (c_p sqrt(s)) (C = settings.cflSafety, c_p = pWaveSpeed);
 //   substepsPerFrame = settings.substeps when > 0, else max(1, ceil(dt / stableDt)).
 // Throws std::runtime_error ("the state is not finite ...") when maxStretch or s is not finite: a
-// blown-up state has no meaningful stable step, and counting one from it gave 2^30 substeps.
+// blown-up state has no meaningful stable step, and counting one from it would give 2^30 substeps.
 double stableDt(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
 int substepsPerFrame(const Settings& settings, const StabilityScale& scale, double maxStretch = 1.0);
 double stableDtAt(const Settings& settings, const StabilityScale& scale, double stiffening);
@@ -45,8 +45,8 @@ int substepsPerFrameAt(const Settings& settings, const StabilityScale& scale, do
 // (core::guardStiffening, an upper bound of the plan's that needs no gather): the stability limit
 // itself, i.e. stableDtAt with spectralSafety = kInFrameSpectralSafety (1) under the spectral rule,
 // stableDtAt under the geometric one. The plan keeps spectralSafety's margin for the stretch a frame-old measurement
-// misses; guarding at the margin instead made every sagging frame re-plan (the liver scene's GPU run
-// fell 15 % behind the CPU's in kinetic energy after 1 s, simulating less than real time).
+// misses; guarding at the margin instead would re-plan every sagging frame (and leave the GPU run,
+// which cannot re-plan, simulating less than real time).
 inline constexpr double kInFrameSpectralSafety = 1.0;
 double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double stiffening);
 

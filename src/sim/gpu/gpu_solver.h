@@ -16,7 +16,7 @@
 //   forceMatrixBuffer(): #N x 3 x vec4, 48 bytes per point, texel 3i+c = (column c of G_i (N m),
 //     scalar_c), with the per-point scalars of the last substep's STRAIN pass (at the positions
 //     before that substep's FORCE): texel 3i+0 .w = strain energy density (J/m^3),
-//     texel 3i+1 .w = von Mises stress of S (Pa), texel 3i+2 .w = det F (1). With the tet
+//     texel 3i+1 .w = von Mises of the model's stress (Pa), texel 3i+2 .w = det F (1). With the tet
 //     stabilisation on it holds STABILIZE's G' = G + k/4 sum VD_t, and the energy density includes
 //     the point's share of the stabilisation energy (as CpuSolver::strainEnergyDensity) once
 //     scalarView(PointScalar::StrainEnergy) or readScalar has been asked for it. RGBA32F view:

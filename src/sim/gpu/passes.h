@@ -26,7 +26,7 @@ struct PointState {
 PointState makePointState(std::size_t count, const char* name);  // "ping" / "pong" labels
 
 // The force matrices G, 3 x vec4 per point (48 bytes): texel 3i+c = (column c of G_i, scalar_c),
-// scalar_0 = strain energy density J/m^3, scalar_1 = von Mises of S Pa, scalar_2 = det F.
+// scalar_0 = strain energy density J/m^3, scalar_1 = von Mises of the model's stress Pa, scalar_2 = det F.
 // The float index of point i's `which` within the buffer is i * kForceMatrixFloats + scalarFloat(which).
 inline constexpr int kForceMatrixFloats = 12;
 constexpr int scalarFloat(PointScalar which) {
