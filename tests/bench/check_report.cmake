@@ -11,7 +11,8 @@ if(NOT CHECK_ONLY)
   endif()
 endif()
 
-# REPORT.md: all five sections, none failed, every linked figure present.
+# REPORT.md: the headings of experiments 1-5 (experiment 6 is checked through organ_static.csv below),
+# none failed, every linked figure present.
 file(READ "${OUT}/REPORT.md" report)
 foreach(section "## 1. Static" "## 2. Error" "## 3. Stability" "## 4. Extreme" "## 5. Frame")
   string(FIND "${report}" "${section}" at)

@@ -163,7 +163,7 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
     // A restart from rest releases the grab (both solvers' reset(); in the viewer the held mouse then
     // grabs the point under it afresh). Renewing the old drag instead would pull the rested point
     // toward a target up to half a diagonal away in one frame: with k_drag = 20,000 s^-2 on a
-    // 722 Pa liver that tore it apart (the soak's first watchdog restores, frame 3753 of seed 1).
+    // 722 Pa liver that tears it apart.
     if (rng.chance(1.0 / 20.0) && maybeChangeSettings(body, rng, o, r, frame)) dragFrames = 0;
     if (dragFrames == 0 && rng.chance(1.0 / 30.0)) {
       dragPoint = static_cast<std::uint32_t>(rng.integer(0, points - 1));

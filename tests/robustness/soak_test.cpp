@@ -35,13 +35,13 @@ TEST(Soak, LiverStaysFiniteUnderRandomDragsAndSliders) {
 
 TEST(Soak, KvSliderAtMaximumStaysFinite) {
   // kv = 1e7 Pa on E = 3e4 Pa: the P-wave modulus is ~90x lambda + 2 mu, so auto substeps must
-  // count kv (settings.h pWaveModulus); without it the state was inf in the first frame.
+  // count kv (settings.h pWaveModulus); without it the state is inf in the first frame.
   const sim::Scene scene = liverScene();
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
   sim::Settings s = scene.settings;
   s.material.kv = 1e7;
   SoakOptions o;
-  o.frames = 30;  // without kv in the CFL rule the state was inf in frame 0
+  o.frames = 30;  // without kv in the CFL rule the state is inf in frame 0
   o.maxSubstepsPerFrame = 1000;  // whatever auto substeps asks for, no slider changes accepted below
   const SoakResult r = runSoak(mesh::loadMesh(scene.mesh), s, o);
   EXPECT_TRUE(r.ok()) << describe(r);

@@ -222,7 +222,7 @@ TEST(CpuSolver, StretchedStateNeedsMoreSubsteps) {
 
 TEST(CpuSolver, StronglyStretchedBodyRecoilsWithoutBlowingUp) {
   // Released from twice its size (undamped), StVK's tangent stiffness is 5.5x the rest one: with
-  // the rest-state substep (2.3x too long) the stretch read 12 after 6 frames, then NaN.
+  // the rest-state substep (2.3x too long) the stretch reads 12 after 6 frames, then NaN.
   CpuSolver solver(mfem::test::beamMesh(), freeSettings(1e5, 0.3));
   stretchAboutCentre(solver, 2.0);
   for (int frame = 0; frame < 20; ++frame) {

@@ -82,8 +82,7 @@ TEST(Drag, SpringIsConservative) {
   const double e0 = energy();
   ASSERT_GT(e0, 0.0);
   // A short step: the test is about the spring, and the kinetic energy of leap-frog's half-step
-  // velocities swings by O(omega dt) in the stiff modes (0.06 x the stable step, as before the
-  // spectral rule made that step 3x longer).
+  // velocities swings by O(omega dt) in the stiff modes (hence 0.06 of the stable step).
   const double dt = 0.06 * solver.stableDt();
   double worst = 0.0, kineticMax = 0.0;
   for (int n = 0; n < 4000; ++n) {
@@ -92,7 +91,7 @@ TEST(Drag, SpringIsConservative) {
     kineticMax = std::max(kineticMax, solver.kineticEnergy());
   }
   EXPECT_GT(kineticMax, 0.3 * e0) << "the spring must have set the beam moving";
-  // measured 0.46 %; pulling every neighbour by target - x_p instead grew 1.8 J to 1058 J here
+  // measured 0.46 %; pulling every neighbour by target - x_p instead grows 1.8 J to 1058 J here
   EXPECT_LT(worst, 0.01 * e0) << "energy drift of the held drag, J (initial " << e0 << " J)";
 }
 
@@ -116,7 +115,7 @@ TEST(Drag, PickRayGrabsTheNearestPointNearTheRay) {
 }
 
 TEST(Drag, ResetReleasesTheGrabAndAHeldButtonGrabsAfresh) {
-  // After a restart from rest the old grab's offset belongs to the deformed body: renewing it pulled
+  // After a restart from rest the old grab's offset belongs to the deformed body: renewing it would pull
   // the rested point toward a target far away in one frame. reset() releases the grab; the button
   // still held grabs again from the rested body, and that grab starts without a jump.
   Settings s = freeBeam();

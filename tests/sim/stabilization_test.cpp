@@ -90,8 +90,8 @@ TEST(Stabilization, SawToothCostsEnergyTheMlsGradientMisses) {
   }
   plain.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
   stabilized.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
-  // Measured 6.9x on this lattice at c = 0.3 with the former modulus c (4 mu + lambda) / 3 (the
-  // regular lattice's symmetric neighbourhoods see part of it; irregular meshes see less); 3x is the claim.
+  // The regular lattice's symmetric neighbourhoods see part of the saw-tooth (irregular meshes see
+  // less), so the claim is a modest one: the tet term at least triples the energy.
   EXPECT_GT(stabilized.elasticEnergy(), 3.0 * plain.elasticEnergy());
 }
 

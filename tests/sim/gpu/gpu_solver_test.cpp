@@ -101,7 +101,7 @@ TEST_F(GpuSolverTest, StabilizationSwitchedOnAndOffMatchesCpu) {
   // Switched on after 200 unstabilised substeps the beam's tet differences hold ~400x its elastic
   // energy (the zero-energy modes the stabilisation exists for), a violent start that the two
   // precisions follow less closely; so it is switched on at rest and the last stage is off.
-  for (double c : {0.7, 0.3, 0.0}) {  // on (new passes), a new k only, off (today's passes)
+  for (double c : {0.7, 0.3, 0.0}) {  // on (the stabilised passes), a new k only, off (the plain passes)
     settings.material.stabilization = c;
     reference.setSettings(settings);
     gpu.setSettings(settings);
@@ -187,7 +187,7 @@ TEST_F(GpuSolverTest, SetSettingsMatchesCpu) {
   Settings settings = mfem::test::cantileverSettings();
   cpu::CpuSolver reference(mfem::test::beamMesh(), settings);
   GpuSolver gpu(mfem::test::beamMesh(), settings);
-  // A third of the stable step (the former geometric rule's): the floor contact below is a
+  // A third of the stable step: the floor contact below is a
   // discontinuity where float and double part ways, and a longer step lands 3x deeper into it.
   const double dt = reference.stableDt() / 3.0;
   auto run = [&](int substeps) {
@@ -231,8 +231,8 @@ TEST_F(GpuSolverTest, ResetRestoresRestState) {
 
 TEST_F(GpuSolverTest, BodyAtRestStaysAtRest) {
   // A free 21 x 5 x 5 lattice beam (0.5 x 0.1 x 0.1 m, E = 1 MPa, nu = 0.4) with no gravity, damping
-  // or constraints. With F from positions (sum (x_j - x_i) d_ij^T) float32 rounding made F != I at
-  // rest: kinetic energy grew from 9.6e-8 J at 1 s to 3.0e-5 J at 100 s. F = I + grad u gives F = I
+  // or constraints. With F from positions (sum (x_j - x_i) d_ij^T) float32 rounding makes F != I at
+  // rest: kinetic energy grows from 9.6e-8 J at 1 s to 3.0e-5 J at 100 s. F = I + grad u gives F = I
   // exactly, so nothing may move at all: not a bit.
   // The tet stabilisation's F_t and Fbar_t are exactly I at rest too (u = 0).
   for (double c : {0.0, 0.7}) {

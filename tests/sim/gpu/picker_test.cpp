@@ -131,8 +131,8 @@ TEST_F(Picking, DragForceMatchesCpu) {
 
 TEST_F(Picking, ResetReleasesTheGrabAndAHeldButtonGrabsAfresh) {
   // The viewer's case: the body restarts from rest (a kernel, support or c change) while the mouse
-  // is held far from where the body rests. Renewing the old grab's offset and depth yanked the
-  // rested point toward that ray; now the held button grabs afresh from the rested body, and a ray
+  // is held far from where the body rests. Renewing the old grab's offset and depth would yank the
+  // rested point toward that ray; instead the held button grabs afresh from the rested body, and a ray
   // that passes nowhere near it grabs nothing.
   mfem::sim::Settings settings = dragSettings();
   settings.gravity = glm::dvec3(0.0);
