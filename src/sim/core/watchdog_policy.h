@@ -5,9 +5,9 @@
 //   - every kSnapshotInterval-th check takes a candidate; it becomes the last good snapshot when
 //     that same check reads clean;
 //   - a flagged check restores the last good snapshot, unless the previous restore was fewer than
-//     kRepeatWindow checks ago: then the snapshot is on the bad trajectory too (measured in the soak:
-//     a snapshot 3 frames before a runaway re-ran into it ~100 frames in a row), so the body goes
-//     back to rest and the snapshot is dropped.
+//     kRepeatWindow checks ago: then the snapshot is on the bad trajectory too (a snapshot a few
+//     frames before a runaway runs into it again frame after frame), so the body goes back to rest
+//     and the snapshot is dropped.
 #include <cstddef>
 
 namespace mfem::sim {

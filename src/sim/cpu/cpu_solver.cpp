@@ -129,8 +129,9 @@ void CpuSolver::step() { step(substepPlan()); }
 
 void CpuSolver::step(const SubstepPlan& plan) {
   // Under the automatic rule the frame re-plans after every substep: the strain pass has just
-  // measured the stretch, and a hard drag can stretch a soft body from 1 to 3.6 within one frame
-  // (the soak's liver: 7 planned substeps went non-finite, re-planned ones needed 25). The frame
+  // measured the stretch, and a hard drag can stretch a soft body several times within one frame
+  // (Drag.HardPullOnASoftBodyRePlansWithinTheFrame: the planned substeps go non-finite, the re-planned
+  // ones stay finite). The frame
   // still simulates plan.count * plan.dt; only the split of what is left gets finer, never coarser.
   const bool replan = settings_.substeps == 0;
   double left = plan.count * plan.dt, dt = plan.dt;

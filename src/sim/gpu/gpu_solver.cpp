@@ -174,7 +174,7 @@ void GpuSolver::reset() {
   glClearNamedBufferData(ping_.velocity.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
   glClearNamedBufferData(G_.storage.buffer.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, zero);
   // A button still held grabs afresh on the next setPickRay (a press), from the rested body: the old
-  // grab's offset and depth belong to the deformed state, and renewing them yanked the rested point
+  // grab's offset and depth belong to the deformed state, and renewing them would yank the rested point
   // toward a target up to half a diagonal away.
   dragActive_ = pickPending_ = buttonDown_ = false;
   watchdog_->forget();
