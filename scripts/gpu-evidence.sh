@@ -8,7 +8,8 @@
 # Budget: under 8 minutes on one GPU machine with 16 cores; --quick (the same code, smaller sizes)
 # under 2 minutes on llvmpipe. Exits non-zero when the build or the measurement fails; failed GL
 # tests are recorded in the report, not fatal. Without --quick it also writes substeps.md (meshless-bench
-# substeps on the GPU backend) and resolution.md (the resolution sweep's cost columns).
+# substeps on the GPU backend), stabilization.md (the stabilisation's cost per substep) and resolution.md (the
+# resolution sweep's cost columns).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="" quick="" build=1
@@ -39,9 +40,11 @@ tail -n 3 "$out/tests.txt" >&2
 echo "[gpu-evidence] measuring ($((SECONDS - start)) s)" >&2
 "$dir/bin/meshless-bench" gpu "$out" $quick --tests "$out/tests.txt"
 if [ -z "$quick" ]; then
-  echo "[gpu-evidence] substeps and resolution cost ($((SECONDS - start)) s)" >&2
+  echo "[gpu-evidence] substeps, stabilisation and resolution cost ($((SECONDS - start)) s)" >&2
   "$dir/bin/meshless-bench" substeps --backends gpu --frames 60 > "$out/substeps.md" || \
     echo "[gpu-evidence] meshless-bench substeps failed" >&2
+  "$dir/bin/meshless-bench" stabilization --repeats 3 > "$out/stabilization.md" || \
+    echo "[gpu-evidence] meshless-bench stabilization failed" >&2
   "$dir/bin/meshless-bench" resolution "$out/resolution" --cost-only --cases liver,raptor \
     --points 0,500,1000,2000,4000,8000 > "$out/resolution.md" || echo "[gpu-evidence] resolution cost failed" >&2
 fi

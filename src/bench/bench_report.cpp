@@ -139,7 +139,7 @@ int benchReport(const std::vector<std::string>& args) {
     if (!only.empty() && !only.count(e.number)) continue;
     progress(ctx, "experiment " + std::to_string(e.number) + " starts");
     const auto start = std::chrono::steady_clock::now();
-    ctx.command = "meshless-bench report " + ctx.outdir.filename().string() + (ctx.quick ? " --quick" : "") +
+    ctx.command = "meshless-bench report " + ctx.outdir.string() + (ctx.quick ? " --quick" : "") +
                   (only.empty() ? std::string() : " --only " + std::to_string(e.number)) +
                   (ctx.baseline.empty() || e.number != 8 ? std::string() : " --baseline " + ctx.baseline.string());
     ctx.stamp = "*Made by `" + ctx.command + "` at " + commit + " on " + ctx.machine + ", " + utcNow() + ".*";

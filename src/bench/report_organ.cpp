@@ -42,10 +42,12 @@ Row scored(const OrganCase& c, const std::string& method, const OrganReference& 
   return r;
 }
 
-Row meshlessRow(const OrganCase& c, const OrganReference& ref, double stabilization, const std::string& method = "meshless CPU") {
+// points > 0: simulated on about that many points (simulation.points), mapped back to the native mesh.
+Row meshlessRow(const OrganCase& c, const OrganReference& ref, double stabilization, const std::string& method = "meshless CPU",
+                std::size_t points = 0) {
   sim::Settings s = c.settings;
   s.material.stabilization = stabilization;
-  const OrganRun run = settleOrgan(c, s, watchedVertex(c, ref));
+  const OrganRun run = settleOrgan(c, s, watchedVertex(c, ref), points);
   Row r = scored(c, method, ref, run.displacement);
   r.stabilization = stabilization;
   r.support = s.support;
@@ -55,6 +57,8 @@ Row meshlessRow(const OrganCase& c, const OrganReference& ref, double stabilizat
   r.inverted = int(run.invertedTets);
   return r;
 }
+
+constexpr const char* kResampledMethod = "meshless CPU, 2x points (simulation.points)";
 
 Row linearTetRows(const Context& ctx, const OrganCase& c, const OrganReference& ref, std::vector<Row>& rows) {
   const CalculixResult lin = calculixStatic(c.mesh, c.settings, fixedFlags(c.mesh, c.settings), ctx.outdir / "calculix",
@@ -114,6 +118,12 @@ void organRows(const Context& ctx, const OrganCase& c, const OrganReference& ref
                       num(rows.back().l2, 3) + ", inverted " + std::to_string(rows.back().inverted));
   }
   if (!ctx.quick && c.name == "liver scene") refinementRows(ctx, c, ref, rows);
+  if (!ctx.quick) {  // the resolution knob at about twice the native points, mapped back
+    Row r = meshlessRow(c, ref, defaults, kResampledMethod, 2 * c.mesh.position.size());
+    r.points = c.mesh.position.size();  // the native mesh's count: the spread's size class
+    rows.push_back(r);
+    progress(ctx, "exp6 " + c.name + " on twice its points: " + signedPercent(r.maxUErrorPct) + ", L2 " + num(r.l2, 3));
+  }
 }
 
 Table table(const std::vector<Row>& rows) {
@@ -216,7 +226,10 @@ std::string organStatics(const Context& ctx) {
      << "On the meshes of at least " << kLargeMesh << " points:\n"
      << "- meshless, defaults (c = " << defaults << "): " << spread(rows, "meshless CPU", sim::Material{}.stabilization) << ";\n"
      << "- meshless, the paper's formulation (c = 0): " << spread(rows, "meshless CPU", 0.0) << ";\n"
-     << "- linear C3D4 tets on the same mesh: " << spread(rows, "CalculiX C3D4 (same mesh)", -1.0) << ".\n\n"
+     << "- linear C3D4 tets on the same mesh: " << spread(rows, "CalculiX C3D4 (same mesh)", -1.0)
+     << (ctx.quick ? ".\n\n" : ";\n- meshless, defaults, simulated on about twice the native points (`simulation.points`: a "
+                                "TetGen mesh of the same surface carries the physics, mapped back to the native vertices): " +
+                                    spread(rows, kResampledMethod, -1.0) + ".\n\n")
      << "Data: `organ_static.csv`; CalculiX inputs and outputs: `calculix/`.\n\n";
   return md.str();
 }
