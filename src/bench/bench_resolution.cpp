@@ -211,7 +211,7 @@ ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size
       const report::OrganError e = report::organError(ref, r.displacement);
       const Cost c = frameCost(liver.mesh, scene.settings, n, "liver.json", frames);
       emit("liver", liver.mesh.position.size(), n, c, e.maxUErrorPct, e.l2, NAN, NAN, r.invertedTets,
-           "max|u| " + report::fixed(e.maxUErrorPct, 1) + " %, L2 " + report::fixed(e.l2, 3) + " vs C3D10" +
+           "max|u| " + report::signedPercent(e.maxUErrorPct) + ", L2 " + report::fixed(e.l2, 3) + " vs C3D10" +
                (r.converged ? "" : ", not settled"));
     }
   }
@@ -248,11 +248,11 @@ ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size
       };
       const report::OrganError e = report::organError(ref, r.displacement);
       const Cost cost = frameCost(raptor, scene.settings, n, "raptor.json", frames);
-      std::string words = ref.solved ? "max|u| " + report::fixed(e.maxUErrorPct, 1) + " %, L2 " + report::fixed(e.l2, 3) +
+      std::string words = ref.solved ? "max|u| " + report::signedPercent(e.maxUErrorPct) + ", L2 " + report::fixed(e.l2, 3) +
                                            " vs C3D10; "
                                      : "";
       words += n == 0 ? "the reference of the head and tail columns"
-                      : "head " + report::fixed(rel(head), 1) + " %, tail " + report::fixed(rel(tail), 1) + " % vs all";
+                      : "head " + report::signedPercent(rel(head)) + ", tail " + report::signedPercent(rel(tail)) + " vs all";
       emit("raptor", raptor.position.size(), n, cost, e.maxUErrorPct, e.l2, n == 0 ? NAN : rel(head), n == 0 ? NAN : rel(tail),
            r.invertedTets,
            words + (r.converged ? "" : ", not settled"));
