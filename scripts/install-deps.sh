@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages meshless-fem needs, only those missing (sudo only when not root).
+# `install-deps.sh viewer`: only what building and running the viewer needs, without the test suite's
+# GoogleTest, Xvfb/xauth and clang (fuzzers); no argument: everything.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libglfw3-dev libglew-dev libglm-dev libimgui-dev libtet1.5-dev
-  libegl-dev libgl1-mesa-dri libegl-mesa0 libgtest-dev libstb-dev nlohmann-json3-dev libeigen3-dev
-  libtinyxml2-dev zlib1g-dev xvfb xauth clang libclang-rt-14-dev)
+  libegl-dev libgl1-mesa-dri libegl-mesa0 libstb-dev nlohmann-json3-dev libeigen3-dev
+  libtinyxml2-dev zlib1g-dev)
+case "${1:-all}" in
+  all) packages+=(libgtest-dev xvfb xauth clang libclang-rt-14-dev) ;;
+  viewer) ;;
+  *) echo "usage: install-deps.sh [viewer]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
