@@ -68,20 +68,15 @@ StabilizationResponse stabilizationResponse(const PointData& d, const std::vecto
   return r;
 }
 
-void addStabilization(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
-                      std::vector<Mat3>& VD, std::vector<Mat3>& G, std::vector<Vec3>& tetForce,
-                      std::vector<double>* energyDensity, ThreadPool* pool) {
-  VD.resize(data.tets.size());
+void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+                            std::vector<double>& energyDensity, ThreadPool* pool) {
+  std::vector<Mat3> VD(data.tets.size());
   forEach(pool, VD.size(), [&](std::size_t begin, std::size_t end) {
     for (auto t = std::uint32_t(begin); t < end; ++t) VD[t] = tetDifference(data, x, F, t);
   });
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto p = std::uint32_t(begin); p < end; ++p) {
-      const StabilizationResponse r = stabilizationResponse(data, VD, p, k);
-      G[p] += r.forceMatrix;
-      tetForce[p] = r.tetForce;
-      if (energyDensity) (*energyDensity)[p] += r.energy / data.volume[p];
-    }
+    for (auto p = std::uint32_t(begin); p < end; ++p)
+      energyDensity[p] += stabilizationResponse(data, VD, p, k).energy / data.volume[p];
   });
 }
 

@@ -53,18 +53,16 @@ struct StabilizationResponse {
 // VD: #T values of tetDifference; k in Pa.
 StabilizationResponse stabilizationResponse(const PointData& data, const std::vector<Mat3>& VD, std::uint32_t p,
                                             Real k);
-// The stabilisation of a whole state, the one place the two functions above are run over the mesh
-// (the CPU solver's strain pass, internalForces, the energies): VD_t of every tet into VD (resized to
-// #T), then for every point p G[p] += its force matrix, tetForce[p] = its tet force and, when
-// energyDensity is given, energyDensity[p] += its share of the energy / V_p (J/m^3). F: #N MLS
-// gradients at x; k = stabilizationModulus(material). pool: optional (null: serial).
-void addStabilization(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
-                      std::vector<Mat3>& VD, std::vector<Mat3>& G, std::vector<Vec3>& tetForce,
-                      std::vector<double>* energyDensity, ThreadPool* pool);
+// The stabilisation energy of a whole state in the tet form, the one place the two functions above
+// are run over the mesh (the energy has no pair form): for every point p, energyDensity[p] += its
+// share of the energy / V_p (J/m^3). F: #N MLS gradients at x; k = stabilizationModulus(material).
+// pool: optional (null: serial).
+void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+                            std::vector<double>& energyDensity, ThreadPool* pool);
 
 // The same forces in pair form, what the substeps run (one sweep over each point's tet pairs,
 // PointData::tetPairs, instead of one over the tets and one over the points): G[p] += k/4 sum_{t at p}
-// V_t D_t and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to addStabilization's up to
+// V_t D_t and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to stabilizationResponse's up to
 // rounding, without the energy. F: #N MLS gradients at x; pool: optional (null: serial).
 StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F,
                                           std::uint32_t p, Real k);

@@ -259,11 +259,8 @@ const std::vector<double>& CpuSolver::strainEnergyDensity() const {
   if (!(k > 0.0)) return energyDensity_;
   if (!shownEnergyCurrent_) {
     shownEnergy_ = energyDensity_;
-    if (strainPosition_.size() == data_.size()) {  // else at rest since reset(): no share
-      std::vector<Mat3> G(data_.size()), VD;
-      std::vector<Vec3> tetForce(data_.size());
-      addStabilization(data_, strainPosition_, gradient_, k, VD, G, tetForce, &shownEnergy_, pool_.get());
-    }
+    if (strainPosition_.size() == data_.size())  // else at rest since reset(): no share
+      addStabilizationEnergy(data_, strainPosition_, gradient_, k, shownEnergy_, pool_.get());
     shownEnergyCurrent_ = true;
   }
   return shownEnergy_;
@@ -327,17 +324,15 @@ double CpuSolver::kineticEnergy() const {
 
 double CpuSolver::elasticEnergy() const {
   const std::size_t n = data_.size();
-  std::vector<Mat3> F(n), G(n), VD;
+  std::vector<Mat3> F(n);
   std::vector<double> density(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const PointResponse r = pointResponse(data_, position_, i, settings_.material);
     density[i] = r.energyDensity;
     F[i] = r.F;
   }
-  if (const Real k = stabilizationModulus(settings_.material); k > 0.0) {
-    std::vector<Vec3> tetForce(n);
-    addStabilization(data_, position_, F, k, VD, G, tetForce, &density, nullptr);
-  }
+  if (const Real k = stabilizationModulus(settings_.material); k > 0.0)
+    addStabilizationEnergy(data_, position_, F, k, density, nullptr);
   double e = 0.0;
   for (std::uint32_t i = 0; i < n; ++i) e += data_.volume[i] * density[i];
   return e;
