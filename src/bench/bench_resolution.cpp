@@ -179,18 +179,15 @@ ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size
   std::ofstream csv(ctx.outdir / "resolution_sweep.csv");
   csv << "case,render_vertices,requested,points,substeps,cpu_ms_per_frame,gpu_ms_per_frame,gpu_map_ms,max_u_error_pct,l2,"
          "head_vs_all_pct,tail_vs_all_pct,inverted\n";
-  sweep.markdown = "| case | rendered vertices | simulation points | substeps/frame | CPU ms/frame | GPU ms/frame | mapping ms | "
-                   "static error | inverted render tets |\n|---|---:|---:|---:|---:|---:|---:|---|---:|\n";
-  std::fputs(sweep.markdown.c_str(), stdout);
+  report::echo(sweep.markdown, "| case | rendered vertices | simulation points | substeps/frame | CPU ms/frame | GPU ms/frame | "
+                               "mapping ms | static error | inverted render tets |\n|---|---:|---:|---:|---:|---:|---:|---|---:|\n");
   const auto emit = [&](const std::string& name, std::size_t vertices, std::size_t requested, const Cost& c,
                         double err, double l2, double head, double tail, std::size_t inverted, const std::string& words) {
     char line[512];
     std::snprintf(line, sizeof line, "| %s | %zu | %zu%s | %d | %.1f | %.1f | %s | %s | %zu |\n", name.c_str(), vertices,
                   c.points, requested == 0 ? " (all)" : "", c.substeps, c.cpuMs, c.gpuMs,
                   requested == 0 ? "-" : report::fixed(c.gpuMapMs, 2).c_str(), words.c_str(), inverted);
-    sweep.markdown += line;
-    std::fputs(line, stdout);
-    std::fflush(stdout);
+    report::echo(sweep.markdown, line);
     sweep.rows.push_back({name, vertices, requested, c.points, c.substeps, c.cpuMs, c.gpuMs, c.gpuMapMs, err, l2, head,
                           tail, inverted});
     csv << name << ',' << vertices << ',' << requested << ',' << c.points << ',' << c.substeps << ',' << c.cpuMs << ','

@@ -32,11 +32,8 @@ StabilizationTable stabilizationRows(const std::vector<std::string>& scenes, int
   StabilizationTable t;
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   char line[512];
-  std::snprintf(line, sizeof line,
-                "| scene | points | MLS pairs / point | tet pairs / point | c | CPU ms, c = 0 | CPU ms | CPU ratio | "
-                "GPU ms, c = 0 | GPU ms | GPU ratio |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  t.markdown += line;
-  std::fputs(line, stdout);
+  report::echo(t.markdown, "| scene | points | MLS pairs / point | tet pairs / point | c | CPU ms, c = 0 | CPU ms | CPU ratio | "
+                           "GPU ms, c = 0 | GPU ms | GPU ratio |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& name : scenes) {
     const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / (name + ".json"));
     if (!std::filesystem::exists(scene.mesh)) {
@@ -64,9 +61,7 @@ StabilizationTable stabilizationRows(const std::vector<std::string>& scenes, int
     std::snprintf(line, sizeof line, "| %s | %zu | %.1f | %.1f | %s | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f |\n",
                   name.c_str(), r.points, r.mlsPairsPerPoint, r.tetPairsPerPoint, report::num(r.c).c_str(), r.cpuPlain,
                   r.cpuStabilized, r.cpuStabilized / r.cpuPlain, r.gpuPlain, r.gpuStabilized, r.gpuStabilized / r.gpuPlain);
-    t.markdown += line;
-    std::fputs(line, stdout);
-    std::fflush(stdout);
+    report::echo(t.markdown, line);
     t.rows.push_back(r);
   }
   return t;
@@ -92,9 +87,7 @@ std::filesystem::path thisBuildsViewer() {
 HeadlineTable headlineRows(const std::filesystem::path& baseline, const std::filesystem::path& current, int repeats) {
   HeadlineTable t;
   char line[512];
-  std::snprintf(line, sizeof line, "| backend | baseline s | this build s | ratio |\n|---|---:|---:|---:|\n");
-  t.markdown += line;
-  std::fputs(line, stdout);
+  report::echo(t.markdown, "| backend | baseline s | this build s | ratio |\n|---|---:|---:|---:|\n");
   for (const std::string backend : {"cpu", "gpu"}) {
     HeadlineRow r{backend, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     for (int k = 0; k < repeats; ++k) {
@@ -103,9 +96,7 @@ HeadlineTable headlineRows(const std::filesystem::path& baseline, const std::fil
     }
     std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.2f |\n", backend.c_str(), r.baselineSeconds, r.seconds,
                   r.seconds / r.baselineSeconds);
-    t.markdown += line;
-    std::fputs(line, stdout);
-    std::fflush(stdout);
+    report::echo(t.markdown, line);
     t.rows.push_back(r);
   }
   return t;

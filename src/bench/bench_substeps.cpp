@@ -120,8 +120,7 @@ SubstepTable substepRows(gl::HeadlessContext& context, const std::vector<std::st
                 "| scene | backend | automatic, motion (max / mean) | automatic, drag (max / mean) | smallest stable fixed | "
                 "automatic / limit | ms per substep | sim ms per frame | HAPT ms at %d^2 | frame ms |\n"
                 "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n", size);
-  t.markdown += line;
-  std::fputs(line, stdout);
+  report::echo(t.markdown, line);
   for (const std::string& name : scenes) {
     const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / (name + ".json"));
     if (!std::filesystem::exists(scene.mesh)) {
@@ -177,9 +176,7 @@ SubstepTable substepRows(gl::HeadlessContext& context, const std::vector<std::st
                     name.c_str(), backend.c_str(), r.motionMost, r.motionMean, r.dragMost, r.dragMean, limit.c_str(),
                     autoStable ? report::fixed(r.ratio(), 2).c_str() : "-", r.msPerSubstep, r.simMsPerFrame, hapt,
                     r.simMsPerFrame + hapt);
-      t.markdown += line;
-      std::fputs(line, stdout);
-      std::fflush(stdout);
+      report::echo(t.markdown, line);
       t.rows.push_back(r);
     }
   }

@@ -38,6 +38,12 @@ std::string fixed(double v, int decimals) {
   return text;
 }
 
+void echo(std::string& markdown, const std::string& text) {
+  markdown += text;
+  std::fputs(text.c_str(), stdout);
+  std::fflush(stdout);
+}
+
 std::vector<std::string> splitCommas(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream in(text);

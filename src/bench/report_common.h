@@ -33,6 +33,9 @@ void progress(const Context& ctx, const std::string& message);
 
 std::string num(double v, int digits = 4);   // %.{digits}g, "nan"/"inf" for non-finite values
 std::string fixed(double v, int decimals);   // %.{decimals}f
+// A bench table's row as it is made: appended to `markdown` and printed on stdout (flushed, so
+// that a long run shows its progress).
+void echo(std::string& markdown, const std::string& text);
 // The comma-separated items of a command-line list ("0,0.3") or a CSV line, as written.
 std::vector<std::string> splitCommas(const std::string& text);
 // The same items as numbers (std::stod; throws std::invalid_argument on a non-number).
