@@ -30,7 +30,7 @@
 #define MFEM_UNIT_TET_FORCE 17            // samplerBuffer RGBA32F: (tet force h_p N, 0) per point
 #define MFEM_UNIT_TET_PAIR_OFFSET 21      // usamplerBuffer R32UI: point -> tet pair CSR offsets, #N + 1
 #define MFEM_UNIT_TET_PAIRS 22            // usamplerBuffer R32UI: q per tet pair (PointData::tetPairs)
-#define MFEM_UNIT_TET_PAIR_DATA 23        // samplerBuffer RGBA32F: 4 texels per tet pair (a_pq, c_pq, b_pq, W_pq; stabilize.vert)
+#define MFEM_UNIT_TET_PAIR_DATA 23        // samplerBuffer RGBA32F: 2 texels per tet pair, (a_pq, w_pq), (c_pq, b_pq)
 // A pick among shown vertices that are not the simulation points (pick.comp, src/sim/gpu/picker.h).
 #define MFEM_UNIT_PICK_CARRIER 18     // usamplerBuffer R32UI: the simulation point carrying each shown vertex
 #define MFEM_UNIT_PICK_SIMULATION 19  // samplerBuffer RGBA32F: the simulation points' positions

@@ -2,11 +2,10 @@
 // tet t, rasterizer discarded. The GLSL twin of cpu::tetDifference.
 // in:  t's corners, rest gradients g_a and volume V_t; the read set's positions and the rest
 //      positions (u = x - X, point_response.glsl's samplers); the corners' F of pass STRAIN.
-// out: VD_t = V_t (F_t - Fhat_t) as three columns vd0, vd1, vd2 (captured interleaved, 48 bytes per
-//      tet, w 0), F_t = I + sum_a u_a g_a^T, Fhat_t = I + sum_a (F_a - I) M_a (tet_corner_weight.glsl).
+// out: VD_t = V_t (F_t - Fbar_t) as three columns vd0, vd1, vd2 (captured interleaved, 48 bytes per
+//      tet, w 0), F_t = I + sum_a u_a g_a^T, Fbar_t = 1/4 sum_a F_a.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
-#include "../common/tet_corner_weight.glsl"
 
 layout(binding = MFEM_UNIT_TET_CORNERS) uniform usamplerBuffer tetCorners;
 layout(binding = MFEM_UNIT_TET_GRADIENT_VOLUME) uniform samplerBuffer tetGradientVolume;  // (g_a, V_t)
@@ -19,20 +18,18 @@ out vec4 vd2;
 void main() {
   int t = gl_VertexID;
   uvec4 corners = texelFetch(tetCorners, t);
-  // F_t - I and sum_a (F_a - I) M_a: the identities cancel before anything is rounded near 1.
-  vec3 restCentre = vec3(0.0);
-  for (int a = 0; a < 4; ++a) restCentre += 0.25 * texelFetch(restPositionMass, int(corners[a])).xyz;
-  mat3 difference = mat3(0.0);
+  // F_t - I and sum_a (F_a - I): the identities cancel before anything is rounded near 1.
+  mat3 tetGrad = mat3(0.0), cornerGrads = mat3(0.0);
   float volume = 0.0;
   for (int a = 0; a < 4; ++a) {
     int c = int(corners[a]);
     vec4 gv = texelFetch(tetGradientVolume, 4 * t + a);
     volume = gv.w;
-    mat3 Fa = mat3(texelFetch(gradients, 3 * c).xyz, texelFetch(gradients, 3 * c + 1).xyz,
-                   texelFetch(gradients, 3 * c + 2).xyz) - mat3(1.0);
-    difference += outerProduct(displacement(c), gv.xyz) - Fa * cornerWeight(texelFetch(restPositionMass, c).xyz - restCentre, gv.xyz);
+    tetGrad += outerProduct(displacement(c), gv.xyz);
+    cornerGrads += mat3(texelFetch(gradients, 3 * c).xyz, texelFetch(gradients, 3 * c + 1).xyz,
+                        texelFetch(gradients, 3 * c + 2).xyz) - mat3(1.0);
   }
-  mat3 vd = volume * difference;
+  mat3 vd = volume * (tetGrad - 0.25 * cornerGrads);
   vd0 = vec4(vd[0], 0.0);
   vd1 = vec4(vd[1], 0.0);
   vd2 = vec4(vd[2], 0.0);

@@ -168,64 +168,19 @@ TEST(Stabilization, TetPairsAreEachPointsTetNeighbourhood) {
     expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
     const std::vector<std::uint32_t> listed(d.tetPairs.begin() + d.tetPairOffset[p], d.tetPairs.begin() + d.tetPairOffset[p + 1]);
     ASSERT_EQ(listed, expected) << "point " << p;
-    glm::dvec3 a(0.0), aScale(0.0);
-    glm::dvec4 c(0.0);
-    glm::dmat3 w(0.0);
+    glm::dvec4 a(0.0), c(0.0), aScale(0.0);
     double bScale = 0.0;
     for (std::uint32_t e = d.tetPairOffset[p]; e < d.tetPairOffset[p + 1]; ++e) {
       a += d.tetPairA[e];
       c += d.tetPairC[e];
-      w += d.tetPairW[e];
       aScale = glm::max(aScale, glm::abs(d.tetPairA[e]));
       bScale = std::max(bScale, std::abs(d.tetPairC[e].w));
     }
-    // sum_q M_{t,q} = I, so sum_q W_pq = sum_{t at p} V_t M_{t,p}^T.
-    glm::dmat3 expectedW(0.0);
-    for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) {
-      const std::uint32_t t = d.pointTets[e] / 4;
-      expectedW += d.tetVolume[t] * glm::transpose(mfem::sim::core::cornerWeight(d, t, int(d.pointTets[e] % 4)));
-    }
+    double volume = 0.0;  // w sums each tet's volume once per corner
+    for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) volume += d.tetVolume[d.pointTets[e] / 4];
     constexpr double kRoundOff = 1e-12;
-    EXPECT_LT(glm::length(a), kRoundOff * glm::length(aScale)) << "sum_q a_pq, point " << p;
-    for (int col = 0; col < 3; ++col)
-      EXPECT_LT(glm::length(w[col] - expectedW[col]), kRoundOff * glm::length(expectedW[col]) + 1e-300)
-          << "sum_q W_pq, point " << p;
+    EXPECT_LT(glm::length(glm::dvec3(a)), kRoundOff * glm::length(glm::dvec3(aScale))) << "sum_q a_pq, point " << p;
+    EXPECT_NEAR(a.w, 4.0 * volume, kRoundOff * volume) << "sum_q w_pq, point " << p;
     EXPECT_NEAR(c.w, 0.0, kRoundOff * bScale) << "sum_q b_pq, point " << p;
   }
-}
-
-TEST(Stabilization, QuadraticFieldWithExactCornerGradientsFeelsNothing) {
-  // The corner weights M_a = I/8 + 1/2 (X_a - X_c) g_a^T make the predicted tet gradient exact for a
-  // quadratic field whose corners carry its exact F (each corner's trapezoid rule along the tet's
-  // edges), so smooth bending costs nothing where the corners' F are right. The plain mean of the
-  // corners' F (M_a = I/4) misses it by O(edge |grad F|): the locking of a thin body under bending.
-  CpuSolver solver(mfem::test::beamMesh(), freeSettings(0.5));
-  const PointData& d = solver.pointData();
-  const glm::dmat3 B(0.3, -0.2, 0.5, 0.1, 0.4, -0.3, -0.6, 0.2, 0.1);  // u = B X + 1/2 (X.H_k X) e_k
-  const glm::dmat3 H[3] = {glm::dmat3(2.0, 0.5, -1.0, 0.5, -1.5, 0.3, -1.0, 0.3, 0.8),
-                           glm::dmat3(-0.7, 1.1, 0.2, 1.1, 0.4, -0.9, 0.2, -0.9, 1.6),
-                           glm::dmat3(1.3, -0.4, 0.6, -0.4, 0.9, 0.5, 0.6, 0.5, -1.2)};
-  std::vector<Vec3> x(d.size());
-  std::vector<Mat3> F(d.size());
-  double gradScale = 0.0;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Vec3 X = d.restPosition[i];
-    Vec3 u = B * X;
-    Mat3 G = B;
-    for (int k = 0; k < 3; ++k) {
-      u[k] += 0.5 * glm::dot(X, H[k] * X);
-      const Vec3 row = H[k] * X;  // d u_k / d X
-      for (int c = 0; c < 3; ++c) G[c][k] += row[c];
-    }
-    x[i] = X + u;
-    F[i] = Mat3(1.0) + G;
-    gradScale = std::max(gradScale, glm::length(G[0]) + glm::length(G[1]) + glm::length(G[2]));
-  }
-  double worst = 0.0;
-  for (std::uint32_t t = 0; t < d.tets.size(); ++t) {
-    if (!(d.tetVolume[t] > 0.0)) continue;
-    const Mat3 D = mfem::sim::core::tetDifference(d, x, F, t) / d.tetVolume[t];
-    worst = std::max(worst, glm::length(D[0]) + glm::length(D[1]) + glm::length(D[2]));
-  }
-  EXPECT_LT(worst, 1e-12 * gradScale);
 }

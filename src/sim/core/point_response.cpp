@@ -36,21 +36,17 @@ Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p
   return f;
 }
 
-Mat3 cornerWeight(const PointData& d, std::uint32_t t, int a) {
-  const glm::uvec4 c = d.tets[t];
-  const Vec3 centroid = 0.25 * (d.restPosition[c[0]] + d.restPosition[c[1]] + d.restPosition[c[2]] + d.restPosition[c[3]]);
-  return Mat3(0.125) + 0.5 * glm::outerProduct(d.restPosition[c[a]] - centroid, d.tetGradient[t][a]);
-}
-
 double stabilizationModulus(const Material& m) { return 2.0 * m.stabilization * lameMu(m); }
 
 Mat3 tetDifference(const PointData& d, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t) {
   const glm::uvec4 c = d.tets[t];
-  Mat3 D(0.0);
-  for (int a = 0; a < 4; ++a)
-    D += glm::outerProduct(x[c[a]] - d.restPosition[c[a]], d.tetGradient[t][a]) -
-         (F[c[a]] - Mat3(1.0)) * cornerWeight(d, t, a);
-  return d.tetVolume[t] * D;
+  Mat3 D(1.0);
+  Mat3 mean(0.0);
+  for (int a = 0; a < 4; ++a) {
+    D += glm::outerProduct(x[c[a]] - d.restPosition[c[a]], d.tetGradient[t][a]);
+    mean += F[c[a]];
+  }
+  return d.tetVolume[t] * (D - 0.25 * mean);
 }
 
 StabilizationResponse stabilizationResponse(const PointData& d, const std::vector<Mat3>& VD, std::uint32_t p,
@@ -60,13 +56,13 @@ StabilizationResponse stabilizationResponse(const PointData& d, const std::vecto
     const std::uint32_t t = d.pointTets[e] / 4, a = d.pointTets[e] % 4;
     if (!(d.tetVolume[t] > 0.0)) continue;
     const Mat3& vd = VD[t];
-    r.forceMatrix += vd * glm::transpose(cornerWeight(d, t, a));
+    r.forceMatrix += vd;
     r.tetForce += vd * d.tetGradient[t][a];
     Real squared = 0.0;
     for (int c = 0; c < 3; ++c) squared += glm::dot(vd[c], vd[c]);
     r.energy += squared / d.tetVolume[t];
   }
-  r.forceMatrix *= k;
+  r.forceMatrix *= 0.25 * k;
   r.tetForce *= -k;
   r.energy *= 0.125 * k;  // 1/4 of 1/2 k V |D|^2 = 1/2 k |VD|^2 / V
   return r;
@@ -90,14 +86,14 @@ StabilizationResponse stabilizationForces(const PointData& d, const std::vector<
   const Vec3 up = x[p] - d.restPosition[p];
   for (std::uint32_t e = d.tetPairOffset[p]; e < d.tetPairOffset[p + 1]; ++e) {
     const std::uint32_t q = d.tetPairs[e];
-    const Vec3& A = d.tetPairA[e];
+    const glm::dvec4& A = d.tetPairA[e];
     const glm::dvec4& C = d.tetPairC[e];
     const Vec3 du = x[q] - d.restPosition[q] - up;
     const Mat3 Fq = F[q] - Mat3(1.0);
-    r.forceMatrix += glm::outerProduct(du, A) - Fq * d.tetPairW[e];
+    r.forceMatrix += glm::outerProduct(du, Vec3(A)) - 0.25 * A.w * Fq;
     r.tetForce += C.w * du - Fq * Vec3(C);
   }
-  r.forceMatrix *= k;
+  r.forceMatrix *= 0.25 * k;
   r.tetForce *= -k;
   return r;
 }

@@ -30,29 +30,23 @@ PointResponse pointResponse(const PointData& data, const std::vector<Vec3>& x, s
 // G: #N force matrices (N m); result in N.
 Vec3 gatherForce(const PointData& data, const std::vector<Mat3>& G, std::uint32_t p);
 
-// The tet stabilisation (docs/DESIGN.md section 2, Tet stabilisation). Per render tet t, F_t =
-// I + sum_a u_a g_a^T is the tet's own gradient (exact for its linear field) and Fhat_t = I +
-// sum_a (F_a - I) M_{t,a} the gradient its four corners' MLS F predict for it, with the corner
-// weights M_{t,a} = cornerWeight (I/8 + 1/2 (X_a - X_c) g_a^T, X_c the rest centroid): each corner's
-// trapezoid rule along the tet's edges, exact for a quadratic field whose F the corners carry, so
-// smooth bending is not penalised where the plain mean of the corners' F (M = I/4) would be, by
-// O(edge |grad F|). The energy is 1/2 k sum_t V_t |F_t - Fhat_t|^2 with k =
+// The tet stabilisation (docs/DESIGN.md section 2, Zero-energy modes). Per render tet t, F_t =
+// I + sum_a u_a g_a^T is the tet's own gradient (exact for its linear field) and Fbar_t the mean of
+// the MLS F of its four corners; the energy is 1/2 k sum_t V_t |F_t - Fbar_t|^2 with k =
 // stabilizationModulus(material) = 2 c mu, the shear modulus only: lambda in k (as in
 // c (4 mu + lambda) / 3, the elasticity tensor's mean, 17.7 c mu at nu = 0.49) imports the volumetric
-// locking of linear tets and stiffens nearly incompressible bodies. Both gradients are exact for
-// every linear displacement field, so the rest state, rigid motions and the patch test feel nothing;
-// the energy depends on differences of u only and |Q D| = |D| for a rotation Q, so linear and
-// angular momentum are kept. Its force is -dE/dx in the gather form: Fhat_t depends on F_v, which
-// adds k sum_{t at v} V_t D_t M_{t,v}^T to v's force matrix G_v (gatherForce then spreads it like the
-// elastic stress), and F_t on the corners directly, which gives p the tet force
-// -k sum_{t at p} V_t D_t g_{t,p}.
+// locking of linear tets and stiffens nearly incompressible bodies (docs/DESIGN.md section 2, Tet
+// stabilisation). Both gradients are exact for every linear displacement
+// field, so the rest state, rigid motions and the patch test feel nothing; the energy depends on
+// differences of u only and |Q D| = |D| for a rotation Q, so linear and angular momentum are kept.
+// Its force is -dE/dx in the gather form: Fbar_t depends on F_v, which adds k/4 sum_{t at v} V_t D_t
+// to v's force matrix G_v (gatherForce then spreads it like the elastic stress), and F_t on the
+// corners directly, which gives p the tet force -k sum_{t at p} V_t D_t g_{t,p}.
 double stabilizationModulus(const Material& material);
-// M_{t,a} = I/8 + 1/2 (X_a - X_c) g_{t,a}^T for corner a of tet t (sum_a M_{t,a} = I), dimensionless.
-Mat3 cornerWeight(const PointData& data, std::uint32_t t, int a);
-// V_t (F_t - Fhat_t) of tet t; F: #N MLS gradients at x.
+// V_t (F_t - Fbar_t) of tet t; F: #N MLS gradients at x.
 Mat3 tetDifference(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t);
 struct StabilizationResponse {
-  Mat3 forceMatrix{0.0};  // k sum_{t at p} V_t D_t M_{t,p}^T, N m (adds to G_p)
+  Mat3 forceMatrix{0.0};  // k/4 sum_{t at p} V_t D_t, N m (adds to G_p)
   Vec3 tetForce{0.0};     // -k sum_{t at p} V_t D_t g_{t,p}, N
   Real energy = 0.0;      // p's quarter of its tets' 1/2 k V_t |D_t|^2, J
 };
@@ -67,8 +61,8 @@ void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& x, c
                             std::vector<double>& energyDensity, ThreadPool* pool);
 
 // The same forces in pair form, what the substeps run (one sweep over each point's tet pairs,
-// PointData::tetPairs, instead of one over the tets and one over the points): G[p] += k sum_{t at p}
-// V_t D_t M_{t,p}^T and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to stabilizationResponse's up to
+// PointData::tetPairs, instead of one over the tets and one over the points): G[p] += k/4 sum_{t at p}
+// V_t D_t and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to stabilizationResponse's up to
 // rounding, without the energy. F: #N MLS gradients at x; pool: optional (null: serial).
 StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F,
                                           std::uint32_t p, Real k);

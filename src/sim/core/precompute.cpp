@@ -3,7 +3,6 @@
 #include "mesh/mesh_stats.h"
 #include "sim/core/elasticity.h"
 #include "sim/core/neighbour_grid.h"
-#include "sim/core/point_response.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -220,7 +219,6 @@ void tetPairData(PointData& d) {
   d.tetPairs.clear();
   d.tetPairA.clear();
   d.tetPairC.clear();
-  d.tetPairW.clear();
   std::vector<std::uint32_t> corners;
   for (std::size_t p = 0; p < n; ++p) {
     corners.clear();
@@ -233,22 +231,18 @@ void tetPairData(PointData& d) {
     corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
     const std::size_t first = d.tetPairs.size();
     d.tetPairs.insert(d.tetPairs.end(), corners.begin(), corners.end());
-    d.tetPairA.resize(d.tetPairs.size(), Vec3(0.0));
+    d.tetPairA.resize(d.tetPairs.size(), glm::dvec4(0.0));
     d.tetPairC.resize(d.tetPairs.size(), glm::dvec4(0.0));
-    d.tetPairW.resize(d.tetPairs.size(), Mat3(0.0));
     for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) {
       const std::uint32_t t = d.pointTets[e] / 4, self = d.pointTets[e] % 4;
       const Real V = d.tetVolume[t];
       if (!(V > 0.0)) continue;
       const Vec3& gp = d.tetGradient[t][self];
-      const Mat3 Mp = cornerWeight(d, t, int(self));
       for (int a = 0; a < 4; ++a) {
         const auto at = std::lower_bound(corners.begin(), corners.end(), d.tets[t][a]) - corners.begin();
         const Vec3& gq = d.tetGradient[t][a];
-        const Mat3 Mq = cornerWeight(d, t, a);
-        d.tetPairA[first + at] += V * (Mp * gq);
-        d.tetPairC[first + at] += glm::dvec4(V * (Mq * gp), V * glm::dot(gq, gp));
-        d.tetPairW[first + at] += V * (Mq * glm::transpose(Mp));
+        d.tetPairA[first + at] += glm::dvec4(V * gq, V);
+        d.tetPairC[first + at] += glm::dvec4(0.25 * V * gp, V * glm::dot(gq, gp));
       }
     }
     d.tetPairOffset[p + 1] = std::uint32_t(d.tetPairs.size());

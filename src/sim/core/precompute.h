@@ -55,18 +55,14 @@ struct PointData {
   // The same tets in pair form, what the substeps use (point_response.h, stabilizationForces): for
   // point p the points q sharing a non-degenerate tet with it (p itself included, sorted) in
   // tetPairs[tetPairOffset[p] .. [p+1]), each with, summed over the tets t at both p and q,
-  // the tet corner weights M_{t,a} (point_response.h, cornerWeight) and
-  //   tetPairA = a_pq = sum V_t M_{t,p} g_{t,q} (m^2),
-  //   tetPairC = (c_pq, b_pq) = (sum V_t M_{t,q} g_{t,p} (m^2), sum V_t g_{t,q} . g_{t,p} (m)),
-  //   tetPairW = W_pq = sum V_t M_{t,q} M_{t,p}^T (m^3),
-  // so that sum_{t at p} V_t D_t M_{t,p}^T = sum_q (u_q - u_p) a_pq^T - (F_q - I) W_pq and
+  //   tetPairA = (a_pq, w_pq) = (sum V_t g_{t,q} (m^2), sum V_t (m^3)),
+  //   tetPairC = (c_pq, b_pq) = (1/4 sum V_t g_{t,p} (m^2), sum V_t g_{t,q} . g_{t,p} (m)),
+  // so that sum_{t at p} V_t D_t = sum_q (u_q - u_p) a_pq^T - w_pq / 4 (F_q - I) and
   // sum_{t at p} V_t D_t g_{t,p} = sum_q b_pq (u_q - u_p) - (F_q - I) c_pq (sum_q a_pq = 0 and
   // sum_q b_pq = 0 because sum_a g_{t,a} = 0).
   std::vector<std::uint32_t> tetPairOffset;  // #N + 1
   std::vector<std::uint32_t> tetPairs;       // #tet pairs
-  std::vector<Vec3> tetPairA;                // #tet pairs
-  std::vector<glm::dvec4> tetPairC;          // #tet pairs
-  std::vector<Mat3> tetPairW;                // #tet pairs
+  std::vector<glm::dvec4> tetPairA, tetPairC;  // #tet pairs each
 
   // Diagnostics.
   Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)

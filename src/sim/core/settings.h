@@ -24,7 +24,7 @@ struct Material {
   double damping = 2.0;     // mass-proportional damping c, 1/s (>= 0): a_damp = -c v
   double kv = 0.0;          // volume-conservation stiffness k_v, Pa (>= 0), Müller et al. 2004 Eq. 11
   // Tet stabilisation coefficient c (>= 0; 0 = the paper's formulation): the energy
-  // c mu sum_t V_t |F_t - the tet gradient its corners' MLS F predict|^2 over the render tets (k = 2 c mu), which removes the
+  // c mu sum_t V_t |F_t - mean of the corners' MLS F|^2 over the render tets (k = 2 c mu), which removes the
   // near-zero-energy modes of nodal integration (sim/core/point_response.h, docs/DESIGN.md section 2).
   // Its accuracy per mesh: docs/report/REPORT.md sections 1 (beams) and 6 (organs).
   double stabilization = 0.4;

@@ -102,16 +102,13 @@ TetData uploadTetData(const core::PointData& data) {
     for (std::size_t a = 0; a < 4; ++a)
       gradientVolume[4 * t + a] = glm::vec4(glm::vec3(data.tetGradient[t][a]), float(data.tetVolume[t]));
   const std::size_t pairs = data.tetPairs.size();
-  if (4 * pairs > std::size_t(maxTexels))
-    throw std::invalid_argument("uploadTetData: 4 x " + std::to_string(pairs) +
+  if (2 * pairs > std::size_t(maxTexels))
+    throw std::invalid_argument("uploadTetData: 2 x " + std::to_string(pairs) +
                                 " tet pairs exceed GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(maxTexels));
-  std::vector<glm::vec4> pairData(4 * pairs);  // the layout of shaders/sim/stabilize.vert
+  std::vector<glm::vec4> pairData(2 * pairs);
   for (std::size_t e = 0; e < pairs; ++e) {
-    const glm::mat3 W(data.tetPairW[e]);
-    pairData[4 * e] = glm::vec4(glm::vec3(data.tetPairA[e]), W[0][0]);
-    pairData[4 * e + 1] = glm::vec4(data.tetPairC[e]);
-    pairData[4 * e + 2] = glm::vec4(W[0][1], W[0][2], W[1][0], W[1][1]);
-    pairData[4 * e + 3] = glm::vec4(W[1][2], W[2][0], W[2][1], W[2][2]);
+    pairData[2 * e] = glm::vec4(data.tetPairA[e]);
+    pairData[2 * e + 1] = glm::vec4(data.tetPairC[e]);
   }
   TetData d;
   d.gradientVolume = makeTextureBuffer(gradientVolume, GL_RGBA32F, "static.tetGradientVolume");

@@ -17,8 +17,7 @@
 //   pointTets       R32UI,    4 #T:    4 t + a for every corner a of tet t at the point, sorted
 //   pairOffset      R32UI,    #N + 1   point -> tet pair CSR (PointData::tetPairOffset)
 //   pairs           R32UI,    #tet pairs: q
-//   pairData        RGBA32F,  4 #tet pairs: (a_pq m^2, W_pq[0][0] m^3), (c_pq m^2, b_pq m), and the
-//                             other eight entries of W_pq (m^3), column-major (stabilize.vert)
+//   pairData        RGBA32F,  2 #tet pairs: (a_pq m^2, w_pq m^3), (c_pq m^2, b_pq m)
 // Needs a current GL 4.5 context.
 #include "gl/handles.h"
 #include "sim/core/precompute.h"
