@@ -311,7 +311,6 @@ int benchGpu(const std::vector<std::string>& args) {
     }
   }
 
-  context.bindFramebuffer();  // the render targets above are gone; the passes below need a complete FBO
   std::vector<ScalingRow> scaling;
   for (const int n : quick ? std::vector<int>{4, 6} : std::vector<int>{4, 6, 14, 29, 63}) {
     const mesh::TetMesh m = latticeBeam(n);

@@ -112,7 +112,7 @@ std::uint32_t dragPoint(const sim::core::PointData& d, const sim::Settings& s) {
 
 double SubstepRow::ratio() const { return limit > 0 ? double(std::max(motionMost, dragMost)) / limit : NAN; }
 
-SubstepTable substepRows(gl::HeadlessContext& context, const std::vector<std::string>& scenes,
+SubstepTable substepRows(const std::vector<std::string>& scenes,
                          const std::vector<std::string>& backends, int frames, int size) {
   SubstepTable t;
   char line[512];
@@ -136,9 +136,6 @@ SubstepTable substepRows(gl::HeadlessContext& context, const std::vector<std::st
       target.bind();
       hapt = timeRestMesh(m, size, 3).volume.wall;
     }
-    // The target's framebuffer is gone: without the context's own, every transform-feedback draw
-    // of the solver fails (GL_INVALID_FRAMEBUFFER_OPERATION; EGL without a surface has no default one).
-    context.bindFramebuffer();
     for (const std::string& backend : backends) {
       const bool onGpu = backend == "gpu";
       sim::Settings s = scene.settings;
@@ -200,7 +197,7 @@ int benchSubsteps(const std::vector<std::string>& args) {
     }
   }
   gl::HeadlessContext context(64, 64);
-  substepRows(context, scenes, backends, frames, size);
+  substepRows(scenes, backends, frames, size);
   return 0;
 }
 

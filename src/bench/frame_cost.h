@@ -2,7 +2,7 @@
 // The frame-cost measurements shared by `meshless-bench substeps`, `meshless-bench stabilization` and
 // report experiment 8: each runs its cases, prints a Markdown table on stdout row by row as it
 // goes (long runs show progress) and returns the rows and the same table. They need a current GL
-// 4.5 context (a gl::HeadlessContext; substepRows binds its framebuffer after each HAPT timing).
+// 4.5 context (a gl::HeadlessContext).
 #include "gl/headless_context.h"
 
 #include <filesystem>
@@ -26,7 +26,7 @@ struct SubstepTable {
 };
 // scenes: names under data/scenes; frames: the motion phase (the drag runs frames / 2); size: the
 // HAPT image side in pixels (0: no HAPT timing).
-SubstepTable substepRows(gl::HeadlessContext& context, const std::vector<std::string>& scenes,
+SubstepTable substepRows(const std::vector<std::string>& scenes,
                          const std::vector<std::string>& backends, int frames, int size);
 
 // ms per substep with and without the tet stabilisation (bench_stabilization.cpp has the method).

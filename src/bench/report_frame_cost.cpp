@@ -26,7 +26,7 @@ std::string frameCost(const Context& ctx) {
   md << "## 8. Frame cost\n\n";
   gl::HeadlessContext context(64, 64);
   progress(ctx, "exp8 substeps");
-  const SubstepTable substeps = substepRows(context, scenes, {"cpu", "gpu"}, frames, size);
+  const SubstepTable substeps = substepRows(scenes, {"cpu", "gpu"}, frames, size);
   md << "The automatic substep rule scales the rest omega_max^2 by the state's stiffening R: each point's own "
         "stretchStiffening applied to its own Gershgorin rows of the spectrum (`src/sim/core/stiffness_rows.h`, "
         "`docs/DESIGN.md` section 2). Each scene runs as shipped for "

@@ -19,7 +19,22 @@ OffscreenTarget::OffscreenTarget(int width, int height, GLenum colourFormat) : w
   fbo_.label("render.offscreen");
 }
 
+OffscreenTarget::~OffscreenTarget() {
+  if (!bound_) return;
+  GLint draw = 0, read = 0;  // client-side state: no GPU round trip
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  if (GLuint(draw) == fbo_.id()) glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previousDraw_));
+  if (GLuint(read) == fbo_.id()) glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previousRead_));
+}
+
 void OffscreenTarget::bind() const {
+  GLint draw = 0, read = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  if (GLuint(draw) != fbo_.id()) previousDraw_ = draw;
+  if (GLuint(read) != fbo_.id()) previousRead_ = read;
+  bound_ = true;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, width_, height_);
 }
@@ -27,9 +42,12 @@ void OffscreenTarget::bind() const {
 std::vector<glm::vec4> OffscreenTarget::readFloat() const {
   std::vector<glm::vec4> pixels(std::size_t(width_) * std::size_t(height_));
   glNamedFramebufferReadBuffer(fbo_.id(), GL_COLOR_ATTACHMENT0);
+  GLint previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadnPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, GLsizei(pixels.size() * sizeof(glm::vec4)), pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
   return pixels;
 }
 
@@ -37,9 +55,12 @@ std::vector<unsigned char> OffscreenTarget::readRgba8TopDown() const {
   const std::size_t row = std::size_t(width_) * 4;
   std::vector<unsigned char> bottomUp(row * std::size_t(height_)), topDown(bottomUp.size());
   glNamedFramebufferReadBuffer(fbo_.id(), GL_COLOR_ATTACHMENT0);
+  GLint previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadnPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(bottomUp.size()), bottomUp.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
   for (int y = 0; y < height_; ++y)
     std::copy_n(bottomUp.begin() + std::ptrdiff_t(row * std::size_t(y)), row,
                 topDown.begin() + std::ptrdiff_t(row * std::size_t(height_ - 1 - y)));

@@ -16,9 +16,15 @@ class OffscreenTarget {
   // width, height >= 1; colourFormat GL_RGBA8 or GL_RGBA32F. Throws std::runtime_error when the
   // framebuffer is incomplete.
   OffscreenTarget(int width, int height, GLenum colourFormat = GL_RGBA8);
+  // Rebinds the draw and read framebuffers that bind() replaced, if this target is still bound there:
+  // deleting a bound framebuffer falls back to 0, which is incomplete in an EGL context without a
+  // surface, and every later draw (transform feedback passes included) would fail silently.
+  ~OffscreenTarget();
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
   int width() const { return width_; }
   int height() const { return height_; }
-  void bind() const;  // binds as GL_FRAMEBUFFER and sets the viewport
+  void bind() const;  // binds as GL_FRAMEBUFFER and sets the viewport; remembers the previous bindings
   // READBACK: width x height RGBA, rows bottom to top (GL order), values in [0, 1].
   std::vector<glm::vec4> readFloat() const;
   // READBACK: 8-bit RGBA, rows top to bottom (image order), for PNG files.
@@ -26,6 +32,8 @@ class OffscreenTarget {
 
  private:
   int width_, height_;
+  mutable GLint previousDraw_ = 0, previousRead_ = 0;  // bindings bind() replaced
+  mutable bool bound_ = false;
   gl::Framebuffer fbo_;
   gl::Renderbuffer colour_, depth_;
 };
