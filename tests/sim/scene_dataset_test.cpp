@@ -41,6 +41,24 @@ TEST(SceneDataset, SpxDropFallsOntoFloor) {
   for (const Vec3& x : solver.position()) ASSERT_GE(x.y, scene.settings.floor->y);
 }
 
+TEST(SceneDataset, SpxDropLandsWithoutFolding) {
+  // The drop as shipped (corotated): 4 s through the fall, the impact at about 9 m/s and the rebound,
+  // then 0 render tets inverted. StVK is the control that shows the meter can fail here: its stress
+  // softens under the impact's compression and a quarter of the tets fold (3,883 of 12,936 at 2 s).
+  MFEM_REQUIRE_SHARED("spx/spx.vtk", spx);
+  const Scene scene = loadScene(mfem::test::projectDataDir() / "scenes" / "spx-drop.json");
+  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
+  CpuSolver shipped(mesh, scene.settings, 0);
+  for (int frame = 0; frame < 240; ++frame) shipped.step();
+  EXPECT_EQ(shipped.invertedTets(), 0u);
+  EXPECT_EQ(shipped.watchdogEvents(), 0u);
+  Settings stvk = scene.settings;
+  stvk.material.model = MaterialModel::StVK;
+  CpuSolver control(mesh, stvk, 0);
+  for (int frame = 0; frame < 120; ++frame) control.step();
+  EXPECT_GT(control.invertedTets(), 1000u);
+}
+
 TEST(SceneDataset, BeamSceneClampsTheZeroEnd) {
   const Scene scene = loadScene(mfem::test::projectDataDir() / "scenes" / "beam.json");
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
