@@ -317,7 +317,11 @@ int benchGpu(const std::vector<std::string>& args) {
     ScalingRow r{m.position.size(), 0, gpuTiming(m, benchSettings())};
     r.pairs = r.gpu.pairs;
     scaling.push_back(r);
-    progress("scaling " + std::to_string(r.points) + " points: " + num(r.gpu.msPerSubstep, 3) + " ms per substep");
+    // The same clock the table's derived columns read: on llvmpipe GL_TIME_ELAPSED reads tens of
+    // nanoseconds for a substep the wall clock times at a fraction of a millisecond.
+    progress("scaling " + std::to_string(r.points) + " points: " +
+             num(device.software ? r.gpu.wallMsPerSubstep : r.gpu.msPerSubstep, 3) + " ms per substep" +
+             (device.software ? " (wall clock, software GL)" : ""));
   }
 
   const PaperBeamRow beam = paperBeam(device, quick ? 5 : 60);
@@ -355,7 +359,9 @@ int benchGpu(const std::vector<std::string>& args) {
      << ", nu = " << num(benchSettings().material.nu) << ", clamped)\n\n"
      << "One substep = STRAIN + FORCE. Bytes per substep count every texel fetch and captured output once "
         "(GpuSolver::bytesPerSubstep, caches ignored); the floor is those bytes at the peak bandwidth above. Target: "
-        "the 1M-point substep within 3x of its floor.\n\n"
+        "the 1M-point substep within 3x of its floor. On a software rasteriser the derived columns read the wall "
+        "clock: there (llvmpipe) GL_TIME_ELAPSED reads tens of nanoseconds for a substep, so it does not time the "
+        "transform-feedback work and its GL column is not a measurement of it.\n\n"
      << scalingTable.markdown();
   md << "\n## The paper's " << beam.points << "-point beam, per 1/60 s frame\n\n"
      << "`data/scenes/beam.json`: meshless on the GPU at " << beam.substeps << " automatic substeps per frame: "
