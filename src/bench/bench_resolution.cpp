@@ -225,7 +225,7 @@ ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size
     scene.settings.gravity = {0.0, -9.81, 0.0};
     report::OrganCase c{"raptor", "raptor/raptorTetra_19409.vtu", "feet clamped", raptor, scene.settings};
     c.settings.material.E = 1e9;
-    c.settings.material.damping = 100.0;  // about critical for its first modes: settles within the run
+    c.settings.material.damping = 10.0;  // 1/s: 100 overdamps its slow first modes (on 2,019 points still creeping after 12 s); 10 settles in the run
     c.settings.material.model = sim::MaterialModel::StVK;  // CalculiX's material under NLGEOM
     c.settings.drag = false;
     ctx.quick = false;
