@@ -3,8 +3,6 @@
 // report experiment 8: each runs its cases, prints a Markdown table on stdout row by row as it
 // goes (long runs show progress) and returns the rows and the same table. They need a current GL
 // 4.5 context (a gl::HeadlessContext).
-#include "gl/headless_context.h"
-
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -4,6 +4,7 @@
 // `substeps` and `stabilization` subcommands print the same tables).
 #include "bench/frame_cost.h"
 #include "bench/report_experiments.h"
+#include "gl/headless_context.h"
 
 #include <algorithm>
 #include <cmath>

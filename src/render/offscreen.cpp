@@ -20,7 +20,6 @@ OffscreenTarget::OffscreenTarget(int width, int height, GLenum colourFormat) : w
 }
 
 OffscreenTarget::~OffscreenTarget() {
-  if (!bound_) return;
   GLint draw = 0, read = 0;  // client-side state: no GPU round trip
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
@@ -34,33 +33,30 @@ void OffscreenTarget::bind() const {
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
   if (GLuint(draw) != fbo_.id()) previousDraw_ = draw;
   if (GLuint(read) != fbo_.id()) previousRead_ = read;
-  bound_ = true;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, width_, height_);
 }
 
-std::vector<glm::vec4> OffscreenTarget::readFloat() const {
-  std::vector<glm::vec4> pixels(std::size_t(width_) * std::size_t(height_));
+void OffscreenTarget::readPixels(GLenum type, std::size_t bytes, void* out) const {
   glNamedFramebufferReadBuffer(fbo_.id(), GL_COLOR_ATTACHMENT0);
   GLint previous = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadnPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, GLsizei(pixels.size() * sizeof(glm::vec4)), pixels.data());
+  glReadnPixels(0, 0, width_, height_, GL_RGBA, type, GLsizei(bytes), out);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+}
+
+std::vector<glm::vec4> OffscreenTarget::readFloat() const {
+  std::vector<glm::vec4> pixels(std::size_t(width_) * std::size_t(height_));
+  readPixels(GL_FLOAT, pixels.size() * sizeof(glm::vec4), pixels.data());
   return pixels;
 }
 
 std::vector<unsigned char> OffscreenTarget::readRgba8TopDown() const {
   const std::size_t row = std::size_t(width_) * 4;
   std::vector<unsigned char> bottomUp(row * std::size_t(height_)), topDown(bottomUp.size());
-  glNamedFramebufferReadBuffer(fbo_.id(), GL_COLOR_ATTACHMENT0);
-  GLint previous = 0;
-  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadnPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(bottomUp.size()), bottomUp.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+  readPixels(GL_UNSIGNED_BYTE, bottomUp.size(), bottomUp.data());
   for (int y = 0; y < height_; ++y)
     std::copy_n(bottomUp.begin() + std::ptrdiff_t(row * std::size_t(y)), row,
                 topDown.begin() + std::ptrdiff_t(row * std::size_t(height_ - 1 - y)));

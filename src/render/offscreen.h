@@ -32,8 +32,11 @@ class OffscreenTarget {
 
  private:
   int width_, height_;
+  // READBACK: the colour attachment as width x height RGBA of `type` into out (bytes long), bottom
+  // row first; the read binding is left as it was found.
+  void readPixels(GLenum type, std::size_t bytes, void* out) const;
+
   mutable GLint previousDraw_ = 0, previousRead_ = 0;  // bindings bind() replaced
-  mutable bool bound_ = false;
   gl::Framebuffer fbo_;
   gl::Renderbuffer colour_, depth_;
 };
