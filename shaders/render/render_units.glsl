@@ -8,7 +8,7 @@
 #define MFEM_RENDER_UNIT_SCALAR 1    // samplerBuffer R32F: vertex v's scalar at v * stride + offset
 #define MFEM_RENDER_UNIT_TETS 2      // usamplerBuffer RGBA32UI: #T uvec4 vertex indices
 #define MFEM_RENDER_UNIT_TRANSFER 3  // sampler1D RGBA: colour, relative extinction
-#define MFEM_RENDER_UNIT_PSI 4       // sampler2D R32F: psi(gamma_f, gamma_b), x = front
+#define MFEM_RENDER_UNIT_HAPT_TABLE 4  // sampler3D RGBA32F: mean colour, mean extinction (front, back, chord)
 #define MFEM_RENDER_UNIT_DISTANCE 5  // samplerBuffer R32F: #V normalised distance to the surface
 #define MFEM_RENDER_UNIT_PICK 6      // usamplerBuffer RGBA32UI: the solver's pick record (grab marker)
 #define MFEM_RENDER_SSBO_KEYS 0      // depth_keys.comp's sort keys

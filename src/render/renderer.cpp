@@ -31,7 +31,7 @@ gl::Buffer upload(const std::vector<T>& data, const char* label) {
   return b;
 }
 
-const std::vector<float>& psiTableOnce() {  // ~0.3 s of doubles; the same for every renderer
+const std::vector<float>& psiTableOnce() {  // ~0.3 s of doubles; the same for every renderer and transfer
   static const std::vector<float> table = psiGammaTable(kPsiTableSize);
   return table;
 }
@@ -73,6 +73,9 @@ void buildPrograms(Renderer::Gpu& gpu) {
   gpu.volume = {build(hapt), build(hapt, {{"MFEM_HAPT_PERSPECTIVE"}})};
   gpu.litVolume = {build(hapt, {{"MFEM_HAPT_LIGHTING"}}), build(hapt, {{"MFEM_HAPT_PERSPECTIVE"}, {"MFEM_HAPT_LIGHTING"}})};
   gpu.fill = build(hapt, {{"MFEM_HAPT_FILL"}});
+  const float gMax = float(kHaptChordMax / (kHaptChordMax + kHaptChordScale));
+  for (ProgramWithCamera* p : {&gpu.volume[0], &gpu.volume[1], &gpu.litVolume[0], &gpu.litVolume[1]})
+    glProgramUniform2f(p->program.id(), p->program.uniform("chordMapping"), float(kHaptChordScale), 1.0f / gMax);
   const gl::ShaderStage inspect{GL_VERTEX_SHADER, "render/inspect.vert"};
   gpu.surface = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SHADE_SURFACE"}});
   gpu.overlay = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SURFACE_OVERLAY"}});
@@ -81,19 +84,33 @@ void buildPrograms(Renderer::Gpu& gpu) {
 }
 
 void setupTables(Renderer::Gpu& gpu) {
-  glTextureStorage1D(gpu.transfer.id(), 1, GL_RGBA32F, TransferFunction::kSize);
-  glTextureStorage2D(gpu.psi.id(), 1, GL_R32F, kPsiTableSize, kPsiTableSize);
-  glTextureSubImage2D(gpu.psi.id(), 0, 0, 0, kPsiTableSize, kPsiTableSize, GL_RED, GL_FLOAT,
-                      psiTableOnce().data());
-  for (const gl::Texture* t : {&gpu.transfer, &gpu.psi}) {
+  constexpr int n = TransferFunction::kSize;
+  glTextureStorage1D(gpu.transfer.id(), 1, GL_RGBA32F, n);
+  glTextureStorage3D(gpu.haptTable.id(), 1, GL_RGBA32F, n, n, kHaptTableSlices);
+  for (const gl::Texture* t : {&gpu.transfer, &gpu.haptTable}) {
     glTextureParameteri(t->id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(t->id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(t->id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(t->id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+      glTextureParameteri(t->id(), wrap, GL_CLAMP_TO_EDGE);
   }
   gpu.transfer.label("render.transfer");
-  gpu.psi.label("render.psiGamma");
+  gpu.haptTable.label("render.haptTable");
 }
+
+}  // namespace
+
+// Fills the transfer texture and the HAPT table from `transfer` when it differs from what they
+// hold (a 4 KiB compare per frame; a new transfer function costs one table build and upload).
+void uploadTransfer(Renderer::Gpu& gpu, const TransferFunction& transfer) {
+  if (gpu.tableTransfer && *gpu.tableTransfer == transfer.table) return;
+  constexpr int n = TransferFunction::kSize;
+  glTextureSubImage1D(gpu.transfer.id(), 0, 0, n, GL_RGBA, GL_FLOAT, transfer.table.data());
+  fillHaptTable(transfer, psiTableOnce(), kPsiTableSize, kHaptTableSlices, gpu.tableStaging);
+  glTextureSubImage3D(gpu.haptTable.id(), 0, 0, 0, 0, n, n, kHaptTableSlices, GL_RGBA, GL_FLOAT, gpu.tableStaging.data());
+  gpu.tableTransfer = transfer.table;
+}
+
+namespace {
 
 // Returns the mesh's mean chord (from the same boundary faces).
 double setupGeometry(Renderer::Gpu& gpu, const mesh::TetMesh& mesh) {

@@ -85,10 +85,9 @@ void Renderer::bindInputs(const gl::Buffer& positions, const ScalarView* simulat
   glBindTextureUnit(unit::kPosition, gpu.positionView.id());
   glBindTextureUnit(unit::kScalar, scalar.view->id());
   glBindTextureUnit(unit::kTets, gpu.tetsView.id());
-  glTextureSubImage1D(gpu.transfer.id(), 0, 0, TransferFunction::kSize, GL_RGBA, GL_FLOAT,
-                      settings.transfer.table.data());
+  uploadTransfer(gpu, settings.transfer);
   glBindTextureUnit(unit::kTransfer, gpu.transfer.id());
-  glBindTextureUnit(unit::kPsi, gpu.psi.id());
+  glBindTextureUnit(unit::kHaptTable, gpu.haptTable.id());
   glBindTextureUnit(unit::kDistance, gpu.distanceView.id());
   for (ProgramWithCamera* p : {&gpu.range, &gpu.volume[0], &gpu.volume[1], &gpu.litVolume[0], &gpu.litVolume[1],
                                &gpu.fill, &gpu.surface, &gpu.overlay, &gpu.wireframe, &gpu.points}) {

@@ -1,9 +1,11 @@
-// Tests src/render/preintegration.cpp: psi against its closed forms, the table's orientation.
+// Tests src/render/preintegration.cpp: psi against its closed forms, the tables' orientation, the
+// HAPT table against the segment integral it replaces.
 #include "render/preintegration.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace mfem::render;
 
@@ -55,4 +57,70 @@ TEST(Preintegration, TableIsIndexedFrontAlongXBackAlongY) {
   EXPECT_EQ(table[std::size_t(kSize * kSize - 1)], 0.0f);
   const double T = tauOfGamma(5.0 / (kSize - 1));
   EXPECT_NEAR(table[std::size_t(5 * kSize + 5)], (1.0 - std::exp(-T)) / T, kTolerance);
+}
+
+// haptTable + sampleHaptTable (hapt.frag's lookup on the CPU) against integrateSegment of the
+// linearly interpolated transfer function, the model the CPU ray caster renders: alpha exact, the
+// mean colour interpolated in front, back and chord.
+TEST(Preintegration, HaptTableReproducesTheSegmentIntegral) {
+  constexpr int kPsiSize = 128, kSlices = 32;  // as the renderer (renderer_gpu.h)
+  // Colour: measured worst 1.8e-4 for L <= 10 and 1.7e-3 up to kHaptChordMax = 100, where the psi
+  // table's bilinear interpolation dominates (the former three-lookup shader, transfer function
+  // exact and the same psi table: 7.8e-5 and 1.7e-3). Alpha: measured 4e-8 (float storage of a).
+  constexpr double kColourTolerance = 5e-4, kLongColourTolerance = 3e-3, kAlphaTolerance = 1e-6;
+  const std::vector<float> psiGamma = psiGammaTable(kPsiSize);
+  double worstColour = 0.0, worstLongColour = 0.0, worstAlpha = 0.0;
+  for (int p = 0; p < kTransferPresetCount; ++p) {
+    const TransferFunction tf = preset(TransferPreset(p));
+    const std::vector<glm::vec4> table = haptTable(tf, psiGamma, kPsiSize, kSlices);
+    ASSERT_EQ(table.size(), std::size_t(kSlices) * TransferFunction::kSize * TransferFunction::kSize);
+    for (int a = 0; a <= 40; ++a)
+      for (int b = 0; b <= 40; ++b)
+        for (double L : {0.0, 1e-4, 3e-3, 0.02, 0.1, 0.37, 1.0, 2.9, 6.1, 10.0, 37.0, 100.0}) {
+          const double sf = a / 40.0 * 0.999 + 0.0003, sb = b / 40.0 * 0.997 + 0.001;  // off the texel centres
+          const glm::dvec4 f(tf.sample(float(sf))), k(tf.sample(float(sb)));
+          const glm::dvec4 expected = integrateSegment(glm::dvec3(f), glm::dvec3(k), f.a * L, k.a * L);
+          const glm::dvec4 got = sampleHaptTable(table, kSlices, sf, sb, L);
+          double colour = 0.0;
+          for (int c = 0; c < 3; ++c) colour = std::max(colour, std::abs(got[c] - expected[c]));
+          (L <= 10.0 ? worstColour : worstLongColour) = std::max(L <= 10.0 ? worstColour : worstLongColour, colour);
+          worstAlpha = std::max(worstAlpha, std::abs(got.a - expected.a));
+          ASSERT_NEAR(got.a, expected.a, kAlphaTolerance) << presetName(TransferPreset(p)) << " " << sf << " " << sb << " " << L;
+          ASSERT_LT(colour, L <= 10.0 ? kColourTolerance : kLongColourTolerance)
+              << presetName(TransferPreset(p)) << " s " << sf << " " << sb << " L " << L;
+        }
+  }
+  std::printf("haptTable vs integrateSegment: worst colour %.2e (L <= 10), %.2e (10 < L <= 100), alpha %.2e\n",
+              worstColour, worstLongColour, worstAlpha);
+}
+
+TEST(Preintegration, HaptTableLimitsAndOrientation) {
+  constexpr int kPsiSize = 128, kSlices = 6, n = TransferFunction::kSize;
+  TransferFunction tf;
+  for (int i = 0; i < n; ++i) tf.table[i] = glm::vec4(i < n / 2 ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1), i < n / 2 ? 0.0f : 1.0f);
+  const std::vector<glm::vec4> t = haptTable(tf, psiGammaTable(kPsiSize), kPsiSize, kSlices);
+  auto at = [&](int i, int j, int k) { return t[(std::size_t(k) * n + j) * n + i]; };
+  // Slice 0 (L = 0): the thin-segment mean; transparent front (a = 0) and opaque back weigh the back 2:1.
+  EXPECT_NEAR(at(0, n - 1, 0).b, 2.0 / 3.0, 1e-6);
+  EXPECT_NEAR(at(0, n - 1, 0).r, 1.0 / 3.0, 1e-6);
+  EXPECT_NEAR(at(0, n - 1, 0).a, 0.5f, 1e-7);   // mean extinction, the same in every slice
+  EXPECT_NEAR(at(0, n - 1, 2).a, 0.5f, 1e-7);
+  // Both ends transparent: the plain mean colour (never shown, alpha = 0), no NaN.
+  EXPECT_EQ(at(0, 1, 1), glm::vec4(1, 0, 0, 0));
+  // Other slices: the mean colour C / alpha of the segment integral with exact psi, to the psi
+  // table's interpolation; x = front. A transparent red front before an opaque blue
+  // back: the longer the segment, the nearer its front the light is absorbed, the redder it looks.
+  for (int k = 1; k < kSlices; ++k) {
+    const double L = haptSliceChord(k, kSlices);
+    const glm::dvec4 exact = integrateSegment({1, 0, 0}, {0, 0, 1}, 0.0, L);
+    EXPECT_NEAR(at(0, n - 1, k).r, exact.r / exact.a, 2e-3) << "slice " << k;
+    EXPECT_NEAR(at(0, n - 1, k).b, exact.b / exact.a, 2e-3) << "slice " << k;
+    if (k > 1) {
+      EXPECT_GT(at(0, n - 1, k).r, at(0, n - 1, k - 1).r);
+    }
+  }
+  EXPECT_DOUBLE_EQ(haptSliceChord(kSlices - 1, kSlices), kHaptChordMax);
+  EXPECT_DOUBLE_EQ(haptChordCoordinate(haptSliceChord(2, kSlices)), 2.0 / (kSlices - 1));
+  EXPECT_THROW(haptTable(tf, psiGammaTable(kPsiSize), kPsiSize + 1, kSlices), std::invalid_argument);
+  EXPECT_THROW(haptTable(tf, psiGammaTable(kPsiSize), kPsiSize, 1), std::invalid_argument);
 }

@@ -18,7 +18,7 @@ TEST(RenderLayout, GlslDefinesMatchTheConstexprs) {
                              {"MFEM_RENDER_UNIT_SCALAR", unit::kScalar},
                              {"MFEM_RENDER_UNIT_TETS", unit::kTets},
                              {"MFEM_RENDER_UNIT_TRANSFER", unit::kTransfer},
-                             {"MFEM_RENDER_UNIT_PSI", unit::kPsi},
+                             {"MFEM_RENDER_UNIT_HAPT_TABLE", unit::kHaptTable},
                              {"MFEM_RENDER_UNIT_DISTANCE", unit::kDistance},
                              {"MFEM_RENDER_UNIT_PICK", unit::kPick},
                              {"MFEM_RENDER_SSBO_KEYS", mfem::render::kKeysBinding},
@@ -35,8 +35,7 @@ TEST_F(RenderLayoutGl, LinkedProgramsUseTheUnits) {
   mfem::test::expectUnits(hapt, {{"position", int(unit::kPosition)},
                                  {"scalar", int(unit::kScalar)},
                                  {"tets", int(unit::kTets)},
-                                 {"transfer", int(unit::kTransfer)},
-                                 {"psiTable", int(unit::kPsi)}});
+                                 {"haptTable", int(unit::kHaptTable)}});
   const mfem::gl::Program surface = mfem::gl::buildProgram(
       {{GL_VERTEX_SHADER, "render/inspect.vert"}, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SHADE_SURFACE"}});
   mfem::test::expectUnits(surface, {{"position", int(unit::kPosition)}, {"transfer", int(unit::kTransfer)}});
