@@ -34,7 +34,7 @@ int beamRows(const std::vector<std::string>& names, const std::vector<double>& c
 }
 
 int benchOrgans(const std::vector<std::string>& args) {
-  if (args.empty() || args[0].rfind("-", 0) == 0) {  // an option where OUTDIR belongs: usage, not a directory named "--help"
+  if (args.empty() || args[0].empty() || args[0].rfind("-", 0) == 0) {  // no OUTDIR, or an option where it belongs ("--help")
     std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--points n1,n2] [--quick] [--refs-only] [--beams b20,b40]\n");
     return 2;
   }

@@ -140,7 +140,7 @@ bool plotIfAny(const std::filesystem::path& outdir) {
 }
 
 int benchResolution(const std::vector<std::string>& args) {
-  if (args.empty() || args[0].rfind("-", 0) == 0) {  // an option where OUTDIR belongs
+  if (args.empty() || args[0].empty() || args[0].rfind("-", 0) == 0) {  // no OUTDIR, or an option where it belongs
     std::fprintf(stderr, "usage: meshless-bench resolution OUTDIR [--points n1,n2] [--cases liver,raptor] [--frames N]\n");
     return 2;
   }
