@@ -121,7 +121,7 @@ TEST_F(SingleTet, FaceEdgeOnPerspective) {
   expectExact(kFaceOn, perspective({0.3f, 0, 5}, {0, 0, 0.5f}), "face_on_persp", 3);
 }
 
-// Varying scalar and strong extinction: colour depends on psi, so this checks the table, its
+// Varying scalar and strong extinction: colour depends on psi, so this checks the HAPT table, its
 // orientation (front along x) and the perspective-correct front/back scalars against the exact
 // per-segment integral of the reference.
 TEST_F(SingleTet, VaryingScalarMatchesSegmentIntegral) {
@@ -143,10 +143,50 @@ TEST_F(SingleTet, VaryingScalarMatchesSegmentIntegral) {
     double worst = 0;
     for (std::size_t i = 0; i < image.size(); ++i)
       for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(image[i][c]) - expected[i][c]));
-    // Bilinear interpolation of the 128^2 psi(gamma_f, gamma_b) table; measured 1e-3 or less.
+    // The HAPT table's interpolation of the mean colour (and the psi table it was built from):
+    // measured 5.0e-5 orthographic, 2.2e-5 perspective (the three-lookup shader before it: 2.2e-5).
     constexpr double kTolerance = 4e-3;
     EXPECT_LT(worst, kTolerance);
     std::printf("varying scalar          max RGBA error %.2e\n", worst);
+  }
+}
+
+// One renderer, the transfer function and the opacity changed between frames: the HAPT table is
+// rebuilt when (and only when) the transfer function changes, so each frame matches the reference
+// of its own settings, and going back to the first transfer function gives its image again.
+TEST_F(SingleTet, TransferFunctionEditsShowOnTheNextFrame) {
+  mesh::TetMesh tet = kClassTwo;
+  tet.scalar = {0.0, 1.0, 0.2, 0.8};
+  const Camera camera = perspective({0.2f, -0.3f, 4}, {0, 0, 0.5f});
+  OffscreenTarget target(kSize, kSize, GL_RGBA32F);
+  Renderer renderer(tet);
+  const std::vector<glm::vec4> rest = restPositions4(tet);
+  const gl::Buffer positions(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data(), 0);
+  RenderSettings red, blue, redDense;
+  red.transfer = TransferFunction::fromControlPoints({{0.0f, {1, 0, 0, 1}}, {1.0f, {0, 0.2f, 1, 0.1f}}});
+  red.opacityScale = 4.0f;
+  blue = red;
+  blue.transfer = TransferFunction::fromControlPoints({{0.0f, {0, 0, 1, 0.05f}}, {0.5f, {0, 1, 0, 0.9f}}, {1.0f, {1, 1, 1, 0.3f}}});
+  redDense = red;
+  redDense.opacityScale = 20.0f;  // no new table: the chord slices are dimensionless
+  constexpr double kTolerance = 4e-3;  // as VaryingScalarMatchesSegmentIntegral
+  std::vector<glm::vec4> first;
+  for (const RenderSettings* settings : {&red, &blue, &redDense, &red}) {
+    target.bind();
+    renderer.draw(camera, positions, *settings);
+    const std::vector<glm::vec4> image = target.readFloat();
+    const test::ReferenceScene ref{tet.position, tet.tets, tet.scalar, settings->transfer, settings->opacityScale};
+    const std::vector<glm::dvec4> expected = test::referenceImage(ref, camera);
+    double worst = 0, changed = 0;
+    for (std::size_t i = 0; i < image.size(); ++i)
+      for (int c = 0; c < 4; ++c) {
+        worst = std::max(worst, std::abs(double(image[i][c]) - expected[i][c]));
+        if (!first.empty()) changed = std::max(changed, double(std::abs(image[i][c] - first[i][c])));
+      }
+    EXPECT_LT(worst, kTolerance);
+    if (first.empty()) first = image;
+    else if (settings == &red) EXPECT_EQ(changed, 0.0) << "the first transfer function again, another image";
+    else EXPECT_GT(changed, 0.05) << "the edit did not show";
   }
 }
 
