@@ -165,3 +165,26 @@ TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
   const double controlSpeed = pull(control, control.substepPlan());
   EXPECT_FALSE(controlSpeed < 100.0) << "the control must blow up, else the case tests nothing: " << controlSpeed;
 }
+
+TEST(Drag, InFrameRePlanKeepsToTheFrameCap) {
+  // The same hard pull as above under a cap a few substeps above the plan: the re-plan stops at the
+  // cap (the frame simulates less time, slow motion) and the shorter substeps it ran stay finite.
+  const auto scene = mfem::sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
+  Settings s = scene.settings;
+  s.kernel = Kernel::Spiky;
+  s.support = 2.72334;
+  s.material = {721.544, 0.203244, 1280.76, 16.7646, 0.0, 0.0};
+  s.dt = 0.0499684;
+  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
+  CpuSolver solver(mesh, s, 0);
+  const int uncapped = solver.substepPlan().count;
+  const SubstepPlan plan = solver.substepPlan(uncapped + 5);
+  ASSERT_EQ(plan.count, uncapped);
+  EXPECT_EQ(plan.cap, uncapped + 5);
+  solver.setDrag(400, solver.position()[400] + Vec3(0.05, 0.0, 0.0), true);
+  solver.step(plan);
+  EXPECT_EQ(solver.substepsRun(), plan.cap);  // uncapped it runs 38 (the test above)
+  double fastest = 0.0;
+  for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, glm::length(v));
+  EXPECT_LT(fastest, 100.0);  // m/s
+}

@@ -89,6 +89,7 @@ SubstepPlan planSubsteps(const Settings& s, int required, int maxSubsteps) {
   plan.required = std::max(1, required);
   plan.count = maxSubsteps > 0 ? std::min(plan.required, maxSubsteps) : plan.required;
   plan.dt = s.dt / plan.required;
+  plan.cap = std::max(0, maxSubsteps);
   return plan;
 }
 

@@ -81,6 +81,7 @@ struct SubstepPlan {
   int count = 1;       // substeps to run this frame (>= 1)
   double dt = 0.0;     // s per substep: frame dt / required, so never longer than the stable one
   int required = 1;    // substeps a real-time frame needs (substepsPerFrame)
+  int cap = 0;         // the frame's substep cap (<= 0: none); the CPU solver's in-frame re-plan keeps to it too
   double simulatedFraction() const { return double(count) / double(required); }  // of real time, (0, 1]
 };
 // required = the rule's count for the frame (>= 1). maxSubsteps <= 0 means no cap: count = required.

@@ -135,7 +135,10 @@ void CpuSolver::step(const SubstepPlan& plan) {
   // still simulates plan.count * plan.dt; only the split of what is left gets finer, never coarser.
   const bool replan = settings_.substeps == 0;
   double left = plan.count * plan.dt, dt = plan.dt;
-  const int budget = kReplanBudget * plan.count;
+  // A user's cap binds the re-plan as it binds the plan (the viewer stays responsive in an extreme
+  // state; the GPU's substep clock never runs more than plan.count either): past it, slow motion.
+  const int budget = plan.cap > 0 ? std::max(plan.count, std::min(kReplanBudget * plan.count, plan.cap))
+                                  : kReplanBudget * plan.count;
   substepsRun_ = 0;
   while (left > 1e-9 * plan.dt && substepsRun_ < budget) {
     const double h = std::min(dt, left);

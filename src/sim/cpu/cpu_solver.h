@@ -55,8 +55,9 @@ class CpuSolver {
   // plan.count substeps of plan.dt (see substepPlan), then the watchdog's check when it is on. Under
   // the automatic rule (settings().substeps == 0) the rest of the frame is re-split after any
   // substep whose strain pass measured a stretch that needs a shorter step (sim::inFrameStableDt), up to
-  // kReplanBudget x plan.count substeps (a frame past the budget simulates less time); the frame's
-  // time stays plan.count * plan.dt. substepsRun() says how many ran.
+  // kReplanBudget x plan.count substeps and never past plan.cap when the plan has one (a frame past
+  // the budget simulates less time); otherwise the frame's time stays plan.count * plan.dt.
+  // substepsRun() says how many ran.
   void step(const SubstepPlan& plan);
   static constexpr int kReplanBudget = 16;
   int substepsRun() const { return substepsRun_; }
