@@ -57,12 +57,12 @@ std::vector<float> psiGammaTable(int size);
 // exact psi over the four presets, 32 slices: worst colour error 2e-4 for L <= 100, 0.07 at L ~ 1000
 // (tests/render/preintegration_test.cpp measures the table as built).
 constexpr double kHaptChordScale = 10.0, kHaptChordMax = 100.0;
+constexpr double kHaptChordGMax = kHaptChordMax / (kHaptChordMax + kHaptChordScale);  // g of the last slice
 inline double haptChordCoordinate(double L) {  // in [0, 1]: slice k sits at k / (slices - 1)
-  const double gMax = kHaptChordMax / (kHaptChordMax + kHaptChordScale);
-  return std::min(L / (L + kHaptChordScale) / gMax, 1.0);
+  return std::min(L / (L + kHaptChordScale) / kHaptChordGMax, 1.0);
 }
 inline double haptSliceChord(int k, int slices) {
-  const double g = double(k) / (slices - 1) * kHaptChordMax / (kHaptChordMax + kHaptChordScale);
+  const double g = double(k) / (slices - 1) * kHaptChordGMax;
   return kHaptChordScale * g / (1.0 - g);
 }
 std::vector<glm::vec4> haptTable(const TransferFunction& transfer, const std::vector<float>& psiGamma, int psiSize,

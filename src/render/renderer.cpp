@@ -73,9 +73,9 @@ void buildPrograms(Renderer::Gpu& gpu) {
   gpu.volume = {build(hapt), build(hapt, {{"MFEM_HAPT_PERSPECTIVE"}})};
   gpu.litVolume = {build(hapt, {{"MFEM_HAPT_LIGHTING"}}), build(hapt, {{"MFEM_HAPT_PERSPECTIVE"}, {"MFEM_HAPT_LIGHTING"}})};
   gpu.fill = build(hapt, {{"MFEM_HAPT_FILL"}});
-  const float gMax = float(kHaptChordMax / (kHaptChordMax + kHaptChordScale));
   for (ProgramWithCamera* p : {&gpu.volume[0], &gpu.volume[1], &gpu.litVolume[0], &gpu.litVolume[1]})
-    glProgramUniform2f(p->program.id(), p->program.uniform("chordMapping"), float(kHaptChordScale), 1.0f / gMax);
+    glProgramUniform2f(p->program.id(), p->program.uniform("chordMapping"), float(kHaptChordScale),
+                       float(1.0 / kHaptChordGMax));
   const gl::ShaderStage inspect{GL_VERTEX_SHADER, "render/inspect.vert"};
   gpu.surface = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SHADE_SURFACE"}});
   gpu.overlay = build({inspect, {GL_FRAGMENT_SHADER, "render/inspect.frag"}}, {{"MFEM_SURFACE_OVERLAY"}});
