@@ -136,55 +136,61 @@ TEST(Drag, ResetReleasesTheGrabAndAHeldButtonGrabsAfresh) {
     EXPECT_LT(glm::length(solver.velocity()[i]), 1e-9) << "point " << i << ": the fresh grab must not pull";
 }
 
-TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
-  // The soak's liver (spiky kernel, support 2.72, E = 722 Pa, k_drag = 20,000 s^-2, frame 0.05 s),
-  // its point 400 (low on the front of the right lobe) pulled 5 cm from rest: the 9 substeps
-  // planned at rest go non-finite (the control, with those 9 fixed). Re-planned after every substep it stays
-  // finite and runs more of them.
+namespace {
+
+// The soak's liver (spiky kernel, support 2.72, E = 722 Pa, k_drag = 20,000 s^-2, frame 0.05 s), the
+// body of the hard-pull tests below.
+struct SoftLiver {
+  mfem::mesh::TetMesh mesh;
+  Settings settings;
+};
+
+SoftLiver softLiver() {
   const auto scene = mfem::sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
   Settings s = scene.settings;
   s.kernel = Kernel::Spiky;
   s.support = 2.72334;
   s.material = {721.544, 0.203244, 1280.76, 16.7646, 0.0, 0.0};
   s.dt = 0.0499684;
-  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
-  const auto pull = [&](CpuSolver& solver, const SubstepPlan& plan) {
-    solver.setDrag(400, solver.position()[400] + Vec3(0.05, 0.0, 0.0), true);
-    solver.step(plan);
-    double fastest = 0.0;
-    for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, glm::length(v));
-    return fastest;
-  };
-  CpuSolver adaptive(mesh, s, 0);
+  return {mfem::mesh::loadMesh(scene.mesh), s};
+}
+
+// Point 400 (low on the front of the right lobe) pulled 5 cm from rest for one frame of `plan`:
+// the fastest point's speed afterwards, m/s.
+double hardPull(CpuSolver& solver, const SubstepPlan& plan) {
+  solver.setDrag(400, solver.position()[400] + Vec3(0.05, 0.0, 0.0), true);
+  solver.step(plan);
+  double fastest = 0.0;
+  for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, glm::length(v));
+  return fastest;
+}
+
+}  // namespace
+
+TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
+  // The soft liver's point 400 pulled hard: the 9 substeps planned at rest go non-finite (the
+  // control, with those 9 fixed). Re-planned after every substep it stays finite and runs more of them.
+  const SoftLiver body = softLiver();
+  CpuSolver adaptive(body.mesh, body.settings, 0);
   const SubstepPlan plan = adaptive.substepPlan();
-  EXPECT_LT(pull(adaptive, plan), 100.0);  // m/s; measured 9.5 (38 substeps)
+  EXPECT_LT(hardPull(adaptive, plan), 100.0);  // m/s; measured 9.5 (38 substeps)
   EXPECT_GT(adaptive.substepsRun(), plan.count);
-  Settings fixedCount = s;
+  Settings fixedCount = body.settings;
   fixedCount.substeps = plan.count;  // the same plan, not re-planned (manual counts never are)
-  CpuSolver control(mesh, fixedCount, 0);
-  const double controlSpeed = pull(control, control.substepPlan());
+  CpuSolver control(body.mesh, fixedCount, 0);
+  const double controlSpeed = hardPull(control, control.substepPlan());
   EXPECT_FALSE(controlSpeed < 100.0) << "the control must blow up, else the case tests nothing: " << controlSpeed;
 }
 
 TEST(Drag, InFrameRePlanKeepsToTheFrameCap) {
-  // The same hard pull as above under a cap a few substeps above the plan: the re-plan stops at the
-  // cap (the frame simulates less time, slow motion) and the shorter substeps it ran stay finite.
-  const auto scene = mfem::sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
-  Settings s = scene.settings;
-  s.kernel = Kernel::Spiky;
-  s.support = 2.72334;
-  s.material = {721.544, 0.203244, 1280.76, 16.7646, 0.0, 0.0};
-  s.dt = 0.0499684;
-  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
-  CpuSolver solver(mesh, s, 0);
+  // The same hard pull under a cap a few substeps above the plan: the re-plan stops at the cap (the
+  // frame simulates less time, slow motion) and the shorter substeps it ran stay finite.
+  const SoftLiver body = softLiver();
+  CpuSolver solver(body.mesh, body.settings, 0);
   const int uncapped = solver.substepPlan().count;
   const SubstepPlan plan = solver.substepPlan(uncapped + 5);
   ASSERT_EQ(plan.count, uncapped);
   EXPECT_EQ(plan.cap, uncapped + 5);
-  solver.setDrag(400, solver.position()[400] + Vec3(0.05, 0.0, 0.0), true);
-  solver.step(plan);
+  EXPECT_LT(hardPull(solver, plan), 100.0);  // m/s
   EXPECT_EQ(solver.substepsRun(), plan.cap);  // uncapped it runs 38 (the test above)
-  double fastest = 0.0;
-  for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, glm::length(v));
-  EXPECT_LT(fastest, 100.0);  // m/s
 }
