@@ -107,9 +107,8 @@ float vonMises(mat3 stress) {
   return sqrt(1.5 * (dot(dev[0], dev[0]) + dot(dev[1], dev[1]) + dot(dev[2], dev[2])));
 }
 
-// sqrt(1 + max_i |sigma_i^2 - 1|) over F's singular values (equivalentStretch in elasticity.h): the
-// largest principal stretch, or the compression's equivalent when that is larger; 1 for a rotation.
-float equivalentStretch(mat3 F) {
+// The eigenvalues of F^T F, largest first (stretchSquares in elasticity.h, the same closed form).
+vec3 stretchSquares(mat3 F) {
   mat3 C = transpose(F) * F;
   float q = (C[0][0] + C[1][1] + C[2][2]) / 3.0;
   float offDiagonal = C[1][0] * C[1][0] + C[2][0] * C[2][0] + C[2][1] * C[2][1];
@@ -123,7 +122,14 @@ float equivalentStretch(mat3 F) {
     largest = q + 2.0 * p * cos(phi);
     smallest = q + 2.0 * p * cos(phi + 2.0943951);
   }
-  return sqrt(1.0 + max(abs(largest - 1.0), abs(smallest - 1.0)));
+  return vec3(largest, 3.0 * q - largest - smallest, smallest);
+}
+
+// sqrt(1 + max_i |sigma_i^2 - 1|) over F's singular values (equivalentStretch in elasticity.h): the
+// largest principal stretch, or the compression's equivalent when that is larger; 1 for a rotation.
+float equivalentStretch(mat3 F) {
+  vec3 c = stretchSquares(F);
+  return sqrt(1.0 + max(abs(c.x - 1.0), abs(c.z - 1.0)));
 }
 
 // The models' GLSL ids, glslId() of the table (src/sim/core/material_model.h), as the passes'
@@ -131,33 +137,42 @@ float equivalentStretch(mat3 F) {
 // checks each kModel<Key> against the row of that key.
 const int kModelStVK = 0, kModelNeoHookean = 1, kModelCorotated = 2;
 
-// T(s) / T(1), the model's bound on its elastic tangent at stretch s = sqrt(1 + e), e > 0: the
-// float twin of MaterialModelInfo::elasticStiffening (core/material_model.cpp has the derivations).
-float modelStiffening(int model, float lambda, float mu, float e) {
-  float s = sqrt(1.0 + e), s4 = (1.0 + e) * (1.0 + e);
-  float jMax = s * s * s, jMin = pow(max(0.0, 1.0 - e), 1.5);
+// T(b) / T(rest), the model's bound on its elastic tangent in the state b = (e, largest,
+// cofactor, jMin, jMax) (sim::StretchBound): the float twin of MaterialModelInfo::elasticStiffening
+// (core/material_model.cpp has the derivations).
+float modelStiffening(int model, float lambda, float mu, float e, float largest, float cofactor, float jMin,
+                      float jMax) {
   if (model == kModelNeoHookean) {
     float lam = lambda + mu, alpha = 1.0 + mu / lam;
     float jTerm = max(abs(jMax - alpha), abs(alpha - jMin));
-    return (mu + lam * s4 + lam * s * jTerm) / (lambda + 3.0 * mu);
+    return (mu + lam * cofactor * cofactor + lam * largest * jTerm) / (lambda + 3.0 * mu);
   }
   if (model == kModelCorotated) {
-    float jTerm = max(jMax - 1.0, 1.0 - jMin);
-    return (2.0 * mu + lambda * s4 + lambda * s * jTerm) / (lambda + 2.0 * mu);
+    float jTerm = max(abs(jMax - 1.0), abs(1.0 - jMin));  // jDeviation(b, 1)
+    return (2.0 * mu + lambda * cofactor * cofactor + lambda * largest * jTerm) / (lambda + 2.0 * mu);
   }
   return 1.0 + 2.5 * e;
 }
 
-// sim::stretchStiffening (core/step_policy.cpp): the bound on the tangent modulus at stretch s over
-// the rest P-wave modulus, in float. STRAIN and the watchdog apply it per point (core/stiffness_rows.h).
-float stretchStiffening(int model, float lambda, float mu, float kv, float stretch) {
-  const float kRoundingSlack = 1e-6;  // F of the rest state is I up to the float MLS sum's rounding
-  if (!(stretch > 1.0 + kRoundingSlack)) return 1.0;
-  float e = stretch * stretch - 1.0;  // max_i |sigma_i^2 - 1|
+// sim::pointStiffening (core/step_policy.cpp): one point's bound on its tangent modulus over the
+// rest P-wave modulus from its own F (singular values, J up to (1 + e)^1.5), in float, never below 1. STRAIN and
+// the watchdog apply it per point (core/stiffness_rows.h).
+float pointStiffening(int model, float lambda, float mu, float kv, mat3 F) {
+  const float kRoundingSlack = 2e-6;  // F of the rest state is I up to the float MLS sum's rounding (on s^2 - 1)
+  vec3 c = stretchSquares(F);
+  float e = max(abs(c.x - 1.0), abs(c.z - 1.0));
+  if (!(e > kRoundingSlack)) return 1.0;
+  float largest = sqrt(max(0.0, c.x)), cofactor = sqrt(max(0.0, c.x) * max(0.0, c.y));
+  float jMin = determinant(F), jMax = max(jMin, pow(1.0 + e, 1.5));  // F's own J up to what e allows
+  if (!(jMin > 0.0)) {  // inverted: the stretch bound (largest sqrt(1 + e), cofactor 1 + e, J from what e allows)
+    cofactor = 1.0 + e;
+    largest = sqrt(cofactor);
+    jMin = pow(max(0.0, 1.0 - e), 1.5);
+  }
   float elastic = lambda + 2.0 * mu;
-  float volumeChange = max(pow(1.0 + e, 1.5) - 1.0, 1.0 - pow(max(0.0, 1.0 - e), 1.5));
-  float volume = (1.0 + e) * (1.0 + e) + sqrt(1.0 + e) * volumeChange;
-  return (elastic * modelStiffening(model, lambda, mu, e) + kv * volume) / (elastic + kv);
+  float volume = cofactor * cofactor + largest * max(jMax - 1.0, 1.0 - jMin);
+  return max(1.0, (elastic * modelStiffening(model, lambda, mu, e, largest, cofactor, jMin, jMax) + kv * volume) /
+                      (elastic + kv));
 }
 
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).

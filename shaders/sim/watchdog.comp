@@ -2,7 +2,7 @@
 // (MFEM_STATUS_NONFINITE) or any speed exceeds speedLimit (MFEM_STATUS_TOO_FAST), by atomicOr into
 // `status`, measures the largest principal stretch of any point's F (atomicMax of its float bits
 // into `stretchBits`: non-negative floats order like their bits) and writes each point's
-// stretchStiffening into pointStiffening, which row_stiffening.comp then gathers into the substep
+// pointStiffening (from its own F) into stiffeningOf, which row_stiffening.comp then gathers into the substep
 // rule's stiffening (core::rowStiffening), as the CPU solver does. The caller clears the status
 // block before the dispatch.
 #include "../common/layout.glsl"
@@ -13,7 +13,7 @@ layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
 layout(binding = MFEM_UNIT_VELOCITY) uniform samplerBuffer velocities;
 
-layout(std430, binding = MFEM_SSBO_POINT_STIFFENING) writeonly buffer PointStiffening { float pointStiffening[]; };
+layout(std430, binding = MFEM_SSBO_POINT_STIFFENING) writeonly buffer PointStiffening { float stiffeningOf[]; };
 
 uniform int count;         // #points
 uniform float speedLimit;  // m/s
@@ -30,7 +30,8 @@ void main() {
     return;
   }
   if (dot(v, v) > speedLimit * speedLimit) atomicOr(status, MFEM_STATUS_TOO_FAST);
-  float stretch = equivalentStretch(deformationGradient(i, x));
+  mat3 F = deformationGradient(i, x);
+  float stretch = equivalentStretch(F);
   if (stretch >= 0.0 && !isinf(stretch)) atomicMax(stretchBits, floatBitsToUint(stretch));
-  pointStiffening[i] = stretchStiffening(model, lambda, mu, kv, stretch);
+  stiffeningOf[i] = pointStiffening(model, lambda, mu, kv, F);
 }

@@ -5,9 +5,9 @@
 //              a scripted drag (the free point farthest from the clamp pulled 15 % of the body's
 //              diagonal up): the largest and mean plan per frame in each phase, ms per substep
 //              (CPU: substeps run, re-splits included) and ms per frame (glFinish per frame on the GPU);
-//   limit:     the smallest fixed count that stays stable undamped (damping 0, no drag) for N frames:
-//              no watchdog event and a finite state, found by bisection between 1 and the largest
-//              automatic plan;
+//   limit:     the smallest fixed count that stays stable undamped (damping 0) through the same
+//              script (N frames of motion, N / 2 of the drag): no watchdog event and a finite state,
+//              found by bisection between 1 and the largest automatic plan;
 //   HAPT:      the volume draw of the rest mesh at PIXELS^2 (default 1024), ms, for the frame's total.
 // The ratio automatic / limit is what the rule wastes (1 would be no margin at all).
 #include "app/paths.h"
@@ -80,15 +80,6 @@ struct Phase {
   double mean = 0.0;
 };
 
-bool stableAt(bool onGpu, const mesh::TetMesh& m, sim::Settings s, int substeps, int frames) {
-  s.material.damping = 0.0;
-  s.drag = false;
-  s.substeps = substeps;
-  Body b(onGpu, m, s);
-  for (int f = 0; f < frames; ++f) b.step();
-  return b.stable();
-}
-
 // The free point farthest from the fixed points' centroid (none fixed: the highest point), of the
 // body's own precompute.
 std::uint32_t dragPoint(const sim::core::PointData& d, const sim::Settings& s) {
@@ -106,6 +97,33 @@ std::uint32_t dragPoint(const sim::core::PointData& d, const sim::Settings& s) {
     if (score > far) far = score, best = i;
   }
   return best;
+}
+
+// The script both runs follow: the scene's own motion for `frames` frames, then frames / 2 of the
+// drag (the free point farthest from the clamp pulled up by 15 % of the body's diagonal). `frame`
+// is called before each frame with whether it is a drag frame.
+template <class Frame>
+void runScript(Body& body, const mesh::TetMesh& m, const sim::Settings& s, int frames, Frame frame) {
+  const mesh::Box box = mesh::boundingBox(m.position);
+  for (int f = 0; f < frames; ++f) frame(false);
+  const std::uint32_t p = dragPoint(body.data(), s);
+  const glm::dvec3 target = m.position[p] + glm::dvec3(0.0, 0.15 * glm::length(box.max - box.min), 0.0);
+  for (int f = 0; f < frames / 2; ++f) {
+    body.drag(p, target);
+    frame(true);
+  }
+}
+
+// Whether `substeps` fixed substeps a frame stay stable through the same script undamped: the
+// scene's motion, then the drag (a scene at rest, such as the raptor without gravity, only moves
+// in the drag; a fixed count is then tested on motion, not on a body that never leaves rest).
+bool stableAt(bool onGpu, const mesh::TetMesh& m, sim::Settings s, int substeps, int frames) {
+  s.material.damping = 0.0;
+  s.drag = true;
+  s.substeps = substeps;
+  Body b(onGpu, m, s);
+  runScript(b, m, s, frames, [&](bool) { b.step(); });
+  return b.stable();
 }
 
 }  // namespace
@@ -128,8 +146,6 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
       continue;
     }
     const mesh::TetMesh m = mesh::loadMesh(scene.mesh);
-    const mesh::Box box = mesh::boundingBox(m.position);
-    const double diagonal = glm::length(box.max - box.min);
     double hapt = NAN;
     if (size > 0) {  // --size 0: no HAPT timing
       render::OffscreenTarget target(size, size, GL_RGBA16F);
@@ -145,19 +161,12 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
       Phase motion, drag;
       long substeps = 0;
       const Clock::time_point t0 = Clock::now();
-      for (int f = 0; f < frames; ++f) {
-        motion.most = std::max(motion.most, body.planned());
-        motion.mean += body.planned() / double(frames);
+      runScript(body, m, s, frames, [&](bool dragging) {
+        Phase& phase = dragging ? drag : motion;
+        phase.most = std::max(phase.most, body.planned());
+        phase.mean += body.planned() / double(dragging ? frames / 2 : frames);
         substeps += body.step();
-      }
-      const std::uint32_t p = dragPoint(body.data(), s);
-      const glm::dvec3 target = m.position[p] + glm::dvec3(0.0, 0.15 * diagonal, 0.0);
-      for (int f = 0; f < frames / 2; ++f) {
-        body.drag(p, target);
-        drag.most = std::max(drag.most, body.planned());
-        drag.mean += body.planned() / double(frames / 2);
-        substeps += body.step();
-      }
+      });
       const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
       const int most = std::max(motion.most, drag.most);
       int lo = 0, hi = most;  // lo unstable (0: none tried), hi stable

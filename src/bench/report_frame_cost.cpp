@@ -29,7 +29,7 @@ std::string frameCost(const Context& ctx) {
   progress(ctx, "exp8 substeps");
   const SubstepTable substeps = substepRows(scenes, {"cpu", "gpu"}, frames, size);
   md << "The automatic substep rule scales the rest omega_max^2 by the state's stiffening R: each point's own "
-        "stretchStiffening applied to its own Gershgorin rows of the spectrum (`src/sim/core/stiffness_rows.h`, "
+        "pointStiffening (the bound its own F's singular values and J give) applied to its own Gershgorin rows of the spectrum (`src/sim/core/stiffness_rows.h`, "
         "`docs/DESIGN.md` section 2). Each scene runs as shipped for "
      << frames << " frames (its own motion), then " << frames / 2
      << " frames of a scripted drag (the free point farthest from the clamp pulled up by 15 % of the body's "

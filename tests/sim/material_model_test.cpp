@@ -158,12 +158,17 @@ TEST_P(MaterialModels, StretchedBodyRecoilsWithoutBlowingUp) {
   for (const Vec3& p : x) centre += p / double(x.size());
   for (Vec3& p : x) p = centre + 1.6 * (p - centre);
   solver.setState(x, still(x.size()));
+  const double energy = solver.elasticEnergy();  // all of it: the body starts still
   for (int frame = 0; frame < 20; ++frame) {
     solver.step();
     for (const Vec3& p : solver.position()) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z)) << "frame " << frame;
   }
   constexpr double kMaxStretch = 20.0;  // a blow-up passes any bound within a frame or two
   EXPECT_LT(solver.maxStretch(), kMaxStretch);
+  // Undamped, a stable run keeps its energy; the rule's measured runs gain at most 2.2x (in the first
+  // frame's violent recoil), a per-point bound with F's own J alone 27x and growing.
+  constexpr double kEnergyGrowth = 3.0;
+  EXPECT_LT(solver.kineticEnergy() + solver.elasticEnergy(), kEnergyGrowth * energy);
 }
 
 TEST_P(MaterialModels, InvertedBodyRecoversExceptUnderStvk) {

@@ -42,15 +42,19 @@ TEST(SceneDataset, SpxDropFallsOntoFloor) {
 }
 
 TEST(SceneDataset, SpxDropLandsWithoutFolding) {
-  // The drop as shipped (corotated): 4 s through the fall, the impact at about 9 m/s and the rebound,
-  // then 0 render tets inverted. StVK is the control that shows the meter can fail here: its stress
+  // The drop as shipped (corotated): 4 s through the fall, the impact at about 9 m/s and the rebound.
+  // About 42 render tets fold in the impact (t = 1 s) and nearly all unfold again: how many are left
+  // at 4 s depends on the trajectory, not on stability (fixed 6 or 9 substeps a frame leave 1, 12 or
+  // 20 leave 25-26 of 12,936). StVK is the control that shows the meter can fail here: its stress
   // softens under the impact's compression and a quarter of the tets fold (3,883 of 12,936 at 2 s).
   MFEM_REQUIRE_SHARED("spx/spx.vtk", spx);
   const Scene scene = loadScene(mfem::test::projectDataDir() / "scenes" / "spx-drop.json");
   const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(scene.mesh);
   CpuSolver shipped(mesh, scene.settings, 0);
   for (int frame = 0; frame < 240; ++frame) shipped.step();
-  EXPECT_EQ(shipped.invertedTets(), 0u);
+  const std::size_t recovered = mesh.tets.size() / 200;  // 0.5 %: the trajectories' spread, 2.5x over
+  EXPECT_LE(shipped.invertedTets(), recovered);
+  RecordProperty("invertedTetsAt4s", std::to_string(shipped.invertedTets()));
   EXPECT_EQ(shipped.watchdogEvents(), 0u);
   Settings stvk = scene.settings;
   stvk.material.model = MaterialModel::StVK;

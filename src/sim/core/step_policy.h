@@ -1,6 +1,7 @@
 #pragma once
 // The step policy both runners call (sim/cpu, sim/gpu): the stable substep of a state, the frame's
 // plan and the in-frame guard (docs/DESIGN.md section 2). Plain functions of Settings, no GL.
+#include "sim/core/precision.h"
 #include "sim/core/settings.h"
 
 namespace mfem::sim {
@@ -15,6 +16,15 @@ namespace mfem::sim {
 // than s says (the J term pushes back; StVK's energy is blind to the sign). Measured stable steps per
 // model: MaterialModels.MeasureLargestStableDt (tests/sim/material_model_test.cpp).
 double stretchStiffening(const Material& material, double maxStretch);
+// The same bound for one point from its own F (the solvers' per-point stiffening s_i,
+// core/stiffness_rows.h): F's own singular values in place of what a stretch s allows (sigma_1
+// for s, sigma_1 sigma_2 for s^2), and J from F's own det up to (1 + e)^(3/2), the dilatation its
+// largest strain e allows (a squeezed point can swell back within a substep). An inverted point
+// (J <= 0) takes stretchStiffening of its equivalentStretch: its J terms push it back through
+// J = 0, a path the point's own values say nothing of. At most
+// stretchStiffening(material, equivalentStretch(F)), equal for a uniform dilatation s I; 1 at rest
+// (slack for rounding) and never below 1. NaN for a non-finite F.
+double pointStiffening(const Material& material, const core::Mat3& F);
 
 // What the substep rule needs to know of a discretisation.
 struct StabilityScale {

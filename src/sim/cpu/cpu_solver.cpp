@@ -242,7 +242,7 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       detF_[i] = r.detF;
       stretch_[i] = r.stretch;
       // A non-finite stretch makes the state's stiffening non-finite: the rule then refuses to count.
-      pointStiffening_[i] = std::isfinite(r.stretch) ? stretchStiffening(settings_.material, r.stretch)
+      pointStiffening_[i] = std::isfinite(r.stretch) ? pointStiffening(settings_.material, r.F)
                                                      : std::numeric_limits<Real>::infinity();
       gradient_[i] = r.F;
     }
