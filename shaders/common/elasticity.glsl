@@ -138,10 +138,10 @@ float equivalentStretch(mat3 F) {
 const int kModelStVK = 0, kModelNeoHookean = 1, kModelCorotated = 2;
 
 // T(b) / T(rest), the model's bound on its elastic tangent in the state b = (e, largest,
-// cofactor, jMin, jMax) (sim::StretchBound): the float twin of MaterialModelInfo::elasticStiffening
+// cofactor, jMin, jMax, stvkStress) (sim::StretchBound): the float twin of MaterialModelInfo::elasticStiffening
 // (core/material_model.cpp has the derivations).
 float modelStiffening(int model, float lambda, float mu, float e, float largest, float cofactor, float jMin,
-                      float jMax) {
+                      float jMax, float stvkStress) {
   if (model == kModelNeoHookean) {
     float lam = lambda + mu, alpha = 1.0 + mu / lam;
     float jTerm = max(abs(jMax - alpha), abs(alpha - jMin));
@@ -151,7 +151,7 @@ float modelStiffening(int model, float lambda, float mu, float e, float largest,
     float jTerm = max(abs(jMax - 1.0), abs(1.0 - jMin));  // jDeviation(b, 1)
     return (2.0 * mu + lambda * cofactor * cofactor + lambda * largest * jTerm) / (lambda + 2.0 * mu);
   }
-  return 1.0 + 2.5 * e;
+  return largest * largest + (stvkStress >= 0.0 ? stvkStress : 1.5 * e);
 }
 
 // sim::pointStiffening (core/step_policy.cpp): one point's bound on its tangent modulus over the
@@ -164,14 +164,18 @@ float pointStiffening(int model, float lambda, float mu, float kv, mat3 F) {
   if (!(e > kRoundingSlack)) return 1.0;
   float largest = sqrt(max(0.0, c.x)), cofactor = sqrt(max(0.0, c.x) * max(0.0, c.y));
   float jMin = determinant(F), jMax = max(jMin, pow(1.0 + e, 1.5));  // F's own J up to what e allows
+  float elastic = lambda + 2.0 * mu;
+  vec3 E = 0.5 * (c - 1.0);  // StVK's S = lambda tr(E) I + 2 mu E in E's principal axes
+  vec3 S = lambda * (E.x + E.y + E.z) + 2.0 * mu * E;
+  float stvkStress = max(abs(S.x), max(abs(S.y), abs(S.z))) / elastic;
   if (!(jMin > 0.0)) {  // inverted: the stretch bound (largest sqrt(1 + e), cofactor 1 + e, J from what e allows)
     cofactor = 1.0 + e;
     largest = sqrt(cofactor);
     jMin = pow(max(0.0, 1.0 - e), 1.5);
+    stvkStress = -1.0;
   }
-  float elastic = lambda + 2.0 * mu;
   float volume = cofactor * cofactor + largest * max(jMax - 1.0, 1.0 - jMin);
-  return max(1.0, (elastic * modelStiffening(model, lambda, mu, e, largest, cofactor, jMin, jMax) + kv * volume) /
+  return max(1.0, (elastic * modelStiffening(model, lambda, mu, e, largest, cofactor, jMin, jMax, stvkStress) + kv * volume) /
                       (elastic + kv));
 }
 

@@ -71,8 +71,14 @@ TEST(MaterialTable, PointStiffeningIsOneForRotationsAndAtMostTheStretchBound) {
     m.kv = 0.5 * m.E;  // the volume term's bound too
     EXPECT_DOUBLE_EQ(pointStiffening(m, stretched(1, 1, 1, 0.0)), 1.0) << row.key;
     EXPECT_NEAR(pointStiffening(m, stretched(1, 1, 1, 2.1)), 1.0, 1e-9) << row.key << ": a rotation";
-    // A uniform dilatation is the stretch bound's own worst case: the two agree.
-    EXPECT_NEAR(pointStiffening(m, stretched(1.3, 1.3, 1.3, 0.4)), stretchStiffening(m, 1.3), 1e-9) << row.key;
+    // A uniform dilatation is the stretch bound's own worst case: the two agree, but for StVK's |S|,
+    // which F gives exactly ((3 lambda / 2 + mu) e) where the stretch bound takes 1.5 M_el e.
+    const double dilated = pointStiffening(m, stretched(1.3, 1.3, 1.3, 0.4));
+    if (row.model == MaterialModel::StVK) {
+      EXPECT_LT(dilated, stretchStiffening(m, 1.3)) << row.key;
+    } else {
+      EXPECT_NEAR(dilated, stretchStiffening(m, 1.3), 1e-9) << row.key;
+    }
     for (const glm::dvec3 s : {glm::dvec3(1.2, 0.95, 0.9), glm::dvec3(1.05, 1.0, 0.97), glm::dvec3(0.8, 1.1, 1.0),
                                glm::dvec3(2.0, 0.7, 0.7), glm::dvec3(0.5, 0.6, 0.9)}) {
       const core::Mat3 F = stretched(s.x, s.y, s.z, 0.9);

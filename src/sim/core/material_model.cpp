@@ -11,10 +11,14 @@ double jDeviation(const StretchBound& b, double target) {
   return std::max(std::abs(b.jMax - target), std::abs(target - b.jMin));
 }
 
-// StVK: dP = dF S + F dS: the material part is at most s^2 M_el, the geometric part |S| at most
-// (3 lambda / 2 + mu) e <= 1.5 M_el e. (The uniaxial (3 s^2 - 1) / 2 misses the geometric part: with
-// it, a beam released from twice its size blows up below the limit.)
-double stvkStiffening(double, double, const StretchBound& b) { return 1.0 + 2.5 * b.e; }
+// StVK: dP[Y] = Y S + F dS[Y]: over unit rank-one X, Y the material part X : F C[sym(F^T Y)] is at
+// most sigma_1^2 M_el (F^T X is rank one, of norm <= sigma_1), the geometric part X : Y S at most
+// |S| (its largest principal value), which e bounds by (3 lambda / 2 + mu) e <= 1.5 M_el e.
+// (The uniaxial (3 s^2 - 1) / 2 misses the geometric part: with it, a beam released from twice its
+// size blows up below the limit.)
+double stvkStiffening(double, double, const StretchBound& b) {
+  return b.largest * b.largest + (b.stvkStress >= 0.0 ? b.stvkStress : 1.5 * b.e);
+}
 
 // Stable neo-Hookean, P = mu F + lam (J - alpha) cof F, lam = lambda + mu, alpha = 1 + mu / lam:
 // dP[Y] = mu Y + lam (cof F : Y) cof F + lam (J - alpha) D^2 det(F)[., Y]. Over unit rank-one

@@ -19,6 +19,9 @@ struct StretchBound {
   double e = 0.0;
   double largest = 1.0, cofactor = 1.0;
   double jMin = 1.0, jMax = 1.0;
+  // StVK's largest principal stress |S| over lambda + 2 mu when known from F (>= 0), else < 0:
+  // then only e bounds it, by 1.5 e.
+  double stvkStress = -1.0;
 };
 
 // Hyperelastic model of the strain pass: the first Piola-Kirchhoff stress P(F) each point's force

@@ -44,6 +44,13 @@ double pointStiffening(const Material& m, const core::Mat3& F) {
   if (!(b.e > 2.0 * kRoundingSlack)) return 1.0;  // stretchStiffening's slack on s, on s^2 - 1
   b.largest = std::sqrt(std::max(0.0, c.largest));
   b.cofactor = std::sqrt(std::max(0.0, c.largest) * std::max(0.0, c.middle));
+  {  // StVK's S = lambda tr(E) I + 2 mu E in E's principal axes, E_k = (sigma_k^2 - 1) / 2
+    const double lambda = lameLambda(m), mu = lameMu(m);
+    const double e1 = 0.5 * (c.largest - 1.0), e2 = 0.5 * (c.middle - 1.0), e3 = 0.5 * (c.smallest - 1.0);
+    const double trace = lambda * (e1 + e2 + e3);
+    b.stvkStress = std::max({std::abs(trace + 2.0 * mu * e1), std::abs(trace + 2.0 * mu * e2),
+                             std::abs(trace + 2.0 * mu * e3)}) / (lambda + 2.0 * mu);
+  }
   // J from the point's own up to the dilatation its largest strain allows: a point stretched one way
   // and squeezed the others (J small) can swell back within a substep faster than a substep-old
   // measurement sees, and the J terms grow with J without bound. With J alone the undamped recoil of
