@@ -154,6 +154,21 @@ float modelStiffening(int model, float lambda, float mu, float e, float largest,
   return largest * largest + (stvkStress >= 0.0 ? stvkStress : 1.5 * e);
 }
 
+// sim::stretchStiffening (core/step_policy.cpp): the same bound knowing only the point's equivalent
+// stretch s (largest s, cofactor s^2, J anywhere a stretch s allows, StVK's |S| by 1.5 e), in float.
+// The substep clock's guard (STRAIN) takes it: the in-frame guard runs at the limit itself and keeps
+// the stretch bound's margin for the state's motion within the frame.
+float stretchStiffening(int model, float lambda, float mu, float kv, float stretch) {
+  const float kRoundingSlack = 1e-6;  // F of the rest state is I up to the float MLS sum's rounding
+  if (!(stretch > 1.0 + kRoundingSlack)) return 1.0;
+  float e = stretch * stretch - 1.0;
+  float jMin = pow(max(0.0, 1.0 - e), 1.5), jMax = pow(1.0 + e, 1.5);
+  float elastic = lambda + 2.0 * mu;
+  float volume = (1.0 + e) * (1.0 + e) + stretch * max(jMax - 1.0, 1.0 - jMin);
+  return (elastic * modelStiffening(model, lambda, mu, e, stretch, 1.0 + e, jMin, jMax, -1.0) + kv * volume) /
+         (elastic + kv);
+}
+
 // sim::pointStiffening (core/step_policy.cpp): one point's bound on its tangent modulus over the
 // rest P-wave modulus from its own F (singular values, J up to (1 + e)^1.5), in float, never below 1. STRAIN and
 // the watchdog apply it per point (core/stiffness_rows.h).

@@ -8,7 +8,8 @@
 //      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 (w 0),
 //      captured interleaved into the second buffer (after gl_NextBuffer), for pass TET.
 //      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
-//      r_i pointStiffening(F) (core::guardStiffening; float bits: non-negative
+//      r_i stretchStiffening(equivalentStretch(F)) (the stretch bound, not pointStiffening: the guard
+//      keeps its margin for motion within the frame) (core::guardStiffening; float bits: non-negative
 //      floats order like their bits) into the substep clock, for clock.comp.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
@@ -46,7 +47,7 @@ void main() {
   g2 = vec4(r.forceMatrix[2], r.detF);
   if (clocked && r.stretch >= 0.0 && !isinf(r.stretch)) {  // a non-finite state is the watchdog's
     // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening
-    float s = texelFetch(stiffnessRows, i).z * pointStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, F);
+    float s = texelFetch(stiffnessRows, i).z * stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, r.stretch);
     uint bits = floatBitsToUint(s);
     if (bits > clockStiffeningBits) atomicMax(clockStiffeningBits, bits);  // the word only grows: most skip the atomic
   }

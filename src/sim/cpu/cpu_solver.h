@@ -156,7 +156,8 @@ class CpuSolver {
   mutable bool shownEnergyCurrent_ = false;  // shownEnergy_ is of the last strain pass
   std::vector<Vec3> tetForce_;       // per point, the stabilisation's tet force, N
   Real maxStretch_ = 1.0;
-  std::vector<Real> pointStiffening_;  // per point, pointStiffening of its F (last strain pass)
+  std::vector<Real> pointStiffening_;  // per point, pointStiffening of its F (last strain pass): the plan's
+  std::vector<Real> guardPointStiffening_;  // per point, stretchStiffening of its stretch: the guard's
   StiffnessRows rows_;                 // of the precompute and the fixed set (markFixed)
   Real guardStiffening_ = 1.0;         // core::guardStiffening of the last strain pass
   mutable std::optional<double> planStiffening_;  // stiffening(), once gathered

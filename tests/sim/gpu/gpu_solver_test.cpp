@@ -385,8 +385,8 @@ TEST_F(GpuSolverTest, SwitchingTheMaterialModelKeepsTheStateAndMatchesCpu) {
 TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
   // One clocked substep of an over-long plan from an affinely stretched state (stretch exactly 1.5):
   // clock.comp's dt, read back as the frame's simulated fraction, is sim::inFrameStableDt of the
-  // model's pointStiffening at F = 1.5 I (every point stretched alike: the guard's largest share, 1,
-  // times it).
+  // model's stretch bound at that stretch (the guard keeps the stretch bound, sim::stretchStiffening;
+  // every point stretched alike: the guard's largest share, 1, times it).
   for (mfem::sim::MaterialModel m : kModels) {
     Settings settings;
     settings.material.E = 1.0e6;
@@ -398,7 +398,7 @@ TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
     for (glm::dvec3& p : x) p *= 1.5;
     gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
     const double expected =
-        mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), mfem::sim::pointStiffening(settings.material, glm::dmat3(1.5)));
+        mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), mfem::sim::stretchStiffening(settings.material, 1.5));
     const mfem::sim::SubstepPlan plan{1, 4.0 * expected, 1};
     gpu.step(plan);
     gpu.settleWatchdog();
