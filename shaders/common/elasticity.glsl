@@ -190,8 +190,10 @@ float pointStiffening(int model, float lambda, float mu, float kv, mat3 F) {
     stvkStress = -1.0;
   }
   float volume = cofactor * cofactor + largest * max(jMax - 1.0, 1.0 - jMin);
-  return max(1.0, (elastic * modelStiffening(model, lambda, mu, e, largest, cofactor, jMin, jMax, stvkStress) + kv * volume) /
-                      (elastic + kv));
+  const float kPointTrust = 1.3;  // sim::kPointTrust: never below the stretch bound / 1.3
+  float point = (elastic * modelStiffening(model, lambda, mu, e, largest, cofactor, jMin, jMax, stvkStress) + kv * volume) /
+                (elastic + kv);
+  return max(max(1.0, point), stretchStiffening(model, lambda, mu, kv, sqrt(1.0 + e)) / kPointTrust);
 }
 
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).

@@ -136,7 +136,8 @@ TEST(MaterialTable, PointStiffeningBoundsTheTangentOverRankOneDirections) {
         }
         EXPECT_LE(largest, bound * (1.0 + 1e-6)) << row.key << " kv " << kv << " at stretches " << s.x << ", " << s.y
                                                  << ", " << s.z;
-        EXPECT_GT(largest, 0.2 * bound) << row.key << ": the sampled directions reach the tangent's scale";
+        // The floor stretchStiffening / kPointTrust can lift the bound above the tangent's scale.
+        EXPECT_GT(largest, 0.15 * bound) << row.key << ": the sampled directions reach the tangent's scale";
       }
     }
   }

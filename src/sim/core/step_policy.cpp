@@ -59,8 +59,9 @@ double pointStiffening(const Material& m, const core::Mat3& F) {
   // (MaterialModels.StretchedBodyRecoilsWithoutBlowingUp).
   b.jMin = glm::determinant(F);
   b.jMax = std::max(b.jMin, std::pow(1.0 + b.e, 1.5));
-  if (!(b.jMin > 0.0)) return stretchStiffening(m, std::sqrt(1.0 + b.e));  // inverted: see the header
-  return std::max(1.0, boundStiffening(m, b));
+  const double stretch = stretchStiffening(m, std::sqrt(1.0 + b.e));
+  if (!(b.jMin > 0.0)) return stretch;  // inverted: see the header
+  return std::max({1.0, boundStiffening(m, b), stretch / kPointTrust});
 }
 
 namespace {

@@ -24,6 +24,12 @@ double stretchStiffening(const Material& material, double maxStretch);
 // J = 0, a path the point's own values say nothing of. At most
 // stretchStiffening(material, equivalentStretch(F)), equal for a uniform dilatation s I; 1 at rest
 // (slack for rounding) and never below 1. NaN for a non-finite F.
+// Never below stretchStiffening(material, equivalentStretch(F)) / kPointTrust: the plan's step
+// exceeds the stretch bound's by at most sqrt(kPointTrust) = 1.14x. Trusting the point's own values
+// fully, the GPU soak (meshless-soak --frames 20000 --seed 1 --backend gpu) had 2 watchdog restores
+// in an extreme slider state (stretch 37, a nu change) where the stretch bound had none; in a
+// moderate state (the sagging liver: the stretch bound ~1.3) the point's own value decides.
+inline constexpr double kPointTrust = 1.3;
 double pointStiffening(const Material& material, const core::Mat3& F);
 
 // What the substep rule needs to know of a discretisation.
