@@ -179,21 +179,17 @@ float pointStiffening(int model, float lambda, float mu, float kv, mat3 F) {
   if (!(e > kRoundingSlack)) return 1.0;
   float largest = sqrt(max(0.0, c.x)), cofactor = sqrt(max(0.0, c.x) * max(0.0, c.y));
   float jMin = determinant(F), jMax = max(jMin, pow(1.0 + e, 1.5));  // F's own J up to what e allows
+  float stretch = stretchStiffening(model, lambda, mu, kv, sqrt(1.0 + e));
+  if (!(jMin > 0.0)) return stretch;  // inverted: the stretch bound (sim::pointStiffening)
   float elastic = lambda + 2.0 * mu;
   vec3 E = 0.5 * (c - 1.0);  // StVK's S = lambda tr(E) I + 2 mu E in E's principal axes
   vec3 S = lambda * (E.x + E.y + E.z) + 2.0 * mu * E;
   float stvkStress = max(abs(S.x), max(abs(S.y), abs(S.z))) / elastic;
-  if (!(jMin > 0.0)) {  // inverted: the stretch bound (largest sqrt(1 + e), cofactor 1 + e, J from what e allows)
-    cofactor = 1.0 + e;
-    largest = sqrt(cofactor);
-    jMin = pow(max(0.0, 1.0 - e), 1.5);
-    stvkStress = -1.0;
-  }
   float volume = cofactor * cofactor + largest * max(jMax - 1.0, 1.0 - jMin);
   const float kPointTrust = 1.3;  // sim::kPointTrust: never below the stretch bound / 1.3
   float point = (elastic * modelStiffening(model, lambda, mu, e, largest, cofactor, jMin, jMax, stvkStress) + kv * volume) /
                 (elastic + kv);
-  return max(max(1.0, point), stretchStiffening(model, lambda, mu, kv, sqrt(1.0 + e)) / kPointTrust);
+  return max(max(1.0, point), stretch / kPointTrust);
 }
 
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).

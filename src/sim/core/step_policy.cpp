@@ -37,6 +37,10 @@ double stretchStiffening(const Material& m, double maxStretch) {
 }
 
 double pointStiffening(const Material& m, const core::Mat3& F) {
+  return pointStiffening(m, F, stretchStiffening(m, core::equivalentStretch(F)));
+}
+
+double pointStiffening(const Material& m, const core::Mat3& F, double stretch) {
   const core::StretchSquares c = core::stretchSquares(F);
   StretchBound b;
   b.e = std::max(std::abs(c.largest - 1.0), std::abs(c.smallest - 1.0));
@@ -59,7 +63,6 @@ double pointStiffening(const Material& m, const core::Mat3& F) {
   // (MaterialModels.StretchedBodyRecoilsWithoutBlowingUp).
   b.jMin = glm::determinant(F);
   b.jMax = std::max(b.jMin, std::pow(1.0 + b.e, 1.5));
-  const double stretch = stretchStiffening(m, std::sqrt(1.0 + b.e));
   if (!(b.jMin > 0.0)) return stretch;  // inverted: see the header
   return std::max({1.0, boundStiffening(m, b), stretch / kPointTrust});
 }

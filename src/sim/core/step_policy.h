@@ -31,6 +31,9 @@ double stretchStiffening(const Material& material, double maxStretch);
 // moderate state (the sagging liver: the stretch bound ~1.3) the point's own value decides.
 inline constexpr double kPointTrust = 1.3;
 double pointStiffening(const Material& material, const core::Mat3& F);
+// The same, for a caller that already has stretch = stretchStiffening(material, equivalentStretch(F))
+// (the CPU strain pass, which also hands it to the in-frame guard).
+double pointStiffening(const Material& material, const core::Mat3& F, double stretch);
 
 // What the substep rule needs to know of a discretisation.
 struct StabilityScale {

@@ -248,8 +248,8 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       // bound, whose margin covers the state's motion within the frame (docs/DESIGN.md section 2).
       constexpr Real kInfinite = std::numeric_limits<Real>::infinity();
       const bool finite = std::isfinite(r.stretch);
-      pointStiffening_[i] = finite ? pointStiffening(settings_.material, r.F) : kInfinite;
       guardPointStiffening_[i] = finite ? stretchStiffening(settings_.material, r.stretch) : kInfinite;
+      pointStiffening_[i] = finite ? pointStiffening(settings_.material, r.F, guardPointStiffening_[i]) : kInfinite;
       gradient_[i] = r.F;
     }
   });
