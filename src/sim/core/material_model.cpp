@@ -6,11 +6,6 @@
 namespace mfem::sim {
 namespace {
 
-// The J term's largest |J - target| over the state's range of J.
-double jDeviation(const StretchBound& b, double target) {
-  return std::max(std::abs(b.jMax - target), std::abs(target - b.jMin));
-}
-
 // StVK: dP[Y] = Y S + F dS[Y]: over unit rank-one X, Y the material part X : F C[sym(F^T Y)] is at
 // most sigma_1^2 M_el (F^T X is rank one, of norm <= sigma_1), the geometric part X : Y S at most
 // |S| (its largest principal value), which e bounds by (3 lambda / 2 + mu) e <= 1.5 M_el e.
@@ -27,13 +22,13 @@ double stvkStiffening(double, double, const StretchBound& b) {
 // T = mu + lam cofactor^2 + lam largest max|J - alpha|, T(rest) = lambda + 3 mu.
 double neoHookeanStiffening(double lambda, double mu, const StretchBound& b) {
   const double lam = lambda + mu, alpha = 1.0 + mu / lam;
-  return (mu + lam * b.cofactor * b.cofactor + lam * b.largest * jDeviation(b, alpha)) / (lambda + 3.0 * mu);
+  return (mu + lam * b.cofactor * b.cofactor + lam * b.largest * b.jDeviation(alpha)) / (lambda + 3.0 * mu);
 }
 
 // Fixed corotated: T = 2 mu + lambda cofactor^2 + lambda largest max|J - 1| (2 mu (dF - dR) is at
 // most 2 mu for the stretch modes; the J term as the neo-Hookean's); T(rest) = lambda + 2 mu.
 double corotatedStiffening(double lambda, double mu, const StretchBound& b) {
-  return (2.0 * mu + lambda * b.cofactor * b.cofactor + lambda * b.largest * jDeviation(b, 1.0)) / (lambda + 2.0 * mu);
+  return (2.0 * mu + lambda * b.cofactor * b.cofactor + lambda * b.largest * b.jDeviation(1.0)) / (lambda + 2.0 * mu);
 }
 
 constexpr MaterialModelInfo kModels[] = {

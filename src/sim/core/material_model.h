@@ -3,6 +3,7 @@
 // its stress formulas reads (scene key, panel label, stress tensor shown, the substep rule's
 // stiffening bound, GLSL id) is a row here. A new model adds a row, its stress and energy in
 // core/elasticity.{h,cpp} and shaders/common/elasticity.glsl, and its tests (docs/EXTENDING.md).
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string>
@@ -22,6 +23,8 @@ struct StretchBound {
   // StVK's largest principal stress |S| over lambda + 2 mu when known from F (>= 0), else < 0:
   // then only e bounds it, by 1.5 e.
   double stvkStress = -1.0;
+  // The J terms' largest |J - target| over [jMin, jMax] (jMin <= jMax).
+  double jDeviation(double target) const { return std::max(jMax - target, target - jMin); }
 };
 
 // Hyperelastic model of the strain pass: the first Piola-Kirchhoff stress P(F) each point's force

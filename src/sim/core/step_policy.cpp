@@ -19,7 +19,7 @@ constexpr double kRoundingSlack = 1e-9;  // F of the rest state is I up to the M
 // cofactor^2 + largest max|J - 1| over rank-one directions (as the models' J terms).
 double boundStiffening(const Material& m, const StretchBound& b) {
   const double elastic = lameLambda(m) + 2.0 * lameMu(m);
-  const double volume = b.cofactor * b.cofactor + b.largest * std::max(b.jMax - 1.0, 1.0 - b.jMin);
+  const double volume = b.cofactor * b.cofactor + b.largest * b.jDeviation(1.0);
   return (elastic * info(m.model).elasticStiffening(lameLambda(m), lameMu(m), b) + m.kv * volume) / pWaveModulus(m);
 }
 
