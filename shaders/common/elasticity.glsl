@@ -107,8 +107,9 @@ float vonMises(mat3 stress) {
   return sqrt(1.5 * (dot(dev[0], dev[0]) + dot(dev[1], dev[1]) + dot(dev[2], dev[2])));
 }
 
-// The eigenvalues of F^T F, largest first (stretchSquares in elasticity.h, the same closed form).
-vec3 stretchSquares(mat3 F) {
+// sqrt(1 + max_i |sigma_i^2 - 1|) over F's singular values (equivalentStretch in elasticity.h): the
+// largest principal stretch, or the compression's equivalent when that is larger; 1 for a rotation.
+float equivalentStretch(mat3 F) {
   mat3 C = transpose(F) * F;
   float q = (C[0][0] + C[1][1] + C[2][2]) / 3.0;
   float offDiagonal = C[1][0] * C[1][0] + C[2][0] * C[2][0] + C[2][1] * C[2][1];
@@ -122,14 +123,7 @@ vec3 stretchSquares(mat3 F) {
     largest = q + 2.0 * p * cos(phi);
     smallest = q + 2.0 * p * cos(phi + 2.0943951);
   }
-  return vec3(largest, 3.0 * q - largest - smallest, smallest);
-}
-
-// sqrt(1 + max_i |sigma_i^2 - 1|) over F's singular values (equivalentStretch in elasticity.h): the
-// largest principal stretch, or the compression's equivalent when that is larger; 1 for a rotation.
-float equivalentStretch(mat3 F) {
-  vec3 c = stretchSquares(F);
-  return sqrt(1.0 + max(abs(c.x - 1.0), abs(c.z - 1.0)));
+  return sqrt(1.0 + max(abs(largest - 1.0), abs(smallest - 1.0)));
 }
 
 // The models' GLSL ids, glslId() of the table (src/sim/core/material_model.h), as the passes'
@@ -137,59 +131,33 @@ float equivalentStretch(mat3 F) {
 // checks each kModel<Key> against the row of that key.
 const int kModelStVK = 0, kModelNeoHookean = 1, kModelCorotated = 2;
 
-// T(b) / T(rest), the model's bound on its elastic tangent in the state b = (e, largest,
-// cofactor, jMin, jMax, stvkStress) (sim::StretchBound): the float twin of MaterialModelInfo::elasticStiffening
-// (core/material_model.cpp has the derivations).
-float modelStiffening(int model, float lambda, float mu, float e, float largest, float cofactor, float jMin,
-                      float jMax, float stvkStress) {
+// T(s) / T(1), the model's bound on its elastic tangent at stretch s = sqrt(1 + e), e > 0: the
+// float twin of MaterialModelInfo::elasticStiffening (core/material_model.cpp has the derivations).
+float modelStiffening(int model, float lambda, float mu, float e) {
+  float s = sqrt(1.0 + e), s4 = (1.0 + e) * (1.0 + e);
+  float jMax = s * s * s, jMin = pow(max(0.0, 1.0 - e), 1.5);
   if (model == kModelNeoHookean) {
     float lam = lambda + mu, alpha = 1.0 + mu / lam;
     float jTerm = max(abs(jMax - alpha), abs(alpha - jMin));
-    return (mu + lam * cofactor * cofactor + lam * largest * jTerm) / (lambda + 3.0 * mu);
+    return (mu + lam * s4 + lam * s * jTerm) / (lambda + 3.0 * mu);
   }
   if (model == kModelCorotated) {
-    float jTerm = max(abs(jMax - 1.0), abs(1.0 - jMin));  // jDeviation(b, 1)
-    return (2.0 * mu + lambda * cofactor * cofactor + lambda * largest * jTerm) / (lambda + 2.0 * mu);
+    float jTerm = max(jMax - 1.0, 1.0 - jMin);
+    return (2.0 * mu + lambda * s4 + lambda * s * jTerm) / (lambda + 2.0 * mu);
   }
-  return largest * largest + (stvkStress >= 0.0 ? stvkStress : 1.5 * e);
+  return 1.0 + 2.5 * e;
 }
 
-// sim::stretchStiffening (core/step_policy.cpp): the same bound knowing only the point's equivalent
-// stretch s (largest s, cofactor s^2, J anywhere a stretch s allows, StVK's |S| by 1.5 e), in float.
-// The substep clock's guard (STRAIN) takes it: the in-frame guard runs at the limit itself and keeps
-// the stretch bound's margin for the state's motion within the frame.
+// sim::stretchStiffening (core/step_policy.cpp): the bound on the tangent modulus at stretch s over
+// the rest P-wave modulus, in float. STRAIN and the watchdog apply it per point (core/stiffness_rows.h).
 float stretchStiffening(int model, float lambda, float mu, float kv, float stretch) {
   const float kRoundingSlack = 1e-6;  // F of the rest state is I up to the float MLS sum's rounding
   if (!(stretch > 1.0 + kRoundingSlack)) return 1.0;
-  float e = stretch * stretch - 1.0;
-  float jMin = pow(max(0.0, 1.0 - e), 1.5), jMax = pow(1.0 + e, 1.5);
+  float e = stretch * stretch - 1.0;  // max_i |sigma_i^2 - 1|
   float elastic = lambda + 2.0 * mu;
-  float volume = (1.0 + e) * (1.0 + e) + stretch * max(jMax - 1.0, 1.0 - jMin);
-  return (elastic * modelStiffening(model, lambda, mu, e, stretch, 1.0 + e, jMin, jMax, -1.0) + kv * volume) /
-         (elastic + kv);
-}
-
-// sim::pointStiffening (core/step_policy.cpp): one point's bound on its tangent modulus over the
-// rest P-wave modulus from its own F (singular values, J up to (1 + e)^1.5), in float, never below 1. STRAIN and
-// the watchdog apply it per point (core/stiffness_rows.h).
-float pointStiffening(int model, float lambda, float mu, float kv, mat3 F) {
-  const float kRoundingSlack = 2e-6;  // F of the rest state is I up to the float MLS sum's rounding (on s^2 - 1)
-  vec3 c = stretchSquares(F);
-  float e = max(abs(c.x - 1.0), abs(c.z - 1.0));
-  if (!(e > kRoundingSlack)) return 1.0;
-  float largest = sqrt(max(0.0, c.x)), cofactor = sqrt(max(0.0, c.x) * max(0.0, c.y));
-  float jMin = determinant(F), jMax = max(jMin, pow(1.0 + e, 1.5));  // F's own J up to what e allows
-  float stretch = stretchStiffening(model, lambda, mu, kv, sqrt(1.0 + e));
-  if (!(jMin > 0.0)) return stretch;  // inverted: the stretch bound (sim::pointStiffening)
-  float elastic = lambda + 2.0 * mu;
-  vec3 E = 0.5 * (c - 1.0);  // StVK's S = lambda tr(E) I + 2 mu E in E's principal axes
-  vec3 S = lambda * (E.x + E.y + E.z) + 2.0 * mu * E;
-  float stvkStress = max(abs(S.x), max(abs(S.y), abs(S.z))) / elastic;
-  float volume = cofactor * cofactor + largest * max(jMax - 1.0, 1.0 - jMin);
-  const float kPointTrust = 1.3;  // sim::kPointTrust: never below the stretch bound / 1.3
-  float point = (elastic * modelStiffening(model, lambda, mu, e, largest, cofactor, jMin, jMax, stvkStress) + kv * volume) /
-                (elastic + kv);
-  return max(max(1.0, point), stretch / kPointTrust);
+  float volumeChange = max(pow(1.0 + e, 1.5) - 1.0, 1.0 - pow(max(0.0, 1.0 - e), 1.5));
+  float volume = (1.0 + e) * (1.0 + e) + sqrt(1.0 + e) * volumeChange;
+  return (elastic * modelStiffening(model, lambda, mu, e) + kv * volume) / (elastic + kv);
 }
 
 // Everything one point's F gives, computed once (PointResponse in elasticity.h).

@@ -8,8 +8,7 @@
 //      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 (w 0),
 //      captured interleaved into the second buffer (after gl_NextBuffer), for pass TET.
 //      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
-//      r_i stretchStiffening(equivalentStretch(F)) (the stretch bound, not pointStiffening: the guard
-//      keeps its margin for motion within the frame) (core::guardStiffening; float bits: non-negative
+//      r_i stretchStiffening(equivalentStretch(F)) (core::guardStiffening; float bits: non-negative
 //      floats order like their bits) into the substep clock, for clock.comp.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"

@@ -2,7 +2,7 @@
 // (MFEM_STATUS_NONFINITE) or any speed exceeds speedLimit (MFEM_STATUS_TOO_FAST), by atomicOr into
 // `status`, measures the largest principal stretch of any point's F (atomicMax of its float bits
 // into `stretchBits`: non-negative floats order like their bits) and writes each point's
-// pointStiffening (from its own F) into stiffeningOf, which row_stiffening.comp then gathers into the substep
+// stretchStiffening into pointStiffening, which row_stiffening.comp then gathers into the substep
 // rule's stiffening (core::rowStiffening), as the CPU solver does. The caller clears the status
 // block before the dispatch.
 #include "../common/layout.glsl"
@@ -13,7 +13,7 @@ layout(local_size_x = MFEM_COMPUTE_GROUP) in;
 
 layout(binding = MFEM_UNIT_VELOCITY) uniform samplerBuffer velocities;
 
-layout(std430, binding = MFEM_SSBO_POINT_STIFFENING) writeonly buffer PointStiffening { float stiffeningOf[]; };
+layout(std430, binding = MFEM_SSBO_POINT_STIFFENING) writeonly buffer PointStiffening { float pointStiffening[]; };
 
 uniform int count;         // #points
 uniform float speedLimit;  // m/s
@@ -30,8 +30,7 @@ void main() {
     return;
   }
   if (dot(v, v) > speedLimit * speedLimit) atomicOr(status, MFEM_STATUS_TOO_FAST);
-  mat3 F = deformationGradient(i, x);
-  float stretch = equivalentStretch(F);
+  float stretch = equivalentStretch(deformationGradient(i, x));
   if (stretch >= 0.0 && !isinf(stretch)) atomicMax(stretchBits, floatBitsToUint(stretch));
-  stiffeningOf[i] = pointStiffening(model, lambda, mu, kv, F);
+  pointStiffening[i] = stretchStiffening(model, lambda, mu, kv, stretch);
 }

@@ -29,13 +29,14 @@ std::string frameCost(const Context& ctx) {
   progress(ctx, "exp8 substeps");
   const SubstepTable substeps = substepRows(scenes, {"cpu", "gpu"}, frames, size);
   md << "The automatic substep rule scales the rest omega_max^2 by the state's stiffening R: each point's own "
-        "pointStiffening (the bound its own F's singular values and J give) applied to its own Gershgorin rows of the spectrum (`src/sim/core/stiffness_rows.h`, "
+        "stretchStiffening applied to its own Gershgorin rows of the spectrum (`src/sim/core/stiffness_rows.h`, "
         "`docs/DESIGN.md` section 2). Each scene runs as shipped for "
      << frames << " frames (its own motion), then " << frames / 2
      << " frames of a scripted drag (the free point farthest from the clamp pulled up by 15 % of the body's "
-        "diagonal). \"Smallest stable fixed\" is the fewest fixed substeps that stay stable undamped through the same "
-        "script, the drag included "
-        "(no watchdog event, finite state), bisected between 1 and the largest automatic plan: the ratio "
+        "diagonal). \"Smallest stable fixed\" is the fewest fixed substeps that stay stable undamped and without drag "
+        "for "
+     << frames
+     << " frames (no watchdog event, finite state), bisected between 1 and the largest automatic plan: the ratio "
         "automatic / limit is what the rule keeps in reserve (1 would be no margin). HAPT is the volume draw of the "
         "rest mesh at "
      << size << "^2. `meshless-bench substeps` prints the same table.\n\n"

@@ -212,11 +212,8 @@ TEST(CpuSolver, StretchedStateNeedsMoreSubsteps) {
   const int atRest = substepsPerFrame(solver.settings(), solver.stabilityScale());
   const double dtAtRest = stableDt(solver.settings(), solver.stabilityScale());
   constexpr double kRelative = 1e-12;  // the same closed form
-  // Every point at F = 3 I: sqrt(pointStiffening(3 I)) = sqrt(9 + |S| / M_el) = 4.05 at nu = 0.3 (StVK;
-  // the stretch bound's sqrt(21) = 4.6 takes 1.5 e for |S|), the material has no damping.
-  const double s = pointStiffening(solver.settings().material, Mat3(3.0));
-  EXPECT_NEAR(s, 9.0 + 7.4285714285714, 1e-9);
-  EXPECT_NEAR(solver.stableDt(), dtAtRest / std::sqrt(s), kRelative * dtAtRest);
+  // sqrt(stretchStiffening(3)) = sqrt(21) = 4.6 (the material has no damping)
+  EXPECT_NEAR(solver.stableDt(), dtAtRest / std::sqrt(21.0), kRelative * dtAtRest);
   EXPECT_GT(solver.substepsPerFrame(), 3 * atRest);
   solver.reset();
   EXPECT_EQ(solver.maxStretch(), 1.0);

@@ -175,27 +175,21 @@ PointResponse pointResponse(const Mat3& F, Real volume, MaterialModel model, Rea
   return r;
 }
 
-StretchSquares stretchSquares(const Mat3& F) {
+Real equivalentStretch(const Mat3& F) {
   const Mat3 C = glm::transpose(F) * F;  // symmetric, eigenvalues sigma_i^2 >= 0
   const Real q = (C[0][0] + C[1][1] + C[2][2]) / 3.0;
   const Real offDiagonal = C[1][0] * C[1][0] + C[2][0] * C[2][0] + C[2][1] * C[2][1];
   const Real p2 = (C[0][0] - q) * (C[0][0] - q) + (C[1][1] - q) * (C[1][1] - q) + (C[2][2] - q) * (C[2][2] - q) +
                   2.0 * offDiagonal;
-  StretchSquares r{q, q, q};
+  Real largest = q, smallest = q;
   if (p2 > 0.0) {
     const Real p = std::sqrt(p2 / 6.0);
-    const Real det = std::clamp(glm::determinant((C - q * Mat3(1.0)) / p) / 2.0, -1.0, 1.0);
-    const Real phi = std::acos(det) / 3.0;
-    r.largest = q + 2.0 * p * std::cos(phi);
-    r.smallest = q + 2.0 * p * std::cos(phi + 2.0943951023931957);  // + 2 pi / 3
-    r.middle = 3.0 * q - r.largest - r.smallest;
+    const Real r = std::clamp(glm::determinant((C - q * Mat3(1.0)) / p) / 2.0, -1.0, 1.0);
+    const Real phi = std::acos(r) / 3.0;
+    largest = q + 2.0 * p * std::cos(phi);
+    smallest = q + 2.0 * p * std::cos(phi + 2.0943951023931957);  // + 2 pi / 3
   }
-  return r;
-}
-
-Real equivalentStretch(const Mat3& F) {
-  const StretchSquares c = stretchSquares(F);
-  return std::sqrt(1.0 + std::max(std::abs(c.largest - 1.0), std::abs(c.smallest - 1.0)));
+  return std::sqrt(1.0 + std::max(std::abs(largest - 1.0), std::abs(smallest - 1.0)));
 }
 
 }  // namespace mfem::sim::core

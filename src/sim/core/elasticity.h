@@ -86,12 +86,6 @@ Real vonMises(const Mat3& stress);
 // it compresses more than it stretches (StVK's stress, and so its geometric stiffness, grows under
 // either); 1 for any rotation.
 Real equivalentStretch(const Mat3& F);
-// The eigenvalues of F^T F (the squared singular values of F), largest first, in the closed form
-// equivalentStretch reads.
-struct StretchSquares {
-  Real largest = 1.0, middle = 1.0, smallest = 1.0;
-};
-StretchSquares stretchSquares(const Mat3& F);
 
 // Everything one point's F gives (Eqs. 2-14), computed once: the only caller of the stress and
 // energy functions above outside their tests.

@@ -6,29 +6,32 @@
 namespace mfem::sim {
 namespace {
 
-// StVK: dP[Y] = Y S + F dS[Y]: over unit rank-one X, Y the material part X : F C[sym(F^T Y)] is at
-// most sigma_1^2 M_el (F^T X is rank one, of norm <= sigma_1), the geometric part X : Y S at most
-// |S| (its largest principal value), which e bounds by (3 lambda / 2 + mu) e <= 1.5 M_el e.
-// (The uniaxial (3 s^2 - 1) / 2 misses the geometric part: with it, a beam released from twice its
-// size blows up below the limit.)
-double stvkStiffening(double, double, const StretchBound& b) {
-  return b.largest * b.largest + (b.stvkStress >= 0.0 ? b.stvkStress : 1.5 * b.e);
-}
+// J's range at stretch s = sqrt(1 + e): [sqrt(max(0, 1 - e))^3, s^3] (equivalentStretch's definition
+// bounds every singular value to [sqrt(max(0, 2 - s^2)), s]).
+double jMax(double e) { return std::pow(1.0 + e, 1.5); }
+double jMin(double e) { return std::pow(std::max(0.0, 1.0 - e), 1.5); }
 
-// Stable neo-Hookean, P = mu F + lam (J - alpha) cof F, lam = lambda + mu, alpha = 1 + mu / lam:
-// dP[Y] = mu Y + lam (cof F : Y) cof F + lam (J - alpha) D^2 det(F)[., Y]. Over unit rank-one
-// X = a n^T, Y = b m^T: |X : Y| <= 1; |cof F : X| <= sigma_1 sigma_2 (cof F's largest singular
-// value); D^2 det(F)[X, Y] = (a x b) . F (n x m), at most sigma_1. So
-// T = mu + lam cofactor^2 + lam largest max|J - alpha|, T(rest) = lambda + 3 mu.
-double neoHookeanStiffening(double lambda, double mu, const StretchBound& b) {
+// StVK: dP = dF S + F dS: the material part is at most s^2 M_el, the geometric part |S| at most
+// (3 lambda / 2 + mu) e <= 1.5 M_el e. (The uniaxial (3 s^2 - 1) / 2 misses the geometric part: with
+// it, a beam released from twice its size blows up below the limit.)
+double stvkStiffening(double, double, double e) { return 1.0 + 2.5 * e; }
+
+// Stable neo-Hookean: T(s) = mu + lam s^4 + lam s max|J - alpha| (mu F, lam cof F (x) cof F,
+// lam (J - alpha) d cof F; |cof F| <= s^2, |d cof F| <= s), lam = lambda + mu, alpha = 1 + mu / lam;
+// T(1) = lambda + 3 mu.
+double neoHookeanStiffening(double lambda, double mu, double e) {
+  const double s = std::sqrt(1.0 + e), s4 = (1.0 + e) * (1.0 + e);
   const double lam = lambda + mu, alpha = 1.0 + mu / lam;
-  return (mu + lam * b.cofactor * b.cofactor + lam * b.largest * b.jDeviation(alpha)) / (lambda + 3.0 * mu);
+  const double jTerm = std::max(std::abs(jMax(e) - alpha), std::abs(alpha - jMin(e)));
+  return (mu + lam * s4 + lam * s * jTerm) / (lambda + 3.0 * mu);
 }
 
-// Fixed corotated: T = 2 mu + lambda cofactor^2 + lambda largest max|J - 1| (2 mu (dF - dR) is at
-// most 2 mu for the stretch modes; the J term as the neo-Hookean's); T(rest) = lambda + 2 mu.
-double corotatedStiffening(double lambda, double mu, const StretchBound& b) {
-  return (2.0 * mu + lambda * b.cofactor * b.cofactor + lambda * b.largest * b.jDeviation(1.0)) / (lambda + 2.0 * mu);
+// Fixed corotated: T(s) = 2 mu + lambda s^4 + lambda s max|J - 1| (2 mu (dF - dR) is at most 2 mu
+// for the stretch modes); T(1) = lambda + 2 mu.
+double corotatedStiffening(double lambda, double mu, double e) {
+  const double s = std::sqrt(1.0 + e), s4 = (1.0 + e) * (1.0 + e);
+  const double jTerm = std::max(jMax(e) - 1.0, 1.0 - jMin(e));
+  return (2.0 * mu + lambda * s4 + lambda * s * jTerm) / (lambda + 2.0 * mu);
 }
 
 constexpr MaterialModelInfo kModels[] = {

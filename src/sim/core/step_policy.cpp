@@ -1,70 +1,20 @@
 #include "sim/core/step_policy.h"
 
-#include "sim/core/elasticity.h"
-
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace mfem::sim {
 
-namespace {
-
-constexpr double kRoundingSlack = 1e-9;  // F of the rest state is I up to the MLS sum's rounding
-
-// (M_el T(b) / T(rest) + kv V(b)) / M0: the model's elastic bound and the volume term's,
-// -kv (J - 1) cof F, whose tangent (cof F : Y) cof F + (J - 1) D^2 det(F)[., Y] is at most
-// cofactor^2 + largest max|J - 1| over rank-one directions (as the models' J terms).
-double boundStiffening(const Material& m, const StretchBound& b) {
-  const double elastic = lameLambda(m) + 2.0 * lameMu(m);
-  const double volume = b.cofactor * b.cofactor + b.largest * b.jDeviation(1.0);
-  return (elastic * info(m.model).elasticStiffening(lameLambda(m), lameMu(m), b) + m.kv * volume) / pWaveModulus(m);
-}
-
-}  // namespace
-
 double stretchStiffening(const Material& m, double maxStretch) {
+  constexpr double kRoundingSlack = 1e-9;  // F of the rest state is I up to the MLS sum's rounding
   if (!(maxStretch > 1.0 + kRoundingSlack)) return 1.0;
-  StretchBound b;
-  b.e = maxStretch * maxStretch - 1.0;  // max_i |sigma_i^2 - 1|
-  b.largest = maxStretch;
-  b.cofactor = maxStretch * maxStretch;
-  b.jMax = std::pow(1.0 + b.e, 1.5);
-  b.jMin = std::pow(std::max(0.0, 1.0 - b.e), 1.5);
-  return boundStiffening(m, b);
-}
-
-double pointStiffening(const Material& m, const core::Mat3& F) {
-  return pointStiffening(m, F, stretchStiffening(m, core::equivalentStretch(F)));
-}
-
-double pointStiffening(const Material& m, const core::Mat3& F, double stretch) {
-  const core::StretchSquares c = core::stretchSquares(F);
-  StretchBound b;
-  b.e = std::max(std::abs(c.largest - 1.0), std::abs(c.smallest - 1.0));
-  if (std::isnan(b.e)) return std::numeric_limits<double>::quiet_NaN();
-  if (!(b.e > 2.0 * kRoundingSlack)) return 1.0;  // stretchStiffening's slack on s, on s^2 - 1
-  b.largest = std::sqrt(std::max(0.0, c.largest));
-  b.cofactor = std::sqrt(std::max(0.0, c.largest) * std::max(0.0, c.middle));
-  {  // StVK's S = lambda tr(E) I + 2 mu E in E's principal axes, E_k = (sigma_k^2 - 1) / 2
-    const double lambda = lameLambda(m), mu = lameMu(m);
-    const double e1 = 0.5 * (c.largest - 1.0), e2 = 0.5 * (c.middle - 1.0), e3 = 0.5 * (c.smallest - 1.0);
-    const double trace = lambda * (e1 + e2 + e3);
-    b.stvkStress = std::max({std::abs(trace + 2.0 * mu * e1), std::abs(trace + 2.0 * mu * e2),
-                             std::abs(trace + 2.0 * mu * e3)}) / (lambda + 2.0 * mu);
-  }
-  // J from the point's own up to the dilatation its largest strain allows: a point stretched one way
-  // and squeezed the others (J small) can swell back within a substep faster than a substep-old
-  // measurement sees, and the J terms grow with J without bound. With J alone the undamped recoil of
-  // a body released from 1.6x its size gains 27x its energy in 20 frames (neo-Hookean, c = 0);
-  // with this range 2.2x in the first frame and nothing after, as under the stretch bound
-  // (MaterialModels.StretchedBodyRecoilsWithoutBlowingUp).
-  b.jMin = glm::determinant(F);
-  b.jMax = std::max(b.jMin, std::pow(1.0 + b.e, 1.5));
-  if (!(b.jMin > 0.0)) return stretch;  // inverted: see the header
-  return std::max({1.0, boundStiffening(m, b), stretch / kPointTrust});
+  const double e = maxStretch * maxStretch - 1.0;  // max_i |sigma_i^2 - 1|
+  const double elastic = lameLambda(m) + 2.0 * lameMu(m);
+  const double volumeChange = std::max(std::pow(1.0 + e, 1.5) - 1.0, 1.0 - std::pow(std::max(0.0, 1.0 - e), 1.5));
+  const double volume = (1.0 + e) * (1.0 + e) + std::sqrt(1.0 + e) * volumeChange;
+  return (elastic * info(m.model).elasticStiffening(lameLambda(m), lameMu(m), e) + m.kv * volume) / pWaveModulus(m);
 }
 
 namespace {

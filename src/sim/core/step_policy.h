@@ -1,7 +1,6 @@
 #pragma once
 // The step policy both runners call (sim/cpu, sim/gpu): the stable substep of a state, the frame's
 // plan and the in-frame guard (docs/DESIGN.md section 2). Plain functions of Settings, no GL.
-#include "sim/core/precision.h"
 #include "sim/core/settings.h"
 
 namespace mfem::sim {
@@ -16,24 +15,6 @@ namespace mfem::sim {
 // than s says (the J term pushes back; StVK's energy is blind to the sign). Measured stable steps per
 // model: MaterialModels.MeasureLargestStableDt (tests/sim/material_model_test.cpp).
 double stretchStiffening(const Material& material, double maxStretch);
-// The same bound for one point from its own F (the solvers' per-point stiffening s_i,
-// core/stiffness_rows.h): F's own singular values in place of what a stretch s allows (sigma_1
-// for s, sigma_1 sigma_2 for s^2), and J from F's own det up to (1 + e)^(3/2), the dilatation its
-// largest strain e allows (a squeezed point can swell back within a substep). An inverted point
-// (J <= 0) takes stretchStiffening of its equivalentStretch: its J terms push it back through
-// J = 0, a path the point's own values say nothing of. At most
-// stretchStiffening(material, equivalentStretch(F)), equal for a uniform dilatation s I; 1 at rest
-// (slack for rounding) and never below 1. NaN for a non-finite F.
-// Never below stretchStiffening(material, equivalentStretch(F)) / kPointTrust: the plan's step
-// exceeds the stretch bound's by at most sqrt(kPointTrust) = 1.14x. Trusting the point's own values
-// fully, the GPU soak (meshless-soak --frames 20000 --seed 1 --backend gpu) had 2 watchdog restores
-// in an extreme slider state (stretch 37, a nu change) where the stretch bound had none; in a
-// moderate state (the sagging liver: the stretch bound ~1.3) the point's own value decides.
-inline constexpr double kPointTrust = 1.3;
-double pointStiffening(const Material& material, const core::Mat3& F);
-// The same, for a caller that already has stretch = stretchStiffening(material, equivalentStretch(F))
-// (the CPU strain pass, which also hands it to the in-frame guard).
-double pointStiffening(const Material& material, const core::Mat3& F, double stretch);
 
 // What the substep rule needs to know of a discretisation.
 struct StabilityScale {

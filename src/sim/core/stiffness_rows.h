@@ -2,7 +2,7 @@
 // Each point's own share of the spectrum, for the substep rule (docs/DESIGN.md section 2, Substeps
 // and stability). The stiffness of point i's energy V_i psi(F_i) couples the points of its
 // neighbourhood {i} U N(i) through the MLS vectors d_ij; with its tangent modulus at most
-// s_i M0 (s_i = sim::pointStiffening of point i's own F), Gershgorin's theorem bounds the
+// s_i M0 (s_i = sim::stretchStiffening of point i's own stretch), Gershgorin's theorem bounds the
 // state's omega_max^2 by the largest row sum
 //   g_p = (1 / m_p) sum_{i: p in {i} U N(i)} s_i V_i |d_ip| D_i,  D_i = |d_i| + sum_j |d_ij|,
 // over the free points p. The rule scales the measured rest omega_max^2 by how much that largest

@@ -35,7 +35,6 @@ void CpuSolver::rebuild() {
   detF_.assign(n, 1.0);
   stretch_.assign(n, 1.0);
   pointStiffening_.assign(n, 1.0);
-  guardPointStiffening_.assign(n, 1.0);
   gradient_.assign(n, Mat3(1.0));
   tetForce_.assign(n, Vec3(0.0));
   dragWeight_.assign(n, 0.0);
@@ -80,7 +79,6 @@ void CpuSolver::reset() {
   std::fill(detF_.begin(), detF_.end(), 1.0);
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
   std::fill(pointStiffening_.begin(), pointStiffening_.end(), 1.0);
-  std::fill(guardPointStiffening_.begin(), guardPointStiffening_.end(), 1.0);
   maxStretch_ = 1.0;
   guardStiffening_ = 1.0;
   planStiffening_ = 1.0;
@@ -244,17 +242,13 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       detF_[i] = r.detF;
       stretch_[i] = r.stretch;
       // A non-finite stretch makes the state's stiffening non-finite: the rule then refuses to count.
-      // The plan takes the point's own bound, the in-frame guard (at the limit itself) the stretch
-      // bound, whose margin covers the state's motion within the frame (docs/DESIGN.md section 2).
-      constexpr Real kInfinite = std::numeric_limits<Real>::infinity();
-      const bool finite = std::isfinite(r.stretch);
-      guardPointStiffening_[i] = finite ? stretchStiffening(settings_.material, r.stretch) : kInfinite;
-      pointStiffening_[i] = finite ? pointStiffening(settings_.material, r.F, guardPointStiffening_[i]) : kInfinite;
+      pointStiffening_[i] = std::isfinite(r.stretch) ? stretchStiffening(settings_.material, r.stretch)
+                                                     : std::numeric_limits<Real>::infinity();
       gradient_[i] = r.F;
     }
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
-  guardStiffening_ = guardStiffening(rows_, guardPointStiffening_);
+  guardStiffening_ = guardStiffening(rows_, pointStiffening_);
   planStiffening_.reset();  // gathered when the next plan asks
   shownEnergyCurrent_ = false;
   if (const Real k = stabilizationModulus(settings_.material); k > 0.0) {

@@ -83,7 +83,7 @@ class CpuSolver {
   // reset (a new precompute restarts from rest), re-measured by setState (a strain pass).
   double maxStretch() const { return maxStretch_; }
   // The state's stiffening for the plan (core::rowStiffening of the last strain pass's per-point
-  // pointStiffening; 1 at rest, at most stretchStiffening(maxStretch())), gathered on first use
+  // stretchStiffening; 1 at rest, at most stretchStiffening(maxStretch())), gathered on first use
   // after each strain pass; the in-frame re-split uses core::guardStiffening, its per-point bound.
   double stiffening() const;
 
@@ -156,8 +156,7 @@ class CpuSolver {
   mutable bool shownEnergyCurrent_ = false;  // shownEnergy_ is of the last strain pass
   std::vector<Vec3> tetForce_;       // per point, the stabilisation's tet force, N
   Real maxStretch_ = 1.0;
-  std::vector<Real> pointStiffening_;  // per point, pointStiffening of its F (last strain pass): the plan's
-  std::vector<Real> guardPointStiffening_;  // per point, stretchStiffening of its stretch: the guard's
+  std::vector<Real> pointStiffening_;  // per point, stretchStiffening of stretch_ (last strain pass)
   StiffnessRows rows_;                 // of the precompute and the fixed set (markFixed)
   Real guardStiffening_ = 1.0;         // core::guardStiffening of the last strain pass
   mutable std::optional<double> planStiffening_;  // stiffening(), once gathered

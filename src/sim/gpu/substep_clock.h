@@ -3,8 +3,8 @@
 // (docs/DESIGN.md section 3). The frame's plan comes from a stiffening a frame or two old (the
 // watchdog's); a hard pull on a soft body can stiffen it past that plan within the frame. So under
 // the automatic rule (settings.substeps == 0) every substep's STRAIN atomicMax-es the guard's
-// stiffening of every point (core::guardStiffening: r_i times the pointStiffening of its own
-// F) into the clock buffer, and clock.comp (one invocation, after STRAIN and the
+// stiffening of every point (core::guardStiffening: r_i times the stretchStiffening of its own
+// stretch) into the clock buffer, and clock.comp (one invocation, after STRAIN and the
 // stabilisation passes) turns it into that substep's
 //   dt = min(plan.dt, sim::inFrameStableDt at that stiffening, frame time left),
 // which FORCE reads instead of its dt uniform; it clears the stiffening for the next substep. The

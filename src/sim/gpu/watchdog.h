@@ -2,7 +2,7 @@
 // Numerical watchdog of the GPU state, with no stalls: once per frame (when the previous check has
 // been read) a compute pass ORs status bits into a GPU word (non-finite x or v; a speed above the
 // limit), atomicMax-es the largest principal stretch (float bits) into a second and writes every
-// point's pointStiffening (from its own F), a second pass (row_stiffening.comp) gathers those into the substep
+// point's stretchStiffening, a second pass (row_stiffening.comp) gathers those into the substep
 // rule's stiffening (core::rowStiffening, a fifth word), a third (inverted.comp) counts the render
 // tets with negative deformed volume into a third word (the folded-mesh meter), a fourth word is
 // copied from the substep clock (the simulated fraction of the frame); the words (StatusWords in records.h) come back through a gl::StatusReadback (a

@@ -385,8 +385,8 @@ TEST_F(GpuSolverTest, SwitchingTheMaterialModelKeepsTheStateAndMatchesCpu) {
 TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
   // One clocked substep of an over-long plan from an affinely stretched state (stretch exactly 1.5):
   // clock.comp's dt, read back as the frame's simulated fraction, is sim::inFrameStableDt of the
-  // model's stretch bound at that stretch (the guard keeps the stretch bound, sim::stretchStiffening;
-  // every point stretched alike: the guard's largest share, 1, times it).
+  // model's stiffening at that stretch (every point stretched alike: the guard's largest share, 1,
+  // times it).
   for (mfem::sim::MaterialModel m : kModels) {
     Settings settings;
     settings.material.E = 1.0e6;
