@@ -17,7 +17,7 @@ bool sliderDouble(const char* label, double& v, double lo, double hi, const char
                              logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
 }
 
-// Kernel and support change the neighbour sets and moment matrices: the solver redoes its
+// Kernel, support and integration change the neighbour sets or the MLS vectors: the solver redoes its
 // precompute when they differ, so the support slider only applies on release.
 void precomputeControls(sim::Settings& s) {
   int kernel = int(s.kernel);
@@ -26,7 +26,12 @@ void precomputeControls(sim::Settings& s) {
   if (!ImGui::IsAnyItemActive() || support == 0.0) support = s.support;
   sliderDouble("support x edge", support, 1.2, 4.0, "%.2f");
   if (ImGui::IsItemDeactivatedAfterEdit()) s.support = support;
-  ImGui::TextDisabled("kernel and support re-run the precompute\nand restart the body from rest");
+  int integration = int(s.integration);
+  if (ImGui::Combo("integration", &integration, "nodal (the paper)\0consistent\0")) s.integration = sim::Integration(integration);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("consistent: the MLS vectors corrected so that the nodal sums integrate\n"
+                      "constant gradients exactly (docs/DESIGN.md section 2)");
+  ImGui::TextDisabled("kernel, support and integration re-run the\nprecompute and restart the body from rest");
 }
 
 // A slider whose value reaches the settings on release: nu and kv change the shape of the stiffness,

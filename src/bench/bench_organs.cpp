@@ -1,7 +1,9 @@
-// meshless-bench organs OUTDIR [--c c1,c2,...] [--cases substring] [--points n1,n2,...] [--quick] [--beams b20,...]: the organ cases of
+// meshless-bench organs OUTDIR [--c c1,c2,...] [--cases substring] [--points n1,n2,...] [--quick] [--beams b20,...]
+//                      [--consistent]: the organ cases of
 // report experiment 6 (organ_cases.h) against their refined CalculiX references: for each case the
 // native mesh's linear C3D4 tets and the meshless CPU reference at each stabilisation c, max |u|
 // and L2 error over the shared vertices. A table on stdout; references cached in OUTDIR/calculix.
+// --consistent: the meshless rows run the consistent integration (settings.integration).
 #include "bench/calculix.h"
 #include "bench/organ_cases.h"
 #include "bench/registry.h"
@@ -15,18 +17,19 @@ namespace {
 
 // --beams: the REFERENCE.md cantilevers (normal kernel, h = 2, damped to rest as in report
 // experiment 1) at each c, tip sag against CalculiX's brick answer, instead of the organs.
-int beamRows(const std::vector<std::string>& names, const std::vector<double>& cs) {
+int beamRows(const std::vector<std::string>& names, const std::vector<double>& cs, sim::Integration integration) {
   std::printf("| beam | points | method | tip sag mm | vs CalculiX | wall s |\n|---|---:|---|---:|---:|---:|\n");
   for (const std::string& name : names) {
     const report::Beam beam = report::loadBeam(name);
     for (double k : cs) {
       sim::Settings s = report::beamSettleSettings(beam, sim::Kernel::Normal, 2.0);
       s.material.stabilization = k;
+      s.integration = integration;
       sim::cpu::CpuSolver solver(beam.mesh, s, 0);
       const report::Settled r = report::settleMeshless(solver, beam.tip, report::kBeamRestTolerance, report::kBeamMaxSettleTime);
       const double sag = -1e3 * r.u.z;
-      std::printf("| %s | %zu | meshless c = %g%s | %.3f | %+.2f %% | %.1f |\n", name.c_str(), beam.mesh.position.size(), k,
-                  r.converged ? "" : " (not settled)", sag, 100 * (sag - beam.calculixSagMm) / beam.calculixSagMm, r.wallS);
+      std::printf("| %s | %zu | meshless c = %g%s%s | %.3f | %+.2f %% | %.1f |\n", name.c_str(), beam.mesh.position.size(), k,
+                  integration == sim::Integration::Consistent ? ", consistent" : "", r.converged ? "" : " (not settled)", sag, 100 * (sag - beam.calculixSagMm) / beam.calculixSagMm, r.wallS);
       std::fflush(stdout);
     }
   }
@@ -35,7 +38,7 @@ int beamRows(const std::vector<std::string>& names, const std::vector<double>& c
 
 int benchOrgans(const std::vector<std::string>& args) {
   if (args.empty() || args[0].empty() || args[0].rfind("-", 0) == 0) {  // no OUTDIR, or an option where it belongs ("--help")
-    std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--points n1,n2] [--quick] [--refs-only] [--beams b20,b40]\n");
+    std::fprintf(stderr, "usage: meshless-bench organs OUTDIR [--c c1,c2] [--cases SUBSTRING] [--points n1,n2] [--quick] [--refs-only] [--beams b20,b40] [--consistent]\n");
     return 2;
   }
   report::Context ctx;
@@ -44,6 +47,7 @@ int benchOrgans(const std::vector<std::string>& args) {
   std::string filter;
   std::vector<double> points{0.0};  // simulation points: 0 = the native vertices
   std::vector<std::string> beams;
+  sim::Integration integration = sim::Integration::Nodal;
   for (std::size_t a = 1; a < args.size(); ++a) {
     if (args[a] == "--c" && a + 1 < args.size()) cs = report::numberList(args[++a]);
     else if (args[a] == "--cases" && a + 1 < args.size()) filter = args[++a];
@@ -51,8 +55,13 @@ int benchOrgans(const std::vector<std::string>& args) {
     else if (args[a] == "--quick") ctx.quick = true;
     else if (args[a] == "--refs-only") cs.clear();
     else if (args[a] == "--beams" && a + 1 < args.size()) beams = report::splitCommas(args[++a]);
+    else if (args[a] == "--consistent") integration = sim::Integration::Consistent;
+    else {
+      std::fprintf(stderr, "meshless-bench organs: unknown option %s\n", args[a].c_str());
+      return 2;
+    }
   }
-  if (!beams.empty()) return beamRows(beams, cs);
+  if (!beams.empty()) return beamRows(beams, cs, integration);
   std::printf("| case | points | method | max|u| mm | vs ref | L2 | inverted | wall s |\n|---|---:|---|---:|---:|---:|---:|---:|\n");
   for (const report::OrganCase& c : report::organCases(ctx)) {
     if (!filter.empty() && c.name.find(filter) == std::string::npos) continue;
@@ -77,8 +86,10 @@ int benchOrgans(const std::vector<std::string>& args) {
       for (double k : cs) {
         sim::Settings s = c.settings;
         s.material.stabilization = k;
+        s.integration = integration;
         const report::OrganRun r = report::settleOrgan(c, s, report::watchedVertex(c, *ref), std::size_t(n));
-        const std::string at = n > 0 ? " on " + std::to_string(r.points) + " simulation points" : "";
+        const std::string at = std::string(integration == sim::Integration::Consistent ? ", consistent" : "") +
+                               (n > 0 ? " on " + std::to_string(r.points) + " simulation points" : "");
         row("meshless c = " + report::num(k) + at + (r.converged ? "" : " (not settled)"), r.displacement, r.invertedTets,
             r.wallS);
       }

@@ -44,7 +44,8 @@ StabilizationTable stabilizationRows(const std::vector<std::string>& scenes, int
     sim::Settings plain = scene.settings;
     plain.material.stabilization = 0.0;
     const sim::core::PointData d =
-        sim::core::initPointData(mesh, scene.settings.kernel, scene.settings.support, scene.settings.material.density);
+        sim::core::initPointData(mesh, scene.settings.kernel, scene.settings.support, scene.settings.material.density,
+                                  scene.settings.integration);
     StabilizationRow r;
     r.scene = name;
     r.points = d.size();

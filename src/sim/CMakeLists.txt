@@ -8,6 +8,7 @@ add_library(mfem_sim_core
   core/watchdog_policy.cpp
   core/elasticity.cpp
   core/precompute.cpp
+  core/integration_correction.cpp
   core/neighbour_grid.cpp
   core/point_response.cpp
   core/rest_spectrum.cpp

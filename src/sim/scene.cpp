@@ -100,6 +100,11 @@ Kernel kernelFrom(const json& j, const Where& w) {
   if (j == "blobby") return Kernel::Blobby;
   w.fail("expected \"normal\", \"spiky\" or \"blobby\", got " + j.dump());
 }
+Integration integrationFrom(const json& j, const Where& w) {
+  if (j == "nodal") return Integration::Nodal;
+  if (j == "consistent") return Integration::Consistent;
+  w.fail("expected \"nodal\" or \"consistent\", got " + j.dump());
+}
 SubstepRule substepRuleFrom(const json& j, const Where& w) {
   if (j == "spectral") return SubstepRule::Spectral;
   if (j == "geometric") return SubstepRule::Geometric;
@@ -141,6 +146,7 @@ const Fields& settingsFields() {
       {"material", [](Settings& s, const json& j, const Where& w) { applyFields(materialFields(), s, j, w); }},
       {"kernel", [](Settings& s, const json& j, const Where& w) { s.kernel = kernelFrom(j, w); }},
       {"support", [](Settings& s, const json& j, const Where& w) { s.support = positive(j, w); }},
+      {"integration", [](Settings& s, const json& j, const Where& w) { s.integration = integrationFrom(j, w); }},
       {"dt", [](Settings& s, const json& j, const Where& w) { s.dt = positive(j, w); }},
       {"substeps", [](Settings& s, const json& j, const Where& w) { s.substeps = substepsFrom(j, w); }},
       {"gravity", [](Settings& s, const json& j, const Where& w) { s.gravity = vec3(j, w); }},
@@ -361,6 +367,7 @@ json toJson(const Settings& s) {
                    {"model", info(s.material.model).key}};
   j["kernel"] = kernels[static_cast<int>(s.kernel)];
   j["support"] = s.support;
+  if (s.integration != Integration::Nodal) j["integration"] = "consistent";
   j["dt"] = s.dt;
   j["substeps"] = s.substeps == 0 ? json("auto") : json(s.substeps);
   j["gravity"] = v3(s.gravity);

@@ -85,7 +85,7 @@ TEST(Precompute, SmallSupportGrowsForConditioning) {
 
 TEST(Precompute, KernelDensityVolumesApproximateLattice) {
   const auto mesh = mfem::test::latticeMesh({7, 7, 7}, {0.6, 0.6, 0.6});
-  const PointData d = initPointData(mesh, Kernel::Normal, 2.0, 1000.0, VolumeSource::KernelDensity);
+  const PointData d = initPointData(mesh, Kernel::Normal, 2.0, 1000.0, Integration::Nodal, VolumeSource::KernelDensity);
   const std::uint32_t centre = (3 * 7 + 3) * 7 + 3, corner = 0;
   // The estimate is scaled so the mean density is rho; interior points then sit near the cell
   // volume (0.1 m)^3 and boundary points (half the neighbours) get larger volumes.

@@ -28,6 +28,7 @@ TEST(Scene, MissingKeysTakeDefaults) {
   EXPECT_EQ(s.settings.material.E, d.material.E);
   EXPECT_EQ(s.settings.material.nu, 0.45);
   EXPECT_EQ(s.settings.kernel, Kernel::Normal);
+  EXPECT_EQ(s.settings.integration, Integration::Nodal);
   EXPECT_EQ(s.settings.substeps, 0);
   EXPECT_EQ(s.settings.gravity, glm::dvec3(0, -9.81, 0));
   EXPECT_FALSE(s.settings.floor.has_value());
@@ -37,7 +38,7 @@ TEST(Scene, MissingKeysTakeDefaults) {
 
 TEST(Scene, ParsesEveryKey) {
   const Scene s = parseScene(R"({"mesh": "m.tet", "material": {"E": 2e6, "nu": 0.3, "density": 900,
-    "damping": 0.5, "kv": 100}, "kernel": "blobby", "support": 1.5, "dt": 0.01, "substeps": 12,
+    "damping": 0.5, "kv": 100}, "kernel": "blobby", "support": 1.5, "integration": "consistent", "dt": 0.01, "substeps": 12,
     "gravity": [0, 0, -1], "fixed": [{"min": [0, 0, 0], "max": [1, 1, 1]}], "fixedIndices": [3, 4],
     "floor": {"y": -0.5, "friction": 0.2}, "sphere": {"center": [1, 2, 3], "radius": 0.4},
     "drag": true, "dragStiffness": 100, "cfl": 0.25})", "x.json");
@@ -45,6 +46,7 @@ TEST(Scene, ParsesEveryKey) {
   EXPECT_EQ(t.material.E, 2e6);
   EXPECT_EQ(t.material.kv, 100);
   EXPECT_EQ(t.kernel, Kernel::Blobby);
+  EXPECT_EQ(t.integration, Integration::Consistent);
   EXPECT_EQ(t.substeps, 12);
   ASSERT_EQ(t.fixed.size(), 1u);
   EXPECT_EQ(t.fixed[0].max, glm::dvec3(1));
@@ -71,6 +73,8 @@ TEST(Scene, ErrorsNameFileAndKeyPath) {
             "beam.json: substeps: expected \"auto\" or an integer in [1, 1e6], got 0");
   EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "kernel": "gauss"})"),
             "beam.json: kernel: expected \"normal\", \"spiky\" or \"blobby\", got \"gauss\"");
+  EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "integration": "exact"})"),
+            "beam.json: integration: expected \"nodal\" or \"consistent\", got \"exact\"");
   EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "substepRule": "fast"})"),
             "beam.json: substepRule: expected \"spectral\" or \"geometric\", got \"fast\"");
   EXPECT_EQ(errorOf(R"({"mesh": "b.tet", "spectralSafety": 1.5})"),
@@ -127,7 +131,7 @@ TEST(Scene, SaveRoundTripsAndRefusesOverwrite) {
   std::filesystem::create_directories(dir);
   const auto file = dir / "saved.json";
   std::filesystem::remove(file);
-  Scene scene = parseScene(R"({"mesh": "m.tet", "kernel": "spiky", "substeps": 7, "substepRule": "geometric",
+  Scene scene = parseScene(R"({"mesh": "m.tet", "kernel": "spiky", "integration": "consistent", "substeps": 7, "substepRule": "geometric",
     "spectralSafety": 0.5, "material": {"stabilization": 0.7, "model": "corotated"}, "sphere": {"center": [1, 2, 3], "radius": 0.4},
     "fixedIndices": [1]})", "in.json", dir);
   saveScene(file, scene);
@@ -136,6 +140,7 @@ TEST(Scene, SaveRoundTripsAndRefusesOverwrite) {
   const Scene back = loadScene(file);
   EXPECT_EQ(std::filesystem::weakly_canonical(back.mesh), std::filesystem::weakly_canonical(dir / "m.tet"));
   EXPECT_EQ(back.settings.kernel, Kernel::Spiky);
+  EXPECT_EQ(back.settings.integration, Integration::Consistent);
   EXPECT_EQ(back.settings.substeps, 7);
   EXPECT_EQ(back.settings.substepRule, SubstepRule::Geometric);
   EXPECT_EQ(back.settings.spectralSafety, 0.5);

@@ -2,6 +2,7 @@
 
 #include "mesh/mesh_stats.h"
 #include "sim/core/elasticity.h"
+#include "sim/core/integration_correction.h"
 #include "sim/core/neighbour_grid.h"
 
 #include <Eigen/Eigenvalues>
@@ -252,8 +253,10 @@ void tetPairData(PointData& d) {
 }  // namespace
 
 PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double supportFactor,
-                        double density, VolumeSource volumes) {
+                        double density, Integration integration, VolumeSource volumes) {
   validate(mesh, supportFactor, density, volumes);
+  if (integration == Integration::Consistent && volumes != VolumeSource::LumpedTets)
+    throw std::invalid_argument("initPointData: the consistent integration needs lumped tet volumes");
   PointData d;
   d.restPosition = mesh.position;
   d.meanEdge = mesh.tets.empty() ? pointSetSpacing(d.restPosition) : meanTetEdge(mesh);
@@ -261,11 +264,12 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
   d.restDiagonal = glm::length(bounds.max - bounds.min);
   d.baseSupport = supportFactor * d.meanEdge;
   buildForward(d, kernel);
-  buildReverse(d);
   if (volumes == VolumeSource::LumpedTets)
     lumpedVolumes(d, mesh);
   else
     kernelDensityVolumes(d, kernel, d.meanEdge, density);
+  if (integration == Integration::Consistent) d.integration = correctIntegration(d, mesh, kernel);
+  buildReverse(d);
   d.mass.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) d.mass[i] = density * d.volume[i];
   tetShapeData(d, mesh);

@@ -20,6 +20,14 @@ enum class VolumeSource {
   KernelDensity,  // the paper's estimate for point sets: rho_i = sum_j m_j W_ij, V_i = m_i / rho_i
 };
 
+// What the integration correction (integration_correction.h) did to the MLS vectors.
+struct IntegrationCorrection {
+  double residualBefore = 0.0;  // max_p |sum_i V_i d_ip - b_p| / max_p |b_p|, before
+  double residualAfter = 0.0;   // the same after the correction
+  double largestChange = 0.0;   // max |delta_ip| / max |d_ip|
+  int iterations = 0;           // conjugate-gradient iterations
+};
+
 struct PointData {
   // Per point (#N).
   std::vector<Vec3> restPosition;  // X_i, m (rest frame)
@@ -71,6 +79,7 @@ struct PointData {
   Real restDiagonal = 0.0;       // rest bounding-box diagonal, m (sim::runawaySpeedLimit's D)
   std::size_t grownSupport = 0;  // points whose h_i had to grow for conditioning
   std::size_t isolated = 0;      // points still ill-conditioned after growing (A_i pseudo-inverted)
+  IntegrationCorrection integration;  // integration_correction.h; all 0 when it did not run
 
   std::size_t size() const { return restPosition.size(); }
 };
@@ -87,8 +96,11 @@ inline constexpr Real kMaxSupportGrowth = 4.0;
 // Throws std::invalid_argument on an empty mesh, a tet index out of range, supportFactor <= 0 or
 // density <= 0. A point that stays ill-conditioned after growing h gets a pseudo-inverse
 // (eigenvalues below the threshold dropped) and is counted in `isolated`, never a NaN.
+// Integration::Consistent corrects the MLS vectors (integration_correction.h; lumped volumes only:
+// with VolumeSource::KernelDensity the volumes do not sum to the body's and no correction can
+// integrate exactly, so it throws std::invalid_argument).
 PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double supportFactor,
-                        double density = 1000.0,
+                        double density = 1000.0, Integration integration = Integration::Nodal,
                         VolumeSource volumes = VolumeSource::LumpedTets);
 
 // Mean length of the 6 edges of every tet (edges shared by tets counted once per tet), m.

@@ -43,7 +43,7 @@ double pWaveModulus(const Material& m) { return lameLambda(m) + 2.0 * lameMu(m) 
 double pWaveSpeed(const Material& m) { return std::sqrt(pWaveModulus(m) / m.density); }
 
 bool needsPrecompute(const Settings& before, const Settings& after) {
-  return before.kernel != after.kernel || before.support != after.support;
+  return before.kernel != after.kernel || before.support != after.support || before.integration != after.integration;
 }
 
 bool needsRestart(const Settings& before, const Settings& after) {

@@ -16,6 +16,12 @@ namespace mfem::sim {
 // MLS weight kernel W(r, h), s = r / h, zero for s >= 1 (see elasticity.h for the formulas).
 enum class Kernel { Normal, Spiky, Blobby };
 
+// How the nodal integration's MLS vectors are built (docs/DESIGN.md section 2, Integration
+// correction): Nodal is the paper's d_ij = A_i^-1 x_ij w_ij; Consistent adds the smallest
+// correction that keeps every stencil exact for linear fields and makes the nodal sums integrate
+// every constant gradient exactly (sim/core/integration_correction.h).
+enum class Integration { Nodal, Consistent };
+
 
 struct Material {
   double E = 2.0e4;         // Young's modulus, Pa (> 0)
@@ -90,6 +96,7 @@ struct Settings {
   // (a lattice at 2.0 grows none: Precompute.SmallSupportGrowsForConditioning). 2.0 buys stability
   // margin; 1.5 (17 neighbours per point) is the faster choice on regular meshes.
   double support = 2.0;
+  Integration integration = Integration::Nodal;  // a change redoes the precompute (needsPrecompute)
   double dt = 1.0 / 60.0;  // frame step, s (> 0)
   int substeps = 0;        // substeps per frame; 0 = automatic: ceil(dt / stable dt)
   glm::dvec3 gravity{0.0, -9.81, 0.0};  // m/s^2, world frame
@@ -131,7 +138,7 @@ struct Settings {
 void validateSettings(const Settings& settings);
 
 
-// Whether going from `before` to `after` redoes the precompute (kernel or support changed). Both
+// Whether going from `before` to `after` redoes the precompute (kernel, support or integration changed). Both
 // solvers then restart the body from rest: a deformed state of one discretisation is not a state of
 // another. The same positions read with new neighbourhoods have another elastic energy, many times
 // higher on a tangled body, which keeps it flailing at runaway speeds.

@@ -26,7 +26,7 @@ CpuSolver::CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads, bo
 CpuSolver::~CpuSolver() = default;
 
 void CpuSolver::rebuild() {
-  data_ = initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
+  data_ = initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density, settings_.integration);
   spectrum_.invalidate();
   const std::size_t n = data_.size();
   forceMatrix_.assign(n, Mat3(0.0));

@@ -43,7 +43,7 @@ GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings) : mesh_(std::move(me
 }
 
 void GpuSolver::rebuild() {
-  data_ = core::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density);
+  data_ = core::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density, settings_.integration);
   spectrum_.invalidate();
   fixed_ = core::fixedPoints(data_, settings_);
   static_ = uploadStaticData(data_, fixed_);

@@ -90,6 +90,18 @@ TEST_F(GpuSolverTest, StabilizedLiverFollowsCpuFor500Substeps) {
   }
 }
 
+TEST_F(GpuSolverTest, ConsistentIntegrationFollowsCpuFor500Substeps) {
+  // The corrected MLS vectors reach the GPU through the same precompute (integration_correction.h).
+  MFEM_REQUIRE_SHARED("liver/liver.msh", path);
+  const mfem::mesh::TetMesh mesh = mfem::mesh::loadMesh(path);
+  Settings settings = liverSettings(mesh);
+  settings.integration = mfem::sim::Integration::Consistent;
+  settings.material.stabilization = 0.05;
+  const double d = relativeDivergence(mesh, settings, 500);
+  EXPECT_LT(d, kTrajectoryTolerance);
+  RecordProperty("liver_relative_difference", mfem::test::scientific(d));
+}
+
 TEST_F(GpuSolverTest, StabilizationSwitchedOnAndOffMatchesCpu) {
   // Half the rest stable step of the stiffest stage (c = 0.7): the bent beam's stretch (~1.1) lowers it.
   Settings settings = mfem::test::cantileverSettings();
