@@ -15,6 +15,11 @@
 namespace mfem::bench {
 namespace {
 
+// The meshless rows' method suffix for the integration they ran.
+const char* integrationLabel(sim::Integration integration) {
+  return integration == sim::Integration::Consistent ? ", consistent" : "";
+}
+
 // --beams: the REFERENCE.md cantilevers (normal kernel, h = 2, damped to rest as in report
 // experiment 1) at each c, tip sag against CalculiX's brick answer, instead of the organs.
 int beamRows(const std::vector<std::string>& names, const std::vector<double>& cs, sim::Integration integration) {
@@ -29,7 +34,8 @@ int beamRows(const std::vector<std::string>& names, const std::vector<double>& c
       const report::Settled r = report::settleMeshless(solver, beam.tip, report::kBeamRestTolerance, report::kBeamMaxSettleTime);
       const double sag = -1e3 * r.u.z;
       std::printf("| %s | %zu | meshless c = %g%s%s | %.3f | %+.2f %% | %.1f |\n", name.c_str(), beam.mesh.position.size(), k,
-                  integration == sim::Integration::Consistent ? ", consistent" : "", r.converged ? "" : " (not settled)", sag, 100 * (sag - beam.calculixSagMm) / beam.calculixSagMm, r.wallS);
+                  integrationLabel(integration), r.converged ? "" : " (not settled)", sag,
+                  100 * (sag - beam.calculixSagMm) / beam.calculixSagMm, r.wallS);
       std::fflush(stdout);
     }
   }
@@ -88,8 +94,8 @@ int benchOrgans(const std::vector<std::string>& args) {
         s.material.stabilization = k;
         s.integration = integration;
         const report::OrganRun r = report::settleOrgan(c, s, report::watchedVertex(c, *ref), std::size_t(n));
-        const std::string at = std::string(integration == sim::Integration::Consistent ? ", consistent" : "") +
-                               (n > 0 ? " on " + std::to_string(r.points) + " simulation points" : "");
+        const std::string at = integrationLabel(integration) +
+                               (n > 0 ? " on " + std::to_string(r.points) + " simulation points" : std::string());
         row("meshless c = " + report::num(k) + at + (r.converged ? "" : " (not settled)"), r.displacement, r.invertedTets,
             r.wallS);
       }

@@ -14,6 +14,10 @@ namespace {
 constexpr double kTolerance = 1e-12;  // CG: relative residual of the constraint system
 constexpr int kMaxIterations = 20000;
 
+// (1, x): the linear fields' basis at x (the fits and the null space below).
+Eigen::Vector4d linearBasis(const Vec3& x) { return {1.0, x.x, x.y, x.z}; }
+Eigen::RowVector3d row(const Vec3& v) { return {v.x, v.y, v.z}; }
+
 // One point's stencil {i} U N(i): the members, their weights omega and the inverse of the
 // weighted linear-fit moments sum omega phi phi^T, phi = (1, X_p - X_i).
 struct Stencils {
@@ -33,7 +37,7 @@ Stencils stencils(const PointData& d, Kernel kernel) {
     const auto add = [&](std::uint32_t p) {
       const Vec3 dx = d.restPosition[p] - d.restPosition[i];
       const double omega = kernelWeight(kernel, glm::length(dx), d.support[i]) / w0;
-      const Eigen::Vector4d phi(1.0, dx.x, dx.y, dx.z);
+      const Eigen::Vector4d phi = linearBasis(dx);
       moments += omega * phi * phi.transpose();
       s.member.push_back(p);
       s.omega.push_back(omega);
@@ -53,16 +57,13 @@ void fitResidual(const PointData& d, const Stencils& s, std::uint32_t i, const s
   const Vec3 Xi = d.restPosition[i];
   for (std::uint32_t e = s.offset[i]; e < s.offset[i + 1]; ++e) {
     const std::uint32_t p = s.member[e];
-    const Vec3 dx = d.restPosition[p] - Xi;
-    const Eigen::Vector4d phi(1.0, dx.x, dx.y, dx.z);
-    rhs += s.omega[e] * phi * Eigen::RowVector3d(mu[p].x, mu[p].y, mu[p].z);
+    rhs += s.omega[e] * linearBasis(d.restPosition[p] - Xi) * row(mu[p]);
   }
   const Eigen::Matrix<double, 4, 3> c = s.fitInverse[i] * rhs;
   residual.resize(s.offset[i + 1] - s.offset[i]);
   for (std::uint32_t e = s.offset[i]; e < s.offset[i + 1]; ++e) {
     const std::uint32_t p = s.member[e];
-    const Vec3 dx = d.restPosition[p] - Xi;
-    const Eigen::RowVector3d fit = Eigen::RowVector4d(1.0, dx.x, dx.y, dx.z) * c;
+    const Eigen::RowVector3d fit = linearBasis(d.restPosition[p] - Xi).transpose() * c;
     residual[e - s.offset[i]] = mu[p] - Vec3(fit(0), fit(1), fit(2));
   }
 }
@@ -91,13 +92,13 @@ void removeLinearPart(const std::vector<Vec3>& X, std::vector<Vec3>& r) {
   Eigen::Matrix4d G = Eigen::Matrix4d::Zero();
   Eigen::Matrix<double, 4, 3> b = Eigen::Matrix<double, 4, 3>::Zero();
   for (std::size_t p = 0; p < X.size(); ++p) {
-    const Eigen::Vector4d phi(1.0, X[p].x, X[p].y, X[p].z);
+    const Eigen::Vector4d phi = linearBasis(X[p]);
     G += phi * phi.transpose();
-    b += phi * Eigen::RowVector3d(r[p].x, r[p].y, r[p].z);
+    b += phi * row(r[p]);
   }
   const Eigen::Matrix<double, 4, 3> c = G.completeOrthogonalDecomposition().solve(b);
   for (std::size_t p = 0; p < X.size(); ++p) {
-    const Eigen::RowVector3d lin = Eigen::RowVector4d(1.0, X[p].x, X[p].y, X[p].z) * c;
+    const Eigen::RowVector3d lin = linearBasis(X[p]).transpose() * c;
     r[p] -= Vec3(lin(0), lin(1), lin(2));
   }
 }
