@@ -11,26 +11,85 @@
 
 namespace mfem::mesh {
 
-TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name, bool keepSurface) {
-  const SurfaceMesh surface{mesh.position, boundaryFaces(mesh)};
+SurfaceMesh subdivideSurface(const SurfaceMesh& surface, double maxEdge) {
+  SurfaceMesh out = surface;
+  if (!(maxEdge > 0.0)) return out;
+  using Edge = std::pair<std::uint32_t, std::uint32_t>;
+  const auto edge = [](std::uint32_t a, std::uint32_t b) { return a < b ? Edge{a, b} : Edge{b, a}; };
+  const auto length = [&](const Edge& e) { return glm::length(out.position[e.second] - out.position[e.first]); };
+  std::map<Edge, std::vector<std::uint32_t>> faces;  // edge -> the triangles at it
+  const auto attach = [&](std::uint32_t t) {
+    for (int k = 0; k < 3; ++k) faces[edge(out.triangles[t][k], out.triangles[t][(k + 1) % 3])].push_back(t);
+  };
+  const auto detach = [&](std::uint32_t t) {
+    for (int k = 0; k < 3; ++k) {
+      std::vector<std::uint32_t>& at = faces[edge(out.triangles[t][k], out.triangles[t][(k + 1) % 3])];
+      at.erase(std::remove(at.begin(), at.end(), t), at.end());
+    }
+  };
+  for (std::uint32_t t = 0; t < out.triangles.size(); ++t) attach(t);
+  std::multimap<double, Edge, std::greater<>> queue;  // longest first
+  for (const auto& [e, at] : faces)
+    if (length(e) > maxEdge) queue.emplace(length(e), e);
+  while (!queue.empty()) {
+    const Edge e = queue.begin()->second;
+    queue.erase(queue.begin());
+    const auto it = faces.find(e);
+    if (it == faces.end() || it->second.empty()) continue;  // already split
+    const std::uint32_t m = std::uint32_t(out.position.size());
+    out.position.push_back(0.5 * (out.position[e.first] + out.position[e.second]));
+    const std::vector<std::uint32_t> at = it->second;
+    for (const std::uint32_t t : at) {
+      detach(t);
+      glm::uvec3 tri = out.triangles[t];
+      int k = 0;  // the corner where the edge starts, in the triangle's own order
+      while (edge(tri[k], tri[(k + 1) % 3]) != e) ++k;
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+      out.triangles[t] = glm::uvec3(a, m, c);
+      out.triangles.push_back(glm::uvec3(m, b, c));
+      attach(t);
+      attach(std::uint32_t(out.triangles.size() - 1));
+      for (const Edge& f : {edge(a, m), edge(m, b), edge(m, c)})
+        if (length(f) > maxEdge) queue.emplace(length(f), f);
+    }
+    faces.erase(e);
+  }
+  return out;
+}
+
+TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name, bool keepSurface,
+               bool matchSurface) {
+  const SurfaceMesh boundary{mesh.position, boundaryFaces(mesh)};
+  // The edge of a regular tet of volume v: sqrt(2) a^3 / 12 = v.
+  const auto spacing = [](double v) { return std::cbrt(6.0 * std::sqrt(2.0) * v); };
   // A quality TetGen mesh has about 5.5 tets per vertex; the first guess fills the volume with
   // targetPoints vertices' worth of tets, later ones scale the bound by the count they missed by.
   // Only the points TetGen adds inside follow the volume bound, as 1 / bound: the update scales it
   // by the ratio of those it made to those the target leaves after the surface's own.
   constexpr double kTetsPerPoint = 5.5, kAccepted = 0.1;
   constexpr int kTries = 6;
-  const std::vector<std::uint8_t> onSurface = boundaryVertices(surface.triangles, mesh.position.size());
-  const double surfacePoints = double(std::count(onSurface.begin(), onSurface.end(), 1));
   LoadOptions options;
   options.tetgenKeepSurface = keepSurface;
   options.tetgenMaxVolume = meshVolume(mesh) / (kTetsPerPoint * double(std::max<std::size_t>(targetPoints, 1)));
+  const bool matched = keepSurface && matchSurface;
+  SurfaceMesh surface = matched ? subdivideSurface(boundary, spacing(options.tetgenMaxVolume)) : boundary;
+  const auto surfacePoints = [&] {
+    const std::vector<std::uint8_t> on = boundaryVertices(surface.triangles, surface.position.size());
+    return double(std::count(on.begin(), on.end(), 1));
+  };
   TetMesh best = tetrahedralize(surface, options, name);
   TetMesh last = best;
   for (int i = 1; i < kTries; ++i) {
     if (std::abs(double(best.position.size()) / double(targetPoints) - 1.0) <= kAccepted) break;
-    const double wanted = std::max(1.0, double(targetPoints) - surfacePoints);
-    const double made = std::max(1.0, double(last.position.size()) - surfacePoints);
-    options.tetgenMaxVolume *= made / wanted;
+    if (matched) {
+      // Surface and inside both scale as the spacing: the whole count as 1 / bound.
+      options.tetgenMaxVolume *= double(last.position.size()) / double(targetPoints);
+      surface = subdivideSurface(boundary, spacing(options.tetgenMaxVolume));
+    } else {
+      const double wanted = std::max(1.0, double(targetPoints) - surfacePoints());
+      const double made = std::max(1.0, double(last.position.size()) - surfacePoints());
+      options.tetgenMaxVolume *= made / wanted;
+    }
     last = tetrahedralize(surface, options, name);
     const auto miss = [&](const TetMesh& m) { return std::abs(double(m.position.size()) - double(targetPoints)); };
     if (miss(last) < miss(best)) best = last;

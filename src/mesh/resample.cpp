@@ -103,7 +103,7 @@ TetMesh resampleBody(const TetMesh& body, std::size_t points, const std::string&
   if (points < kMinSimulationPoints)
     throw MeshError(name + ":0: simulation.points: " + std::to_string(points) + " is fewer than " +
                     std::to_string(kMinSimulationPoints));
-  if (points >= body.position.size()) return remesh(body, points, name, /*keepSurface=*/true);
+  if (points >= body.position.size()) return remesh(body, points, name, /*keepSurface=*/true, /*matchSurface=*/true);
   return coarsen(body, points, name);
 }
 
