@@ -2,6 +2,8 @@
 
 #include "boundary.h"
 #include "mesh_stats.h"
+#include "raw_mesh.h"
+#include "tet_locator.h"
 #include "tetrahedralize.h"
 
 #include <algorithm>
@@ -57,8 +59,35 @@ SurfaceMesh subdivideSurface(const SurfaceMesh& surface, double maxEdge) {
   return out;
 }
 
+namespace {
+
+// The tets of `filled` whose centroid lies in `body`, or `filled` itself when all do. TetGen fills
+// every region the boundary faces enclose, so a body with cavities comes back solid: SOFA's bunny
+// has two voids its tets leave out, and TetGen on its boundary holds 1.43x its volume.
+TetMesh carveToBody(TetMesh filled, const TetLocator& body, const std::string& name) {
+  std::vector<std::size_t> kept;
+  for (std::size_t t = 0; t < filled.tets.size(); ++t) {
+    glm::dvec3 centroid(0.0);
+    for (int a = 0; a < 4; ++a) centroid += 0.25 * filled.position[filled.tets[t][a]];
+    if (body.locate(centroid).inside) kept.push_back(t);
+  }
+  if (kept.size() == filled.tets.size()) return filled;
+  if (kept.empty()) throw MeshError(name + ":0: no tet TetGen made lies in the body");
+  RawMesh raw;
+  raw.file = name;
+  for (const glm::dvec3& p : filled.position) addVertex(raw, p, 0);
+  for (const std::size_t t : kept) {
+    const glm::uvec4 c = filled.tets[t];
+    addTet(raw, {c[0], c[1], c[2], c[3]}, 0);
+  }
+  return finishMesh(std::move(raw));  // drops the points only carved tets used
+}
+
+}  // namespace
+
 TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string& name, bool keepSurface,
                bool matchSurface) {
+  const TetLocator body(mesh);
   const SurfaceMesh boundary{mesh.position, boundaryFaces(mesh)};
   // The edge of a regular tet of volume v: sqrt(2) a^3 / 12 = v.
   const auto spacing = [](double v) { return std::cbrt(6.0 * std::sqrt(2.0) * v); };
@@ -77,7 +106,7 @@ TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string&
     const std::vector<std::uint8_t> on = boundaryVertices(surface.triangles, surface.position.size());
     return double(std::count(on.begin(), on.end(), 1));
   };
-  TetMesh best = tetrahedralize(surface, options, name);
+  TetMesh best = carveToBody(tetrahedralize(surface, options, name), body, name);
   TetMesh last = best;
   for (int i = 1; i < kTries; ++i) {
     if (std::abs(double(best.position.size()) / double(targetPoints) - 1.0) <= kAccepted) break;
@@ -90,7 +119,7 @@ TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string&
       const double made = std::max(1.0, double(last.position.size()) - surfacePoints());
       options.tetgenMaxVolume *= made / wanted;
     }
-    last = tetrahedralize(surface, options, name);
+    last = carveToBody(tetrahedralize(surface, options, name), body, name);
     const auto miss = [&](const TetMesh& m) { return std::abs(double(m.position.size()) - double(targetPoints)); };
     if (miss(last) < miss(best)) best = last;
   }

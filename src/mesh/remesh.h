@@ -15,6 +15,8 @@ namespace mfem::mesh {
 // result has about targetPoints vertices (within 10 % after at most 6 tries; never fewer than the
 // surface's own vertices, which it keeps: TetGen may add Steiner points on the surface, it never
 // moves or drops the input's). name: for error messages. Throws MeshError where tetrahedralize does.
+// TetGen fills every region the boundary encloses: its tets whose centroid lies outside the body
+// (in a cavity the mesh's own tets leave out) are dropped, with the points only they used.
 // keepSurface: TetGen -Y, no Steiner points on the surface either, so every added point is inside
 // (the simulation points' refinement: without it TetGen's quality bound puts most of a refined
 // body's points on its surface, and such a point set sags too little; the C3D10 references keep the

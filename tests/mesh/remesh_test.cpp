@@ -2,6 +2,7 @@
 #include "remesh.h"
 
 #include "boundary.h"
+#include "generate_beam.h"
 #include "generate_liver.h"
 #include "mesh_stats.h"
 
@@ -122,4 +123,30 @@ TEST(Remesh, MatchedSurfaceSamplesTheSurfaceAsDenselyAsTheInside) {
   const std::vector<std::uint32_t> match = mesh::matchVertices(liver.position, matched.position, 1e-9 * glm::length(b.max - b.min));
   for (const glm::uvec3& f : mesh::boundaryFaces(liver))
     for (int k = 0; k < 3; ++k) EXPECT_NE(match[f[k]], mesh::kNoVertex) << "surface vertex " << f[k];
+}
+
+TEST(Remesh, KeepsABodysCavityEmpty) {
+  // A 6 x 6 x 6 block of cubes with the tets of its central 2 x 2 x 2 cubes removed: a closed void,
+  // whose walls are part of the boundary TetGen is given. TetGen fills the void; remesh must not.
+  const mesh::TetMesh block = mesh::generateBeam(7, 7, 7, 6.0, 6.0, 6.0);
+  mesh::TetMesh hollow;
+  hollow.position = block.position;
+  for (const glm::uvec4& t : block.tets) {
+    glm::dvec3 c(0.0);
+    for (int a = 0; a < 4; ++a) c += 0.25 * block.position[t[a]];
+    const bool inVoid = c.x > 2.0 && c.x < 4.0 && c.y > 2.0 && c.y < 4.0 && c.z > 2.0 && c.z < 4.0;
+    if (!inVoid) hollow.tets.push_back(t);
+  }
+  const double volume = mesh::meshVolume(hollow);
+  ASSERT_NEAR(volume, 216.0 - 8.0, 1e-9);
+  for (const bool keepSurface : {false, true}) {
+    const mesh::TetMesh fine = mesh::remesh(hollow, 3 * hollow.position.size(), "hollow", keepSurface, keepSurface);
+    EXPECT_NEAR(mesh::meshVolume(fine), volume, 1e-6 * volume) << "keepSurface " << keepSurface;
+    // No vertex strictly inside the void: the points only the void's tets used went with them.
+    for (const glm::dvec3& p : fine.position) {
+      const bool inVoid = p.x > 2.0 + 1e-9 && p.x < 4.0 - 1e-9 && p.y > 2.0 + 1e-9 && p.y < 4.0 - 1e-9 && p.z > 2.0 + 1e-9 && p.z < 4.0 - 1e-9;
+      EXPECT_FALSE(inVoid) << p.x << " " << p.y << " " << p.z;
+    }
+    EXPECT_EQ(fine.report.connectedParts, 1u);
+  }
 }
