@@ -1,4 +1,4 @@
-// meshless-bench resolution OUTDIR [--points n1,n2,...] [--cases liver,raptor] [--frames N] [--cost-only]: the
+// meshless-bench resolution OUTDIR [--points n1,n2,...] [--cases liver,raptor] [--frames N] [--cost-only] [--no-calculix]: the
 // simulation-resolution knob's trade (scene key simulation.points, docs/DESIGN.md section 6, Simulation resolution). For
 // each point count: static accuracy and the cost of a simulated frame on both backends. Statics are
 // StVK (CalculiX's material) against the case's CalculiX C3D10 NLGEOM reference (report::organReference,
@@ -12,7 +12,8 @@
 // Cost: ms per simulated frame of the shipped scene's own settings (gravity on), after 20 frames of
 // sag: the CPU reference (both threads) and the GPU path (GpuSolver + the mapping pass, glFinish per
 // batch) on whatever GL the EGL context gets. --cost-only: the cost columns alone (no statics, no
-// CalculiX), to re-time a sweep on a quiet or another machine. A table on stdout, OUTDIR/resolution_sweep.csv and .png;
+// CalculiX), to re-time a sweep on a quiet or another machine. --no-calculix: the raptor's statics
+// against its run on all vertices alone, without its C3D10 reference (a 24,000-point NLGEOM solve). A table on stdout, OUTDIR/resolution_sweep.csv and .png;
 // --plot CSV only re-draws OUTDIR/resolution_sweep.png from a sweep's CSV.
 #include "app/simulation.h"
 #include "app/paths.h"
@@ -141,7 +142,7 @@ bool plotIfAny(const std::filesystem::path& outdir) {
 
 int benchResolution(const std::vector<std::string>& args) {
   if (args.empty() || args[0].empty() || args[0].rfind("-", 0) == 0) {  // no OUTDIR, or an option where it belongs
-    std::fprintf(stderr, "usage: meshless-bench resolution OUTDIR [--points n1,n2] [--cases liver,raptor] [--frames N]\n");
+    std::fprintf(stderr, "usage: meshless-bench resolution OUTDIR [--points n1,n2] [--cases liver,raptor] [--frames N] [--cost-only] [--no-calculix]\n");
     return 2;
   }
   report::Context ctx;
@@ -150,7 +151,7 @@ int benchResolution(const std::vector<std::string>& args) {
   std::vector<std::size_t> points{0, 500, 1000, 2000, 4000, 8000};
   std::string cases = "liver,raptor";
   int frames = 10;
-  bool costOnly = false;
+  bool costOnly = false, noCalculix = false;
   for (std::size_t a = 1; a + 1 < args.size(); ++a)
     if (args[a] == "--plot") {  // re-plot a sweep's CSV without re-running it
       plotSweep(args[a + 1], ctx.outdir / "resolution_sweep.png");
@@ -164,15 +165,16 @@ int benchResolution(const std::vector<std::string>& args) {
     else if (args[a] == "--cases" && a + 1 < args.size()) cases = args[++a];
     else if (args[a] == "--frames" && a + 1 < args.size()) frames = std::stoi(args[++a]);
     else if (args[a] == "--cost-only") costOnly = true;
+    else if (args[a] == "--no-calculix") noCalculix = true;
   }
-  resolutionSweep(ctx, points, cases, frames, costOnly);
+  resolutionSweep(ctx, points, cases, frames, costOnly, noCalculix);
   return 0;
 }
 
 }  // namespace
 
 ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size_t>& points, const std::string& cases,
-                                int frames, bool costOnly) {
+                                int frames, bool costOnly, bool noCalculix) {
   ResolutionSweep sweep;
   std::filesystem::create_directories(ctx.outdir);
   gl::HeadlessContext context(64, 64);
@@ -229,7 +231,7 @@ ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size
     c.settings.material.model = sim::MaterialModel::StVK;  // CalculiX's material under NLGEOM
     c.settings.drag = false;
     ctx.quick = false;
-    const report::OrganReference ref = costOnly ? report::OrganReference{} : report::organReference(ctx, c);
+    const report::OrganReference ref = costOnly || noCalculix ? report::OrganReference{} : report::organReference(ctx, c);
     const auto [tail, head] = extremes(raptor);
     std::vector<glm::dvec3> full;
     for (const std::size_t n : points) {
@@ -238,12 +240,12 @@ ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size
         emit("raptor", raptor.position.size(), n, cost, NAN, NAN, NAN, NAN, 0, "(cost only)");
         continue;
       }
-      const report::OrganRun r = report::settleOrgan(c, c.settings, report::watchedVertex(c, ref), n);
+      const report::OrganRun r = report::settleOrgan(c, c.settings, ref.solved ? report::watchedVertex(c, ref) : tail, n);
       if (n == 0) full = r.displacement;
       const auto rel = [&](std::uint32_t v) {
         return full.empty() ? NAN : 100.0 * (glm::length(r.displacement[v]) - glm::length(full[v])) / glm::length(full[v]);
       };
-      const report::OrganError e = report::organError(ref, r.displacement);
+      const report::OrganError e = ref.solved ? report::organError(ref, r.displacement) : report::OrganError{NAN, NAN, NAN};
       const Cost cost = frameCost(raptor, scene.settings, n, "raptor.json", frames);
       std::string words = ref.solved ? "max|u| " + report::signedPercent(e.maxUErrorPct) + ", L2 " + report::fixed(e.l2, 3) +
                                            " vs C3D10; "

@@ -160,7 +160,11 @@ std::string spread(const std::vector<Row>& rows, const std::string& method, doub
   std::sort(err.begin(), err.end(), byMagnitude);
   std::sort(l2.begin(), l2.end());
   const auto median = [](const std::vector<double>& v) { return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]); };
-  return "max |u| worst " + signedPercent(err.back()) + ", median |error| " + fixed(std::abs(median(err)), 1) +
+  // The median of the magnitudes: of signed values sorted by magnitude, the two middle ones can
+  // cancel (-8.2 % and +9.8 % gave "0.8 %").
+  std::vector<double> magnitude(err.size());
+  std::transform(err.begin(), err.end(), magnitude.begin(), [](double e) { return std::abs(e); });
+  return "max |u| worst " + signedPercent(err.back()) + ", median |error| " + fixed(median(magnitude), 1) +
          " %; L2 worst " + fixed(l2.back(), 3) + ", median " + fixed(median(l2), 3) + " (" + std::to_string(err.size()) +
          " meshes)";
 }

@@ -28,8 +28,9 @@ struct ResolutionSweep {
   bool plotted = false;  // resolution_sweep.png drawn (a cost-only sweep has no error to plot)
 };
 // cases: "liver", "raptor" or both (comma-separated); points: simulation-point counts, 0 = the
-// rendered mesh's own; frames: timed frames per cost; costOnly: no statics (no CalculiX).
+// rendered mesh's own; frames: timed frames per cost; costOnly: no statics (no CalculiX); noCalculix:
+// the raptor's statics against its run on all vertices alone (its 24,000-point C3D10 reference skipped).
 ResolutionSweep resolutionSweep(report::Context ctx, const std::vector<std::size_t>& points, const std::string& cases,
-                                int frames, bool costOnly);
+                                int frames, bool costOnly, bool noCalculix = false);
 
 }  // namespace mfem::bench
