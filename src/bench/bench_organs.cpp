@@ -16,9 +16,11 @@
 namespace mfem::bench {
 namespace {
 
-// The meshless rows' method suffix for the integration they ran.
-const char* integrationLabel(sim::Integration integration) {
-  return integration == sim::Integration::Consistent ? ", consistent" : "";
+// The meshless rows' method suffix for the integration and the support they ran (support 0: the
+// default, no suffix).
+std::string methodSuffix(sim::Integration integration, double support) {
+  return std::string(integration == sim::Integration::Consistent ? ", consistent" : "") +
+         (support > 0.0 ? ", h = " + report::num(support) : std::string());
 }
 
 // --beams: the REFERENCE.md cantilevers (normal kernel, h = 2, damped to rest as in report
@@ -35,8 +37,8 @@ int beamRows(const std::vector<std::string>& names, const std::vector<double>& c
       sim::cpu::CpuSolver solver(beam.mesh, s, 0);
       const report::Settled r = report::settleMeshless(solver, beam.tip, report::kBeamRestTolerance, report::kBeamMaxSettleTime);
       const double sag = -1e3 * r.u.z;
-      std::printf("| %s | %zu | meshless c = %g%s%s%s | %.3f | %+.2f %% | %.1f |\n", name.c_str(), beam.mesh.position.size(), k,
-                  integrationLabel(integration), support > 0.0 ? (", h = " + report::num(support)).c_str() : "", r.converged ? "" : " (not settled)", sag,
+      std::printf("| %s | %zu | meshless c = %g%s%s | %.3f | %+.2f %% | %.1f |\n", name.c_str(), beam.mesh.position.size(), k,
+                  methodSuffix(integration, support).c_str(), r.converged ? "" : " (not settled)", sag,
                   100 * (sag - beam.calculixSagMm) / beam.calculixSagMm, r.wallS);
       std::fflush(stdout);
     }
@@ -99,8 +101,7 @@ int benchOrgans(const std::vector<std::string>& args) {
         s.integration = integration;
         if (support > 0.0) s.support = support;
         const report::OrganRun r = report::settleOrgan(c, s, report::watchedVertex(c, *ref), std::size_t(n));
-        const std::string at = integrationLabel(integration) + (support > 0.0 ? ", h = " + report::num(support) : std::string()) +
-                               (n > 0 ? " on " + std::to_string(r.points) + " simulation points" : std::string());
+        const std::string at = methodSuffix(integration, support) + (n > 0 ? " on " + std::to_string(r.points) + " simulation points" : std::string());
         row("meshless c = " + report::num(k) + at + (r.converged ? "" : " (not settled)"), r.displacement, r.invertedTets,
             r.wallS);
       }

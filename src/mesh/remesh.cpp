@@ -102,10 +102,9 @@ TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string&
   options.tetgenMaxVolume = meshVolume(mesh) / (kTetsPerPoint * double(std::max<std::size_t>(targetPoints, 1)));
   const bool matched = keepSurface && matchSurface;
   SurfaceMesh surface = matched ? subdivideSurface(boundary, spacing(options.tetgenMaxVolume)) : boundary;
-  const auto surfacePoints = [&] {
-    const std::vector<std::uint8_t> on = boundaryVertices(surface.triangles, surface.position.size());
-    return double(std::count(on.begin(), on.end(), 1));
-  };
+  // The kept surface's own vertices (the unmatched update below; its surface never changes).
+  const std::vector<std::uint8_t> onSurface = boundaryVertices(boundary.triangles, boundary.position.size());
+  const double surfacePoints = double(std::count(onSurface.begin(), onSurface.end(), 1));
   TetMesh best = carveToBody(tetrahedralize(surface, options, name), body, name);
   TetMesh last = best;
   for (int i = 1; i < kTries; ++i) {
@@ -115,8 +114,8 @@ TetMesh remesh(const TetMesh& mesh, std::size_t targetPoints, const std::string&
       options.tetgenMaxVolume *= double(last.position.size()) / double(targetPoints);
       surface = subdivideSurface(boundary, spacing(options.tetgenMaxVolume));
     } else {
-      const double wanted = std::max(1.0, double(targetPoints) - surfacePoints());
-      const double made = std::max(1.0, double(last.position.size()) - surfacePoints());
+      const double wanted = std::max(1.0, double(targetPoints) - surfacePoints);
+      const double made = std::max(1.0, double(last.position.size()) - surfacePoints);
       options.tetgenMaxVolume *= made / wanted;
     }
     last = carveToBody(tetrahedralize(surface, options, name), body, name);
