@@ -10,8 +10,8 @@
 
 namespace mfem::app {
 
-CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings)
-    : solver_(mesh, settings, 0, true) {}
+CpuSimulation::CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings, double stabilizationScale)
+    : solver_(mesh, settings, 0, true, stabilizationScale) {}
 
 void CpuSimulation::step(const sim::Settings& settings, int maxSubsteps) {
   if (!(settings == solver_.settings())) solver_.setSettings(settings);

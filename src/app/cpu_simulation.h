@@ -11,7 +11,8 @@ namespace mfem::app {
 
 class CpuSimulation final : public Simulation {
  public:
-  CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings);
+  // stabilizationScale: sim::cpu::CpuSolver's.
+  CpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings, double stabilizationScale = 1.0);
   const char* backendName() const override { return "cpu"; }
   std::size_t pointCount() const override { return solver_.position().size(); }
   void step(const sim::Settings& settings, int maxSubsteps) override;
@@ -25,6 +26,7 @@ class CpuSimulation final : public Simulation {
   render::ScalarView scalarBuffer() override;
   const gl::Buffer& pickRecord() override;
   void setPointScalar(PointScalar which) override;
+  double stabilizationScale() const override { return solver_.pointData().stabilizationScale; }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }

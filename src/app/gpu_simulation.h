@@ -9,7 +9,9 @@ namespace mfem::app {
 
 class GpuSimulation final : public Simulation {
  public:
-  GpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings) : solver_(mesh, settings) {}
+  // stabilizationScale: sim::gpu::GpuSolver's.
+  GpuSimulation(const mesh::TetMesh& mesh, const sim::Settings& settings, double stabilizationScale = 1.0)
+      : solver_(mesh, settings, stabilizationScale) {}
   const char* backendName() const override { return "gpu"; }
   std::size_t pointCount() const override { return solver_.size(); }
   void step(const sim::Settings& settings, int maxSubsteps) override {
@@ -26,6 +28,7 @@ class GpuSimulation final : public Simulation {
   const gl::Buffer& positionBuffer() override { return solver_.positionBuffer(); }
   void setPointScalar(PointScalar which) override { scalar_ = which; }
   render::ScalarView scalarBuffer() override { return solver_.scalarView(scalar_); }
+  double stabilizationScale() const override { return solver_.pointData().stabilizationScale; }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }

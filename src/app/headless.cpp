@@ -92,7 +92,14 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
   const sim::SubstepPlan plan = session.simulation->substepPlan(maxSubsteps);
   log << session.input.source.string() << ": " << session.input.mesh.position.size() << " points, "
       << session.input.mesh.tets.size() << " tets, ";
-  if (!session.input.scene.simulation.empty()) log << "simulated on " << session.simulation->pointCount() << " points, ";
+  if (!session.input.scene.simulation.empty()) {
+    log << "simulated on " << session.simulation->pointCount() << " points, ";
+    if (const double scale = session.simulation->stabilizationScale(); scale < 1.0) {
+      char text[64];
+      std::snprintf(text, sizeof text, "tet term at c x %.3f (points coarser than the mesh), ", scale);
+      log << text;
+    }
+  }
   log << "backend " << session.simulation->backendName() << ", " << plan.required << " substeps per frame";
   if (plan.count < plan.required)
     log << ", capped at " << plan.count << " (--max-substeps): slow motion, simulated " << 100.0 * plan.simulatedFraction()

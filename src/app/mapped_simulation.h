@@ -52,6 +52,7 @@ class MappedSimulation final : public Simulation {
   std::vector<glm::dvec3> readPositions() override;
   PointFields readPointFields(const std::vector<glm::dvec3>& position) override;
   std::size_t renderVertexCount() const override { return map_.size(); }
+  double stabilizationScale() const override { return inner_->stabilizationScale(); }
 
   const mesh::TetMesh& simulationMesh() const { return simulation_; }
   Simulation& inner() { return *inner_; }

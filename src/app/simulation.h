@@ -56,6 +56,9 @@ class Simulation {
   virtual const gl::Buffer& positionBuffer() = 0;
   // Vertices positionBuffer() holds: the rendered mesh's (pointCount() unless mapped).
   virtual std::size_t renderVertexCount() const { return pointCount(); }
+  // The solver's tet-term scale (sim::core::PointData::stabilizationScale): below 1 on points
+  // coarser than the rendered mesh (simulationStabilizationScale).
+  virtual double stabilizationScale() const = 0;
   virtual void setPointScalar(PointScalar) {}
   virtual render::ScalarView scalarBuffer() = 0;
   // The grab for the marker (render::GrabMarker): a sim::gpu::PickRecord whose `shown` indexes
@@ -91,13 +94,17 @@ class Simulation {
 
 // Throws std::runtime_error (e.g. no GL 4.5 for the GPU backend, shader error with file:line) or
 // std::invalid_argument for invalid settings.
+// stabilizationScale: the solvers' (sim::core::PointData::stabilizationScale).
 std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh& mesh,
-                                           const sim::Settings& settings);
+                                           const sim::Settings& settings, double stabilizationScale = 1.0);
 // The same on simulation points chosen apart from the rendered mesh (scene key simulation; empty:
 // the overload above): resampled from the body (mesh::resampleBody) or read from points.mesh, with
-// the rendered mesh following them (MappedSimulation). name: the scene, for error messages. Throws
-// mesh::MeshError as well.
+// the rendered mesh following them (MappedSimulation), and the tet stabilisation scaled by
+// simulationStabilizationScale. name: the scene, for error messages. Throws mesh::MeshError as well.
 mesh::TetMesh simulationMesh(const mesh::TetMesh& render, const sim::SimulationPoints& points, const std::string& name);
+// sim::core::coarsenedStabilizationScale of the two meshes' mean tet edges: below 1 when the
+// simulation points are coarser than the rendered (loaded) mesh, else 1.
+double simulationStabilizationScale(const mesh::TetMesh& render, const mesh::TetMesh& simulation);
 std::unique_ptr<Simulation> makeSimulation(Backend backend, const mesh::TetMesh& render, const sim::Settings& settings,
                                            const sim::SimulationPoints& points, const std::string& name);
 

@@ -159,6 +159,7 @@ void updateStats(ViewerStats& stats, Session& session, FrameTimer& simulationTim
   stats.meshFile = session.input.scene.mesh;
   stats.points = sim.pointCount();
   stats.renderVertices = sim.renderVertexCount();
+  stats.stabilizationScale = sim.stabilizationScale();
   stats.tets = session.input.mesh.tets.size();
   stats.backend = sim.backendName();
   const sim::SubstepPlan plan = sim.substepPlan(state.maxSubstepsPerFrame);

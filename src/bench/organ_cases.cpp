@@ -257,6 +257,7 @@ OrganError organError(const OrganReference& ref, const std::vector<glm::dvec3>& 
 
 }  // namespace mfem::bench::report
 
+#include "app/simulation.h"
 #include "bench/report_runs.h"
 #include "mesh/resample.h"
 #include "mesh/vertex_map.h"
@@ -287,7 +288,8 @@ OrganRun settleOrgan(const OrganCase& c, const sim::Settings& s, std::uint32_t w
   constexpr double kRestTolerance = 1e-5, kMaxSettleTime = 12.0;
   const mesh::TetMesh simulation = simulationPoints > 0 ? mesh::resampleBody(c.mesh, simulationPoints, c.source) : c.mesh;
   const mesh::VertexMap map = mesh::mapVertices(simulation, c.mesh);
-  sim::cpu::CpuSolver solver(simulation, s, 0);
+  const double scale = simulationPoints > 0 ? app::simulationStabilizationScale(c.mesh, simulation) : 1.0;
+  sim::cpu::CpuSolver solver(simulation, s, 0, false, scale);
   const glm::dvec3 rest = c.mesh.position[watched];
   const auto watchedU = [&] { return glm::length(mesh::mappedPosition(map, solver.position(), watched) - rest); };
   const Settled settled = settleFrames([&] { solver.step(); }, [&] { return glm::dvec3(0.0, 0.0, watchedU()); },

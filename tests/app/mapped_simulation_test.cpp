@@ -9,6 +9,7 @@
 #include "app/session.h"
 #include "gl_fixture.h"
 #include "mesh/mesh_stats.h"
+#include "sim/core/precompute.h"
 #include "sim/gpu/records.h"
 
 #include <cstring>
@@ -30,6 +31,12 @@ void setInnerState(app::MappedSimulation& mapped, const std::vector<glm::dvec3>&
   const std::vector<glm::dvec3> v(x.size(), glm::dvec3(0.0));
   if (auto* cpu = dynamic_cast<app::CpuSimulation*>(&mapped.inner())) cpu->solver().setState(x, v);
   else dynamic_cast<app::GpuSimulation&>(mapped.inner()).solver().setState(x, v);
+}
+
+// The inner solver's tet-term scale (sim::core::PointData::stabilizationScale).
+double innerStabilizationScale(app::MappedSimulation& mapped) {
+  if (auto* cpu = dynamic_cast<app::CpuSimulation*>(&mapped.inner())) return cpu->solver().pointData().stabilizationScale;
+  return dynamic_cast<app::GpuSimulation&>(mapped.inner()).solver().pointData().stabilizationScale;
 }
 
 sim::gpu::PickRecord readRecord(const gl::Buffer& b) {  // test-only readback
@@ -70,6 +77,18 @@ TEST_P(MappedSimulation, GpuMapMatchesTheHostMapAndCopiesCoincidingVertices) {
   EXPECT_LT(worst, 1e-6 * size);
   EXPECT_EQ(exact, mapped->map().coincident);
   EXPECT_EQ(mapped->map().coincident, mapped->pointCount());  // a coarsened body's points are all render vertices
+  // Coarser points than the rendered mesh: the tet term keeps k times the rendered mesh's spacing.
+  const double spacing = sim::core::meanTetEdge(session.input.mesh) / sim::core::meanTetEdge(mapped->simulationMesh());
+  EXPECT_LT(spacing, 0.95);
+  EXPECT_DOUBLE_EQ(innerStabilizationScale(*mapped), spacing);
+}
+
+TEST_P(MappedSimulation, RefinedPointsKeepTheTetTermAsItIs) {
+  app::Session session = app::openSession(app::dataDir() / "scenes" / "liver.json", GetParam(), {"simulation.points=1500"});
+  auto* mapped = dynamic_cast<app::MappedSimulation*>(session.simulation.get());
+  ASSERT_NE(mapped, nullptr);
+  EXPECT_GT(mapped->pointCount(), session.input.mesh.position.size());
+  EXPECT_EQ(innerStabilizationScale(*mapped), 1.0);
 }
 
 TEST_P(MappedSimulation, ExportSummaryAndMeterDescribeTheRenderedMesh) {

@@ -54,6 +54,36 @@ TEST(Stabilization, AffineFieldFeelsNothing) {
   EXPECT_NEAR(stabilized.elasticEnergy(), plain.elasticEnergy(), kRoundOff * plain.elasticEnergy());
 }
 
+TEST(Stabilization, ScaleMultipliesTheTetTermAlone) {
+  // PointData::stabilizationScale s (a coarsened simulation's) gives exactly the tet term of c s:
+  // the solver at (c, s) has the forces and the energy of the solver at (c s, 1).
+  const auto mesh = mfem::test::beamMesh();
+  CpuSolver scaled(mesh, freeSettings(0.8), 1, false, 0.25), reference(mesh, freeSettings(0.2));
+  CpuSolver unscaled(mesh, freeSettings(0.8));
+  EXPECT_EQ(scaled.pointData().stabilizationScale, 0.25);
+  const auto x = jittered(scaled.pointData(), 0.02, 5);
+  for (CpuSolver* s : {&scaled, &reference, &unscaled}) s->setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
+  const auto fs = scaled.internalForces(), fr = reference.internalForces(), fu = unscaled.internalForces();
+  double apart = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_LT(glm::length(fs[i] - fr[i]), 1e-10 * sumNorm(fr)) << i;
+    apart += glm::length(fu[i] - fr[i]);
+  }
+  EXPECT_GT(apart, 1e-3 * sumNorm(fr)) << "the saw-tooth should load the tet term, or the test proves nothing";
+  EXPECT_NEAR(scaled.elasticEnergy(), reference.elasticEnergy(), 1e-10 * reference.elasticEnergy());
+  EXPECT_NEAR(scaled.stableDt(), reference.stableDt(), 1e-9 * reference.stableDt());
+}
+
+TEST(Stabilization, CoarsenedScaleKeepsTheLoadedSpacingsStrength) {
+  EXPECT_DOUBLE_EQ(coarsenedStabilizationScale(0.2, 0.5), 0.4);  // coarser points: k times the spacing kept
+  EXPECT_DOUBLE_EQ(coarsenedStabilizationScale(0.5, 0.2), 1.0);  // finer: c as it is
+  EXPECT_DOUBLE_EQ(coarsenedStabilizationScale(0.3, 0.3), 1.0);
+  EXPECT_THROW(coarsenedStabilizationScale(0.0, 0.3), std::invalid_argument);
+  EXPECT_THROW(coarsenedStabilizationScale(0.3, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(CpuSolver(mfem::test::beamMesh(), freeSettings(0.4), 1, false, 0.0), std::invalid_argument);
+  EXPECT_THROW(CpuSolver(mfem::test::beamMesh(), freeSettings(0.4), 1, false, 1.5), std::invalid_argument);
+}
+
 TEST(Stabilization, ForcesSumToZeroWithZeroTorque) {
   CpuSolver solver(mfem::test::beamMesh(), freeSettings(0.5));
   const auto x = jittered(solver.pointData(), 0.02, 3);
@@ -135,7 +165,7 @@ TEST(Stabilization, PairFormIsTheTetForm) {
   for (std::uint32_t i = 0; i < d.size(); ++i) F[i] = core::deformationGradient(d, x, i);
   std::vector<Mat3> VD(d.tets.size());
   for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = core::tetDifference(d, x, F, t);
-  const double k = core::stabilizationModulus(solver.settings().material);
+  const double k = core::stabilizationModulus(solver.settings().material, solver.pointData());
   double matrixScale = 0.0, forceScale = 0.0, matrixWorst = 0.0, forceWorst = 0.0;
   for (std::uint32_t p = 0; p < d.size(); ++p) {
     const core::StabilizationResponse tet = core::stabilizationResponse(d, VD, p, k);

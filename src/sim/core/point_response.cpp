@@ -2,6 +2,11 @@
 
 #include "sim/core/thread_pool.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace mfem::sim::core {
 namespace {
 
@@ -36,7 +41,22 @@ Vec3 gatherForce(const PointData& d, const std::vector<Mat3>& G, std::uint32_t p
   return f;
 }
 
-double stabilizationModulus(const Material& m) { return 2.0 * m.stabilization * lameMu(m); }
+double stabilizationModulus(const Material& m, const PointData& data) {
+  return 2.0 * m.stabilization * lameMu(m) * data.stabilizationScale;
+}
+
+double coarsenedStabilizationScale(double loaded, double simulated) {
+  if (!(loaded > 0.0 && std::isfinite(loaded) && simulated > 0.0 && std::isfinite(simulated)))
+    throw std::invalid_argument("coarsenedStabilizationScale: spacings must be > 0 and finite");
+  return std::min(1.0, loaded / simulated);
+}
+
+double checkedStabilizationScale(double scale, const char* who) {
+  if (!(scale > 0.0 && scale <= 1.0))
+    throw std::invalid_argument(std::string(who) + ": the stabilisation scale must be in (0, 1], got " +
+                                std::to_string(scale));
+  return scale;
+}
 
 Mat3 tetDifference(const PointData& d, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t) {
   const glm::uvec4 c = d.tets[t];
@@ -121,7 +141,7 @@ std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>&
     }
   });
   std::vector<Vec3> tetForce(n, Vec3(0.0)), f(n);
-  if (const Real k = stabilizationModulus(material); k > 0.0) addStabilizationForces(data, x, F, k, G, tetForce, pool);
+  if (const Real k = stabilizationModulus(material, data); k > 0.0) addStabilizationForces(data, x, F, k, G, tetForce, pool);
   forEach(pool, n, [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) f[p] = gatherForce(data, G, p) + tetForce[p];
   });

@@ -42,7 +42,18 @@ Vec3 gatherForce(const PointData& data, const std::vector<Mat3>& G, std::uint32_
 // Its force is -dE/dx in the gather form: Fbar_t depends on F_v, which adds k/4 sum_{t at v} V_t D_t
 // to v's force matrix G_v (gatherForce then spreads it like the elastic stress), and F_t on the
 // corners directly, which gives p the tet force -k sum_{t at p} V_t D_t g_{t,p}.
-double stabilizationModulus(const Material& material);
+// Times data.stabilizationScale: k = 2 c mu s.
+double stabilizationModulus(const Material& material, const PointData& data);
+// The scale for points of mean tet edge `simulated` that stand for a loaded mesh of mean edge
+// `loaded` (the simulation-resolution knob, docs/DESIGN.md section 6): min(1, loaded / simulated).
+// The tet term's stiffening of a smooth field grows with the tet size, so at a fixed c coarser
+// points lock more than the mesh c was chosen on; keeping k times the spacing makes a coarsened
+// run stiffen as the loaded mesh does. A finer simulation keeps c (it converges as it is refined).
+// Throws std::invalid_argument unless both are > 0 and finite.
+double coarsenedStabilizationScale(double loaded, double simulated);
+// `scale` when it is in (0, 1] (what the solvers accept as PointData::stabilizationScale), else
+// std::invalid_argument naming `who`.
+double checkedStabilizationScale(double scale, const char* who);
 // V_t (F_t - Fbar_t) of tet t; F: #N MLS gradients at x.
 Mat3 tetDifference(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t);
 struct StabilizationResponse {

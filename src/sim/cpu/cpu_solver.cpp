@@ -13,9 +13,10 @@
 
 namespace mfem::sim::cpu {
 
-CpuSolver::CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads, bool watchdog)
+CpuSolver::CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads, bool watchdog, double stabilizationScale)
     : mesh_(std::move(mesh)),
       settings_(std::move(settings)),
+      stabilizationScale_(checkedStabilizationScale(stabilizationScale, "CpuSolver")),
       pool_(std::make_unique<ThreadPool>(threads)),
       watchdog_(watchdog ? std::make_unique<StateWatchdog>() : nullptr) {
   validateSettings(settings_);
@@ -27,6 +28,7 @@ CpuSolver::~CpuSolver() = default;
 
 void CpuSolver::rebuild() {
   data_ = initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density, settings_.integration);
+  data_.stabilizationScale = stabilizationScale_;
   spectrum_.invalidate();
   const std::size_t n = data_.size();
   forceMatrix_.assign(n, Mat3(0.0));
@@ -251,14 +253,14 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
   guardStiffening_ = guardStiffening(rows_, pointStiffening_);
   planStiffening_.reset();  // gathered when the next plan asks
   shownEnergyCurrent_ = false;
-  if (const Real k = stabilizationModulus(settings_.material); k > 0.0) {
+  if (const Real k = stabilizationModulus(settings_.material, data_); k > 0.0) {
     addStabilizationForces(data_, x, gradient_, k, forceMatrix_, tetForce_, pool_.get());
     strainPosition_ = x;  // for the energy's stabilisation share, when it is asked for
   }
 }
 
 const std::vector<double>& CpuSolver::strainEnergyDensity() const {
-  const Real k = stabilizationModulus(settings_.material);
+  const Real k = stabilizationModulus(settings_.material, data_);
   if (!(k > 0.0)) return energyDensity_;
   if (!shownEnergyCurrent_) {
     shownEnergy_ = energyDensity_;
@@ -273,7 +275,7 @@ void CpuSolver::forcePass(double dt) {
   // The dragged neighbourhood's centroid is read by all of it, so it is taken before any point moves.
   const Vec3 dragPull = dragActive_ ? settings_.dragStiffness * (dragTarget_ + dragOffset_ - dragCentroid()) : Vec3(0.0);
   const Real c = settings_.material.damping;
-  const bool stabilized = stabilizationModulus(settings_.material) > 0.0;
+  const bool stabilized = stabilizationModulus(settings_.material, data_) > 0.0;
   pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
       if (fixed_[p]) {
@@ -334,7 +336,7 @@ double CpuSolver::elasticEnergy() const {
     density[i] = r.energyDensity;
     F[i] = r.F;
   }
-  if (const Real k = stabilizationModulus(settings_.material); k > 0.0)
+  if (const Real k = stabilizationModulus(settings_.material, data_); k > 0.0)
     addStabilizationEnergy(data_, position_, F, k, density, nullptr);
   double e = 0.0;
   for (std::uint32_t i = 0; i < n; ++i) e += data_.volume[i] * density[i];

@@ -37,7 +37,10 @@ class CpuSolver {
   // watchdog's check (sim/cpu/state_watchdog.h), as GpuSolver::step() does; off by default, since a
   // reference run must show a blow-up rather than restore it. Throws std::invalid_argument when
   // the settings are invalid (see validateSettings) or a fixed index is out of range.
-  CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads = 1, bool watchdog = false);
+  // stabilizationScale: PointData::stabilizationScale of every precompute (coarsenedStabilizationScale
+  // for points coarser than the loaded mesh; in (0, 1], else std::invalid_argument).
+  CpuSolver(mesh::TetMesh mesh, Settings settings, unsigned threads = 1, bool watchdog = false,
+            double stabilizationScale = 1.0);
   ~CpuSolver();
   CpuSolver(const CpuSolver&) = delete;
   CpuSolver& operator=(const CpuSolver&) = delete;
@@ -144,6 +147,7 @@ class CpuSolver {
 
   mesh::TetMesh mesh_;
   Settings settings_;
+  double stabilizationScale_;  // PointData::stabilizationScale of every precompute
   PointData data_;
   std::unique_ptr<ThreadPool> pool_;
   std::vector<Vec3> position_, velocity_;

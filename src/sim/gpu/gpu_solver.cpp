@@ -37,13 +37,17 @@ void fillNaN(const gl::Buffer& b) {
 
 }  // namespace
 
-GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings) : mesh_(std::move(mesh)), settings_(std::move(settings)) {
+GpuSolver::GpuSolver(mesh::TetMesh mesh, Settings settings, double stabilizationScale)
+    : mesh_(std::move(mesh)),
+      settings_(std::move(settings)),
+      stabilizationScale_(core::checkedStabilizationScale(stabilizationScale, "GpuSolver")) {
   validateSettings(settings_);
   rebuild();
 }
 
 void GpuSolver::rebuild() {
   data_ = core::initPointData(mesh_, settings_.kernel, settings_.support, settings_.material.density, settings_.integration);
+  data_.stabilizationScale = stabilizationScale_;
   spectrum_.invalidate();
   fixed_ = core::fixedPoints(data_, settings_);
   static_ = uploadStaticData(data_, fixed_);
@@ -64,7 +68,7 @@ void GpuSolver::rebuild() {
 }
 
 void GpuSolver::updateStabilization() {
-  const bool on = core::stabilizationModulus(settings_.material) > 0.0;
+  const bool on = core::stabilizationModulus(settings_.material, data_) > 0.0;
   if (on && !stabilization_) stabilization_ = std::make_unique<Stabilization>(data_, G_);
   if (!on) stabilization_.reset();
   const MaterialModel model = settings_.material.model;
@@ -146,7 +150,7 @@ void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
   const GLsizei n = GLsizei(size());
   if (stabilization_) {
     strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material, clock);
-    stabilization_->run(ping_, static_, core::stabilizationModulus(settings_.material));
+    stabilization_->run(ping_, static_, core::stabilizationModulus(settings_.material, data_));
   } else {
     strain_->run(ping_, static_, G_.capture, n, settings_.material, clock);
   }
@@ -159,7 +163,7 @@ void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
 
 void GpuSolver::addStabilizationEnergy() const {
   if (!energyPending_ || !stabilization_) return;
-  stabilization_->addEnergy(pong_, static_, core::stabilizationModulus(settings_.material));
+  stabilization_->addEnergy(pong_, static_, core::stabilizationModulus(settings_.material, data_));
   energyPending_ = false;
 }
 

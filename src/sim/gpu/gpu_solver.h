@@ -48,8 +48,8 @@ namespace mfem::sim::gpu {
 class GpuSolver {
  public:
   // Throws std::invalid_argument for invalid settings (validateSettings) or a bad fixed index,
-  // gl::ShaderError when a pass does not build.
-  GpuSolver(mesh::TetMesh mesh, Settings settings);
+  // gl::ShaderError when a pass does not build. stabilizationScale: as CpuSolver's.
+  GpuSolver(mesh::TetMesh mesh, Settings settings, double stabilizationScale = 1.0);
   GpuSolver(const GpuSolver&) = delete;
   GpuSolver& operator=(const GpuSolver&) = delete;
 
@@ -174,6 +174,7 @@ class GpuSolver {
 
   mesh::TetMesh mesh_;
   Settings settings_;
+  double stabilizationScale_;  // core::PointData::stabilizationScale of every precompute
   core::PointData data_;
   std::vector<std::uint8_t> fixed_;
   StaticData static_;

@@ -79,7 +79,7 @@ std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed) 
   if (settings.drag) d.push_back({"MFEM_DRAG"});
   if (settings.floor) d.push_back({"MFEM_FLOOR"});
   if (settings.sphere) d.push_back({"MFEM_SPHERE"});
-  if (core::stabilizationModulus(settings.material) > 0.0) d.push_back({"MFEM_STABILIZE"});
+  if (settings.material.stabilization > 0.0) d.push_back({"MFEM_STABILIZE"});
   return d;
 }
 

@@ -2,7 +2,7 @@
 // The tet stabilisation on the GPU (docs/DESIGN.md sections 2-3), the twin of
 // core::stabilizationForces (and, for the energy, core::tetDifference and
 // core::stabilizationResponse): its tet data, buffers and passes. While
-// core::stabilizationModulus(material) > 0 a substep is
+// core::stabilizationModulus(material, data) > 0 a substep is
 //   STRAIN    (G -> strainForceMatrices, F -> gradient; capture strainCapture())
 //   STABILIZE one vertex per point, over its tet pairs: G' = G + k/4 sum_{t at p} VD_t -> the
 //             solver's ForceMatrices, and the tet force h_p = -k sum_{t at p} VD_t g_{t,p} -> tetForce
@@ -31,7 +31,7 @@ class Stabilization {
   // STRAIN's capture while stabilised: binding 0 = G (3 #N texels), binding 1 = F (3 #N texels).
   const gl::TransformFeedback& strainCapture() const { return strainCapture_; }
   // STABILIZE from the read set `read`, after STRAIN has filled strainCapture(); k =
-  // core::stabilizationModulus(material) in Pa.
+  // core::stabilizationModulus(material, data) in Pa.
   void run(const PointState& read, const StaticData& data, double k) const;
   // TET then STABILIZE_ENERGY: the energy density in `out`'s g0.w gains each point's share of the
   // stabilisation energy, from `strained` (the positions STRAIN last read) and STRAIN's F, which

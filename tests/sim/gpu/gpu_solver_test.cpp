@@ -18,9 +18,10 @@ namespace cpu = mfem::sim::cpu;
 namespace {
 
 // Runs both solvers `substeps` substeps of the CPU's stable dt; returns max |x_gpu - x_cpu| / diag.
-double relativeDivergence(const mfem::mesh::TetMesh& mesh, const Settings& settings, int substeps) {
-  cpu::CpuSolver reference(mesh, settings);
-  GpuSolver gpu(mesh, settings);
+double relativeDivergence(const mfem::mesh::TetMesh& mesh, const Settings& settings, int substeps,
+                          double stabilizationScale = 1.0) {
+  cpu::CpuSolver reference(mesh, settings, 1, false, stabilizationScale);
+  GpuSolver gpu(mesh, settings, stabilizationScale);
   const double dt = reference.stableDt();
   for (int s = 0; s < substeps; ++s) {
     reference.substep(dt);
@@ -76,6 +77,15 @@ TEST_F(GpuSolverTest, StabilizedBeamFollowsCpuFor500Substeps) {
     EXPECT_LT(d, kTrajectoryTolerance) << "c = " << c;
     RecordProperty("beam_relative_difference_c" + std::to_string(int(10 * c)), mfem::test::scientific(d));
   }
+}
+
+TEST_F(GpuSolverTest, ScaledStabilizationFollowsCpuFor500Substeps) {
+  // A coarsened simulation's tet term (PointData::stabilizationScale) reaches the GPU's k too.
+  Settings settings = mfem::test::cantileverSettings();
+  settings.material.stabilization = 0.7;
+  const double d = relativeDivergence(mfem::test::beamMesh(), settings, 500, 0.4);
+  EXPECT_LT(d, kTrajectoryTolerance);
+  RecordProperty("beam_relative_difference", mfem::test::scientific(d));
 }
 
 TEST_F(GpuSolverTest, StabilizedLiverFollowsCpuFor500Substeps) {

@@ -157,7 +157,7 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   gpu.substep(dt);
 
   // G' = G + k/4 sum VD_t of STABILIZE against the reference functions, at x.
-  const double k = core::stabilizationModulus(settings.material);
+  const double k = core::stabilizationModulus(settings.material, d);
   std::vector<glm::dmat3> expected(d.size()), F(d.size());
   for (std::uint32_t i = 0; i < d.size(); ++i) {
     const core::PointResponse r = core::pointResponse(d, x, i, settings.material);
