@@ -124,7 +124,7 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   sliderOnRelease("tet stabilisation c", m.stabilization, 0.0, 2.0, "%.3g", stabilization);
   ImGui::TextDisabled("nu, kv and c apply on release (they re-estimate\nthe stable step); c restarts the body from rest");
   if (stats.stabilizationScale < 1.0)
-    ImGui::TextDisabled("points coarser than the mesh: the tet term runs at\nc x %.2f (the mesh's k x spacing kept)", stats.stabilizationScale);
+    ImGui::TextDisabled("points coarser than the mesh: tet term\nat c x %.2f (the mesh's k x spacing kept)", stats.stabilizationScale);
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
   ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
   sliderDouble("drag stiffness [1/s2]", s.dragStiffness, 10.0, 1e6, "%.3g", true);
