@@ -2,8 +2,9 @@
 //               [--strict] [--backend cpu|gpu] [--cfl-safety C] [SCENE.json]
 // --backend gpu runs the GPU solver in a headless EGL context (when built with it).
 // Runs the CPU solver soak (soak.h) on a scene (default: data/scenes/liver.json) and prints one
-// line (--status-every N adds a status line every N frames to --trace's events); exit 0 when every frame stayed finite (after the watchdog; --strict: and under the
-// runaway speed limit, with no watchdog), 1 when not, 2 on bad arguments.
+// line (--status-every N adds a status line every N frames to --trace's events); exit 0 when
+// every frame stayed finite (after the watchdog; --strict: and under the runaway speed limit, with
+// no watchdog), 1 when not, 2 on bad arguments.
 #include "mesh/load_mesh.h"
 #include "sim/scene.h"
 #include "soak.h"

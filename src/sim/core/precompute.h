@@ -72,11 +72,12 @@ struct PointData {
   std::vector<std::uint32_t> tetPairs;       // #tet pairs
   std::vector<glm::dvec4> tetPairA, tetPairC;  // #tet pairs each
 
-  // Diagnostics.
-  Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)
   // The tet stabilisation's strength relative to material.stabilization (stabilizationModulus): 1,
   // or below 1 for points coarser than the mesh the user loaded (coarsenedStabilizationScale).
   Real stabilizationScale = 1.0;
+
+  // Diagnostics.
+  Real meanEdge = 0.0;           // mean tet edge length, m (the spacing `support` multiplies)
   Real baseSupport = 0.0;        // support factor * meanEdge, m
   Real minSpacing = 0.0;         // smallest |X_j - X_i| over all neighbour pairs, m (CFL length a)
   Real restDiagonal = 0.0;       // rest bounding-box diagonal, m (sim::runawaySpeedLimit's D)
