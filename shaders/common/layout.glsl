@@ -25,7 +25,7 @@
 #define MFEM_UNIT_TET_GRADIENT_VOLUME 12  // samplerBuffer RGBA32F: texel 4t+a = (g_a 1/m, V_t m^3)
 #define MFEM_UNIT_POINT_TET_OFFSET 13     // usamplerBuffer R32UI: point -> tet CSR offsets, #N + 1
 #define MFEM_UNIT_POINT_TETS 14           // usamplerBuffer R32UI: 4 t + a per corner a of tet t at the point
-#define MFEM_UNIT_GRADIENT 15             // samplerBuffer RGBA32F: F_i, 3 texels per point (columns, w 0)
+#define MFEM_UNIT_GRADIENT 15             // samplerBuffer RGBA32F: F_i, 3 texels per point (columns, w = u_i's components)
 #define MFEM_UNIT_TET_DIFFERENCE 16       // samplerBuffer RGBA32F: V_t (F_t - Fbar_t), 3 texels per tet
 #define MFEM_UNIT_TET_FORCE 17            // samplerBuffer RGBA32F: (tet force h_p N, 0) per point
 #define MFEM_UNIT_TET_PAIR_OFFSET 21      // usamplerBuffer R32UI: point -> tet pair CSR offsets, #N + 1

@@ -5,8 +5,10 @@
 //      48 bytes per point), with the 4th components: g0.w strain energy density (J/m^3),
 //      g1.w von Mises of the model's stress (Pa), g2.w det F.
 //      MFEM_MATERIAL_MODEL: the MaterialModel as an integer (elasticity.glsl kModel*; absent: StVK).
-//      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 (w 0),
-//      captured interleaved into the second buffer (after gl_NextBuffer), for pass TET.
+//      MFEM_STABILIZE (the tet stabilisation is on): also F_i as three columns gradient0..2 with
+//      u_i = x_i - X_i in their w components (column c's w = u_i[c]), captured interleaved into the
+//      second buffer (after gl_NextBuffer), for passes STABILIZE and TET: one record per point
+//      holds all they read of it.
 //      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
 //      r_i stretchStiffening(equivalentStretch(F)) (core::guardStiffening; float bits: non-negative
 //      floats order like their bits) into the substep clock, for clock.comp.
@@ -51,8 +53,9 @@ void main() {
     if (bits > clockStiffeningBits) atomicMax(clockStiffeningBits, bits);  // the word only grows: most skip the atomic
   }
 #ifdef MFEM_STABILIZE
-  gradient0 = vec4(F[0], 0.0);
-  gradient1 = vec4(F[1], 0.0);
-  gradient2 = vec4(F[2], 0.0);
+  vec3 u = position.xyz - texelFetch(restPositionMass, i).xyz;  // as displacement(i) reads it
+  gradient0 = vec4(F[0], u.x);
+  gradient1 = vec4(F[1], u.y);
+  gradient2 = vec4(F[2], u.z);
 #endif
 }

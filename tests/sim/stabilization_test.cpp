@@ -164,12 +164,13 @@ TEST(Stabilization, PairFormIsTheTetForm) {
   std::vector<Mat3> F(d.size());
   for (std::uint32_t i = 0; i < d.size(); ++i) F[i] = core::deformationGradient(d, x, i);
   std::vector<Mat3> VD(d.tets.size());
-  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = core::tetDifference(d, x, F, t);
+  const std::vector<Vec3> u = core::displacements(d, x);
+  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = core::tetDifference(d, u, F, t);
   const double k = core::stabilizationModulus(solver.settings().material, solver.pointData());
   double matrixScale = 0.0, forceScale = 0.0, matrixWorst = 0.0, forceWorst = 0.0;
   for (std::uint32_t p = 0; p < d.size(); ++p) {
     const core::StabilizationResponse tet = core::stabilizationResponse(d, VD, p, k);
-    const core::StabilizationResponse pair = core::stabilizationForces(d, x, F, p, k);
+    const core::StabilizationResponse pair = core::stabilizationForces(d, u, F, p, k);
     for (int c = 0; c < 3; ++c) {
       matrixScale = std::max(matrixScale, glm::length(tet.forceMatrix[c]));
       matrixWorst = std::max(matrixWorst, glm::length(pair.forceMatrix[c] - tet.forceMatrix[c]));

@@ -58,12 +58,18 @@ double checkedStabilizationScale(double scale, const char* who) {
   return scale;
 }
 
-Mat3 tetDifference(const PointData& d, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t) {
+std::vector<Vec3> displacements(const PointData& d, const std::vector<Vec3>& x) {
+  std::vector<Vec3> u(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) u[i] = x[i] - d.restPosition[i];
+  return u;
+}
+
+Mat3 tetDifference(const PointData& d, const std::vector<Vec3>& u, const std::vector<Mat3>& F, std::uint32_t t) {
   const glm::uvec4 c = d.tets[t];
   Mat3 D(1.0);
   Mat3 mean(0.0);
   for (int a = 0; a < 4; ++a) {
-    D += glm::outerProduct(x[c[a]] - d.restPosition[c[a]], d.tetGradient[t][a]);
+    D += glm::outerProduct(u[c[a]], d.tetGradient[t][a]);
     mean += F[c[a]];
   }
   return d.tetVolume[t] * (D - 0.25 * mean);
@@ -88,11 +94,11 @@ StabilizationResponse stabilizationResponse(const PointData& d, const std::vecto
   return r;
 }
 
-void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<double>& energyDensity, ThreadPool* pool) {
   std::vector<Mat3> VD(data.tets.size());
   forEach(pool, VD.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto t = std::uint32_t(begin); t < end; ++t) VD[t] = tetDifference(data, x, F, t);
+    for (auto t = std::uint32_t(begin); t < end; ++t) VD[t] = tetDifference(data, u, F, t);
   });
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p)
@@ -100,15 +106,15 @@ void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& x, c
   });
 }
 
-StabilizationResponse stabilizationForces(const PointData& d, const std::vector<Vec3>& x, const std::vector<Mat3>& F,
+StabilizationResponse stabilizationForces(const PointData& d, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
                                           std::uint32_t p, Real k) {
   StabilizationResponse r;
-  const Vec3 up = x[p] - d.restPosition[p];
+  const Vec3 up = u[p];
   for (std::uint32_t e = d.tetPairOffset[p]; e < d.tetPairOffset[p + 1]; ++e) {
     const std::uint32_t q = d.tetPairs[e];
     const glm::dvec4& A = d.tetPairA[e];
     const glm::dvec4& C = d.tetPairC[e];
-    const Vec3 du = x[q] - d.restPosition[q] - up;
+    const Vec3 du = u[q] - up;
     const Mat3 Fq = F[q] - Mat3(1.0);
     r.forceMatrix += glm::outerProduct(du, Vec3(A)) - 0.25 * A.w * Fq;
     r.tetForce += C.w * du - Fq * Vec3(C);
@@ -118,11 +124,11 @@ StabilizationResponse stabilizationForces(const PointData& d, const std::vector<
   return r;
 }
 
-void addStabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool) {
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
-      const StabilizationResponse r = stabilizationForces(data, x, F, p, k);
+      const StabilizationResponse r = stabilizationForces(data, u, F, p, k);
       G[p] += r.forceMatrix;
       tetForce[p] = r.tetForce;
     }
@@ -141,7 +147,8 @@ std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>&
     }
   });
   std::vector<Vec3> tetForce(n, Vec3(0.0)), f(n);
-  if (const Real k = stabilizationModulus(material, data); k > 0.0) addStabilizationForces(data, x, F, k, G, tetForce, pool);
+  if (const Real k = stabilizationModulus(material, data); k > 0.0)
+    addStabilizationForces(data, displacements(data, x), F, k, G, tetForce, pool);
   forEach(pool, n, [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) f[p] = gatherForce(data, G, p) + tetForce[p];
   });

@@ -54,8 +54,12 @@ double coarsenedStabilizationScale(double loaded, double simulated);
 // `scale` when it is in (0, 1] (what the solvers accept as PointData::stabilizationScale), else
 // std::invalid_argument naming `who`.
 double checkedStabilizationScale(double scale, const char* who);
-// V_t (F_t - Fbar_t) of tet t; F: #N MLS gradients at x.
-Mat3 tetDifference(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, std::uint32_t t);
+// The tet term's functions take the state as displacements u = x - X (#N, m) with the MLS gradients
+// F (#N) at it: they read u, never x, so a solver that keeps the u of its strain pass beside F reads
+// one array per point fewer.
+std::vector<Vec3> displacements(const PointData& data, const std::vector<Vec3>& x);
+// V_t (F_t - Fbar_t) of tet t.
+Mat3 tetDifference(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, std::uint32_t t);
 struct StabilizationResponse {
   Mat3 forceMatrix{0.0};  // k/4 sum_{t at p} V_t D_t, N m (adds to G_p)
   Vec3 tetForce{0.0};     // -k sum_{t at p} V_t D_t g_{t,p}, N
@@ -66,18 +70,17 @@ StabilizationResponse stabilizationResponse(const PointData& data, const std::ve
                                             Real k);
 // The stabilisation energy of a whole state in the tet form, the one place the two functions above
 // are run over the mesh (the energy has no pair form): for every point p, energyDensity[p] += its
-// share of the energy / V_p (J/m^3). F: #N MLS gradients at x; k = stabilizationModulus(material).
-// pool: optional (null: serial).
-void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+// share of the energy / V_p (J/m^3). k = stabilizationModulus(material). pool: optional (null: serial).
+void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<double>& energyDensity, ThreadPool* pool);
 
 // The same forces in pair form, what the substeps run (one sweep over each point's tet pairs,
 // PointData::tetPairs, instead of one over the tets and one over the points): G[p] += k/4 sum_{t at p}
 // V_t D_t and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to stabilizationResponse's up to
-// rounding, without the energy. F: #N MLS gradients at x; pool: optional (null: serial).
-StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F,
+// rounding, without the energy. pool: optional (null: serial).
+StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
                                           std::uint32_t p, Real k);
-void addStabilizationForces(const PointData& data, const std::vector<Vec3>& x, const std::vector<Mat3>& F, Real k,
+void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool);
 
 // Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i) plus the

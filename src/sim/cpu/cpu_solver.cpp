@@ -38,6 +38,7 @@ void CpuSolver::rebuild() {
   stretch_.assign(n, 1.0);
   pointStiffening_.assign(n, 1.0);
   gradient_.assign(n, Mat3(1.0));
+  displacement_.assign(n, Vec3(0.0));
   tetForce_.assign(n, Vec3(0.0));
   dragWeight_.assign(n, 0.0);
   dragActive_ = false;
@@ -75,7 +76,8 @@ void CpuSolver::reset() {
   position_ = data_.restPosition;
   velocity_.assign(data_.size(), Vec3(0.0));
   std::fill(energyDensity_.begin(), energyDensity_.end(), 0.0);
-  strainPosition_.clear();
+  std::fill(gradient_.begin(), gradient_.end(), Mat3(1.0));  // at rest: the tet term's share is 0
+  std::fill(displacement_.begin(), displacement_.end(), Vec3(0.0));
   shownEnergyCurrent_ = false;
   std::fill(vonMises_.begin(), vonMises_.end(), 0.0);
   std::fill(detF_.begin(), detF_.end(), 1.0);
@@ -247,16 +249,15 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       pointStiffening_[i] = std::isfinite(r.stretch) ? stretchStiffening(settings_.material, r.stretch)
                                                      : std::numeric_limits<Real>::infinity();
       gradient_[i] = r.F;
+      displacement_[i] = x[i] - data_.restPosition[i];
     }
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
   guardStiffening_ = guardStiffening(rows_, pointStiffening_);
   planStiffening_.reset();  // gathered when the next plan asks
   shownEnergyCurrent_ = false;
-  if (const Real k = stabilizationModulus(settings_.material, data_); k > 0.0) {
-    addStabilizationForces(data_, x, gradient_, k, forceMatrix_, tetForce_, pool_.get());
-    strainPosition_ = x;  // for the energy's stabilisation share, when it is asked for
-  }
+  if (const Real k = stabilizationModulus(settings_.material, data_); k > 0.0)
+    addStabilizationForces(data_, displacement_, gradient_, k, forceMatrix_, tetForce_, pool_.get());
 }
 
 const std::vector<double>& CpuSolver::strainEnergyDensity() const {
@@ -264,8 +265,7 @@ const std::vector<double>& CpuSolver::strainEnergyDensity() const {
   if (!(k > 0.0)) return energyDensity_;
   if (!shownEnergyCurrent_) {
     shownEnergy_ = energyDensity_;
-    if (strainPosition_.size() == data_.size())  // else at rest since reset(): no share
-      addStabilizationEnergy(data_, strainPosition_, gradient_, k, shownEnergy_, pool_.get());
+    addStabilizationEnergy(data_, displacement_, gradient_, k, shownEnergy_, pool_.get());
     shownEnergyCurrent_ = true;
   }
   return shownEnergy_;
@@ -337,7 +337,7 @@ double CpuSolver::elasticEnergy() const {
     F[i] = r.F;
   }
   if (const Real k = stabilizationModulus(settings_.material, data_); k > 0.0)
-    addStabilizationEnergy(data_, position_, F, k, density, nullptr);
+    addStabilizationEnergy(data_, displacements(data_, position_), F, k, density, nullptr);
   double e = 0.0;
   for (std::uint32_t i = 0; i < n; ++i) e += data_.volume[i] * density[i];
   return e;

@@ -155,7 +155,7 @@ class CpuSolver {
   std::vector<double> energyDensity_, vonMises_, detF_;  // per point, the last strain pass's
   std::vector<Real> stretch_;        // per point, largest principal stretch of F (last strain pass)
   std::vector<Mat3> gradient_;       // per point, F of the last strain pass
-  std::vector<Vec3> strainPosition_;  // the positions of the last strain pass, when stabilised
+  std::vector<Vec3> displacement_;   // per point, u = x - X of the last strain pass (the tet term's input)
   mutable std::vector<double> shownEnergy_;  // energyDensity_ plus the stabilisation's share
   mutable bool shownEnergyCurrent_ = false;  // shownEnergy_ is of the last strain pass
   std::vector<Vec3> tetForce_;       // per point, the stabilisation's tet force, N

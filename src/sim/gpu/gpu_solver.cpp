@@ -150,7 +150,7 @@ void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
   const GLsizei n = GLsizei(size());
   if (stabilization_) {
     strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material, clock);
-    stabilization_->run(ping_, static_, core::stabilizationModulus(settings_.material, data_));
+    stabilization_->run(core::stabilizationModulus(settings_.material, data_));
   } else {
     strain_->run(ping_, static_, G_.capture, n, settings_.material, clock);
   }
@@ -163,7 +163,7 @@ void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
 
 void GpuSolver::addStabilizationEnergy() const {
   if (!energyPending_ || !stabilization_) return;
-  stabilization_->addEnergy(pong_, static_, core::stabilizationModulus(settings_.material, data_));
+  stabilization_->addEnergy(static_, core::stabilizationModulus(settings_.material, data_));
   energyPending_ = false;
 }
 

@@ -35,10 +35,8 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
   glTransformFeedbackBufferBase(stabilizeCapture_.id(), 1, tetForce_.buffer.id());
 }
 
-void Stabilization::run(const PointState& read, const StaticData& data, double k) const {
+void Stabilization::run(double k) const {
   glProgramUniform1f(stabilizePass_.id(), stiffness_, float(k));
-  glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
-  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
   glBindTextureUnit(layout::kUnitForceMatrix, strainForceMatrices_.view.id());
   glBindTextureUnit(layout::kUnitGradient, gradient_.view.id());
   glBindTextureUnit(layout::kUnitTetPairOffset, tets_.pairOffset.view.id());
@@ -49,9 +47,7 @@ void Stabilization::run(const PointState& read, const StaticData& data, double k
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // FORCE binds G' there
 }
 
-void Stabilization::addEnergy(const PointState& strained, const StaticData& data, double k) const {
-  glBindTextureUnit(layout::kUnitPosition, strained.positionView.id());
-  glBindTextureUnit(layout::kUnitRestPositionMass, data.restPositionMass.view.id());
+void Stabilization::addEnergy(const StaticData& data, double k) const {
   glBindTextureUnit(layout::kUnitTetCorners, data.tetCorners.view.id());
   glBindTextureUnit(layout::kUnitTetGradientVolume, tets_.gradientVolume.view.id());
   glBindTextureUnit(layout::kUnitGradient, gradient_.view.id());

@@ -30,13 +30,13 @@ class Stabilization {
 
   // STRAIN's capture while stabilised: binding 0 = G (3 #N texels), binding 1 = F (3 #N texels).
   const gl::TransformFeedback& strainCapture() const { return strainCapture_; }
-  // STABILIZE from the read set `read`, after STRAIN has filled strainCapture(); k =
-  // core::stabilizationModulus(material, data) in Pa.
-  void run(const PointState& read, const StaticData& data, double k) const;
+  // STABILIZE, after STRAIN has filled strainCapture() (it reads only STRAIN's records, which carry
+  // each point's u beside its F); k = core::stabilizationModulus(material, data) in Pa.
+  void run(double k) const;
   // TET then STABILIZE_ENERGY: the energy density in `out`'s g0.w gains each point's share of the
-  // stabilisation energy, from `strained` (the positions STRAIN last read) and STRAIN's F, which
-  // must still be in place (no substep since).
-  void addEnergy(const PointState& strained, const StaticData& data, double k) const;
+  // stabilisation energy, from STRAIN's (F, u) records, which must still be in place (no substep
+  // since).
+  void addEnergy(const StaticData& data, double k) const;
   // h_p of the last run: RGBA32F, #N texels (h N, 0), for FORCE.
   const gl::Texture& tetForce() const { return tetForce_.view; }
 
@@ -47,7 +47,7 @@ class Stabilization {
   TetData tets_;
   GLsizei points_ = 0, tetCount_ = 0;
   TextureBuffer strainForceMatrices_;  // STRAIN's G, 3 #N texels in the ForceMatrices layout
-  TextureBuffer gradient_;             // F_i, 3 #N texels (columns, w 0)
+  TextureBuffer gradient_;             // F_i, 3 #N texels (columns, w = u_i's components)
   TextureBuffer tetDifference_;        // VD_t, 3 #T texels (columns, w 0)
   TextureBuffer tetForce_;             // h_p, #N texels
   gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_;

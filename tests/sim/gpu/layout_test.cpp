@@ -89,9 +89,8 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
   expectUnits(stabilizedForce, {{"forceMatrices", layout::kUnitForceMatrix}, {"tetForces", layout::kUnitTetForce}});
   const mfem::gl::Program tet = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/tet_difference.vert"}}, {},
                                                        {"vd0", "vd1", "vd2"}, GL_INTERLEAVED_ATTRIBS);
-  expectUnits(tet, {{"positions", layout::kUnitPosition},
-                    {"restPositionMass", layout::kUnitRestPositionMass},
-                    {"tetCorners", layout::kUnitTetCorners},
+  // TET and STABILIZE read u from STRAIN's (F, u) records, not the positions.
+  expectUnits(tet, {{"tetCorners", layout::kUnitTetCorners},
                     {"tetGradientVolume", layout::kUnitTetGradientVolume},
                     {"gradients", layout::kUnitGradient}});
   const mfem::gl::Program stabilize = mfem::gl::buildProgram(
@@ -99,8 +98,6 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
       GL_INTERLEAVED_ATTRIBS);
   expectUnits(stabilize, {{"forceMatrices", layout::kUnitForceMatrix},
                           {"gradients", layout::kUnitGradient},
-                          {"positions", layout::kUnitPosition},
-                          {"restPositionMass", layout::kUnitRestPositionMass},
                           {"tetPairOffset", layout::kUnitTetPairOffset},
                           {"tetPairs", layout::kUnitTetPairs},
                           {"tetPairData", layout::kUnitTetPairData}});

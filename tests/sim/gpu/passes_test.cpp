@@ -165,7 +165,8 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
     F[i] = r.F;
   }
   std::vector<glm::dmat3> VD(d.tets.size());
-  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = core::tetDifference(d, x, F, t);
+  const std::vector<glm::dvec3> u = core::displacements(d, x);
+  for (std::uint32_t t = 0; t < d.tets.size(); ++t) VD[t] = core::tetDifference(d, u, F, t);
   double stabilizationScale = 0.0;
   for (std::uint32_t p = 0; p < d.size(); ++p) {
     const glm::dmat3 s = core::stabilizationResponse(d, VD, p, k).forceMatrix;
