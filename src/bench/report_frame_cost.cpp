@@ -66,7 +66,10 @@ std::string frameCost(const Context& ctx) {
      << stab.markdown << "\n";
   if (!stab.rows.empty()) {
     double cpuLo = INFINITY, cpuHi = 0.0, gpuLo = INFINITY, gpuHi = 0.0, tet = 0.0, mls = 0.0;
+    std::string cpuWorst, gpuWorst;
     for (const StabilizationRow& r : stab.rows) {
+      if (r.cpuStabilized / r.cpuPlain > cpuHi) cpuWorst = r.scene;
+      if (r.gpuStabilized / r.gpuPlain > gpuHi) gpuWorst = r.scene;
       cpuLo = std::min(cpuLo, r.cpuStabilized / r.cpuPlain), cpuHi = std::max(cpuHi, r.cpuStabilized / r.cpuPlain);
       gpuLo = std::min(gpuLo, r.gpuStabilized / r.gpuPlain), gpuHi = std::max(gpuHi, r.gpuStabilized / r.gpuPlain);
       tet += r.tetPairsPerPoint / double(stab.rows.size());
@@ -74,10 +77,11 @@ std::string frameCost(const Context& ctx) {
     }
     md << "A stabilised substep costs " << range(cpuLo, cpuHi, 2) << "x the plain one on the CPU and "
        << range(gpuLo, gpuHi, 2) << "x on the GPU path. STABILIZE visits " << fixed(tet, 1)
-       << " tet pairs per point on average, reading F (three texels) and u of each, where STRAIN and FORCE visit "
+       << " tet pairs per point on average, reading each one's STRAIN record (F with u in its w components, three texels), where STRAIN and FORCE visit "
        << fixed(mls, 1)
-       << " MLS pairs per point each: the pass's share of the work is set by that ratio, and the smallest scene "
-          "(the beam) adds the pass's fixed cost to the least work.\n";
+       << " MLS pairs per point each: the pass's share of the work is set by that ratio. The dearest: " << cpuWorst
+       << " on the CPU (" << fixed(cpuHi, 2) << "x), " << gpuWorst << " on the GPU path (" << fixed(gpuHi, 2)
+       << "x).\n";
   }
   if (!ctx.baseline.empty()) {
     progress(ctx, "exp8 headline against " + ctx.baseline.string());
