@@ -8,8 +8,13 @@
 //   limit:     the smallest fixed count that stays stable undamped (damping 0) through the same
 //              script (N frames of motion, N / 2 of the drag): no watchdog event and a finite state,
 //              found by bisection between 1 and the largest automatic plan;
-//   HAPT:      the volume draw of the rest mesh at PIXELS^2 (default 1024), ms, for the frame's total.
-// The ratio automatic / limit is what the rule wastes (1 would be no margin at all).
+//   HAPT:      the volume draw of the rest mesh at PIXELS^2 (default 1024), ms, for the frame's total;
+//   state:     CPU only, every 5th frame of the automatic run: the state's own omega_max^2 (Lanczos
+//              about the current positions, core::estimateSpectrum) over the rest one, and the count
+//              a plan at it would run (sim::substepsPerFrameAt with that ratio as R), at most; their
+//              time is left out of the ms columns.
+// The ratio automatic / limit is what the rule wastes (1 would be no margin at all); the state
+// column shows how much of it the bound's slack R takes, against the state's own spectrum.
 #include "app/paths.h"
 #include "bench/frame_cost.h"
 #include "bench/registry.h"
@@ -19,6 +24,7 @@
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_stats.h"
 #include "render/offscreen.h"
+#include "sim/core/rest_spectrum.h"
 #include "sim/cpu/cpu_solver.h"
 #include "sim/gpu/gpu_solver.h"
 #include "sim/scene.h"
@@ -136,8 +142,9 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
   char line[512];
   std::snprintf(line, sizeof line,
                 "| scene | backend | automatic, motion (max / mean) | automatic, drag (max / mean) | smallest stable fixed | "
-                "automatic / limit | ms per substep | sim ms per frame | HAPT ms at %d^2 | frame ms |\n"
-                "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n", size);
+                "automatic / limit | state omega^2 / rest (max) | at the state's omega^2 (max / limit) | ms per substep | "
+                "sim ms per frame | HAPT ms at %d^2 | frame ms |\n"
+                "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n", size);
   report::echo(t.markdown, line);
   for (const std::string& name : scenes) {
     const sim::Scene scene = sim::loadScene(app::dataDir() / "scenes" / (name + ".json"));
@@ -160,14 +167,24 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
       Body body(onGpu, m, s);
       Phase motion, drag;
       long substeps = 0;
+      int frame = 0, stateMost = 0;
+      double stateRise = NAN, sampling = 0.0;  // sampling: seconds spent on the state's spectrum
+      const double restOmega2 = onGpu ? NAN : sim::core::estimateRestSpectrum(body.data(), s.material).omegaSquared;
       const Clock::time_point t0 = Clock::now();
       runScript(body, m, s, frames, [&](bool dragging) {
         Phase& phase = dragging ? drag : motion;
         phase.most = std::max(phase.most, body.planned());
         phase.mean += body.planned() / double(dragging ? frames / 2 : frames);
         substeps += body.step();
+        if (!onGpu && ++frame % 5 == 0) {
+          const Clock::time_point ts = Clock::now();
+          const double rise = sim::core::estimateSpectrum(body.data(), s.material, body.cpu->position()).omegaSquared / restOmega2;
+          stateRise = std::isnan(stateRise) ? rise : std::max(stateRise, rise);
+          stateMost = std::max(stateMost, sim::substepsPerFrameAt(s, body.cpu->stabilityScale(), rise));
+          sampling += std::chrono::duration<double>(Clock::now() - ts).count();
+        }
       });
-      const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+      const double ms = 1e3 * (std::chrono::duration<double>(Clock::now() - t0).count() - sampling);
       const int most = std::max(motion.most, drag.most);
       int lo = 0, hi = most;  // lo unstable (0: none tried), hi stable
       const bool autoStable = stableAt(onGpu, m, scene.settings, hi, frames);
@@ -176,12 +193,16 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
         (stableAt(onGpu, m, scene.settings, mid, frames) ? hi : lo) = mid;
       }
       SubstepRow r{name, backend, motion.most, drag.most, motion.mean, drag.mean, autoStable ? hi : 0,
-                   ms / double(substeps), ms / (frames + frames / 2), hapt};
+                   ms / double(substeps), ms / (frames + frames / 2), hapt, stateRise, stateMost};
       const std::string limit = autoStable ? std::to_string(hi) : "> " + std::to_string(most);
-      std::snprintf(line, sizeof line, "| %s | %s | %d / %.1f | %d / %.1f | %s | %s | %.3f | %.1f | %.1f | %.1f |\n",
+      const std::string state = onGpu ? "-" : report::fixed(stateRise, 3);
+      const std::string atState = onGpu ? "-"
+                                  : std::to_string(stateMost) +
+                                        (autoStable ? " / " + report::fixed(double(stateMost) / hi, 2) : std::string());
+      std::snprintf(line, sizeof line, "| %s | %s | %d / %.1f | %d / %.1f | %s | %s | %s | %s | %.3f | %.1f | %.1f | %.1f |\n",
                     name.c_str(), backend.c_str(), r.motionMost, r.motionMean, r.dragMost, r.dragMean, limit.c_str(),
-                    autoStable ? report::fixed(r.ratio(), 2).c_str() : "-", r.msPerSubstep, r.simMsPerFrame, hapt,
-                    r.simMsPerFrame + hapt);
+                    autoStable ? report::fixed(r.ratio(), 2).c_str() : "-", state.c_str(), atState.c_str(),
+                    r.msPerSubstep, r.simMsPerFrame, hapt, r.simMsPerFrame + hapt);
       report::echo(t.markdown, line);
       t.rows.push_back(r);
     }

@@ -3,6 +3,7 @@
 // report experiment 8: each runs its cases, prints a Markdown table on stdout row by row as it
 // goes (long runs show progress) and returns the rows and the same table. They need a current GL
 // 4.5 context (a gl::HeadlessContext).
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,6 +17,11 @@ struct SubstepRow {
   double motionMean = 0.0, dragMean = 0.0;
   int limit = 0;  // smallest stable fixed count; 0 when the automatic count itself was not stable
   double msPerSubstep = 0.0, simMsPerFrame = 0.0, haptMs = 0.0;
+  // CPU rows only (NaN / 0 on the GPU's): the largest state omega_max^2 over the rest one among the
+  // sampled frames (core::estimateSpectrum every 5th frame of the script), and the count a plan at
+  // that state's own omega_max^2 would run there (the rule's margin kept), at most.
+  double stateRise = NAN;
+  int stateMost = 0;
   double ratio() const;  // max(motionMost, dragMost) / limit; NaN without a limit
 };
 struct SubstepTable {

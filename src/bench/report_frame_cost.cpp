@@ -32,13 +32,14 @@ std::string frameCost(const Context& ctx) {
         "stretchStiffening applied to its own Gershgorin rows of the spectrum (`src/sim/core/stiffness_rows.h`, "
         "`docs/DESIGN.md` section 2). Each scene runs as shipped for "
      << frames << " frames (its own motion), then " << frames / 2
-     << " frames of a scripted drag (the free point farthest from the clamp pulled up by 15 % of the body's "
-        "diagonal). \"Smallest stable fixed\" is the fewest fixed substeps that stay stable undamped and without drag "
-        "for "
-     << frames
-     << " frames (no watchdog event, finite state), bisected between 1 and the largest automatic plan: the ratio "
-        "automatic / limit is what the rule keeps in reserve (1 would be no margin). HAPT is the volume draw of the "
-        "rest mesh at "
+     << " frames of a scripted drag (the free point farthest from the clamp, or the highest point of a body "
+        "without one, pulled up by 15 % of the body's diagonal). \"Smallest stable fixed\" is the fewest fixed "
+        "substeps that stay stable undamped through the same script (no watchdog event, finite state), bisected "
+        "between 1 and the largest automatic plan: the ratio automatic / limit is what the rule keeps in reserve (1 "
+        "would be no margin). The state columns (CPU rows) take, every 5th frame of the automatic run, the state's "
+        "own omega_max^2 (Lanczos about the current positions, `core::estimateSpectrum`) over the rest one, and the "
+        "count a plan at it would run with the same margin: how much of the reserve is the bound R's slack rather "
+        "than the state. HAPT is the volume draw of the rest mesh at "
      << size << "^2. `meshless-bench substeps` prints the same table.\n\n"
      << substeps.markdown << "\n";
   for (const SubstepRow& r : substeps.rows) {
@@ -47,6 +48,9 @@ std::string frameCost(const Context& ctx) {
        << fixed(r.motionMean, 1) << " in its motion, " << fixed(r.dragMean, 1) << " under the drag)";
     if (r.limit > 0) md << " against a limit of " << r.limit << ": " << fixed(r.ratio(), 2) << "x";
     else md << "; the automatic count itself was not stable undamped";
+    if (!std::isnan(r.stateRise))
+      md << "; the state's own omega_max^2 at most " << fixed(r.stateRise, 3) << "x the rest value, where a plan would run at most "
+         << r.stateMost << (r.limit > 0 ? " (" + fixed(double(r.stateMost) / r.limit, 2) + "x)" : std::string());
     for (const SubstepRow& g : substeps.rows)
       if (g.scene == r.scene && g.backend == "gpu")
         md << " (GPU path: at most " << std::max(g.motionMost, g.dragMost)

@@ -20,13 +20,15 @@ namespace {
 
 Material tissue() { return {1e5, 0.3, 1000.0, 0.0, 0.0}; }
 
-// lambda_max of M^-1/2 K M^-1/2, K assembled column by column by central differences of the forces.
-double denseOmegaSquared(const PointData& d, const Material& m) {
+// lambda_max of M^-1/2 K M^-1/2, K assembled column by column by central differences of the forces
+// about `at` (the rest positions when empty).
+double denseOmegaSquared(const PointData& d, const Material& m, const std::vector<Vec3>& at = {}) {
   const std::size_t n = d.size();
+  const std::vector<Vec3>& about = at.empty() ? d.restPosition : at;
   Eigen::MatrixXd K(3 * n, 3 * n);
   const double e = 1e-6 * d.meanEdge;
   for (std::size_t c = 0; c < 3 * n; ++c) {
-    std::vector<Vec3> plus = d.restPosition, minus = d.restPosition;
+    std::vector<Vec3> plus = about, minus = about;
     plus[c / 3][int(c % 3)] += e;
     minus[c / 3][int(c % 3)] -= e;
     const std::vector<Vec3> fp = internalForces(d, plus, m), fm = internalForces(d, minus, m);
@@ -54,6 +56,25 @@ TEST(RestSpectrum, LanczosBracketsTheDenseLargestEigenvalue) {
     constexpr double kUpperRelative = 0.05;  // and not a loose one
     EXPECT_LT(est.omegaSquared, exact * (1 + kUpperRelative));
   }
+}
+
+TEST(RestSpectrum, StateEstimateBracketsTheDenseLargestEigenvalueOfTheState) {
+  // The same Lanczos linearised about a stretched and bent beam (StVK stiffens under stretch): it
+  // brackets the dense lambda_max of K there, and that lies well above the rest value, so an
+  // estimate that ignored the state would fail both.
+  const Material m = tissue();
+  const PointData d = initPointData(mfem::test::beamMesh(), Kernel::Normal, 2.0, m.density);
+  std::vector<Vec3> x = d.restPosition;
+  for (Vec3& p : x) p = Vec3(1.3 * p.x, p.y + 0.05 * p.x * p.x, p.z);
+  const double exact = denseOmegaSquared(d, m, x), rest = denseOmegaSquared(d, m);
+  ASSERT_GT(exact, 1.2 * rest) << "the stretch should stiffen the top mode";
+  const SpectrumEstimate est = estimateSpectrum(d, m, x);
+  constexpr double kRitzRelative = 1e-2;  // as at rest
+  EXPECT_LE(est.ritz, exact * (1 + 1e-9));
+  EXPECT_GT(est.ritz, exact * (1 - kRitzRelative));
+  EXPECT_GE(est.omegaSquared, exact * (1 - 1e-9));
+  EXPECT_EQ(estimateSpectrum(d, m, d.restPosition).omegaSquared, estimateRestSpectrum(d, m).omegaSquared);
+  EXPECT_THROW(estimateSpectrum(d, m, std::vector<Vec3>(3)), std::invalid_argument);
 }
 
 TEST(RestSpectrum, CacheScalesWithEAndDensityAndReestimatesForNu) {

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace mfem::sim::core {
 namespace {
@@ -25,14 +27,14 @@ double maxLength(const Field& a) {
   return m;
 }
 
-// w = M^-1/2 K M^-1/2 q, K v by central differences of the internal forces about the rest state.
-Field applyOperator(const PointData& d, const Material& material, const Field& q, ThreadPool* pool) {
+// w = M^-1/2 K M^-1/2 q, K v by central differences of the internal forces about the state `at`.
+Field applyOperator(const PointData& d, const Material& material, const Field& at, const Field& q, ThreadPool* pool) {
   const std::size_t n = d.size();
   Field v(n);
   const auto invSqrtMass = [&](std::size_t i) { return d.mass[i] > 0.0 ? 1.0 / std::sqrt(d.mass[i]) : 0.0; };
   for (std::size_t i = 0; i < n; ++i) v[i] = q[i] * invSqrtMass(i);
   const double e = 1e-6 * d.meanEdge / std::max(maxLength(v), 1e-300);
-  Field plus = d.restPosition, minus = d.restPosition;
+  Field plus = at, minus = at;
   for (std::size_t i = 0; i < n; ++i) {
     plus[i] += e * v[i];
     minus[i] -= e * v[i];
@@ -46,7 +48,15 @@ Field applyOperator(const PointData& d, const Material& material, const Field& q
 }  // namespace
 
 SpectrumEstimate estimateRestSpectrum(const PointData& d, const Material& material, int steps, ThreadPool* pool) {
+  return estimateSpectrum(d, material, d.restPosition, steps, pool);
+}
+
+SpectrumEstimate estimateSpectrum(const PointData& d, const Material& material, const std::vector<Vec3>& at, int steps,
+                                  ThreadPool* pool) {
   const std::size_t n = d.size();
+  if (at.size() != n)
+    throw std::invalid_argument("estimateSpectrum: expected " + std::to_string(n) + " positions, got " +
+                                std::to_string(at.size()));
   steps = int(std::min<std::size_t>(std::size_t(std::max(steps, 1)), 3 * n));
   std::mt19937 rng(20041);  // fixed: the same mesh and material always give the same estimate
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -57,7 +67,7 @@ SpectrumEstimate estimateRestSpectrum(const PointData& d, const Material& materi
   std::vector<double> alpha, beta;  // T's diagonal and off-diagonal
   double b = 0.0;
   for (int k = 0; k < steps; ++k) {
-    Field w = applyOperator(d, material, q, pool);
+    Field w = applyOperator(d, material, at, q, pool);
     const double a = dot(q, w);
     for (std::size_t i = 0; i < n; ++i) w[i] -= a * q[i] + b * previous[i];
     alpha.push_back(a);

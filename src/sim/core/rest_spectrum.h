@@ -32,6 +32,13 @@ struct SpectrumEstimate {
 // Ritz value to an eigenvalue of K. pool: optional (null: serial).
 SpectrumEstimate estimateRestSpectrum(const PointData& data, const Material& material, int steps = kLanczosSteps,
                                       ThreadPool* pool = nullptr);
+// The same estimate linearised about the state `at` (#N positions, world m) instead of the rest
+// positions: the free body's omega_max^2 there, material and geometric stiffness both (K = -df/dx at
+// `at`). Not used by the substep rule (a state changes every frame, and the rule's R is a bound that
+// needs no Krylov run); `meshless-bench substeps` takes it to show how far the state's own spectrum
+// moves against R. Throws std::invalid_argument when at.size() != #N.
+SpectrumEstimate estimateSpectrum(const PointData& data, const Material& material, const std::vector<Vec3>& at,
+                                  int steps = kLanczosSteps, ThreadPool* pool = nullptr);
 
 // Caches estimateRestSpectrum for one precompute. A new precompute (invalidate()), a Poisson ratio or
 // a kv / E ratio the cache was not made for re-estimates; E and density scale it exactly
