@@ -179,8 +179,10 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
         if (!onGpu && ++frame % 5 == 0) {
           const Clock::time_point ts = Clock::now();
           const double rise = sim::core::estimateSpectrum(body.data(), s.material, body.cpu->position()).omegaSquared / restOmega2;
-          stateRise = std::isnan(stateRise) ? rise : std::max(stateRise, rise);
-          stateMost = std::max(stateMost, sim::substepsPerFrameAt(s, body.cpu->stabilityScale(), rise));
+          if (std::isfinite(rise)) {  // a blown-up state has no spectrum (and the rule would throw)
+            stateRise = std::isnan(stateRise) ? rise : std::max(stateRise, rise);
+            stateMost = std::max(stateMost, sim::substepsPerFrameAt(s, body.cpu->stabilityScale(), rise));
+          }
           sampling += std::chrono::duration<double>(Clock::now() - ts).count();
         }
       });
