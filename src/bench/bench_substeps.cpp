@@ -169,7 +169,8 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
       long substeps = 0;
       int frame = 0, stateMost = 0;
       double stateRise = NAN, sampling = 0.0;  // sampling: seconds spent on the state's spectrum
-      const double restOmega2 = onGpu ? NAN : sim::core::estimateRestSpectrum(body.data(), s.material).omegaSquared;
+      // The solver's own cached rest estimate (the same Lanczos, so a state at rest gives exactly 1).
+      const sim::StabilityScale scale = onGpu ? sim::StabilityScale{} : body.cpu->stabilityScale();
       const Clock::time_point t0 = Clock::now();
       runScript(body, m, s, frames, [&](bool dragging) {
         Phase& phase = dragging ? drag : motion;
@@ -178,10 +179,11 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
         substeps += body.step();
         if (!onGpu && ++frame % 5 == 0) {
           const Clock::time_point ts = Clock::now();
-          const double rise = sim::core::estimateSpectrum(body.data(), s.material, body.cpu->position()).omegaSquared / restOmega2;
+          const double rise = sim::core::estimateSpectrum(body.data(), s.material, body.cpu->position()).omegaSquared /
+                              scale.restOmegaSquared;
           if (std::isfinite(rise)) {  // a blown-up state has no spectrum (and the rule would throw)
             stateRise = std::isnan(stateRise) ? rise : std::max(stateRise, rise);
-            stateMost = std::max(stateMost, sim::substepsPerFrameAt(s, body.cpu->stabilityScale(), rise));
+            stateMost = std::max(stateMost, sim::substepsPerFrameAt(s, scale, rise));
           }
           sampling += std::chrono::duration<double>(Clock::now() - ts).count();
         }
