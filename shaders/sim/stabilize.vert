@@ -1,18 +1,20 @@
 // Pass STABILIZE (docs/DESIGN.md section 3; only while the tet stabilisation is on): one vertex per
 // sample point p, rasterizer discarded, between STRAIN and FORCE of every substep. The GLSL twin of
 // core::stabilizationForces: the tet term in pair form, one loop over the points q that share a tet
-// with p (PointData::tetPairs), so no pass over the tets runs in a substep.
+// with p (PointData::tetPairs), so no pass over the tets runs in a substep; then the shell penalty's
+// force on p (core::shellForce), a loop over p's shell gather list reading pass SHELL_FIT's P_r.
 // in:  G_p and every (F_q, u_q) record of pass STRAIN (F's columns, u in their w components), p's
 //      tet pairs (q; (a_pq, w_pq), (c_pq, b_pq)): 6 texel fetches per pair.
 // out: G'_p = G_p + k/4 S_p, S_p = sum_q (u_q - u_p) a_pq^T - w_pq / 4 (F_q - I) (= sum_{t at p} V_t D_t),
 //      as g0, g1, g2 (captured interleaved, the layout of strain.vert, the w components copied: the
 //      energy density is STRAIN's, without the stabilisation's share, which stabilize_energy.vert adds
 //      when it is asked for), then (gl_NextBuffer) the tet force
-//      tetForce = (-k sum_q b_pq (u_q - u_p) - (F_q - I) c_pq N, 0) (= -k sum_{t at p} V_t D_t g_{t,p}).
+//      tetForce = (-k (sum_q b_pq (u_q - u_p) - (F_q - I) c_pq + shell) N, 0) (= -k sum_{t at p} V_t D_t g_{t,p}
+//      plus the shell force, shell = sum_{entries e of p} W_e (u_p - B_e^T P_r)).
 #include "../common/layout.glsl"
+#include "../common/shell_penalty.glsl"
 
 layout(binding = MFEM_UNIT_FORCE_MATRIX) uniform samplerBuffer forceMatrices;  // STRAIN's G
-layout(binding = MFEM_UNIT_GRADIENT) uniform samplerBuffer gradients;          // STRAIN's (F_q column c, u_q[c])
 layout(binding = MFEM_UNIT_TET_PAIR_OFFSET) uniform usamplerBuffer tetPairOffset;  // #N + 1
 layout(binding = MFEM_UNIT_TET_PAIRS) uniform usamplerBuffer tetPairs;             // q
 layout(binding = MFEM_UNIT_TET_PAIR_DATA) uniform samplerBuffer tetPairData;       // (a_pq, w_pq), (c_pq, b_pq)
@@ -39,6 +41,7 @@ void main() {
     S += outerProduct(du, A.xyz) - (0.25 * A.w) * Fq;
     h += C.w * du - Fq * C.xyz;
   }
+  h += shellForceSum(p, up);
   vec4 G0 = texelFetch(forceMatrices, 3 * p), G1 = texelFetch(forceMatrices, 3 * p + 1),
        G2 = texelFetch(forceMatrices, 3 * p + 2);
   float quarter = 0.25 * stiffness;

@@ -7,8 +7,11 @@
 //      strain.vert: g0.w = strain energy density plus p's share (k/8 sum |VD_t|^2 / V_t) / V_p of the
 //      stabilisation energy, g1.w, g2.w copied), then (gl_NextBuffer) the tet force
 //      tetForce = (-k sum_{t at p} VD_t g_{t,p} N, 0): what stabilize.vert wrote, up to rounding,
-//      with the energy. Degenerate tets (V_t = 0) are skipped.
+//      with the energy. Degenerate and shell tets (V_t = 0) are skipped. The shell penalty adds its
+//      force (as in STABILIZE, from the last SHELL_FIT's P) and, at a shell point, its energy
+//      (core::shellEnergy, the fit recomputed from STRAIN's records).
 #include "../common/layout.glsl"
+#include "../common/shell_penalty.glsl"
 
 layout(binding = MFEM_UNIT_FORCE_MATRIX) uniform samplerBuffer forceMatrices;        // STRAIN's G
 layout(binding = MFEM_UNIT_SELF_VECTOR_VOLUME) uniform samplerBuffer selfVectorVolume;  // (d_p, V_p)
@@ -44,6 +47,10 @@ void main() {
   vec4 G0 = texelFetch(forceMatrices, 3 * p), G1 = texelFetch(forceMatrices, 3 * p + 1),
        G2 = texelFetch(forceMatrices, 3 * p + 2);
   float energy = 0.125 * stiffness * squared;  // 1/4 of each tet's 1/2 k V |D|^2, J
+  vec3 up = shellDisplacement(p);
+  h += shellForceSum(p, up);
+  int r = shellPointOf(p);
+  if (r >= 0) energy += stiffness * shellEnergy(r);
   g0 = vec4(G0.xyz + 0.25 * stiffness * sum[0], G0.w + energy / texelFetch(selfVectorVolume, p).w);
   g1 = vec4(G1.xyz + 0.25 * stiffness * sum[1], G1.w);
   g2 = vec4(G2.xyz + 0.25 * stiffness * sum[2], G2.w);

@@ -11,6 +11,7 @@ add_library(mfem_sim_core
   core/integration_correction.cpp
   core/neighbour_grid.cpp
   core/point_response.cpp
+  core/shell_penalty.cpp
   core/rest_spectrum.cpp
   core/stiffness_rows.cpp
   core/thread_pool.cpp)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace mfem::sim;
@@ -72,12 +73,18 @@ TEST(CpuSolverBeam, AutoSubstepsKeepStiffNearlyIncompressibleBeamFinite) {
   const int n = solver.substepsPerFrame();
   EXPECT_EQ(n, int(std::ceil(s.dt / solver.stableDt())));
   EXPECT_GT(n, 500);  // c_p = 4.1 km/s on a 0.1 m spacing: 850 substeps per 1/60 s frame (2300 by 0.3 a / c_p)
-  for (int frame = 0; frame < 6; ++frame) solver.step();  // 0.1 s
+  // Static Euler-Bernoulli sag is 0.16 mm; undamped, the tip swings between 0 and about twice that.
+  constexpr double kStaticSag = 1.6e-4, kBound = 1e-3;  // m: anything near kBound would be a blow-up
+  double lowest = 0.0, highest = -kBound;
+  for (int frame = 0; frame < 6; ++frame) {  // 0.1 s
+    solver.step();
+    lowest = std::min(lowest, tipDeflection(solver));
+    highest = std::max(highest, tipDeflection(solver));
+  }
   for (const Vec3& x : solver.position()) ASSERT_TRUE(std::isfinite(x.x + x.y + x.z));
-  // Static Euler-Bernoulli sag is 0.16 mm; undamped, the tip swings to at most twice that.
-  constexpr double kBound = 1e-3;  // m: anything near this would be a blow-up, not physics
-  EXPECT_LT(std::abs(tipDeflection(solver)), kBound);
-  EXPECT_LT(tipDeflection(solver), 0.0);
+  EXPECT_GT(lowest, -kBound);
+  EXPECT_LT(lowest, -0.5 * kStaticSag);   // it sags downwards...
+  EXPECT_LT(highest, 0.1 * kStaticSag);   // ...and swings back no higher than its start (higher modes aside)
 }
 
 TEST(CpuSolverBeam, FixedSubstepCountIsHonoured) {

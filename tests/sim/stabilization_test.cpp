@@ -194,7 +194,8 @@ TEST(Stabilization, TetPairsAreEachPointsTetNeighbourhood) {
   for (std::uint32_t p = 0; p < d.size(); ++p) {
     std::vector<std::uint32_t> expected;
     for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e)
-      for (int a = 0; a < 4; ++a) expected.push_back(d.tets[d.pointTets[e] / 4][a]);
+      if (d.tetVolume[d.pointTets[e] / 4] > 0.0)  // shell tets carry no tet term (shell_penalty.h)
+        for (int a = 0; a < 4; ++a) expected.push_back(d.tets[d.pointTets[e] / 4][a]);
     std::sort(expected.begin(), expected.end());
     expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
     const std::vector<std::uint32_t> listed(d.tetPairs.begin() + d.tetPairOffset[p], d.tetPairs.begin() + d.tetPairOffset[p + 1]);
@@ -210,7 +211,7 @@ TEST(Stabilization, TetPairsAreEachPointsTetNeighbourhood) {
     double volume = 0.0;  // w sums each tet's volume once per corner
     for (std::uint32_t e = d.pointTetOffset[p]; e < d.pointTetOffset[p + 1]; ++e) volume += d.tetVolume[d.pointTets[e] / 4];
     constexpr double kRoundOff = 1e-12;
-    EXPECT_LT(glm::length(glm::dvec3(a)), kRoundOff * glm::length(glm::dvec3(aScale))) << "sum_q a_pq, point " << p;
+    EXPECT_LE(glm::length(glm::dvec3(a)), kRoundOff * glm::length(glm::dvec3(aScale))) << "sum_q a_pq, point " << p;
     EXPECT_NEAR(a.w, 4.0 * volume, kRoundOff * volume) << "sum_q w_pq, point " << p;
     EXPECT_NEAR(c.w, 0.0, kRoundOff * bScale) << "sum_q b_pq, point " << p;
   }

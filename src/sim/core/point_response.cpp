@@ -1,5 +1,6 @@
 #include "sim/core/point_response.h"
 
+#include "sim/core/shell_penalty.h"
 #include "sim/core/thread_pool.h"
 
 #include <algorithm>
@@ -104,6 +105,12 @@ void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& u, c
     for (auto p = std::uint32_t(begin); p < end; ++p)
       energyDensity[p] += stabilizationResponse(data, VD, p, k).energy / data.volume[p];
   });
+  forEach(pool, data.shellPoints.size(), [&](std::size_t begin, std::size_t end) {
+    for (auto r = std::uint32_t(begin); r < end; ++r) {
+      const std::uint32_t i = data.shellPoints[r];
+      energyDensity[i] += shellEnergy(data, u, r, k) / data.volume[i];
+    }
+  });
 }
 
 StabilizationResponse stabilizationForces(const PointData& d, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
@@ -126,11 +133,13 @@ StabilizationResponse stabilizationForces(const PointData& d, const std::vector<
 
 void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool) {
+  std::vector<ShellCoefficients> P;
+  shellForceCoefficients(data, u, P, pool);
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
       const StabilizationResponse r = stabilizationForces(data, u, F, p, k);
       G[p] += r.forceMatrix;
-      tetForce[p] = r.tetForce;
+      tetForce[p] = r.tetForce + shellForce(data, u, P, p, k);
     }
   });
 }

@@ -70,14 +70,17 @@ StabilizationResponse stabilizationResponse(const PointData& data, const std::ve
                                             Real k);
 // The stabilisation energy of a whole state in the tet form, the one place the two functions above
 // are run over the mesh (the energy has no pair form): for every point p, energyDensity[p] += its
-// share of the energy / V_p (J/m^3). k = stabilizationModulus(material). pool: optional (null: serial).
+// share of the energy / V_p (J/m^3), and each shell point's shell penalty (shell_penalty.h) its own.
+// k = stabilizationModulus(material). pool: optional (null: serial).
 void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<double>& energyDensity, ThreadPool* pool);
 
 // The same forces in pair form, what the substeps run (one sweep over each point's tet pairs,
 // PointData::tetPairs, instead of one over the tets and one over the points): G[p] += k/4 sum_{t at p}
 // V_t D_t and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to stabilizationResponse's up to
-// rounding, without the energy. pool: optional (null: serial).
+// rounding, without the energy. addStabilizationForces also adds the shell penalty's force
+// (shell_penalty.h: a fit per shell point, then its gather in the same sweep) to tetForce[p], so
+// tetForce is the whole stabilisation's force beside G. pool: optional (null: serial).
 StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
                                           std::uint32_t p, Real k);
 void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,

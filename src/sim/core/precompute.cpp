@@ -1,9 +1,11 @@
 #include "sim/core/precompute.h"
 
+#include "mesh/boundary.h"
 #include "mesh/mesh_stats.h"
 #include "sim/core/elasticity.h"
 #include "sim/core/integration_correction.h"
 #include "sim/core/neighbour_grid.h"
+#include "sim/core/shell_penalty.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -273,6 +275,7 @@ PointData initPointData(const mesh::TetMesh& mesh, Kernel kernel, double support
   d.mass.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) d.mass[i] = density * d.volume[i];
   tetShapeData(d, mesh);
+  buildShellPenalty(d, mesh::boundaryVertices(mesh::boundaryFaces(mesh), d.size()));
   tetPairData(d);
   return d;
 }

@@ -54,7 +54,7 @@ struct PointData {
   // and the rest gradients g_a of the linear shape functions (1/m, sum_a g_a = 0, all 0 when
   // degenerate), so that F_t = I + sum_a u_a g_a^T.
   std::vector<glm::uvec4> tets;
-  std::vector<Real> tetVolume;
+  std::vector<Real> tetVolume;  // 0 also for a shell tet (below), which the tet term leaves out
   std::vector<std::array<Vec3, 4>> tetGradient;
   // Point -> tet CSR: pointTets[pointTetOffset[p] .. [p+1]) = 4 t + a for every corner a of a tet t
   // that is p, sorted.
@@ -71,6 +71,23 @@ struct PointData {
   std::vector<std::uint32_t> tetPairOffset;  // #N + 1
   std::vector<std::uint32_t> tetPairs;       // #tet pairs
   std::vector<glm::dvec4> tetPairA, tetPairC;  // #tet pairs each
+  // Shell tets, those with every corner on the body's boundary (one tet across the thickness),
+  // carry no tet term: tetVolume is 0 for them as for a degenerate tet, and the tet pairs leave
+  // them out. The points all of whose tets are shell tets carry the shell penalty instead
+  // (shell_penalty.h; docs/DESIGN.md section 2, Thin bodies): per shell point r = 0 .. #S - 1, a
+  // ridge-regularised quadratic fit over its stencil {i} U N(i) and a penalty on what the fit
+  // cannot follow.
+  std::vector<std::uint32_t> shellPoints;   // #S: the point i of shell point r, ascending
+  std::vector<std::uint32_t> shellOffset;   // #S + 1: r's stencil is entries [shellOffset[r], [r+1])
+  std::vector<std::uint32_t> shellStencil;  // #entries: q (i itself first, then N(i) in its order)
+  std::vector<glm::dvec4> shellBasis;       // #entries: (y = (X_q - X_i) / h_i, weight s_i w(|y|))
+  std::vector<std::array<Real, 100>> shellInverse;  // #S: (sum_e weight_e B_e B_e^T + R_r)^-1, row-major
+  std::vector<Real> shellRidge;             // #S: rho_r, R_r = rho_r diag(0, 0, 0, 0, 1, 1, 1, 1, 1, 1)
+  // Gather lists: for point q, shellGather[shellGatherOffset[q] .. [q+1]) = (entry e, shell point r)
+  // for every stencil entry e (of r) that is q, sorted by e.
+  std::vector<std::uint32_t> shellGatherOffset;  // #N + 1
+  std::vector<glm::uvec2> shellGather;           // #entries
+  std::size_t shellTets = 0;                     // tets left to the shell penalty
 
   // The tet stabilisation's strength relative to material.stabilization (stabilizationModulus): 1,
   // or below 1 for points coarser than the mesh the user loaded (coarsenedStabilizationScale).

@@ -33,6 +33,13 @@ inline constexpr int kUnitStiffnessRows = 20;      // MFEM_UNIT_STIFFNESS_ROWS
 inline constexpr int kUnitTetPairOffset = 21;      // MFEM_UNIT_TET_PAIR_OFFSET
 inline constexpr int kUnitTetPairs = 22;           // MFEM_UNIT_TET_PAIRS
 inline constexpr int kUnitTetPairData = 23;        // MFEM_UNIT_TET_PAIR_DATA
+inline constexpr int kUnitShellOffset = 24;        // MFEM_UNIT_SHELL_OFFSET
+inline constexpr int kUnitShellStencilPoint = 25;  // MFEM_UNIT_SHELL_STENCIL_POINT
+inline constexpr int kUnitShellStencil = 26;       // MFEM_UNIT_SHELL_STENCIL
+inline constexpr int kUnitShellInverse = 27;       // MFEM_UNIT_SHELL_INVERSE
+inline constexpr int kUnitShellFit = 28;           // MFEM_UNIT_SHELL_FIT
+inline constexpr int kUnitShellGatherOffset = 29;  // MFEM_UNIT_SHELL_GATHER_OFFSET
+inline constexpr int kUnitShellGather = 30;        // MFEM_UNIT_SHELL_GATHER
 
 inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
 inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS

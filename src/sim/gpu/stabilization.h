@@ -4,8 +4,11 @@
 // core::stabilizationResponse): its tet data, buffers and passes. While
 // core::stabilizationModulus(material, data) > 0 a substep is
 //   STRAIN    (G -> strainForceMatrices, F -> gradient; capture strainCapture())
+//   SHELL_FIT one vertex per shell point r (only when the body has any, core/shell_penalty.h): the
+//             fit's P_r -> shellFit
 //   STABILIZE one vertex per point, over its tet pairs: G' = G + k/4 sum_{t at p} VD_t -> the
-//             solver's ForceMatrices, and the tet force h_p = -k sum_{t at p} VD_t g_{t,p} -> tetForce
+//             solver's ForceMatrices, and the tet force h_p = -k sum_{t at p} VD_t g_{t,p} plus the
+//             shell force (over p's shell gather list) -> tetForce
 //   FORCE     (MFEM_STABILIZE) gathers G' and adds h_p.
 // The pair form has no energy; addEnergy() adds each point's share of it to the energy density when
 // it is asked for (once per drawn frame at most): TET (one vertex per tet, VD_t = V_t (F_t - Fbar_t))
@@ -33,6 +36,7 @@ class Stabilization {
   // STABILIZE, after STRAIN has filled strainCapture() (it reads only STRAIN's records, which carry
   // each point's u beside its F); k = core::stabilizationModulus(material, data) in Pa.
   void run(double k) const;
+  std::size_t shellPoints() const { return std::size_t(shellPoints_); }
   // TET then STABILIZE_ENERGY: the energy density in `out`'s g0.w gains each point's share of the
   // stabilisation energy, from STRAIN's (F, u) records, which must still be in place (no substep
   // since).
@@ -40,19 +44,23 @@ class Stabilization {
   // h_p of the last run: RGBA32F, #N texels (h N, 0), for FORCE.
   const gl::Texture& tetForce() const { return tetForce_.view; }
 
-  std::size_t bytes() const;  // GPU storage owned (tet data and the four buffers)
+  std::size_t bytes() const;  // GPU storage owned (tet data and the five buffers)
   void poison() const;        // fills every output buffer with NaN (test hook)
 
  private:
+  void bindShell(bool fitCaptured) const;  // the shell penalty's units (SHELL_FIT's own output unbound while captured)
+
   TetData tets_;
   GLsizei points_ = 0, tetCount_ = 0;
   TextureBuffer strainForceMatrices_;  // STRAIN's G, 3 #N texels in the ForceMatrices layout
   TextureBuffer gradient_;             // F_i, 3 #N texels (columns, w = u_i's components)
   TextureBuffer tetDifference_;        // VD_t, 3 #T texels (columns, w 0)
   TextureBuffer tetForce_;             // h_p, #N texels
-  gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_;
-  gl::VertexArray noAttributes_;       // TET and STABILIZE read everything through texture buffers
-  gl::Program stabilizePass_, tetPass_, energyPass_;
+  GLsizei shellPoints_ = 0;
+  TextureBuffer shellFit_;             // P_r, 8 #S texels (core::shellForceCoefficients)
+  gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_, shellCapture_;
+  gl::VertexArray noAttributes_;       // TET, SHELL_FIT and STABILIZE read everything through texture buffers
+  gl::Program stabilizePass_, tetPass_, energyPass_, shellPass_;
   GLint stiffness_ = -1, energyStiffness_ = -1;
 };
 

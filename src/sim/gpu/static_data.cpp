@@ -110,14 +110,32 @@ TetData uploadTetData(const core::PointData& data) {
     pairData[2 * e] = glm::vec4(data.tetPairA[e]);
     pairData[2 * e + 1] = glm::vec4(data.tetPairC[e]);
   }
+  const std::size_t shells = data.shellPoints.size();
+  if (26 * shells > std::size_t(maxTexels))
+    throw std::invalid_argument("uploadTetData: 26 x " + std::to_string(shells) +
+                                " shell points exceed GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(maxTexels));
+  std::vector<glm::vec4> shellInverse(26 * shells, glm::vec4(0.0f));
+  for (std::size_t r = 0; r < shells; ++r) {
+    for (std::size_t k = 0; k < 100; ++k) shellInverse[26 * r + k / 4][int(k % 4)] = float(data.shellInverse[r][k]);
+    shellInverse[26 * r + 25].x = float(data.shellRidge[r]);
+  }
+  const std::vector<glm::vec4> shellStencil(data.shellBasis.begin(), data.shellBasis.end());
   TetData d;
+  d.shellOffset = makeTextureBuffer(data.shellOffset, GL_R32UI, "static.shellOffset");
+  d.shellStencilPoint = makeTextureBuffer(data.shellStencil, GL_R32UI, "static.shellStencilPoint");
+  d.shellStencil = makeTextureBuffer(shellStencil, GL_RGBA32F, "static.shellStencil");
+  d.shellInverse = makeTextureBuffer(shellInverse, GL_RGBA32F, "static.shellInverse");
+  d.shellGatherOffset = makeTextureBuffer(data.shellGatherOffset, GL_R32UI, "static.shellGatherOffset");
+  d.shellGather = makeTextureBuffer(data.shellGather, GL_RG32UI, "static.shellGather");
   d.gradientVolume = makeTextureBuffer(gradientVolume, GL_RGBA32F, "static.tetGradientVolume");
   d.pointTetOffset = makeTextureBuffer(data.pointTetOffset, GL_R32UI, "static.pointTetOffset");
   d.pointTets = makeTextureBuffer(data.pointTets, GL_R32UI, "static.pointTets");
   d.pairOffset = makeTextureBuffer(data.tetPairOffset, GL_R32UI, "static.tetPairOffset");
   d.pairs = makeTextureBuffer(data.tetPairs, GL_R32UI, "static.tetPairs");
   d.pairData = makeTextureBuffer(pairData, GL_RGBA32F, "static.tetPairData");
-  for (const TextureBuffer* t : {&d.gradientVolume, &d.pointTetOffset, &d.pointTets, &d.pairOffset, &d.pairs, &d.pairData})
+  for (const TextureBuffer* t : {&d.gradientVolume, &d.pointTetOffset, &d.pointTets, &d.pairOffset, &d.pairs, &d.pairData,
+                                 &d.shellOffset, &d.shellStencilPoint, &d.shellStencil, &d.shellInverse,
+                                 &d.shellGatherOffset, &d.shellGather})
     d.bytes += std::size_t(t->buffer.size());
   return d;
 }

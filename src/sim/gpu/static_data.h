@@ -18,6 +18,12 @@
 //   pairOffset      R32UI,    #N + 1   point -> tet pair CSR (PointData::tetPairOffset)
 //   pairs           R32UI,    #tet pairs: q
 //   pairData        RGBA32F,  2 #tet pairs: (a_pq m^2, w_pq m^3), (c_pq m^2, b_pq m)
+//   shellOffset     R32UI,    #S + 1   shell point -> stencil CSR (core/shell_penalty.h)
+//   shellStencilPoint R32UI,  #entries: q
+//   shellStencil    RGBA32F,  #entries: (y = (X_q - X_i) / h_i, W_e m)
+//   shellInverse    RGBA32F,  26 #S:   A_r^-1 row-major (25 texels, m^-1), then (rho_r m, 0, 0, 0)
+//   shellGatherOffset R32UI,  #N + 1   point -> shell gather CSR
+//   shellGather     RG32UI,   #entries: (stencil entry e, shell point r)
 // Needs a current GL 4.5 context.
 #include "gl/handles.h"
 #include "sim/core/precompute.h"
@@ -42,6 +48,7 @@ struct StaticData {
 
 struct TetData {
   TextureBuffer gradientVolume, pointTetOffset, pointTets, pairOffset, pairs, pairData;
+  TextureBuffer shellOffset, shellStencilPoint, shellStencil, shellInverse, shellGatherOffset, shellGather;
   std::size_t bytes = 0;  // total GPU storage of the above
 };
 
@@ -50,8 +57,8 @@ struct TetData {
 StaticData uploadStaticData(const core::PointData& data, const std::vector<std::uint8_t>& fixed);
 
 // data's render tets (PointData::tets, tetVolume, tetGradient, pointTetOffset, pointTets, the tet
-// pairs). Throws std::invalid_argument for more than GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T or 2
-// #tet pairs).
+// pairs, the shell penalty's arrays). Throws std::invalid_argument for more than
+// GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T, 2 #tet pairs or 26 #S).
 TetData uploadTetData(const core::PointData& data);
 
 // Updates restPositionMass's masses, supportFixed's fixed flags and the stiffness rows in place

@@ -39,6 +39,13 @@ TEST(Layout, GlslDefinesMatchTheConstexprs) {
       {"MFEM_UNIT_TET_PAIR_OFFSET", layout::kUnitTetPairOffset},
       {"MFEM_UNIT_TET_PAIRS", layout::kUnitTetPairs},
       {"MFEM_UNIT_TET_PAIR_DATA", layout::kUnitTetPairData},
+      {"MFEM_UNIT_SHELL_OFFSET", layout::kUnitShellOffset},
+      {"MFEM_UNIT_SHELL_STENCIL_POINT", layout::kUnitShellStencilPoint},
+      {"MFEM_UNIT_SHELL_STENCIL", layout::kUnitShellStencil},
+      {"MFEM_UNIT_SHELL_INVERSE", layout::kUnitShellInverse},
+      {"MFEM_UNIT_SHELL_FIT", layout::kUnitShellFit},
+      {"MFEM_UNIT_SHELL_GATHER_OFFSET", layout::kUnitShellGatherOffset},
+      {"MFEM_UNIT_SHELL_GATHER", layout::kUnitShellGather},
       {"MFEM_SSBO_PICK", layout::kSsboPick},
       {"MFEM_SSBO_STATUS", layout::kSsboStatus},
       {"MFEM_SSBO_CLOCK", layout::kSsboClock},
@@ -100,7 +107,19 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                           {"gradients", layout::kUnitGradient},
                           {"tetPairOffset", layout::kUnitTetPairOffset},
                           {"tetPairs", layout::kUnitTetPairs},
-                          {"tetPairData", layout::kUnitTetPairData}});
+                          {"tetPairData", layout::kUnitTetPairData},
+                          {"shellGatherOffset", layout::kUnitShellGatherOffset},
+                          {"shellGather", layout::kUnitShellGather},
+                          {"shellStencil", layout::kUnitShellStencil},
+                          {"shellFits", layout::kUnitShellFit}});
+  const mfem::gl::Program shellFit = mfem::gl::buildProgram(
+      {{GL_VERTEX_SHADER, "sim/shell_fit.vert"}}, {}, {"p0", "p1", "p2", "p3", "p4", "p5", "p6", "p7"},
+      GL_INTERLEAVED_ATTRIBS);
+  expectUnits(shellFit, {{"gradients", layout::kUnitGradient},
+                         {"shellOffset", layout::kUnitShellOffset},
+                         {"shellStencilPoint", layout::kUnitShellStencilPoint},
+                         {"shellStencil", layout::kUnitShellStencil},
+                         {"shellInverse", layout::kUnitShellInverse}});
   const mfem::gl::Program stabilizeEnergy = mfem::gl::buildProgram(
       {{GL_VERTEX_SHADER, "sim/stabilize_energy.vert"}}, {}, {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"},
       GL_INTERLEAVED_ATTRIBS);
@@ -109,7 +128,12 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                           {"pointTetOffset", layout::kUnitPointTetOffset},
                           {"pointTets", layout::kUnitPointTets},
                           {"tetGradientVolume", layout::kUnitTetGradientVolume},
-                          {"tetDifferences", layout::kUnitTetDifference}});
+                          {"tetDifferences", layout::kUnitTetDifference},
+                          {"shellOffset", layout::kUnitShellOffset},
+                          {"shellStencilPoint", layout::kUnitShellStencilPoint},
+                          {"shellInverse", layout::kUnitShellInverse},
+                          {"shellFits", layout::kUnitShellFit},
+                          {"shellGather", layout::kUnitShellGather}});
   const mfem::gl::Program watchdog = mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}});
   expectUnits(watchdog, {{"positions", layout::kUnitPosition},
                          {"velocities", layout::kUnitVelocity},

@@ -196,6 +196,55 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   expectSameSubstep(gpu, cpuSolver);
 }
 
+TEST_F(Passes, ShellPenaltyMatchesCpuOnAOneTetThickPlate) {
+  // Every tet of a one-cell-thick plate spans it, so its stabilisation is the shell penalty alone
+  // (SHELL_FIT, then STABILIZE's gather): the stabilisation's share of one substep's velocity change
+  // from rest (c = 0.7 less c = 0) and the energy density with the penalty's share, GPU against CPU.
+  mfem::sim::Settings settings = mfem::test::cantileverSettings();
+  settings.fixed.clear();
+  settings.gravity = glm::dvec3(0.0);
+  const auto mesh = mfem::test::latticeMesh({7, 6, 2}, {0.6, 0.5, 0.08});
+  std::vector<std::vector<glm::dvec3>> vCpu, vGpu;
+  std::vector<double> psiCpu, psiGpu;
+  for (double c : {0.0, 0.7}) {
+    settings.material.stabilization = c;
+    cpu::CpuSolver cpuSolver(mesh, settings);
+    GpuSolver gpu(mesh, settings);
+    ASSERT_EQ(gpu.pointData().shellPoints.size(), gpu.size());
+    const std::vector<glm::dvec3> x = mfem::test::deformedLattice(gpu.pointData(), 0.01, 3, 1.0);
+    const std::vector<glm::dvec3> still(x.size(), glm::dvec3(0.0));
+    cpuSolver.setState(x, still);
+    gpu.setState(x, still);
+    const double dt = 1e-5;
+    cpuSolver.substep(dt);
+    gpu.substep(dt);
+    vCpu.push_back(cpuSolver.velocity());
+    vGpu.push_back(gpu.readVelocities());
+    psiCpu = cpuSolver.strainEnergyDensity();
+    psiGpu = gpu.readStrainEnergyDensity();
+  }
+  double scale = 0.0, total = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < vCpu[0].size(); ++i) {
+    const glm::dvec3 shellCpu = vCpu[1][i] - vCpu[0][i], shellGpu = vGpu[1][i] - vGpu[0][i];
+    scale = std::max(scale, glm::length(shellCpu));
+    total = std::max(total, glm::length(vCpu[1][i]));
+    worst = std::max(worst, glm::length(shellGpu - shellCpu));
+  }
+  // The penalty's share is 2.7 % of the velocity change here (the MLS stress carries the rest), far
+  // above the float32 noise of the two runs' difference (~1e-5 of the total).
+  ASSERT_GT(scale, 0.01 * total) << "the state should load the shell penalty, or the test proves nothing";
+  // float32 fits over ~30 stencil points through a 10 x 10 inverse: ~1e-4 of the penalty's share.
+  constexpr double kRelativeTolerance = 1e-3;
+  EXPECT_LT(worst, kRelativeTolerance * scale) << "max |dv_gpu - dv_cpu| = " << worst << " of " << scale;
+  RecordProperty("shell_max_relative_difference", mfem::test::scientific(worst / scale));
+  double psiScale = 0.0, psiWorst = 0.0;
+  for (std::size_t i = 0; i < psiCpu.size(); ++i) {
+    psiScale = std::max(psiScale, std::abs(psiCpu[i]));
+    psiWorst = std::max(psiWorst, std::abs(psiGpu[i] - psiCpu[i]));
+  }
+  EXPECT_LT(psiWorst, kRelativeTolerance * psiScale) << "max |psi_gpu - psi_cpu| = " << psiWorst;
+}
+
 TEST_F(Passes, AskingForTheEnergyLeavesTheMotionAlone) {
   // The energy's stabilisation share is added on request (TET + STABILIZE_ENERGY after a substep,
   // which rewrite G' and h): the next substeps must not see it, and the share must be there each time

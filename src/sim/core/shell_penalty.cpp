@@ -1,0 +1,160 @@
+#include "sim/core/shell_penalty.h"
+
+#include "sim/core/thread_pool.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mfem::sim::core {
+namespace {
+
+using Matrix10 = Eigen::Matrix<double, kShellBasis, kShellBasis>;
+
+constexpr int kFirstQuadratic = 4;  // basis functions 4 .. 9 are the quadratic ones (ridged)
+
+// The pseudo-inverse of a symmetric positive semi-definite A: eigenvalues below a relative
+// threshold are dropped (a stencil flat in its linear part), never a NaN.
+Matrix10 pseudoInverse(const Matrix10& A) {
+  const Eigen::SelfAdjointEigenSolver<Matrix10> eig(A);
+  const auto& values = eig.eigenvalues();
+  const double cutoff = 1e-12 * std::max(values.maxCoeff(), 0.0);
+  Eigen::Matrix<double, kShellBasis, 1> inverse;
+  for (int k = 0; k < kShellBasis; ++k) inverse(k) = values(k) > cutoff ? 1.0 / values(k) : 0.0;
+  return eig.eigenvectors() * inverse.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+}  // namespace
+
+std::array<Real, kShellBasis> shellBasis(const Vec3& y) {
+  return {1.0, y.x, y.y, y.z, y.x * y.x, y.y * y.y, y.z * y.z, y.x * y.y, y.y * y.z, y.z * y.x};
+}
+
+void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) {
+  const std::size_t n = d.size();
+  std::vector<std::uint8_t> kept(n, 0), shell(n, 0);
+  d.shellTets = 0;
+  for (std::size_t t = 0; t < d.tets.size(); ++t) {
+    if (!(d.tetVolume[t] > 0.0)) continue;
+    const glm::uvec4 c = d.tets[t];
+    const bool across = boundary[c[0]] && boundary[c[1]] && boundary[c[2]] && boundary[c[3]];
+    for (int a = 0; a < 4; ++a) (across ? shell : kept)[c[a]] = 1;
+    if (across) {
+      d.tetVolume[t] = 0.0;
+      ++d.shellTets;
+    }
+  }
+  d.shellPoints.clear();
+  d.shellOffset.assign(1, 0);
+  d.shellStencil.clear();
+  d.shellBasis.clear();
+  d.shellInverse.clear();
+  d.shellRidge.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (!shell[i] || kept[i]) continue;
+    const Real h = d.support[i];
+    const std::uint32_t first = std::uint32_t(d.shellStencil.size());
+    Real weights = 0.0;
+    const auto add = [&](std::uint32_t q) {
+      const Vec3 y = (d.restPosition[q] - d.restPosition[i]) / h;
+      const Real w = std::pow(std::max(0.0, 1.0 - glm::dot(y, y)), 3);
+      d.shellStencil.push_back(q);
+      d.shellBasis.emplace_back(y, w);
+      weights += w;
+    };
+    add(i);  // the point itself first
+    for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e) add(d.neighbours[e]);
+    const Real s = d.volume[i] / (h * h * weights);
+    Matrix10 A = Matrix10::Zero();
+    for (std::uint32_t e = first; e < d.shellStencil.size(); ++e) {
+      d.shellBasis[e].w *= s;
+      const auto b = shellBasis(Vec3(d.shellBasis[e]));
+      const Eigen::Map<const Eigen::Matrix<double, kShellBasis, 1>> B(b.data());
+      A += d.shellBasis[e].w * B * B.transpose();
+    }
+    const Real rho = kShellRidge * A.diagonal().mean();
+    for (int m = kFirstQuadratic; m < kShellBasis; ++m) A(m, m) += rho;
+    const Matrix10 inverse = pseudoInverse(A);
+    std::array<Real, 100> rows;
+    for (int a = 0; a < kShellBasis; ++a)
+      for (int b = 0; b < kShellBasis; ++b) rows[std::size_t(kShellBasis * a + b)] = inverse(a, b);
+    d.shellPoints.push_back(i);
+    d.shellInverse.push_back(rows);
+    d.shellRidge.push_back(rho);
+    d.shellOffset.push_back(std::uint32_t(d.shellStencil.size()));
+  }
+  // The gather lists, by counting.
+  d.shellGatherOffset.assign(n + 1, 0);
+  for (std::uint32_t q : d.shellStencil) ++d.shellGatherOffset[q + 1];
+  for (std::size_t p = 0; p < n; ++p) d.shellGatherOffset[p + 1] += d.shellGatherOffset[p];
+  d.shellGather.assign(d.shellStencil.size(), glm::uvec2(0));
+  std::vector<std::uint32_t> next(d.shellGatherOffset.begin(), d.shellGatherOffset.end() - 1);
+  for (std::uint32_t r = 0; r < d.shellPoints.size(); ++r)
+    for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e)
+      d.shellGather[next[d.shellStencil[e]]++] = glm::uvec2(e, r);
+}
+
+ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
+  const Vec3 ui = u[d.shellPoints[r]];
+  ShellCoefficients b{};
+  for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
+    const auto B = shellBasis(Vec3(d.shellBasis[e]));
+    const Vec3 wu = d.shellBasis[e].w * (u[d.shellStencil[e]] - ui);
+    for (int m = 0; m < kShellBasis; ++m) b[m] += B[m] * wu;
+  }
+  const std::array<Real, 100>& inverse = d.shellInverse[r];
+  ShellCoefficients c{};
+  for (int a = 0; a < kShellBasis; ++a)
+    for (int m = 0; m < kShellBasis; ++m) c[a] += inverse[std::size_t(kShellBasis * a + m)] * b[m];
+  return c;
+}
+
+ShellCoefficients shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
+  const ShellCoefficients c = shellFit(d, u, r);
+  const std::array<Real, 100>& inverse = d.shellInverse[r];
+  ShellCoefficients P = c;
+  for (int a = 0; a < kShellBasis; ++a)
+    for (int m = kFirstQuadratic; m < kShellBasis; ++m)
+      P[a] += inverse[std::size_t(kShellBasis * a + m)] * d.shellRidge[r] * c[m];
+  P[0] += u[d.shellPoints[r]];
+  return P;
+}
+
+Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r, Real k) {
+  const ShellCoefficients c = shellFit(d, u, r);
+  const Vec3 ui = u[d.shellPoints[r]];
+  Real sum = 0.0;
+  for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
+    const auto B = shellBasis(Vec3(d.shellBasis[e]));
+    Vec3 residual = u[d.shellStencil[e]] - ui;
+    for (int m = 0; m < kShellBasis; ++m) residual -= B[m] * c[m];
+    sum += d.shellBasis[e].w * glm::dot(residual, residual);
+  }
+  return 0.5 * k * sum;
+}
+
+Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<ShellCoefficients>& P,
+                std::uint32_t q, Real k) {
+  Vec3 f(0.0);
+  for (std::uint32_t g = d.shellGatherOffset[q]; g < d.shellGatherOffset[q + 1]; ++g) {
+    const std::uint32_t e = d.shellGather[g].x, r = d.shellGather[g].y;
+    const auto B = shellBasis(Vec3(d.shellBasis[e]));
+    Vec3 residual = u[q];
+    for (int m = 0; m < kShellBasis; ++m) residual -= B[m] * P[r][m];
+    f += d.shellBasis[e].w * residual;
+  }
+  return -k * f;
+}
+
+void shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::vector<ShellCoefficients>& P,
+                            ThreadPool* pool) {
+  P.resize(d.shellPoints.size());
+  const auto body = [&](std::size_t begin, std::size_t end) {
+    for (auto r = std::uint32_t(begin); r < end; ++r) P[r] = shellForceCoefficients(d, u, r);
+  };
+  if (pool) pool->parallelFor(P.size(), body);
+  else body(0, P.size());
+}
+
+}  // namespace mfem::sim::core

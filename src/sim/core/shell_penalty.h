@@ -1,0 +1,58 @@
+#pragma once
+// The shell penalty: the stabilisation where a body is one tet thick (docs/DESIGN.md section 2,
+// Thin bodies). The tet term pins the MLS gradient to the render tets' linear fields; where a tet
+// spans the body from surface to surface (every corner on the boundary), its linear field cannot
+// follow bending across the thickness, and the tet term locks thin parts (-20 % to -37 % on the
+// thin native meshes, DESIGN section 2). So those shell tets carry no tet term (PointData::tetVolume
+// 0), and each shell point (a point all of whose tets are shell tets) carries instead a penalty on
+// what a quadratic fit over its stencil cannot follow, which bending does not feel and the
+// zero-energy modes of nodal integration do.
+//
+// For shell point r at point i, with stencil entries e = (q, y_e = (X_q - X_i) / h_i), weights
+// W_e = s_r w(|y_e|) (w(t) = (1 - t^2)^3, s_r = V_i / (h_i^2 sum_e w)), the quadratic basis
+// B(y) = (1, y, y_x^2, y_y^2, y_z^2, y_x y_y, y_y y_z, y_z y_x) and A_r = sum_e W_e B_e B_e^T + R_r
+// (R_r the ridge on the six quadratic coefficients, kShellRidge of A's mean diagonal):
+//   c_r = A_r^-1 sum_e W_e B_e (u_q - u_i)^T   (10 x 3, the fit of u relative to u_i)
+//   E_r = 1/2 k sum_e W_e |u_q - u_i - B_e^T c_r|^2,   k = stabilizationModulus (2 c mu s).
+// Zero for every linear field (the ridge spares the constant and linear coefficients), invariant
+// under a rotation of the deformed state (the fit commutes with it), so momentum and angular
+// momentum are kept; a quadratic form of u, with the exact force
+//   f_q = -k sum_{entries e of q} W_e (u_q - B_e^T P_r),   P_r = c_r + A_r^-1 R_r c_r + u_i e_0
+// (e_0 the constant coefficient; dE/du through c's dependence on u gives the A^-1 R c term).
+// shaders/common/shell_penalty.glsl is the GLSL twin.
+#include "mesh/tet_mesh.h"
+#include "sim/core/precompute.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace mfem::sim::core {
+
+class ThreadPool;
+
+inline constexpr int kShellBasis = 10;   // quadratic monomials in 3-D
+inline constexpr Real kShellRidge = 1e-3;  // of the mean diagonal of sum_e W_e B_e B_e^T
+
+using ShellCoefficients = std::array<Vec3, kShellBasis>;  // row m = the coefficient of basis function m
+
+std::array<Real, kShellBasis> shellBasis(const Vec3& y);
+
+// Marks the shell tets of d's tets (d.tetVolume = 0; `boundary`: #N flags of mesh::boundaryVertices)
+// and fills d's shell arrays. After tetShapeData, before the tet pairs are built. A stencil whose
+// fit is singular in its linear part (fewer than four points off a plane) gets a pseudo-inverse.
+void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary);
+
+// c_r (the fit of u - u_i) and P_r (what the forces need) of shell point r; u = x - X, #N.
+ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r);
+ShellCoefficients shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r);
+// E_r, J.
+Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r, Real k);
+// f_q from every shell point's P (#S, shellForceCoefficients), N.
+Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<ShellCoefficients>& P,
+                std::uint32_t q, Real k);
+// P of every shell point into P (resized to #S). pool: optional.
+void shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::vector<ShellCoefficients>& P,
+                            ThreadPool* pool);
+
+}  // namespace mfem::sim::core
