@@ -27,6 +27,7 @@ class CpuSimulation final : public Simulation {
   const gl::Buffer& pickRecord() override;
   void setPointScalar(PointScalar which) override;
   double stabilizationScale() const override { return solver_.pointData().stabilizationScale; }
+  std::size_t shellPoints() const override { return solver_.pointData().shellPoints.size(); }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }

@@ -29,6 +29,7 @@ class GpuSimulation final : public Simulation {
   void setPointScalar(PointScalar which) override { scalar_ = which; }
   render::ScalarView scalarBuffer() override { return solver_.scalarView(scalar_); }
   double stabilizationScale() const override { return solver_.pointData().stabilizationScale; }
+  std::size_t shellPoints() const override { return solver_.pointData().shellPoints.size(); }
   std::size_t watchdogEvents() const override { return solver_.watchdogEvents(); }
   std::optional<std::size_t> invertedTets() const override { return solver_.invertedTets(); }
   std::string watchdogCause() const override { return solver_.watchdogCause(); }

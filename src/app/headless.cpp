@@ -100,6 +100,8 @@ void runHeadless(const Options& options, Input input, std::ostream& log) {
       log << text;
     }
   }
+  if (const std::size_t shell = session.simulation->shellPoints(); shell > 0 && settings.material.stabilization > 0.0)
+    log << "shell penalty on " << shell << " of " << session.simulation->pointCount() << " points (one tet thick), ";
   log << "backend " << session.simulation->backendName() << ", " << plan.required << " substeps per frame";
   if (plan.count < plan.required)
     log << ", capped at " << plan.count << " (--max-substeps): slow motion, simulated " << 100.0 * plan.simulatedFraction()

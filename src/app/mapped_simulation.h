@@ -53,6 +53,7 @@ class MappedSimulation final : public Simulation {
   PointFields readPointFields(const std::vector<glm::dvec3>& position) override;
   std::size_t renderVertexCount() const override { return map_.size(); }
   double stabilizationScale() const override { return inner_->stabilizationScale(); }
+  std::size_t shellPoints() const override { return inner_->shellPoints(); }
 
   const mesh::TetMesh& simulationMesh() const { return simulation_; }
   Simulation& inner() { return *inner_; }

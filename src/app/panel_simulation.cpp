@@ -125,6 +125,9 @@ void simulationPanel(ViewerState& state, const ViewerStats& stats) {
   ImGui::TextDisabled("nu, kv and c apply on release (they re-estimate\nthe stable step); c restarts the body from rest");
   if (stats.stabilizationScale < 1.0)
     ImGui::TextDisabled("points coarser than the mesh: tet term\nat c x %.2f (the mesh's k x spacing kept)", stats.stabilizationScale);
+  if (stats.shellPoints > 0 && m.stabilization > 0.0)
+    ImGui::TextDisabled("one tet thick at %zu of %zu points: the shell\npenalty there in place of the tet term", stats.shellPoints,
+                        stats.points);
   ImGui::InputScalarN("gravity [m/s2]", ImGuiDataType_Double, &s.gravity.x, 3, nullptr, nullptr, "%.2f");
   ImGui::Checkbox("mouse drag (Ctrl + left drag, or drag mode)", &s.drag);
   sliderDouble("drag stiffness [1/s2]", s.dragStiffness, 10.0, 1e6, "%.3g", true);

@@ -59,6 +59,9 @@ class Simulation {
   // The solver's tet-term scale (sim::core::PointData::stabilizationScale): below 1 on points
   // coarser than the rendered mesh (simulationStabilizationScale).
   virtual double stabilizationScale() const = 0;
+  // Simulation points that carry the shell penalty instead of the tet term (where the body is one
+  // tet thick; sim::core::PointData::shellPoints, sim/core/shell_penalty.h).
+  virtual std::size_t shellPoints() const = 0;
   virtual void setPointScalar(PointScalar) {}
   virtual render::ScalarView scalarBuffer() = 0;
   // The grab for the marker (render::GrabMarker): a sim::gpu::PickRecord whose `shown` indexes

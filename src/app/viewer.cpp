@@ -160,6 +160,7 @@ void updateStats(ViewerStats& stats, Session& session, FrameTimer& simulationTim
   stats.points = sim.pointCount();
   stats.renderVertices = sim.renderVertexCount();
   stats.stabilizationScale = sim.stabilizationScale();
+  stats.shellPoints = sim.shellPoints();
   stats.tets = session.input.mesh.tets.size();
   stats.backend = sim.backendName();
   const sim::SubstepPlan plan = sim.substepPlan(state.maxSubstepsPerFrame);

@@ -59,6 +59,7 @@ struct ViewerStats {
   std::size_t points = 0, tets = 0;  // simulation points, rendered tets
   std::size_t renderVertices = 0;    // the rendered mesh's vertices (== points unless resampled)
   double stabilizationScale = 1.0;   // the tet term's, Simulation::stabilizationScale
+  std::size_t shellPoints = 0;       // Simulation::shellPoints
   std::string backend;
   int substeps = 0;             // substeps the last frame ran (the plan's count)
   int requiredSubsteps = 0;     // substeps a real-time frame needs (no cap)
