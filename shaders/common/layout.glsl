@@ -31,12 +31,12 @@
 #define MFEM_UNIT_TET_PAIR_OFFSET 21      // usamplerBuffer R32UI: point -> tet pair CSR offsets, #N + 1
 #define MFEM_UNIT_TET_PAIRS 22            // usamplerBuffer R32UI: q per tet pair (PointData::tetPairs)
 #define MFEM_UNIT_TET_PAIR_DATA 23        // samplerBuffer RGBA32F: 2 texels per tet pair, (a_pq, w_pq), (c_pq, b_pq)
-// The shell penalty (bound with the tet stabilisation; shell_penalty.glsl, shell_fit.vert).
+// The shell penalty (bound with the tet stabilisation; shell_penalty.glsl, shell_fit.comp).
 #define MFEM_UNIT_SHELL_OFFSET 24          // usamplerBuffer R32UI: shell point -> stencil CSR offsets, #S + 1
 #define MFEM_UNIT_SHELL_STENCIL_POINT 25   // usamplerBuffer R32UI: q per stencil entry
 #define MFEM_UNIT_SHELL_STENCIL 26         // samplerBuffer RGBA32F: (y = (X_q - X_i) / h_i, W_e) per stencil entry
 #define MFEM_UNIT_SHELL_INVERSE 27         // samplerBuffer RGBA32F: 26 texels per shell point, A^-1 row-major, (rho, 0, 0, 0)
-#define MFEM_UNIT_SHELL_FIT 28             // samplerBuffer RGBA32F: 8 texels per shell point, P_r (pass SHELL_FIT)
+#define MFEM_UNIT_SHELL_PREDICTION 28      // samplerBuffer RGBA32F: (z_e, 0) per stencil entry (pass SHELL_FIT)
 #define MFEM_UNIT_SHELL_GATHER_OFFSET 29   // usamplerBuffer R32UI: point -> shell gather CSR offsets, #N + 1
 #define MFEM_UNIT_SHELL_GATHER 30          // usamplerBuffer RG32UI: (stencil entry e, shell point r)
 // A pick among shown vertices that are not the simulation points (pick.comp, src/sim/gpu/picker.h).
@@ -53,6 +53,8 @@
 #define MFEM_SSBO_CLOCK 2
 // The watchdog's per-point stiffening (watchdog.comp writes, row_stiffening.comp gathers), #N floats.
 #define MFEM_SSBO_POINT_STIFFENING 3
+// The shell penalty's per-entry predictions (shell_fit.comp writes; STABILIZE reads them as MFEM_UNIT_SHELL_PREDICTION).
+#define MFEM_SSBO_SHELL_PREDICTION 4
 
 // Watchdog status bits.
 #define MFEM_STATUS_NONFINITE 1u

@@ -1,6 +1,7 @@
 // The shell penalty (src/sim/core/shell_penalty.h, the formulas and names), the GLSL twin of
-// core::shellFit, core::shellForceCoefficients, core::shellEnergy and core::shellForce. Declares the
-// samplers it reads (globals: STRAIN's (F, u) records and the shell data of src/sim/gpu/static_data.h).
+// core::shellFit, core::shellForceCoefficients, core::shellEnergy and core::shellForce (the
+// predictions themselves: shaders/sim/shell_fit.comp). Declares the samplers it reads (globals:
+// STRAIN's (F, u) records, the shell data of src/sim/gpu/static_data.h, SHELL_FIT's predictions).
 #ifndef MFEM_SHELL_PENALTY_GLSL
 #define MFEM_SHELL_PENALTY_GLSL
 
@@ -11,14 +12,12 @@ layout(binding = MFEM_UNIT_SHELL_OFFSET) uniform usamplerBuffer shellOffset;    
 layout(binding = MFEM_UNIT_SHELL_STENCIL_POINT) uniform usamplerBuffer shellStencilPoint;  // q per entry
 layout(binding = MFEM_UNIT_SHELL_STENCIL) uniform samplerBuffer shellStencil;           // (y, W) per entry
 layout(binding = MFEM_UNIT_SHELL_INVERSE) uniform samplerBuffer shellInverse;           // 26 texels per shell point
-layout(binding = MFEM_UNIT_SHELL_FIT) uniform samplerBuffer shellFits;                  // 8 texels per shell point
+layout(binding = MFEM_UNIT_SHELL_PREDICTION) uniform samplerBuffer shellPredictions;    // (z_e, 0) per entry
 layout(binding = MFEM_UNIT_SHELL_GATHER_OFFSET) uniform usamplerBuffer shellGatherOffset;  // #N + 1
 layout(binding = MFEM_UNIT_SHELL_GATHER) uniform usamplerBuffer shellGather;            // (e, r) per entry
 
-// Texels per shell point: A^-1 row-major in 25, then (rho, 0, 0, 0); P's 30 floats (coefficient m's
-// component c at float 3 m + c) in 8.
+// Texels per shell point: A^-1 row-major in 25, then (rho, 0, 0, 0).
 const int kShellInverseTexels = 26;
-const int kShellFitTexels = 8;
 
 // B(y) = (1, y, y_x^2, y_y^2, y_z^2, y_x y_y, y_y y_z, y_z y_x).
 void shellBasis(vec3 y, out float B[10]) {
@@ -99,26 +98,13 @@ void shellForceCoefficients(int r, out float P[30]) {
   }
 }
 
-// sum over point q's gather list of W_e (u_q - B_e^T P_r): core::shellForce is -k times it, N / Pa.
+// sum over point q's gather list of W_e (u_q - z_e): core::shellForce is -k times it, N / Pa.
 vec3 shellForceSum(int q, vec3 uq) {
   vec3 sum = vec3(0.0);
   int end = int(texelFetch(shellGatherOffset, q + 1).x);
   for (int g = int(texelFetch(shellGatherOffset, q).x); g < end; ++g) {
-    uvec2 er = texelFetch(shellGather, g).xy;
-    vec4 yw = texelFetch(shellStencil, int(er.x));
-    float B[10];
-    shellBasis(yw.xyz, B);
-    float P[32];
-    for (int t = 0; t < kShellFitTexels; ++t) {
-      vec4 v = texelFetch(shellFits, kShellFitTexels * int(er.y) + t);
-      P[4 * t] = v.x;
-      P[4 * t + 1] = v.y;
-      P[4 * t + 2] = v.z;
-      P[4 * t + 3] = v.w;
-    }
-    vec3 residual = uq;
-    for (int m = 0; m < 10; ++m) residual -= B[m] * vec3(P[3 * m], P[3 * m + 1], P[3 * m + 2]);
-    sum += yw.w * residual;
+    int e = int(texelFetch(shellGather, g).x);
+    sum += texelFetch(shellStencil, e).w * (uq - texelFetch(shellPredictions, e).xyz);
   }
   return sum;
 }

@@ -133,13 +133,13 @@ StabilizationResponse stabilizationForces(const PointData& d, const std::vector<
 
 void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool) {
-  std::vector<ShellCoefficients> P;
-  shellForceCoefficients(data, u, P, pool);
+  std::vector<Vec3> z;
+  shellPredictions(data, u, z, pool);
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
       const StabilizationResponse r = stabilizationForces(data, u, F, p, k);
       G[p] += r.forceMatrix;
-      tetForce[p] = r.tetForce + shellForce(data, u, P, p, k);
+      tetForce[p] = r.tetForce + shellForce(data, u, z, p, k);
     }
   });
 }

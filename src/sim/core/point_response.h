@@ -79,7 +79,8 @@ void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& u, c
 // PointData::tetPairs, instead of one over the tets and one over the points): G[p] += k/4 sum_{t at p}
 // V_t D_t and tetForce[p] = -k sum_{t at p} V_t D_t g_{t,p}, equal to stabilizationResponse's up to
 // rounding, without the energy. addStabilizationForces also adds the shell penalty's force
-// (shell_penalty.h: a fit per shell point, then its gather in the same sweep) to tetForce[p], so
+// (shell_penalty.h: each shell point's fit and its entries' predictions, then their gather in the
+// same sweep as the tet pairs) to tetForce[p], so
 // tetForce is the whole stabilisation's force beside G. pool: optional (null: serial).
 StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
                                           std::uint32_t p, Real k);

@@ -134,27 +134,30 @@ Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r
   return 0.5 * k * sum;
 }
 
-Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<ShellCoefficients>& P,
-                std::uint32_t q, Real k) {
-  Vec3 f(0.0);
-  for (std::uint32_t g = d.shellGatherOffset[q]; g < d.shellGatherOffset[q + 1]; ++g) {
-    const std::uint32_t e = d.shellGather[g].x, r = d.shellGather[g].y;
-    const auto B = shellBasis(Vec3(d.shellBasis[e]));
-    Vec3 residual = u[q];
-    for (int m = 0; m < kShellBasis; ++m) residual -= B[m] * P[r][m];
-    f += d.shellBasis[e].w * residual;
-  }
-  return -k * f;
+void shellPredictions(const PointData& d, const std::vector<Vec3>& u, std::vector<Vec3>& z, ThreadPool* pool) {
+  z.resize(d.shellStencil.size());
+  const auto body = [&](std::size_t begin, std::size_t end) {
+    for (auto r = std::uint32_t(begin); r < end; ++r) {
+      const ShellCoefficients P = shellForceCoefficients(d, u, r);
+      for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
+        const auto B = shellBasis(Vec3(d.shellBasis[e]));
+        Vec3 prediction(0.0);
+        for (int m = 0; m < kShellBasis; ++m) prediction += B[m] * P[m];
+        z[e] = prediction;
+      }
+    }
+  };
+  if (pool) pool->parallelFor(d.shellPoints.size(), body);
+  else body(0, d.shellPoints.size());
 }
 
-void shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::vector<ShellCoefficients>& P,
-                            ThreadPool* pool) {
-  P.resize(d.shellPoints.size());
-  const auto body = [&](std::size_t begin, std::size_t end) {
-    for (auto r = std::uint32_t(begin); r < end; ++r) P[r] = shellForceCoefficients(d, u, r);
-  };
-  if (pool) pool->parallelFor(P.size(), body);
-  else body(0, P.size());
+Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<Vec3>& z, std::uint32_t q, Real k) {
+  Vec3 f(0.0);
+  for (std::uint32_t g = d.shellGatherOffset[q]; g < d.shellGatherOffset[q + 1]; ++g) {
+    const std::uint32_t e = d.shellGather[g].x;
+    f += d.shellBasis[e].w * (u[q] - z[e]);
+  }
+  return -k * f;
 }
 
 }  // namespace mfem::sim::core

@@ -18,8 +18,11 @@
 // under a rotation of the deformed state (the fit commutes with it), so momentum and angular
 // momentum are kept; a quadratic form of u, with the exact force
 //   f_q = -k sum_{entries e of q} W_e (u_q - B_e^T P_r),   P_r = c_r + A_r^-1 R_r c_r + u_i e_0
-// (e_0 the constant coefficient; dE/du through c's dependence on u gives the A^-1 R c term).
-// shaders/common/shell_penalty.glsl is the GLSL twin.
+// (e_0 the constant coefficient; dE/du through c's dependence on u gives the A^-1 R c term). A
+// substep evaluates it in two sweeps: per shell point r, each of its entries' prediction
+// z_e = B_e^T P_r (shellPredictions); per point q, f_q = -k sum_{entries e of q} W_e (u_q - z_e)
+// (shellForce), so the gather reads one vector per entry. shaders/common/shell_penalty.glsl and
+// shaders/sim/shell_fit.comp are the GLSL twins.
 #include "mesh/tet_mesh.h"
 #include "sim/core/precompute.h"
 
@@ -48,11 +51,9 @@ ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::
 ShellCoefficients shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r);
 // E_r, J.
 Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r, Real k);
-// f_q from every shell point's P (#S, shellForceCoefficients), N.
-Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<ShellCoefficients>& P,
-                std::uint32_t q, Real k);
-// P of every shell point into P (resized to #S). pool: optional.
-void shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::vector<ShellCoefficients>& P,
-                            ThreadPool* pool);
+// z_e = B_e^T P_r of every stencil entry into z (resized to #entries), m. pool: optional.
+void shellPredictions(const PointData& d, const std::vector<Vec3>& u, std::vector<Vec3>& z, ThreadPool* pool);
+// f_q from the entries' predictions z (shellPredictions), N.
+Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<Vec3>& z, std::uint32_t q, Real k);
 
 }  // namespace mfem::sim::core

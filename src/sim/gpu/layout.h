@@ -37,7 +37,7 @@ inline constexpr int kUnitShellOffset = 24;        // MFEM_UNIT_SHELL_OFFSET
 inline constexpr int kUnitShellStencilPoint = 25;  // MFEM_UNIT_SHELL_STENCIL_POINT
 inline constexpr int kUnitShellStencil = 26;       // MFEM_UNIT_SHELL_STENCIL
 inline constexpr int kUnitShellInverse = 27;       // MFEM_UNIT_SHELL_INVERSE
-inline constexpr int kUnitShellFit = 28;           // MFEM_UNIT_SHELL_FIT
+inline constexpr int kUnitShellPrediction = 28;    // MFEM_UNIT_SHELL_PREDICTION
 inline constexpr int kUnitShellGatherOffset = 29;  // MFEM_UNIT_SHELL_GATHER_OFFSET
 inline constexpr int kUnitShellGather = 30;        // MFEM_UNIT_SHELL_GATHER
 
@@ -45,6 +45,7 @@ inline constexpr int kSsboPick = 0;    // MFEM_SSBO_PICK
 inline constexpr int kSsboStatus = 1;  // MFEM_SSBO_STATUS
 inline constexpr int kSsboClock = 2;   // MFEM_SSBO_CLOCK (substep_clock.h)
 inline constexpr int kSsboPointStiffening = 3;  // MFEM_SSBO_POINT_STIFFENING (watchdog.h)
+inline constexpr int kSsboShellPrediction = 4;  // MFEM_SSBO_SHELL_PREDICTION (stabilization.h)
 
 inline constexpr std::uint32_t kStatusNonFinite = 1u;  // MFEM_STATUS_NONFINITE
 inline constexpr std::uint32_t kStatusTooFast = 2u;    // MFEM_STATUS_TOO_FAST

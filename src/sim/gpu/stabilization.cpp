@@ -17,11 +17,10 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
       tetDifference_(makeVec4TextureBuffer(3 * std::max<std::size_t>(data.tets.size(), 1), "stabilization.tetDifference")),
       tetForce_(makeVec4TextureBuffer(data.size(), "stabilization.tetForce")),
       shellPoints_(GLsizei(data.shellPoints.size())),
-      shellFit_(makeVec4TextureBuffer(8 * std::max<std::size_t>(data.shellPoints.size(), 1), "stabilization.shellFit")),
+      shellPrediction_(makeVec4TextureBuffer(std::max<std::size_t>(data.shellStencil.size(), 1), "stabilization.shellPrediction")),
       strainCapture_(gl::TransformFeedback::create()),
       tetCapture_(gl::TransformFeedback::create()),
       stabilizeCapture_(gl::TransformFeedback::create()),
-      shellCapture_(gl::TransformFeedback::create()),
       noAttributes_(gl::VertexArray::create()),
       stabilizePass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/stabilize.vert"}}, {},
                                       {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"}, GL_INTERLEAVED_ATTRIBS)),
@@ -29,8 +28,8 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
                                 GL_INTERLEAVED_ATTRIBS)),
       energyPass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/stabilize_energy.vert"}}, {},
                                    {"g0", "g1", "g2", "gl_NextBuffer", "tetForce"}, GL_INTERLEAVED_ATTRIBS)),
-      shellPass_(gl::buildProgram({{GL_VERTEX_SHADER, "sim/shell_fit.vert"}}, {},
-                                  {"p0", "p1", "p2", "p3", "p4", "p5", "p6", "p7"}, GL_INTERLEAVED_ATTRIBS)),
+      shellPass_(gl::buildProgram({{GL_COMPUTE_SHADER, "sim/shell_fit.comp"}})),
+      shellCount_(shellPass_.uniform("count")),
       stiffness_(stabilizePass_.uniform("stiffness")),
       energyStiffness_(energyPass_.uniform("stiffness")) {
   glTransformFeedbackBufferBase(strainCapture_.id(), 0, strainForceMatrices_.buffer.id());
@@ -38,17 +37,16 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
   glTransformFeedbackBufferBase(tetCapture_.id(), 0, tetDifference_.buffer.id());
   glTransformFeedbackBufferBase(stabilizeCapture_.id(), 0, out.storage.buffer.id());
   glTransformFeedbackBufferBase(stabilizeCapture_.id(), 1, tetForce_.buffer.id());
-  glTransformFeedbackBufferBase(shellCapture_.id(), 0, shellFit_.buffer.id());
 }
 
-void Stabilization::bindShell(bool fitCaptured) const {
+void Stabilization::bindShell() const {
   glBindTextureUnit(layout::kUnitShellOffset, tets_.shellOffset.view.id());
   glBindTextureUnit(layout::kUnitShellStencilPoint, tets_.shellStencilPoint.view.id());
   glBindTextureUnit(layout::kUnitShellStencil, tets_.shellStencil.view.id());
   glBindTextureUnit(layout::kUnitShellInverse, tets_.shellInverse.view.id());
   glBindTextureUnit(layout::kUnitShellGatherOffset, tets_.shellGatherOffset.view.id());
   glBindTextureUnit(layout::kUnitShellGather, tets_.shellGather.view.id());
-  glBindTextureUnit(layout::kUnitShellFit, fitCaptured ? 0 : shellFit_.view.id());
+  glBindTextureUnit(layout::kUnitShellPrediction, shellPrediction_.view.id());
 }
 
 void Stabilization::run(double k) const {
@@ -59,11 +57,14 @@ void Stabilization::run(double k) const {
   glBindTextureUnit(layout::kUnitTetPairs, tets_.pairs.view.id());
   glBindTextureUnit(layout::kUnitTetPairData, tets_.pairData.view.id());
   glBindTextureUnit(layout::kUnitTetForce, 0);  // h is being captured
+  bindShell();
   if (shellPoints_ > 0) {
-    bindShell(true);
-    runCapture(shellPass_, noAttributes_, shellCapture_, shellPoints_);
+    glUseProgram(shellPass_.id());
+    glUniform1i(shellCount_, shellPoints_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboShellPrediction, shellPrediction_.buffer.id());
+    glDispatchCompute(GLuint((shellPoints_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // STABILIZE reads the predictions as texels
   }
-  bindShell(false);
   runCapture(stabilizePass_, noAttributes_, stabilizeCapture_, points_);
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // FORCE binds G' there
 }
@@ -82,14 +83,14 @@ void Stabilization::addEnergy(const StaticData& data, double k) const {
   glBindTextureUnit(layout::kUnitPointTets, tets_.pointTets.view.id());
   glBindTextureUnit(layout::kUnitTetDifference, tetDifference_.view.id());
   glBindTextureUnit(layout::kUnitTetForce, 0);
-  bindShell(false);  // the last SHELL_FIT's P, of the same records
+  bindShell();  // the last SHELL_FIT's predictions, of the same records
   runCapture(energyPass_, noAttributes_, stabilizeCapture_, points_);
   glBindTextureUnit(layout::kUnitForceMatrix, 0);
 }
 
 std::size_t Stabilization::bytes() const {
   std::size_t b = tets_.bytes;
-  for (const TextureBuffer* t : {&strainForceMatrices_, &gradient_, &tetDifference_, &tetForce_, &shellFit_})
+  for (const TextureBuffer* t : {&strainForceMatrices_, &gradient_, &tetDifference_, &tetForce_, &shellPrediction_})
     b += std::size_t(t->buffer.size());
   return b;
 }
@@ -97,7 +98,7 @@ std::size_t Stabilization::bytes() const {
 void Stabilization::poison() const {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float texel[4] = {nan, nan, nan, nan};
-  for (const TextureBuffer* t : {&strainForceMatrices_, &gradient_, &tetDifference_, &tetForce_, &shellFit_})
+  for (const TextureBuffer* t : {&strainForceMatrices_, &gradient_, &tetDifference_, &tetForce_, &shellPrediction_})
     glClearNamedBufferData(t->buffer.id(), GL_RGBA32F, GL_RGBA, GL_FLOAT, texel);
 }
 

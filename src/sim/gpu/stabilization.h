@@ -4,8 +4,8 @@
 // core::stabilizationResponse): its tet data, buffers and passes. While
 // core::stabilizationModulus(material, data) > 0 a substep is
 //   STRAIN    (G -> strainForceMatrices, F -> gradient; capture strainCapture())
-//   SHELL_FIT one vertex per shell point r (only when the body has any, core/shell_penalty.h): the
-//             fit's P_r -> shellFit
+//   SHELL_FIT a compute pass, one invocation per shell point r (only when the body has any,
+//             core/shell_penalty.h): its fit, then each stencil entry's prediction z_e -> shellPrediction
 //   STABILIZE one vertex per point, over its tet pairs: G' = G + k/4 sum_{t at p} VD_t -> the
 //             solver's ForceMatrices, and the tet force h_p = -k sum_{t at p} VD_t g_{t,p} plus the
 //             shell force (over p's shell gather list) -> tetForce
@@ -48,7 +48,7 @@ class Stabilization {
   void poison() const;        // fills every output buffer with NaN (test hook)
 
  private:
-  void bindShell(bool fitCaptured) const;  // the shell penalty's units (SHELL_FIT's own output unbound while captured)
+  void bindShell() const;  // the shell penalty's texture units
 
   TetData tets_;
   GLsizei points_ = 0, tetCount_ = 0;
@@ -57,10 +57,11 @@ class Stabilization {
   TextureBuffer tetDifference_;        // VD_t, 3 #T texels (columns, w 0)
   TextureBuffer tetForce_;             // h_p, #N texels
   GLsizei shellPoints_ = 0;
-  TextureBuffer shellFit_;             // P_r, 8 #S texels (core::shellForceCoefficients)
-  gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_, shellCapture_;
-  gl::VertexArray noAttributes_;       // TET, SHELL_FIT and STABILIZE read everything through texture buffers
+  TextureBuffer shellPrediction_;      // (z_e, 0), #entries texels (core::shellPredictions), also SHELL_FIT's SSBO
+  gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_;
+  gl::VertexArray noAttributes_;       // TET and STABILIZE read everything through texture buffers
   gl::Program stabilizePass_, tetPass_, energyPass_, shellPass_;
+  GLint shellCount_ = -1;
   GLint stiffness_ = -1, energyStiffness_ = -1;
 };
 

@@ -43,13 +43,14 @@ TEST(Layout, GlslDefinesMatchTheConstexprs) {
       {"MFEM_UNIT_SHELL_STENCIL_POINT", layout::kUnitShellStencilPoint},
       {"MFEM_UNIT_SHELL_STENCIL", layout::kUnitShellStencil},
       {"MFEM_UNIT_SHELL_INVERSE", layout::kUnitShellInverse},
-      {"MFEM_UNIT_SHELL_FIT", layout::kUnitShellFit},
+      {"MFEM_UNIT_SHELL_PREDICTION", layout::kUnitShellPrediction},
       {"MFEM_UNIT_SHELL_GATHER_OFFSET", layout::kUnitShellGatherOffset},
       {"MFEM_UNIT_SHELL_GATHER", layout::kUnitShellGather},
       {"MFEM_SSBO_PICK", layout::kSsboPick},
       {"MFEM_SSBO_STATUS", layout::kSsboStatus},
       {"MFEM_SSBO_CLOCK", layout::kSsboClock},
       {"MFEM_SSBO_POINT_STIFFENING", layout::kSsboPointStiffening},
+      {"MFEM_SSBO_SHELL_PREDICTION", layout::kSsboShellPrediction},
       {"MFEM_STATUS_NONFINITE", layout::kStatusNonFinite},
       {"MFEM_STATUS_TOO_FAST", layout::kStatusTooFast},
       {"MFEM_PICK_NONE", layout::kPickNone},
@@ -111,10 +112,8 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                           {"shellGatherOffset", layout::kUnitShellGatherOffset},
                           {"shellGather", layout::kUnitShellGather},
                           {"shellStencil", layout::kUnitShellStencil},
-                          {"shellFits", layout::kUnitShellFit}});
-  const mfem::gl::Program shellFit = mfem::gl::buildProgram(
-      {{GL_VERTEX_SHADER, "sim/shell_fit.vert"}}, {}, {"p0", "p1", "p2", "p3", "p4", "p5", "p6", "p7"},
-      GL_INTERLEAVED_ATTRIBS);
+                          {"shellPredictions", layout::kUnitShellPrediction}});
+  const mfem::gl::Program shellFit = mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/shell_fit.comp"}});
   expectUnits(shellFit, {{"gradients", layout::kUnitGradient},
                          {"shellOffset", layout::kUnitShellOffset},
                          {"shellStencilPoint", layout::kUnitShellStencilPoint},
@@ -132,7 +131,7 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                           {"shellOffset", layout::kUnitShellOffset},
                           {"shellStencilPoint", layout::kUnitShellStencilPoint},
                           {"shellInverse", layout::kUnitShellInverse},
-                          {"shellFits", layout::kUnitShellFit},
+                          {"shellPredictions", layout::kUnitShellPrediction},
                           {"shellGather", layout::kUnitShellGather}});
   const mfem::gl::Program watchdog = mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/watchdog.comp"}});
   expectUnits(watchdog, {{"positions", layout::kUnitPosition},
