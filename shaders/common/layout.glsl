@@ -35,7 +35,7 @@
 #define MFEM_UNIT_SHELL_OFFSET 24          // usamplerBuffer R32UI: shell point -> stencil CSR offsets, #S + 1
 #define MFEM_UNIT_SHELL_STENCIL_POINT 25   // usamplerBuffer R32UI: q per stencil entry
 #define MFEM_UNIT_SHELL_STENCIL 26         // samplerBuffer RGBA32F: (y = (X_q - X_i) / h_i, W_e) per stencil entry
-#define MFEM_UNIT_SHELL_INVERSE 27         // samplerBuffer RGBA32F: 26 texels per shell point, A^-1 row-major, (rho, 0, 0, 0)
+#define MFEM_UNIT_SHELL_INVERSE 27         // samplerBuffer RGBA32F: 60 texels per shell point, A^-1 then M = A^-1 + A^-1 R A^-1, row a in 3 texels
 #define MFEM_UNIT_SHELL_PREDICTION 28      // samplerBuffer RGBA32F: (z_e, 0) per stencil entry (pass SHELL_FIT)
 #define MFEM_UNIT_SHELL_GATHER_OFFSET 29   // usamplerBuffer R32UI: point -> shell gather CSR offsets, #N + 1
 #define MFEM_UNIT_SHELL_GATHER 30          // usamplerBuffer RG32UI: (stencil entry e, shell point r)

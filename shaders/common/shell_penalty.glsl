@@ -11,13 +11,13 @@ layout(binding = MFEM_UNIT_GRADIENT) uniform samplerBuffer gradients;  // STRAIN
 layout(binding = MFEM_UNIT_SHELL_OFFSET) uniform usamplerBuffer shellOffset;            // #S + 1
 layout(binding = MFEM_UNIT_SHELL_STENCIL_POINT) uniform usamplerBuffer shellStencilPoint;  // q per entry
 layout(binding = MFEM_UNIT_SHELL_STENCIL) uniform samplerBuffer shellStencil;           // (y, W) per entry
-layout(binding = MFEM_UNIT_SHELL_INVERSE) uniform samplerBuffer shellInverse;           // 26 texels per shell point
+layout(binding = MFEM_UNIT_SHELL_INVERSE) uniform samplerBuffer shellInverse;           // 60 texels per shell point
 layout(binding = MFEM_UNIT_SHELL_PREDICTION) uniform samplerBuffer shellPredictions;    // (z_e, 0) per entry
 layout(binding = MFEM_UNIT_SHELL_GATHER_OFFSET) uniform usamplerBuffer shellGatherOffset;  // #N + 1
 layout(binding = MFEM_UNIT_SHELL_GATHER) uniform usamplerBuffer shellGather;            // (e, r) per entry
 
-// Texels per shell point: A^-1 row-major in 25, then (rho, 0, 0, 0).
-const int kShellInverseTexels = 26;
+// Texels per shell point: A^-1 in 30 (row a in 3a .. 3a + 2, two zeros), then M = A^-1 + A^-1 R A^-1 in 30.
+const int kShellInverseTexels = 60;
 
 // B(y) = (1, y, y_x^2, y_y^2, y_z^2, y_x y_y, y_y y_z, y_z y_x).
 void shellBasis(vec3 y, out float B[10]) {
@@ -38,9 +38,8 @@ vec3 shellDisplacement(int q) {
   return vec3(texelFetch(gradients, 3 * q).w, texelFetch(gradients, 3 * q + 1).w, texelFetch(gradients, 3 * q + 2).w);
 }
 
-// c_r, the fit of u - u_i over shell point r's stencil (ui: u of its point, the stencil's first entry).
-void shellFit(int r, vec3 ui, out vec3 c[10]) {
-  vec3 b[10];
+// sum_e W_e B_e (u_q - u_i)^T over shell point r's stencil (ui: u of its point, the stencil's first entry).
+void shellMoments(int r, vec3 ui, out vec3 b[10]) {
   for (int m = 0; m < 10; ++m) b[m] = vec3(0.0);
   int end = int(texelFetch(shellOffset, r + 1).x);
   for (int e = int(texelFetch(shellOffset, r).x); e < end; ++e) {
@@ -50,11 +49,25 @@ void shellFit(int r, vec3 ui, out vec3 c[10]) {
     shellBasis(yw.xyz, B);
     for (int m = 0; m < 10; ++m) b[m] += B[m] * wu;
   }
-  for (int a = 0; a < 10; ++a) c[a] = vec3(0.0);
-  for (int t = 0; t < 25; ++t) {
-    vec4 rows = texelFetch(shellInverse, kShellInverseTexels * r + t);
-    for (int k = 0; k < 4; ++k) c[(4 * t + k) / 10] += rows[k] * b[(4 * t + k) % 10];
+}
+
+// The product of r's matrix at texel offset `first` (0: A^-1, 30: M) with b (every index a constant
+// once the 10-step loop is unrolled).
+void shellTimes(int r, int first, vec3 b[10], out vec3 c[10]) {
+  int base = kShellInverseTexels * r + first;
+  for (int a = 0; a < 10; ++a) {
+    vec4 r0 = texelFetch(shellInverse, base + 3 * a), r1 = texelFetch(shellInverse, base + 3 * a + 1),
+         r2 = texelFetch(shellInverse, base + 3 * a + 2);
+    c[a] = r0.x * b[0] + r0.y * b[1] + r0.z * b[2] + r0.w * b[3] + r1.x * b[4] + r1.y * b[5] + r1.z * b[6] +
+           r1.w * b[7] + r2.x * b[8] + r2.y * b[9];
   }
+}
+
+// c_r = A_r^-1 b_r, the fit of u - u_i.
+void shellFit(int r, vec3 ui, out vec3 c[10]) {
+  vec3 b[10];
+  shellMoments(r, ui, b);
+  shellTimes(r, 0, b, c);
 }
 
 // 1/2 sum_e W_e |u_q - u_i - B_e^T c_r|^2 (core::shellEnergy without k), m^3.
@@ -75,21 +88,12 @@ float shellEnergy(int r) {
   return 0.5 * sum;
 }
 
-// P_r = c_r + A_r^-1 R_r c_r + u_i e_0 (core::shellForceCoefficients), 30 floats.
+// P_r = M_r b_r + u_i e_0 (= c_r + A_r^-1 R_r c_r + u_i e_0, core::shellForceCoefficients), 30 floats.
 void shellForceCoefficients(int r, out float P[30]) {
   vec3 ui = shellDisplacement(int(texelFetch(shellStencilPoint, int(texelFetch(shellOffset, r).x)).x));
-  vec3 c[10];
-  shellFit(r, ui, c);
-  float rho = texelFetch(shellInverse, kShellInverseTexels * r + 25).x;
-  vec3 p[10];
-  for (int a = 0; a < 10; ++a) p[a] = c[a];
-  for (int t = 1; t < 25; ++t) {  // row a's quadratic columns m = 4 .. 9 start in texel 1
-    vec4 rows = texelFetch(shellInverse, kShellInverseTexels * r + t);
-    for (int k = 0; k < 4; ++k) {
-      int m = (4 * t + k) % 10;
-      if (m >= 4) p[(4 * t + k) / 10] += rows[k] * rho * c[m];
-    }
-  }
+  vec3 b[10], p[10];
+  shellMoments(r, ui, b);
+  shellTimes(r, 30, b, p);
   p[0] += ui;
   for (int a = 0; a < 10; ++a) {
     P[3 * a] = p[a].x;

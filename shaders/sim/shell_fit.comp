@@ -1,7 +1,7 @@
 // Pass SHELL_FIT (docs/DESIGN.md section 3; only while the stabilisation is on and the body has shell
 // points): one invocation per shell point r, after STRAIN and before STABILIZE. The GLSL twin of
 // core::shellPredictions (src/sim/core/shell_penalty.h).
-// in:  r's stencil (q, (y, W)), A_r^-1 and rho_r, the stencil's u_q from STRAIN's (F, u) records.
+// in:  r's stencil (q, (y, W)), M_r, the stencil's u_q from STRAIN's (F, u) records.
 // out: each entry's prediction z_e = B_e^T P_r as (z_e m, 0), which STABILIZE (and STABILIZE_ENERGY)
 //      gather through a texture view of the same buffer (after a texture-fetch barrier).
 #include "../common/layout.glsl"

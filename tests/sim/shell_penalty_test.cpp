@@ -54,9 +54,12 @@ TEST(ShellPenalty, TakesOverExactlyWhereTheBodyIsOneTetThick) {
     EXPECT_EQ(d.shellPoints.size(), d.size());
     EXPECT_EQ(d.shellGather.size(), d.shellStencil.size());
     for (std::uint32_t r = 0; r < d.shellPoints.size(); ++r) {
-      ASSERT_EQ(d.shellStencil[d.shellOffset[r]], d.shellPoints[r]) << "the stencil starts at its own point";
-      EXPECT_EQ(d.shellOffset[r + 1] - d.shellOffset[r],
-                d.neighbourOffset[d.shellPoints[r] + 1] - d.neighbourOffset[d.shellPoints[r]] + 1);
+      const std::uint32_t i = d.shellPoints[r];
+      ASSERT_EQ(d.shellStencil[d.shellOffset[r]], i) << "the stencil starts at its own point";
+      std::uint32_t inside = 1;  // the point itself
+      for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e)
+        inside += glm::length(d.restPosition[d.neighbours[e]] - d.restPosition[i]) < core::kShellStencilRadius * d.support[i];
+      EXPECT_EQ(d.shellOffset[r + 1] - d.shellOffset[r], inside) << "the neighbours within the stencil radius";
     }
   }
   // The beam is four points across: only tets at its edges span it, and only points whose every tet

@@ -132,8 +132,9 @@ StabilizationResponse stabilizationForces(const PointData& d, const std::vector<
 }
 
 void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
-                            std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool) {
-  std::vector<Vec3> z;
+                            std::vector<Mat3>& G, std::vector<Vec3>& tetForce, std::vector<Vec3>& shellPrediction,
+                            ThreadPool* pool) {
+  std::vector<Vec3>& z = shellPrediction;
   shellPredictions(data, u, z, pool);
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
@@ -156,8 +157,10 @@ std::vector<Vec3> internalForces(const PointData& data, const std::vector<Vec3>&
     }
   });
   std::vector<Vec3> tetForce(n, Vec3(0.0)), f(n);
-  if (const Real k = stabilizationModulus(material, data); k > 0.0)
-    addStabilizationForces(data, displacements(data, x), F, k, G, tetForce, pool);
+  if (const Real k = stabilizationModulus(material, data); k > 0.0) {
+    std::vector<Vec3> shellPrediction;
+    addStabilizationForces(data, displacements(data, x), F, k, G, tetForce, shellPrediction, pool);
+  }
   forEach(pool, n, [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) f[p] = gatherForce(data, G, p) + tetForce[p];
   });

@@ -84,8 +84,11 @@ void addStabilizationEnergy(const PointData& data, const std::vector<Vec3>& u, c
 // tetForce is the whole stabilisation's force beside G. pool: optional (null: serial).
 StabilizationResponse stabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
                                           std::uint32_t p, Real k);
+// shellPrediction: the shell penalty's per-entry predictions, scratch the caller keeps between
+// substeps (resized here; a solver's member, so a substep allocates nothing).
 void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
-                            std::vector<Mat3>& G, std::vector<Vec3>& tetForce, ThreadPool* pool);
+                            std::vector<Mat3>& G, std::vector<Vec3>& tetForce, std::vector<Vec3>& shellPrediction,
+                            ThreadPool* pool);
 
 // Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i) plus the
 // tet stabilisation when material.stabilization > 0, N, #N.

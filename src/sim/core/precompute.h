@@ -79,10 +79,11 @@ struct PointData {
   // cannot follow.
   std::vector<std::uint32_t> shellPoints;   // #S: the point i of shell point r, ascending
   std::vector<std::uint32_t> shellOffset;   // #S + 1: r's stencil is entries [shellOffset[r], [r+1])
-  std::vector<std::uint32_t> shellStencil;  // #entries: q (i itself first, then N(i) in its order)
+  std::vector<std::uint32_t> shellStencil;  // #entries: q (i itself first, then N(i) within 0.75 h_i in its order)
   std::vector<glm::dvec4> shellBasis;       // #entries: (y = (X_q - X_i) / h_i, weight s_i w(|y|))
-  std::vector<std::array<Real, 100>> shellInverse;  // #S: (sum_e weight_e B_e B_e^T + R_r)^-1, row-major
-  std::vector<Real> shellRidge;             // #S: rho_r, R_r = rho_r diag(0, 0, 0, 0, 1, 1, 1, 1, 1, 1)
+  std::vector<std::array<Real, 100>> shellInverse;  // #S: A_r^-1 = (sum_e weight_e B_e B_e^T + R_r)^-1, row-major,
+                                                    // R_r = rho_r diag(0, 0, 0, 0, 1, 1, 1, 1, 1, 1)
+  std::vector<std::array<Real, 100>> shellForceMatrix;  // #S: A_r^-1 + A_r^-1 R_r A_r^-1, row-major (the forces' fit)
   // Gather lists: for point q, shellGather[shellGatherOffset[q] .. [q+1]) = (entry e, shell point r)
   // for every stencil entry e (of r) that is q, sorted by e.
   std::vector<std::uint32_t> shellGatherOffset;  // #N + 1

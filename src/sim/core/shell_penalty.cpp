@@ -50,7 +50,7 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
   d.shellStencil.clear();
   d.shellBasis.clear();
   d.shellInverse.clear();
-  d.shellRidge.clear();
+  d.shellForceMatrix.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
     if (!shell[i] || kept[i]) continue;
     const Real h = d.support[i];
@@ -58,6 +58,7 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
     Real weights = 0.0;
     const auto add = [&](std::uint32_t q) {
       const Vec3 y = (d.restPosition[q] - d.restPosition[i]) / h;
+      if (q != i && !(glm::dot(y, y) < kShellStencilRadius * kShellStencilRadius)) return;
       const Real w = std::pow(std::max(0.0, 1.0 - glm::dot(y, y)), 3);
       d.shellStencil.push_back(q);
       d.shellBasis.emplace_back(y, w);
@@ -76,12 +77,18 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
     const Real rho = kShellRidge * A.diagonal().mean();
     for (int m = kFirstQuadratic; m < kShellBasis; ++m) A(m, m) += rho;
     const Matrix10 inverse = pseudoInverse(A);
-    std::array<Real, 100> rows;
+    Matrix10 ridge = Matrix10::Zero();
+    for (int m = kFirstQuadratic; m < kShellBasis; ++m) ridge(m, m) = rho;
+    const Matrix10 force = inverse + inverse * ridge * inverse;
+    std::array<Real, 100> rows, forceRows;
     for (int a = 0; a < kShellBasis; ++a)
-      for (int b = 0; b < kShellBasis; ++b) rows[std::size_t(kShellBasis * a + b)] = inverse(a, b);
+      for (int b = 0; b < kShellBasis; ++b) {
+        rows[std::size_t(kShellBasis * a + b)] = inverse(a, b);
+        forceRows[std::size_t(kShellBasis * a + b)] = force(a, b);
+      }
     d.shellPoints.push_back(i);
     d.shellInverse.push_back(rows);
-    d.shellRidge.push_back(rho);
+    d.shellForceMatrix.push_back(forceRows);
     d.shellOffset.push_back(std::uint32_t(d.shellStencil.size()));
   }
   // The gather lists, by counting.
@@ -95,7 +102,10 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
       d.shellGather[next[d.shellStencil[e]]++] = glm::uvec2(e, r);
 }
 
-ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
+namespace {
+
+// b_r = sum_e W_e B_e (u_q - u_i)^T, the fit's right-hand side.
+ShellCoefficients shellMoments(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
   const Vec3 ui = u[d.shellPoints[r]];
   ShellCoefficients b{};
   for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
@@ -103,20 +113,24 @@ ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::
     const Vec3 wu = d.shellBasis[e].w * (u[d.shellStencil[e]] - ui);
     for (int m = 0; m < kShellBasis; ++m) b[m] += B[m] * wu;
   }
-  const std::array<Real, 100>& inverse = d.shellInverse[r];
+  return b;
+}
+
+ShellCoefficients times(const std::array<Real, 100>& rows, const ShellCoefficients& b) {
   ShellCoefficients c{};
   for (int a = 0; a < kShellBasis; ++a)
-    for (int m = 0; m < kShellBasis; ++m) c[a] += inverse[std::size_t(kShellBasis * a + m)] * b[m];
+    for (int m = 0; m < kShellBasis; ++m) c[a] += rows[std::size_t(kShellBasis * a + m)] * b[m];
   return c;
 }
 
+}  // namespace
+
+ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
+  return times(d.shellInverse[r], shellMoments(d, u, r));
+}
+
 ShellCoefficients shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
-  const ShellCoefficients c = shellFit(d, u, r);
-  const std::array<Real, 100>& inverse = d.shellInverse[r];
-  ShellCoefficients P = c;
-  for (int a = 0; a < kShellBasis; ++a)
-    for (int m = kFirstQuadratic; m < kShellBasis; ++m)
-      P[a] += inverse[std::size_t(kShellBasis * a + m)] * d.shellRidge[r] * c[m];
+  ShellCoefficients P = times(d.shellForceMatrix[r], shellMoments(d, u, r));
   P[0] += u[d.shellPoints[r]];
   return P;
 }

@@ -8,7 +8,8 @@
 // what a quadratic fit over its stencil cannot follow, which bending does not feel and the
 // zero-energy modes of nodal integration do.
 //
-// For shell point r at point i, with stencil entries e = (q, y_e = (X_q - X_i) / h_i), weights
+// For shell point r at point i, with stencil entries e = (q, y_e = (X_q - X_i) / h_i) for i and its
+// neighbours with |y_e| < kShellStencilRadius, weights
 // W_e = s_r w(|y_e|) (w(t) = (1 - t^2)^3, s_r = V_i / (h_i^2 sum_e w)), the quadratic basis
 // B(y) = (1, y, y_x^2, y_y^2, y_z^2, y_x y_y, y_y y_z, y_z y_x) and A_r = sum_e W_e B_e B_e^T + R_r
 // (R_r the ridge on the six quadratic coefficients, kShellRidge of A's mean diagonal):
@@ -18,7 +19,9 @@
 // under a rotation of the deformed state (the fit commutes with it), so momentum and angular
 // momentum are kept; a quadratic form of u, with the exact force
 //   f_q = -k sum_{entries e of q} W_e (u_q - B_e^T P_r),   P_r = c_r + A_r^-1 R_r c_r + u_i e_0
-// (e_0 the constant coefficient; dE/du through c's dependence on u gives the A^-1 R c term). A
+// (e_0 the constant coefficient; dE/du through c's dependence on u gives the A^-1 R c term), and
+// c_r + A_r^-1 R_r c_r = M_r b_r with M_r = A_r^-1 + A_r^-1 R_r A_r^-1 precomputed, b_r the fit's
+// right-hand side: one 10 x 10 product per shell point. A
 // substep evaluates it in two sweeps: per shell point r, each of its entries' prediction
 // z_e = B_e^T P_r (shellPredictions); per point q, f_q = -k sum_{entries e of q} W_e (u_q - z_e)
 // (shellForce), so the gather reads one vector per entry. shaders/common/shell_penalty.glsl and
@@ -36,6 +39,11 @@ class ThreadPool;
 
 inline constexpr int kShellBasis = 10;   // quadratic monomials in 3-D
 inline constexpr Real kShellRidge = 1e-3;  // of the mean diagonal of sum_e W_e B_e B_e^T
+// The stencil: the neighbours within this fraction of h_i (weight w > 8 % of the centre's), about
+// 40 % of the MLS neighbourhood. Measured against the whole support (2026-12-24, docs/DESIGN.md
+// section 2, Thin bodies): the organ errors within 1.2 points, the beams unchanged, and the fit's
+// cost per shell point about halved.
+inline constexpr Real kShellStencilRadius = 0.75;
 
 using ShellCoefficients = std::array<Vec3, kShellBasis>;  // row m = the coefficient of basis function m
 

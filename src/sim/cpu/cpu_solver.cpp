@@ -257,7 +257,7 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
   planStiffening_.reset();  // gathered when the next plan asks
   shownEnergyCurrent_ = false;
   if (const Real k = stabilizationModulus(settings_.material, data_); k > 0.0)
-    addStabilizationForces(data_, displacement_, gradient_, k, forceMatrix_, tetForce_, pool_.get());
+    addStabilizationForces(data_, displacement_, gradient_, k, forceMatrix_, tetForce_, shellPrediction_, pool_.get());
 }
 
 const std::vector<double>& CpuSolver::strainEnergyDensity() const {

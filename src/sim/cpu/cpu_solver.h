@@ -159,6 +159,7 @@ class CpuSolver {
   mutable std::vector<double> shownEnergy_;  // energyDensity_ plus the stabilisation's share
   mutable bool shownEnergyCurrent_ = false;  // shownEnergy_ is of the last strain pass
   std::vector<Vec3> tetForce_;       // per point, the stabilisation's tet force, N
+  std::vector<Vec3> shellPrediction_;  // the shell penalty's per-entry predictions (core::shellPredictions), m
   Real maxStretch_ = 1.0;
   std::vector<Real> pointStiffening_;  // per point, stretchStiffening of stretch_ (last strain pass)
   StiffnessRows rows_;                 // of the precompute and the fixed set (markFixed)

@@ -239,10 +239,10 @@ std::size_t GpuSolver::bytesPerSubstep() const {
   const std::size_t bytes = size() * (kStrainPerPoint + kForcePerPoint) + pairs * (kStrainPerPair + kForcePerPair);
   if (!stabilization_) return bytes;
   constexpr std::size_t kStabilizedPerPoint = 216, kStabilizedPerTetPair = 116;
-  // The shell penalty: SHELL_FIT reads A^-1 (26 texels) per shell point and per stencil entry q,
+  // The shell penalty: SHELL_FIT reads M (30 texels) per shell point and per stencil entry q,
   // (y, W) and u_q twice (the fit, then the prediction it writes); STABILIZE reads (e, r), (y, W)
   // and z_e per gather entry.
-  constexpr std::size_t kShellPerPoint = 26 * 16, kShellPerEntry = 2 * (4 + 16) + 48 + 16 + (8 + 16 + 16);
+  constexpr std::size_t kShellPerPoint = 30 * 16, kShellPerEntry = 2 * (4 + 16) + 48 + 16 + (8 + 16 + 16);
   return bytes + size() * kStabilizedPerPoint + data_.tetPairs.size() * kStabilizedPerTetPair +
          data_.shellPoints.size() * kShellPerPoint + data_.shellStencil.size() * kShellPerEntry;
 }

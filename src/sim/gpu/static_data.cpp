@@ -111,14 +111,18 @@ TetData uploadTetData(const core::PointData& data) {
     pairData[2 * e + 1] = glm::vec4(data.tetPairC[e]);
   }
   const std::size_t shells = data.shellPoints.size();
-  if (26 * shells > std::size_t(maxTexels))
-    throw std::invalid_argument("uploadTetData: 26 x " + std::to_string(shells) +
+  if (60 * shells > std::size_t(maxTexels))
+    throw std::invalid_argument("uploadTetData: 60 x " + std::to_string(shells) +
                                 " shell points exceed GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(maxTexels));
-  std::vector<glm::vec4> shellInverse(26 * shells, glm::vec4(0.0f));
-  for (std::size_t r = 0; r < shells; ++r) {
-    for (std::size_t k = 0; k < 100; ++k) shellInverse[26 * r + k / 4][int(k % 4)] = float(data.shellInverse[r][k]);
-    shellInverse[26 * r + 25].x = float(data.shellRidge[r]);
-  }
+  // Row a of each matrix in texels 3a .. 3a + 2 (10 entries, 2 zeros): the shader's products then
+  // index nothing at run time.
+  std::vector<glm::vec4> shellInverse(60 * shells, glm::vec4(0.0f));
+  for (std::size_t r = 0; r < shells; ++r)
+    for (std::size_t a = 0; a < 10; ++a)
+      for (std::size_t m = 0; m < 10; ++m) {
+        shellInverse[60 * r + 3 * a + m / 4][int(m % 4)] = float(data.shellInverse[r][10 * a + m]);
+        shellInverse[60 * r + 30 + 3 * a + m / 4][int(m % 4)] = float(data.shellForceMatrix[r][10 * a + m]);
+      }
   const std::vector<glm::vec4> shellStencil(data.shellBasis.begin(), data.shellBasis.end());
   TetData d;
   d.shellOffset = makeTextureBuffer(data.shellOffset, GL_R32UI, "static.shellOffset");

@@ -21,7 +21,7 @@
 //   shellOffset     R32UI,    #S + 1   shell point -> stencil CSR (core/shell_penalty.h)
 //   shellStencilPoint R32UI,  #entries: q
 //   shellStencil    RGBA32F,  #entries: (y = (X_q - X_i) / h_i, W_e m)
-//   shellInverse    RGBA32F,  26 #S:   A_r^-1 row-major (25 texels, m^-1), then (rho_r m, 0, 0, 0)
+//   shellInverse    RGBA32F,  60 #S:   A_r^-1 (30 texels, row a in 3a .. 3a + 2, m^-1), then M_r = A_r^-1 + A_r^-1 R_r A_r^-1 (30)
 //   shellGatherOffset R32UI,  #N + 1   point -> shell gather CSR
 //   shellGather     RG32UI,   #entries: (stencil entry e, shell point r)
 // Needs a current GL 4.5 context.
@@ -58,7 +58,7 @@ StaticData uploadStaticData(const core::PointData& data, const std::vector<std::
 
 // data's render tets (PointData::tets, tetVolume, tetGradient, pointTetOffset, pointTets, the tet
 // pairs, the shell penalty's arrays). Throws std::invalid_argument for more than
-// GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T, 2 #tet pairs or 26 #S).
+// GL_MAX_TEXTURE_BUFFER_SIZE texels (4 #T, 2 #tet pairs or 60 #S).
 TetData uploadTetData(const core::PointData& data);
 
 // Updates restPositionMass's masses, supportFixed's fixed flags and the stiffness rows in place
