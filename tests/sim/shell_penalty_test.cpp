@@ -30,12 +30,6 @@ Settings freeSettings(double c) {
 // One cell thick: every vertex is on the boundary, so every tet is a shell tet.
 mfem::mesh::TetMesh plateMesh() { return mfem::test::latticeMesh({7, 6, 2}, {0.6, 0.5, 0.08}); }
 
-double sumNorm(const std::vector<Vec3>& f) {
-  double s = 0.0;
-  for (const Vec3& v : f) s += glm::length(v);
-  return s;
-}
-
 double shellEnergy(const PointData& d, const std::vector<Vec3>& x, double k) {
   const std::vector<Vec3> u = core::displacements(d, x);
   double e = 0.0;
@@ -89,27 +83,16 @@ TEST(ShellPenalty, AffineFieldAndRigidMotionFeelNothing) {
   plain.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
   stabilized.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
   const auto f0 = plain.internalForces(), f1 = stabilized.internalForces();
-  ASSERT_GT(sumNorm(f0), 1.0);
+  ASSERT_GT(mfem::test::sumNorm(f0), 1.0);
   constexpr double kRoundOff = 1e-10;  // relative to sum |f|
-  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT(glm::length(f1[i] - f0[i]), kRoundOff * sumNorm(f0)) << i;
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT(glm::length(f1[i] - f0[i]), kRoundOff * mfem::test::sumNorm(f0)) << i;
   const double k = core::stabilizationModulus(stabilized.settings().material, d);
   EXPECT_LT(shellEnergy(d, x, k), kRoundOff * plain.elasticEnergy());
 }
 
 TEST(ShellPenalty, ForcesSumToZeroWithZeroTorque) {
   CpuSolver solver(plateMesh(), freeSettings(0.5));
-  const auto x = mfem::test::deformedLattice(solver.pointData(), 0.02, 3, 0.3);
-  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
-  const auto f = solver.internalForces();
-  Vec3 sum(0.0), torque(0.0);
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    sum += f[i];
-    torque += glm::cross(x[i], f[i]);
-  }
-  ASSERT_GT(sumNorm(f), 1.0);
-  constexpr double kCancellation = 1e-12;
-  EXPECT_LT(glm::length(sum), kCancellation * sumNorm(f));
-  EXPECT_LT(glm::length(torque), kCancellation * sumNorm(f));
+  mfem::test::expectForcesSumToZeroWithZeroTorque(solver, mfem::test::deformedLattice(solver.pointData(), 0.02, 3, 0.3));
 }
 
 TEST(ShellPenalty, ForceIsMinusTheEnergyGradient) {
@@ -158,16 +141,7 @@ TEST(ShellPenalty, UndampedEnergyIsConserved) {
   CpuSolver solver(plateMesh(), freeSettings(0.4));
   solver.setState(mfem::test::deformedLattice(solver.pointData(), 0.002, 9, 0.3),
                   std::vector<Vec3>(solver.pointData().size(), Vec3(0.0)));
-  const double e0 = solver.elasticEnergy(), dt = 0.5 * solver.stableDt();
-  double worst = 0.0;
-  for (int k = 0; k < 1000; ++k) {
-    const double U = solver.elasticEnergy();
-    const std::vector<Vec3> before = solver.velocity();
-    solver.substep(dt);
-    double K = 0.0;
-    for (std::size_t i = 0; i < before.size(); ++i) K += 0.5 * solver.pointData().mass[i] * glm::dot(before[i], solver.velocity()[i]);
-    if (k > 0) worst = std::max(worst, std::abs(K + U - e0) / e0);
-  }
+  const double worst = mfem::test::worstLeapfrogEnergyDrift(solver, 0.5 * solver.stableDt(), 1000);
   EXPECT_LT(worst, 0.01);
   RecordProperty("worstRelativeEnergyError", std::to_string(worst));
 }

@@ -29,12 +29,6 @@ std::vector<Vec3> jittered(const PointData& d, double amp, unsigned seed) {
   return mfem::test::deformedLattice(d, amp, seed, 0.3);
 }
 
-double sumNorm(const std::vector<Vec3>& f) {
-  double s = 0.0;
-  for (const Vec3& v : f) s += glm::length(v);
-  return s;
-}
-
 }  // namespace
 
 TEST(Stabilization, AffineFieldFeelsNothing) {
@@ -48,9 +42,9 @@ TEST(Stabilization, AffineFieldFeelsNothing) {
   plain.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
   stabilized.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
   const auto f0 = plain.internalForces(), f1 = stabilized.internalForces();
-  ASSERT_GT(sumNorm(f0), 1.0);  // the stretch loads the lattice
+  ASSERT_GT(mfem::test::sumNorm(f0), 1.0);  // the stretch loads the lattice
   constexpr double kRoundOff = 1e-10;  // relative to sum |f|: the MLS sums' round-off times k
-  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT(glm::length(f1[i] - f0[i]), kRoundOff * sumNorm(f0)) << i;
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT(glm::length(f1[i] - f0[i]), kRoundOff * mfem::test::sumNorm(f0)) << i;
   EXPECT_NEAR(stabilized.elasticEnergy(), plain.elasticEnergy(), kRoundOff * plain.elasticEnergy());
 }
 
@@ -66,10 +60,10 @@ TEST(Stabilization, ScaleMultipliesTheTetTermAlone) {
   const auto fs = scaled.internalForces(), fr = reference.internalForces(), fu = unscaled.internalForces();
   double apart = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    EXPECT_LT(glm::length(fs[i] - fr[i]), 1e-10 * sumNorm(fr)) << i;
+    EXPECT_LT(glm::length(fs[i] - fr[i]), 1e-10 * mfem::test::sumNorm(fr)) << i;
     apart += glm::length(fu[i] - fr[i]);
   }
-  EXPECT_GT(apart, 1e-3 * sumNorm(fr)) << "the saw-tooth should load the tet term, or the test proves nothing";
+  EXPECT_GT(apart, 1e-3 * mfem::test::sumNorm(fr)) << "the saw-tooth should load the tet term, or the test proves nothing";
   EXPECT_NEAR(scaled.elasticEnergy(), reference.elasticEnergy(), 1e-10 * reference.elasticEnergy());
   EXPECT_NEAR(scaled.stableDt(), reference.stableDt(), 1e-9 * reference.stableDt());
 }
@@ -86,18 +80,7 @@ TEST(Stabilization, CoarsenedScaleKeepsTheLoadedSpacingsStrength) {
 
 TEST(Stabilization, ForcesSumToZeroWithZeroTorque) {
   CpuSolver solver(mfem::test::beamMesh(), freeSettings(0.5));
-  const auto x = jittered(solver.pointData(), 0.02, 3);
-  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
-  const auto f = solver.internalForces();
-  Vec3 sum(0.0), torque(0.0);
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    sum += f[i];
-    torque += glm::cross(x[i], f[i]);
-  }
-  ASSERT_GT(sumNorm(f), 1.0);
-  constexpr double kCancellation = 1e-12;
-  EXPECT_LT(glm::length(sum), kCancellation * sumNorm(f));
-  EXPECT_LT(glm::length(torque), kCancellation * sumNorm(f));
+  mfem::test::expectForcesSumToZeroWithZeroTorque(solver, jittered(solver.pointData(), 0.02, 3));
 }
 
 TEST(Stabilization, ForceIsMinusTheEnergyGradient) {
@@ -130,16 +113,7 @@ TEST(Stabilization, UndampedEnergyIsConserved) {
   // (CpuSolver.UndampedBeamEnergyStaysBoundedAtTheAutomaticDt explains the product form).
   CpuSolver solver(mfem::test::latticeMesh({4, 4, 6}, {0.2, 0.2, 0.3}), freeSettings(0.3));
   solver.setState(jittered(solver.pointData(), 0.002, 9), std::vector<Vec3>(solver.pointData().size(), Vec3(0.0)));
-  const double e0 = solver.elasticEnergy(), dt = 0.5 * solver.stableDt();
-  double worst = 0.0;
-  for (int k = 0; k < 2000; ++k) {
-    const double U = solver.elasticEnergy();
-    const std::vector<Vec3> before = solver.velocity();
-    solver.substep(dt);
-    double K = 0.0;
-    for (std::size_t i = 0; i < before.size(); ++i) K += 0.5 * solver.pointData().mass[i] * glm::dot(before[i], solver.velocity()[i]);
-    if (k > 0) worst = std::max(worst, std::abs(K + U - e0) / e0);
-  }
+  const double worst = mfem::test::worstLeapfrogEnergyDrift(solver, 0.5 * solver.stableDt(), 2000);
   constexpr double kDrift = 0.01;  // StVK's nonlinearity at a 0.2 % strain; the stabilisation is exact-quadratic
   EXPECT_LT(worst, kDrift);
   RecordProperty("worstRelativeEnergyError", std::to_string(worst));

@@ -9,15 +9,6 @@
 #include <string>
 
 namespace mfem::sim::core {
-namespace {
-
-// body(begin, end) over [0, n): on the pool when there is one, else serially.
-void forEach(ThreadPool* pool, std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
-  if (pool) pool->parallelFor(n, body);
-  else body(0, n);
-}
-
-}  // namespace
 
 Mat3 deformationGradient(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i) {
   const Vec3 ui = x[i] - d.restPosition[i];
@@ -134,13 +125,12 @@ StabilizationResponse stabilizationForces(const PointData& d, const std::vector<
 void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<Mat3>& G, std::vector<Vec3>& tetForce, std::vector<Vec3>& shellPrediction,
                             ThreadPool* pool) {
-  std::vector<Vec3>& z = shellPrediction;
-  shellPredictions(data, u, z, pool);
+  shellPredictions(data, u, shellPrediction, pool);
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
       const StabilizationResponse r = stabilizationForces(data, u, F, p, k);
       G[p] += r.forceMatrix;
-      tetForce[p] = r.tetForce + shellForce(data, u, z, p, k);
+      tetForce[p] = r.tetForce + shellForce(data, u, shellPrediction, p, k);
     }
   });
 }

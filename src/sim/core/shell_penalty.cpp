@@ -75,10 +75,9 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
       A += d.shellBasis[e].w * B * B.transpose();
     }
     const Real rho = kShellRidge * A.diagonal().mean();
-    for (int m = kFirstQuadratic; m < kShellBasis; ++m) A(m, m) += rho;
-    const Matrix10 inverse = pseudoInverse(A);
     Matrix10 ridge = Matrix10::Zero();
     for (int m = kFirstQuadratic; m < kShellBasis; ++m) ridge(m, m) = rho;
+    const Matrix10 inverse = pseudoInverse(A + ridge);
     const Matrix10 force = inverse + inverse * ridge * inverse;
     std::array<Real, 100> rows, forceRows;
     for (int a = 0; a < kShellBasis; ++a)
@@ -150,7 +149,7 @@ Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r
 
 void shellPredictions(const PointData& d, const std::vector<Vec3>& u, std::vector<Vec3>& z, ThreadPool* pool) {
   z.resize(d.shellStencil.size());
-  const auto body = [&](std::size_t begin, std::size_t end) {
+  forEach(pool, d.shellPoints.size(), [&](std::size_t begin, std::size_t end) {
     for (auto r = std::uint32_t(begin); r < end; ++r) {
       const ShellCoefficients P = shellForceCoefficients(d, u, r);
       for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
@@ -160,9 +159,7 @@ void shellPredictions(const PointData& d, const std::vector<Vec3>& u, std::vecto
         z[e] = prediction;
       }
     }
-  };
-  if (pool) pool->parallelFor(d.shellPoints.size(), body);
-  else body(0, d.shellPoints.size());
+  });
 }
 
 Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<Vec3>& z, std::uint32_t q, Real k) {

@@ -26,7 +26,6 @@
 // z_e = B_e^T P_r (shellPredictions); per point q, f_q = -k sum_{entries e of q} W_e (u_q - z_e)
 // (shellForce), so the gather reads one vector per entry. shaders/common/shell_penalty.glsl and
 // shaders/sim/shell_fit.comp are the GLSL twins.
-#include "mesh/tet_mesh.h"
 #include "sim/core/precompute.h"
 
 #include <array>

@@ -64,8 +64,7 @@ double rowStiffening(const PointData& d, const StiffnessRows& rows, const std::v
     const std::lock_guard lock(m);
     largest = std::max(largest, local);
   };
-  if (pool) pool->parallelFor(d.size(), body);
-  else body(0, d.size());
+  forEach(pool, d.size(), body);
   return largest;
 }
 

@@ -92,4 +92,9 @@ void ThreadPool::parallelFor(std::size_t n,
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
+void forEach(ThreadPool* pool, std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
+  if (pool) pool->parallelFor(n, body);
+  else body(0, n);
+}
+
 }  // namespace mfem::sim::core

@@ -43,4 +43,8 @@ class ThreadPool {
   std::exception_ptr error_;  // under mutex_
 };
 
+// body(begin, end) over [0, n): on the pool when there is one, else serially in the calling thread
+// (the solvers' sweeps take an optional pool).
+void forEach(ThreadPool* pool, std::size_t n, const std::function<void(std::size_t, std::size_t)>& body);
+
 }  // namespace mfem::sim::core
