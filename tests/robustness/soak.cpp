@@ -205,7 +205,11 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
     }
     if (!o.watchdog) continue;
     if (const std::string cause = body.watchdog(); !cause.empty()) {
-      if (r.watchdogRestores++ == 0) r.firstRestoreFrame = frame, r.firstRestoreCause = cause + " after " + r.lastChange;
+      if (r.watchdogRestores++ == 0) {
+        r.firstRestoreFrame = frame;
+        r.firstRestoreCause = cause + " after " + r.lastChange;
+        r.firstRestoreSettings = body.settings();
+      }
       if (o.trace) *o.trace << "frame " << frame << ": watchdog restored the state (" << cause << ")\n";
       body.readState(x, v);
       if (maxDisplacement(x, v, rest) == INFINITY) {

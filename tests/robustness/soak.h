@@ -79,6 +79,7 @@ struct SoakResult {
   int watchdogRestores = 0;       // frames the watchdog restored (options.watchdog)
   int firstRestoreFrame = -1;
   std::string firstRestoreCause;  // the watchdog's cause and the slider change before it
+  sim::Settings firstRestoreSettings;  // the settings at the first restore (meshless-soak --save-restore)
   int firstBadFrame = -1;         // strict: first runaway frame; else first frame non-finite after the watchdog; -1 = none
   std::string lastChange;         // the slider change before firstBadFrame (or the last one)
   bool ok() const { return firstBadFrame < 0 && frames > 0; }

@@ -1,5 +1,7 @@
 // meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--min-kv-over-e R] [--threads T] [--trace] [--status-every N]
-//               [--strict] [--backend cpu|gpu] [--cfl-safety C] [SCENE.json]
+//               [--strict] [--backend cpu|gpu] [--cfl-safety C] [--save-restore FILE.json] [SCENE.json]
+// --save-restore writes the scene with the settings of the first watchdog restore (when there is one),
+// so that the case can be replayed in the viewer or with meshless-fem --headless.
 // --backend gpu runs the GPU solver in a headless EGL context (when built with it).
 // Runs the CPU solver soak (soak.h) on a scene (default: data/scenes/liver.json) and prints one
 // line (--status-every N adds a status line every N frames to --trace's events); exit 0 when
@@ -14,6 +16,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -22,6 +25,7 @@ int main(int argc, char** argv) {
   std::string scene = std::string(MFEM_DATA_DIR) + "/scenes/liver.json";
   std::string backend = "cpu";
   double cflSafety = 0.0;  // > 0: overrides the scene's settings.cflSafety
+  std::string saveRestore;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -36,6 +40,7 @@ int main(int argc, char** argv) {
       else if (a == "--strict") o.watchdog = false;
       else if (a == "--cfl-safety" && hasValue) cflSafety = std::stod(argv[++i]);
       else if (a == "--backend" && hasValue) backend = argv[++i];
+      else if (a == "--save-restore" && hasValue) saveRestore = argv[++i];
       else if (a == "--threads" && hasValue) o.threads = static_cast<unsigned>(std::stoul(argv[++i]));
       else if (!a.starts_with("--")) scene = a;
       else throw std::invalid_argument(a);
@@ -60,6 +65,13 @@ int main(int argc, char** argv) {
       return 2;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!saveRestore.empty() && r.watchdogRestores > 0) {
+      mfem::sim::Scene restored = s;
+      restored.settings = r.firstRestoreSettings;
+      restored.mesh = std::filesystem::absolute(s.mesh);
+      mfem::sim::saveScene(saveRestore, restored, true);
+      std::cout << "the first restore's settings: " << saveRestore << '\n';
+    }
     std::cout << scene << " (" << backend << ") seed " << o.seed << ": " << mfem::test::describe(r) << " [" << seconds << " s]\n";
     return r.ok() ? 0 : 1;
   } catch (const std::exception& e) {

@@ -35,12 +35,22 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
   const std::size_t n = d.size();
   std::vector<std::uint8_t> kept(n, 0), shell(n, 0);
   d.shellTets = 0;
+  // shell: the point has a shell tet; kept: it has a tet that is not one. Shell points: shell && !kept.
   for (std::size_t t = 0; t < d.tets.size(); ++t) {
     if (!(d.tetVolume[t] > 0.0)) continue;
     const glm::uvec4 c = d.tets[t];
     const bool across = boundary[c[0]] && boundary[c[1]] && boundary[c[2]] && boundary[c[3]];
     for (int a = 0; a < 4; ++a) (across ? shell : kept)[c[a]] = 1;
-    if (across) {
+  }
+  // The tet term leaves a tet only when every corner carries the penalty. A shell tet with a corner
+  // that is no shell point keeps it: the penalty does not hold what the tet term held there (left
+  // out, with or without the penalty on that corner, a dragged liver whose E jumps 2.6e5-fold ran
+  // away in 6 of 6 drags, against 1 of 6 with the tet term kept; docs/DESIGN.md section 2, Thin
+  // bodies; SoakGpu.StiffnessJumpOfADraggedLiverStaysBelowTheRunawayLimit).
+  const auto penalised = [&](std::uint32_t i) { return shell[i] && !kept[i]; };
+  for (std::size_t t = 0; t < d.tets.size(); ++t) {
+    const glm::uvec4 c = d.tets[t];
+    if (d.tetVolume[t] > 0.0 && penalised(c[0]) && penalised(c[1]) && penalised(c[2]) && penalised(c[3])) {
       d.tetVolume[t] = 0.0;
       ++d.shellTets;
     }
@@ -52,7 +62,7 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
   d.shellInverse.clear();
   d.shellForceMatrix.clear();
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (!shell[i] || kept[i]) continue;
+    if (!penalised(i)) continue;
     const Real h = d.support[i];
     const std::uint32_t first = std::uint32_t(d.shellStencil.size());
     Real weights = 0.0;
