@@ -50,8 +50,9 @@ using ShellCoefficients = std::array<Vec3, kShellBasis>;  // row m = the coeffic
 std::array<Real, kShellBasis> shellBasis(const Vec3& y);
 
 // Finds the shell points (`boundary`: #N flags of mesh::boundaryVertices), leaves the tets whose
-// corners are all shell points out of the tet term (d.tetVolume = 0) and fills d's shell arrays. After tetShapeData, before the tet pairs are built. A stencil whose
-// fit is singular in its linear part (fewer than four points off a plane) gets a pseudo-inverse.
+// corners are all shell points out of the tet term (d.tetVolume = 0) and fills d's shell arrays.
+// After tetShapeData, before the tet pairs are built. A stencil whose fit is singular in its linear
+// part (fewer than four points off a plane) gets a pseudo-inverse.
 void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary);
 
 // c_r (the fit of u - u_i) and P_r (what the forces need) of shell point r; u = x - X, #N.

@@ -53,7 +53,7 @@ TEST_F(SoakGpu, StiffnessJumpOfADraggedLiverStaysBelowTheRunawayLimit) {
   // corner that is no shell point lost their tet term (the first rule of core::buildShellPenalty),
   // the motion grew within 110 frames to 8,949 m/s here (and past the runaway limit in the soak);
   // with the term kept it stays near 1 km/s (docs/DESIGN.md section 2, Thin bodies).
-  sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes/liver.json");
+  const sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes/liver.json");
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
   sim::Settings soft = scene.settings;
   soft.kernel = sim::Kernel::Spiky;
