@@ -56,10 +56,17 @@ foreach(link ${links})
   endif()
 endforeach()
 
-# CSV files: header plus at least the rows the quick plan produces.
+# CSV files: header plus at least the rows the quick plan produces. The organ table has its CalculiX
+# row only where ccx is installed (`install-deps.sh bench`; test.sh's packages leave it out).
+find_program(MFEM_CCX ccx)
+if(MFEM_CCX)
+  set(organRows 3)
+else()
+  set(organRows 2)
+endif()
 foreach(pair "static_sag.csv;7" "error_vs_cost.csv;8" "stability_map.csv;6" "stability_meshes.csv;4"
              "extreme_cases.csv;7" "traj_meshless_b20_s0.8.csv;1000" "traj_meshless_gpu_b20_s0.8.csv;1000"
-             "organ_static.csv;3")
+             "organ_static.csv;${organRows}")
   list(GET pair 0 csv)
   list(GET pair 1 minRows)
   mfem_csv_rows("${OUT}/${csv}" ${minRows} unused)

@@ -1,6 +1,8 @@
 #include "sim/cpu/cpu_solver.h"
 
 #include "lattice.h"
+#include "mesh/generate_beam.h"
+#include "sim/core/point_response.h"
 
 #include <gtest/gtest.h>
 
@@ -233,4 +235,34 @@ TEST(CpuSolver, StronglyStretchedBodyRecoilsWithoutBlowingUp) {
   // passes any bound within a frame or two.
   constexpr double kMaxStretch = 20.0;
   EXPECT_LT(solver.maxStretch(), kMaxStretch);
+}
+
+TEST(CpuSolver, ReSplitStepIsHeldAcrossFrames) {
+  // REPORT section 4's block (25 cm, 216 points, E = 100 kPa, nu = 0.3, damping 2/s), neo-Hookean,
+  // squeezed to a tenth of its height about its centre and released under the automatic rule. The
+  // first frame re-splits (the guard's stretch bound rises as it springs open). When every frame
+  // started again at the plan's step, a step length that followed the state through each oscillation
+  // pumped energy into it: after 5 s 102 points still had |det F - 1| up to 0.64 and 10 render tets
+  // were folded, where the same plan at a fixed step within each frame (no re-split at all) came to rest.
+  constexpr double kSide = 0.25, kCentre = 0.5 * kSide;
+  Settings s = freeSettings(1e5, 0.3);
+  s.material.damping = 2.0;
+  s.material.model = MaterialModel::NeoHookean;
+  CpuSolver solver(mfem::mesh::generateBeam(6, 6, 6, kSide, kSide, kSide), s, 0);
+  std::vector<Vec3> x = solver.position();
+  for (Vec3& p : x) p.y = kCentre + 0.1 * (p.y - kCentre);
+  solver.setState(x, std::vector<Vec3>(x.size(), Vec3(0.0)));
+  const SubstepPlan first = solver.substepPlan();
+  solver.step(first);
+  ASSERT_GT(solver.substepsRun(), first.count) << "the first frame must re-split, or the case tests nothing";
+  const int ran = solver.substepsRun();
+  EXPECT_GE(solver.substepsPerFrame(), ran) << "the next frame starts at the re-split's step";
+  for (int frame = 1; frame < 300; ++frame) solver.step();
+  double worst = 0.0;
+  const PointData& d = solver.pointData();
+  for (std::uint32_t i = 0; i < d.size(); ++i)
+    worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(d, solver.position(), i)) - 1.0));
+  constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.015 at 5 s
+  EXPECT_LT(worst, kRecovered);
+  EXPECT_EQ(solver.invertedTets(), 0u);
 }

@@ -86,6 +86,7 @@ void CpuSolver::reset() {
   maxStretch_ = 1.0;
   guardStiffening_ = 1.0;
   planStiffening_ = 1.0;
+  heldCount_ = heldFrames_ = 0;
   dragActive_ = false;
   picked_.reset();
   shown_.reset();
@@ -118,10 +119,13 @@ StepPolicy CpuSolver::policy() const {
 
 double CpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(stiffening()); }
 
-int CpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(stiffening()); }
+int CpuSolver::substepsPerFrame() const {
+  const int planned = policy().substepsPerFrame(stiffening());
+  return settings_.substeps > 0 ? planned : std::max(planned, heldCount_);
+}
 
 SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const {
-  return policy().plan(stiffening(), maxSubsteps);
+  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
 }
 
 double CpuSolver::stiffening() const {
@@ -151,6 +155,12 @@ void CpuSolver::step(const SubstepPlan& plan) {
     ++substepsRun_;
     if (!replan || !std::isfinite(guardStiffening_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
     dt = policy().resplit(dt, left, guardStiffening_);
+  }
+  if (replan && dt < plan.dt) {  // re-split: the next frames start at this step
+    heldCount_ = int(std::min(std::ceil(settings_.dt / dt), double(1 << 30)));
+    heldFrames_ = kHeldFrames;
+  } else if (heldFrames_ > 0 && --heldFrames_ == 0) {
+    heldCount_ = 0;
   }
   if (watchdog_) watchdog_->check(*this);
 }
