@@ -48,6 +48,11 @@ int substepsPerFrameAt(const Settings& settings, const StabilityScale& scale, do
 // misses; guarding at the margin instead would re-plan every sagging frame (and leave the GPU run,
 // which cannot re-plan, simulating less than real time).
 inline constexpr double kInFrameSpectralSafety = 1.0;
+// A frame whose guard shortened its step (the CPU's re-split, the GPU's substep clock) holds that
+// step for the next kHeldFrames frames: their plans count at least what a whole frame at it needs.
+// A step that sprang back to the plan's at every frame start followed the state through each fast
+// oscillation and pumped energy into it (REPORT section 4's blocks; docs/DESIGN.md section 2).
+inline constexpr int kHeldFrames = 30;
 double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double stiffening);
 
 // The in-frame guard's inputs for one frame, in the units stableDt uses: the GPU's substep clock

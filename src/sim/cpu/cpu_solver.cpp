@@ -158,7 +158,7 @@ void CpuSolver::step(const SubstepPlan& plan) {
   }
   if (replan && dt < plan.dt) {  // re-split: the next frames start at this step
     heldCount_ = int(std::min(std::ceil(settings_.dt / dt), double(1 << 30)));
-    heldFrames_ = kHeldFrames;
+    heldFrames_ = sim::kHeldFrames;
   } else if (heldFrames_ > 0 && --heldFrames_ == 0) {
     heldCount_ = 0;
   }

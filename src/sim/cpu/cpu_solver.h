@@ -61,13 +61,10 @@ class CpuSolver {
   // kReplanBudget x plan.count substeps and never past plan.cap when the plan has one (a frame past
   // the budget simulates less time); otherwise the frame's time stays plan.count * plan.dt.
   // substepsRun() says how many ran. A frame that re-split holds its shortest step for the next
-  // kHeldFrames frames: their plans count at least ceil(settings().dt / that step) substeps
-  // (substepsPerFrame() and substepPlan() include it). A step length that follows the state within
-  // each frame, and springs back at every frame start, pumps energy into a fast oscillation
-  // (CpuSolver.ReSplitStepIsHeldAcrossFrames; docs/DESIGN.md section 2, Substeps and stability).
+  // sim::kHeldFrames frames: their plans count at least ceil(settings().dt / that step) substeps
+  // (substepsPerFrame() and substepPlan() include it; CpuSolver.ReSplitStepIsHeldAcrossFrames).
   void step(const SubstepPlan& plan);
   static constexpr int kReplanBudget = 16;
-  static constexpr int kHeldFrames = 30;
   int substepsRun() const { return substepsRun_; }
   // The frame's plan under a cap on substeps (<= 0: none), sim::planSubsteps of substepsPerFrame().
   SubstepPlan substepPlan(int maxSubsteps = 0) const;

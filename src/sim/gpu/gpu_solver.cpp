@@ -107,13 +107,29 @@ void GpuSolver::setSettings(const Settings& settings) {
 }
 
 SubstepPlan GpuSolver::substepPlan(int maxSubsteps) const {
-  return policy().plan(stiffening(), maxSubsteps);
+  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
+}
+
+void GpuSolver::updateHeldCount() {
+  // The clock's fraction is a float sum over the frame's substeps: below this it shortened them.
+  constexpr double kShortened = 0.999;
+  if (watchdog_->cleanChecks() != seenChecks_) {
+    seenChecks_ = watchdog_->cleanChecks();
+    const double fraction = watchdog_->simulatedFraction();
+    if (settings_.substeps == 0 && checkedCount_ > 0 && fraction < kShortened) {
+      heldCount_ = int(std::min(std::ceil(checkedCount_ / fraction), double(1 << 30)));
+      heldFrames_ = kHeldFrames;
+      return;
+    }
+  }
+  if (heldFrames_ > 0 && --heldFrames_ == 0) heldCount_ = 0;
 }
 
 void GpuSolver::step() { step(substepPlan()); }
 
 void GpuSolver::step(const SubstepPlan& plan) {
   watchdog_->poll(ping_, static_.rest);
+  updateHeldCount();
   if (pickPending_) {
     const float radius = float(kPickRadius * data_.meanEdge);
     if (shown_.positions)
@@ -127,12 +143,13 @@ void GpuSolver::step(const SubstepPlan& plan) {
   const bool clocked = rule.automatic();  // manual counts are never re-planned
   clock_->beginFrame(plan, rule.guard());
   for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? &clock_->buffer() : nullptr);
-  watchdog_->check(ping_, static_, &clock_->buffer());
+  frameCount_ = clocked ? plan.count : 0;
+  if (watchdog_->check(ping_, static_, &clock_->buffer())) checkedCount_ = frameCount_;
 }
 
 void GpuSolver::settleWatchdog() {
   watchdog_->poll(ping_, static_.rest, true);  // the check in flight may be of an older state
-  watchdog_->check(ping_, static_, &clock_->buffer());  // the clock still holds the last frame's
+  if (watchdog_->check(ping_, static_, &clock_->buffer())) checkedCount_ = frameCount_;  // the clock still holds the last frame's
   watchdog_->poll(ping_, static_.rest, true);
 }
 
@@ -183,6 +200,8 @@ void GpuSolver::reset() {
   dragActive_ = pickPending_ = buttonDown_ = false;
   watchdog_->forget();
   energyPending_ = false;
+  heldCount_ = heldFrames_ = checkedCount_ = frameCount_ = 0;
+  seenChecks_ = watchdog_->cleanChecks();
 }
 
 StabilityScale GpuSolver::stabilityScale() const { return spectrum_.scale(data_, settings_); }
@@ -193,7 +212,10 @@ StepPolicy GpuSolver::policy() const {
 
 double GpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(stiffening()); }
 
-int GpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(stiffening()); }
+int GpuSolver::substepsPerFrame() const {
+  const int planned = policy().substepsPerFrame(stiffening());
+  return settings_.substeps > 0 ? planned : std::max(planned, heldCount_);
+}
 
 double GpuSolver::maxStretch() const { return watchdog_->measuredStretch(); }
 

@@ -68,6 +68,9 @@ class GpuSolver {
   // (substep_clock.h): min(plan dt, sim::stableDt at the stretch its own STRAIN measured), so a
   // body that stiffens within the frame runs shorter substeps (the frame then simulates less than
   // its time) instead of an unstable one. Manual counts run plan.dt as planned, as on the CPU.
+  // When a clean check shows that the clock shortened a frame's substeps (lastSimulatedFraction()
+  // below 1), the next sim::kHeldFrames frames plan at least that frame's count over its fraction,
+  // as the CPU solver holds a re-split's step (GpuSolver.ShortenedFrameIsHeldAcrossFrames).
   void step();
   void step(const Settings& settings);  // setSettings(settings) then step()
   void step(const SubstepPlan& plan);   // as step(), with plan.count substeps of at most plan.dt
@@ -168,6 +171,7 @@ class GpuSolver {
   void updateStabilization();  // makes or drops stabilization_ and picks STRAIN's variant to match
   void runSubstep(double dt, const gl::Buffer* clock);  // substep(); clock: dt is the clock's instead
   void addStabilizationEnergy() const;  // Stabilization::addEnergy once after a substep, if stabilised
+  void updateHeldCount();               // after poll: a new clean check of a shortened frame holds its count
   float deriveSpeedLimit() const;
   DragInput dragInput() const;
   mutable core::RestSpectrum spectrum_;  // the spectral rule's estimate, made on first use
@@ -193,6 +197,10 @@ class GpuSolver {
   // A substep ran since the last reset, setState or addStabilizationEnergy: G's energy density
   // lacks the stabilisation's share, and pong_ and STRAIN's F are still that substep's strain state.
   mutable bool energyPending_ = false;
+  // The held count (sim::kHeldFrames): the count a shortened frame needed and the frames it still
+  // holds; the clocked count of the frame whose check is in flight; the clean checks already seen.
+  int heldCount_ = 0, heldFrames_ = 0, checkedCount_ = 0, frameCount_ = 0;
+  std::size_t seenChecks_ = 0;
 };
 
 }  // namespace mfem::sim::gpu

@@ -58,8 +58,8 @@ Watchdog::Watchdog(std::size_t count, std::size_t tets, float speedLimit)
   pointStiffening_.label("watchdog.pointStiffening");
 }
 
-void Watchdog::check(const PointState& state, const StaticData& data, const gl::Buffer* clock) {
-  if (readback_.inFlight()) return;
+bool Watchdog::check(const PointState& state, const StaticData& data, const gl::Buffer* clock) {
+  if (readback_.inFlight()) return false;
   const std::uint32_t zero = 0;
   glClearNamedBufferData(status_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   glProgramUniform1i(program_.id(), countLocation_, GLint(count_));
@@ -110,6 +110,7 @@ void Watchdog::check(const PointState& state, const StaticData& data, const gl::
     copyBuffer(state.velocity, candidateVelocity_);
   }
   readback_.request(status_);
+  return true;
 }
 
 bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) {
@@ -122,6 +123,7 @@ bool Watchdog::poll(const PointState& state, const gl::Buffer& rest, bool wait) 
     measuredStiffening_ = std::max(1.0f, std::bit_cast<float>(words.stiffeningBits));
     invertedTets_ = words.inverted;
     simulatedFraction_ = words.simulatedFraction;
+    ++cleanChecks_;
     if (candidateInFlight_) {
       std::swap(candidatePosition_, goodPosition_);
       std::swap(candidateVelocity_, goodVelocity_);

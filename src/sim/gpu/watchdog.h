@@ -36,8 +36,9 @@ class Watchdog {
 
   // Issues a check of `state` unless one is still in flight (data: its neighbour lists, for F, and
   // its tet corners, for the meter). clock: the substep clock's buffer (substep_clock.h), whose
-  // simulated fraction of the frame just run is copied with the status words; null: 1.
-  void check(const PointState& state, const StaticData& data, const gl::Buffer* clock = nullptr);
+  // simulated fraction of the frame just run is copied with the status words; null: 1. Returns
+  // whether it issued one (false while the last is in flight).
+  bool check(const PointState& state, const StaticData& data, const gl::Buffer* clock = nullptr);
   // Reads a signalled check; on a flagged one copies the last good snapshot (or `rest` positions and
   // zero velocities) into `state` and returns true. Returns false when clean or not yet signalled.
   // wait = true blocks until the check in flight has signalled (a stall: for summaries only).
@@ -61,6 +62,8 @@ class Watchdog {
   // Of the last clean check: the fraction of its frame's planned time (plan.count * plan.dt) the
   // substep clock let it simulate, in (0, 1]; 1 before any check, after forget() and a restore.
   float simulatedFraction() const { return simulatedFraction_; }
+  // How many clean checks have been read (so a caller sees each one's values once).
+  std::size_t cleanChecks() const { return cleanChecks_; }
   std::size_t bytes() const;  // GPU storage it owns: status words, staging, the four snapshot buffers
 
  private:
@@ -81,6 +84,7 @@ class Watchdog {
   float measuredStretch_ = 1.0f;
   float measuredStiffening_ = 1.0f;
   float simulatedFraction_ = 1.0f;
+  std::size_t cleanChecks_ = 0;
   std::optional<std::size_t> invertedTets_;
 };
 

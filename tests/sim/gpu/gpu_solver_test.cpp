@@ -6,7 +6,9 @@
 #include "gl_fixture.h"
 #include "gpu_test_support.h"
 #include "sim/cpu/cpu_solver.h"
+#include "mesh/generate_beam.h"
 #include "mesh/load_mesh.h"
+#include "sim/core/point_response.h"
 #include "sim/scene.h"
 
 #include <string>
@@ -427,4 +429,32 @@ TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
     constexpr double kFloat = 1e-4;  // the float twin of the same closed form, at a float stretch
     EXPECT_NEAR(gpu.lastSimulatedFraction() * plan.dt, expected, kFloat * expected) << "model " << int(m);
   }
+}
+
+TEST_F(GpuSolverTest, ShortenedFrameIsHeldAcrossFrames) {
+  // CpuSolver.ReSplitStepIsHeldAcrossFrames on the GPU path: the neo-Hookean block (REPORT section 4)
+  // squeezed to a tenth of its height and released. The substep clock shortens the first frames'
+  // substeps as it springs open; with every frame starting again at the plan's step it still had
+  // |det F - 1| up to 1.3 at 5 s (105 of 216 points above 0.1). Held, it comes to rest.
+  constexpr double kSide = 0.25, kCentre = 0.5 * kSide;
+  Settings s;
+  s.material = {1e5, 0.3, 1000.0, 2.0, 0.0};
+  s.material.model = mfem::sim::MaterialModel::NeoHookean;
+  s.gravity = glm::dvec3(0.0);
+  GpuSolver solver(mfem::mesh::generateBeam(6, 6, 6, kSide, kSide, kSide), s);
+  std::vector<glm::dvec3> x = solver.readPositions();
+  for (glm::dvec3& p : x) p.y = kCentre + 0.1 * (p.y - kCentre);
+  solver.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  bool held = false;
+  for (int frame = 0; frame < 300; ++frame) {
+    solver.step();
+    held = held || solver.substepsPerFrame() > solver.policy().substepsPerFrame(solver.stiffening());
+  }
+  EXPECT_TRUE(held) << "the clock should have shortened a frame and the plan held its count";
+  const std::vector<glm::dvec3> end = solver.readPositions();
+  double worst = 0.0;
+  for (std::uint32_t i = 0; i < solver.size(); ++i)
+    worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(solver.pointData(), end, i)) - 1.0));
+  constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.020 at 5 s
+  EXPECT_LT(worst, kRecovered);
 }
