@@ -156,8 +156,9 @@ void CpuSolver::step(const SubstepPlan& plan) {
     if (!replan || !std::isfinite(guardStiffening_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
     dt = policy().resplit(dt, left, guardStiffening_);
   }
-  if (replan && dt < plan.dt) {  // re-split: the next frames start at this step
-    heldCount_ = int(std::min(std::ceil(settings_.dt / dt), double(1 << 30)));
+  if (replan && dt < plan.dt) {  // re-split: the next frames plan the frame's mean step
+    const double planned = plan.count * plan.dt, simulated = planned - left;
+    heldCount_ = int(std::min(std::ceil(substepsRun_ * planned / simulated), double(1 << 30)));
     heldFrames_ = sim::kHeldFrames;
   } else if (heldFrames_ > 0 && --heldFrames_ == 0) {
     heldCount_ = 0;

@@ -60,9 +60,11 @@ class CpuSolver {
   // substep whose strain pass measured a stretch that needs a shorter step (sim::inFrameStableDt), up to
   // kReplanBudget x plan.count substeps and never past plan.cap when the plan has one (a frame past
   // the budget simulates less time); otherwise the frame's time stays plan.count * plan.dt.
-  // substepsRun() says how many ran. A frame that re-split holds its shortest step for the next
-  // sim::kHeldFrames frames: their plans count at least ceil(settings().dt / that step) substeps
-  // (substepsPerFrame() and substepPlan() include it; CpuSolver.ReSplitStepIsHeldAcrossFrames).
+  // substepsRun() says how many ran. A frame that re-split holds its mean step for the next
+  // sim::kHeldFrames frames: their plans count at least what covers the frame's planned time at it,
+  // substepsRun() when the frame ran it all, as the GPU's substep clock holds a shortened frame's
+  // count over its simulated fraction (substepsPerFrame() and substepPlan() include it;
+  // CpuSolver.ReSplitStepIsHeldAcrossFrames).
   void step(const SubstepPlan& plan);
   static constexpr int kReplanBudget = 16;
   int substepsRun() const { return substepsRun_; }
@@ -175,7 +177,7 @@ class CpuSolver {
   bool dragActive_ = false;
   std::size_t restarts_ = 0;
   int substepsRun_ = 0;               // substeps of the last step(plan)
-  int heldCount_ = 0, heldFrames_ = 0;  // the last re-split's count for a whole frame, and the frames it still holds
+  int heldCount_ = 0, heldFrames_ = 0;  // the last re-split frame's count at its mean step, and the frames it still holds
   Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
   std::optional<std::uint32_t> picked_;  // setPickRay's grab
   std::optional<std::uint32_t> shown_;   // the searched vertex it grabbed (picked_ itself unless mapped)
