@@ -48,15 +48,18 @@ struct Outcome {
   double msPerSubstep() const { return substepsRun > 0 ? 1e3 * wallS / double(substepsRun) : 0.0; }
 };
 
-// max_i |det F_i - 1| at the current positions (infinity when any F is not finite); `unrecovered`
-// and `inverted` (optional) get the number of points with |det F_i - 1| >= kRecovered and det F_i < 0.
+// max_i |det F_i - det F_i'| at the current positions, F' the undisturbed run's (`reference`, the
+// same body without the disturbance: a body that sags under gravity has det F != 1 at rest) or I
+// when there is none; infinity when any F is not finite. `unrecovered` and `inverted` (optional)
+// get the number of points with a deviation >= kRecovered and with det F_i < 0.
 double maxDetDeviation(const sim::cpu::CpuSolver& s, std::size_t* unrecovered = nullptr,
-                       std::size_t* inverted = nullptr) {
+                       std::size_t* inverted = nullptr, const sim::cpu::CpuSolver* reference = nullptr) {
   const auto& d = s.pointData();
   const auto& x = s.position();
   double worst = 0.0;
   for (std::uint32_t i = 0; i < d.size(); ++i) {
-    const double det = glm::determinant(sim::core::deformationGradient(d, x, i)), dev = std::abs(det - 1.0);
+    const double at = reference ? glm::determinant(sim::core::deformationGradient(d, reference->position(), i)) : 1.0;
+    const double det = glm::determinant(sim::core::deformationGradient(d, x, i)), dev = std::abs(det - at);
     if (!std::isfinite(dev)) return std::numeric_limits<double>::infinity();
     worst = std::max(worst, dev);
     if (unrecovered && dev >= kRecovered) ++*unrecovered;
@@ -66,24 +69,26 @@ double maxDetDeviation(const sim::cpu::CpuSolver& s, std::size_t* unrecovered = 
 }
 
 // Runs `frames` frames; beforeFrame(f) may disturb the solver; recovery is timed from releaseFrame
-// (< 0: not timed).
+// (< 0: not timed). reference (optional): the undisturbed run, stepped alongside, whose det F the
+// deviation is measured from.
 Outcome simulate(sim::cpu::CpuSolver& solver, int frames, int releaseFrame,
-                 const std::function<void(int)>& beforeFrame) {
+                 const std::function<void(int)>& beforeFrame, sim::cpu::CpuSolver* reference = nullptr) {
   Outcome o;
   o.timed = releaseFrame >= 0;
   o.substeps = solver.substepsPerFrame();
   o.points = solver.pointData().size();
   o.tets = solver.pointData().tets.size();
   const auto t0 = std::chrono::steady_clock::now();
-  o.maxDev = maxDetDeviation(solver);
+  o.maxDev = maxDetDeviation(solver, nullptr, nullptr, reference);
   for (int f = 0; f < frames; ++f) {
     if (beforeFrame) beforeFrame(f);
     solver.step();
+    if (reference) reference->step();
     o.substepsRun += solver.substepsRun();
     o.maxSubstepsRun = std::max(o.maxSubstepsRun, solver.substepsRun());
     o.simS = (f + 1) * solver.settings().dt;
     o.unrecovered = o.inverted = 0;
-    o.finalDev = maxDetDeviation(solver, &o.unrecovered, &o.inverted);
+    o.finalDev = maxDetDeviation(solver, &o.unrecovered, &o.inverted, reference);
     o.maxDev = std::max(o.maxDev, o.finalDev);
     o.foldedTets = solver.invertedTets();
     o.maxFoldedTets = std::max(o.maxFoldedTets, o.foldedTets);
@@ -172,11 +177,13 @@ Outcome liverDragCase(int frames, int holdFrames, double stabilization, const Va
   sim::Settings s = scene.settings;
   s.material.stabilization = stabilization;
   v.apply(s);  // the model and k_v are the variant's, whatever liver.json ships
-  sim::cpu::CpuSolver solver(mesh::loadMesh(scene.mesh), s, 0);
+  const mesh::TetMesh mesh = mesh::loadMesh(scene.mesh);
+  sim::cpu::CpuSolver solver(mesh, s, 0), undisturbed(mesh, s, 0);  // the liver sags: det F != 1 at rest
   const auto& X = solver.pointData().restPosition;
   const std::uint32_t p = std::uint32_t(std::min_element(X.begin(), X.end(), [](auto& a, auto& b) { return a.y < b.y; }) - X.begin());
   const sim::core::Vec3 target = X[p] + sim::core::Vec3(0.1, -0.1, 0.0);
-  Outcome o = simulate(solver, frames, holdFrames, [&](int f) { solver.setDrag(p, f == 0 ? X[p] : target, f < holdFrames); });
+  Outcome o = simulate(solver, frames, holdFrames, [&](int f) { solver.setDrag(p, f == 0 ? X[p] : target, f < holdFrames); },
+                       &undisturbed);
   o.name = "liver scene dragged hard (c = " + num(stabilization) + ")";
   o.setup = "liver.json (E = " + modulus(s.material.E) + ", nu = " + num(s.material.nu) + ", k_drag = " +
             num(s.dragStiffness, 6) + " 1/s^2); its lowest point grabbed, the target 10 cm down and 10 cm "
@@ -303,7 +310,8 @@ std::string extremeCases(const Context& ctx) {
         "re-planning), every case under each material model (`material.model`) with the volume term k_v = 0 and k_v = E "
         "(the case's own E). det F is the MLS deformation gradient of every point, evaluated after every frame; 'recovery' is the "
         "time from the release (t = 0 unless said) after which every point keeps |det F - 1| < " << num(kRecovered)
-     << " to the end of the run ('not within the run' when the last frame still has points outside). 'substeps / frame' is the "
+     << " to the end of the run ('not within the run' when the last frame still has points outside); for the liver, which "
+        "sags under gravity, |det F - det F'| with F' the same point's in an undisturbed run beside it. 'substeps / frame' is the "
         "plan at the start and the most any frame ran; ms / substep is the wall time over all substeps run (all threads). "
         "The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
      << " s because their substep counts are in the thousands per frame."
