@@ -52,9 +52,12 @@ double inFrameStableDt(const Settings& s, const StabilityScale& scale, double st
   return stableDtAt(limit, scale, stiffening);
 }
 
+namespace {
+constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion
+}  // namespace
+
 int substepsPerFrameAt(const Settings& s, const StabilityScale& scale, double stiffening) {
   if (s.substeps > 0) return s.substeps;
-  constexpr double kMaxCount = 1 << 30;  // an int; a runaway stretch must not overflow the conversion
   return std::max(1, static_cast<int>(std::min(std::ceil(s.dt / stableDtAt(s, scale, stiffening)), kMaxCount)));
 }
 
@@ -82,6 +85,15 @@ InFrameGuard inFrameGuard(const Settings& s, const StabilityScale& scale) {
 
 double resplitDt(double dt, double left, double stable) {
   return stable < dt ? left / std::ceil(left / stable) : dt;
+}
+
+void HeldSubsteps::hold(double count) {
+  count_ = static_cast<int>(std::min(std::ceil(count), kMaxCount));
+  frames_ = kHeldFrames;
+}
+
+void HeldSubsteps::endFrame() {
+  if (frames_ > 0 && --frames_ == 0) count_ = 0;
 }
 
 SubstepPlan planSubsteps(const Settings& s, int required, int maxSubsteps) {

@@ -3,6 +3,8 @@
 // plan and the in-frame guard (docs/DESIGN.md section 2). Plain functions of Settings, no GL.
 #include "sim/core/settings.h"
 
+#include <algorithm>
+
 namespace mfem::sim {
 
 // How much stiffer than at rest the material can be when no principal stretch exceeds s (and, by
@@ -94,6 +96,20 @@ struct SubstepPlan {
 // simulates count * dt < settings.dt (slow motion) and stays as stable as the uncapped frame.
 SubstepPlan planSubsteps(const Settings& settings, int required, int maxSubsteps);
 
+// The count a frame whose guard shortened its step held for the next kHeldFrames frames (both
+// runners own one: the CPU renews it after a re-split, the GPU after a clean check of a frame its
+// clock shortened; StepPolicy's counts take it into account under the automatic rule).
+class HeldSubsteps {
+ public:
+  void hold(double count);  // the next kHeldFrames frames count at least ceil(count) (capped like a plan)
+  void endFrame();          // a frame that renewed nothing: one frame fewer
+  void clear() { *this = HeldSubsteps{}; }
+  int count() const { return count_; }  // 0 when nothing is held
+
+ private:
+  int count_ = 0, frames_ = 0;
+};
+
 // The policy of one solver's settings and discretisation, the object both runners ask for the plan
 // and the in-frame guard (the free functions above are its parts). Cheap to make: solvers build one
 // per call from their settings and their stability scale.
@@ -105,8 +121,13 @@ class StepPolicy {
   // At the state's stiffening (the plan's: core::rowStiffening).
   double stableDt(double stiffening) const { return sim::stableDtAt(settings_, scale_, stiffening); }
   int substepsPerFrame(double stiffening) const { return sim::substepsPerFrameAt(settings_, scale_, stiffening); }
-  SubstepPlan plan(double stiffening, int maxSubsteps) const {
-    return planSubsteps(settings_, substepsPerFrame(stiffening), maxSubsteps);
+  // With what a runner holds (a manual count is never raised).
+  int substepsPerFrame(double stiffening, const HeldSubsteps& held) const {
+    const int planned = substepsPerFrame(stiffening);
+    return automatic() ? std::max(planned, held.count()) : planned;
+  }
+  SubstepPlan plan(double stiffening, int maxSubsteps, const HeldSubsteps& held) const {
+    return planSubsteps(settings_, substepsPerFrame(stiffening, held), maxSubsteps);
   }
   // The CPU runner's guard: the substep for the rest (`left` s) of the frame after a measurement
   // (the guard's stiffening: core::guardStiffening).

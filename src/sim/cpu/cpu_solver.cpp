@@ -86,7 +86,7 @@ void CpuSolver::reset() {
   maxStretch_ = 1.0;
   guardStiffening_ = 1.0;
   planStiffening_ = 1.0;
-  heldCount_ = heldFrames_ = 0;
+  held_.clear();
   dragActive_ = false;
   picked_.reset();
   shown_.reset();
@@ -119,14 +119,9 @@ StepPolicy CpuSolver::policy() const {
 
 double CpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(stiffening()); }
 
-int CpuSolver::substepsPerFrame() const {
-  const int planned = policy().substepsPerFrame(stiffening());
-  return settings_.substeps > 0 ? planned : std::max(planned, heldCount_);
-}
+int CpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(stiffening(), held_); }
 
-SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const {
-  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
-}
+SubstepPlan CpuSolver::substepPlan(int maxSubsteps) const { return policy().plan(stiffening(), maxSubsteps, held_); }
 
 double CpuSolver::stiffening() const {
   if (!planStiffening_) planStiffening_ = rowStiffening(data_, rows_, pointStiffening_, pool_.get());
@@ -158,10 +153,9 @@ void CpuSolver::step(const SubstepPlan& plan) {
   }
   if (replan && dt < plan.dt) {  // re-split: the next frames plan the frame's mean step
     const double planned = plan.count * plan.dt, simulated = planned - left;
-    heldCount_ = int(std::min(std::ceil(substepsRun_ * planned / simulated), double(1 << 30)));
-    heldFrames_ = sim::kHeldFrames;
-  } else if (heldFrames_ > 0 && --heldFrames_ == 0) {
-    heldCount_ = 0;
+    held_.hold(substepsRun_ * planned / simulated);
+  } else {
+    held_.endFrame();
   }
   if (watchdog_) watchdog_->check(*this);
 }

@@ -177,7 +177,7 @@ class CpuSolver {
   bool dragActive_ = false;
   std::size_t restarts_ = 0;
   int substepsRun_ = 0;               // substeps of the last step(plan)
-  int heldCount_ = 0, heldFrames_ = 0;  // the last re-split frame's count at its mean step, and the frames it still holds
+  HeldSubsteps held_;                 // the last re-split frame's count at its mean step (sim::kHeldFrames)
   Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
   std::optional<std::uint32_t> picked_;  // setPickRay's grab
   std::optional<std::uint32_t> shown_;   // the searched vertex it grabbed (picked_ itself unless mapped)

@@ -106,9 +106,7 @@ void GpuSolver::setSettings(const Settings& settings) {
   if (!settings_.drag) dragActive_ = pickPending_ = false;
 }
 
-SubstepPlan GpuSolver::substepPlan(int maxSubsteps) const {
-  return planSubsteps(settings_, substepsPerFrame(), maxSubsteps);
-}
+SubstepPlan GpuSolver::substepPlan(int maxSubsteps) const { return policy().plan(stiffening(), maxSubsteps, held_); }
 
 void GpuSolver::updateHeldCount() {
   // The clock's fraction is a float sum over the frame's substeps: below this it shortened them.
@@ -117,12 +115,11 @@ void GpuSolver::updateHeldCount() {
     seenChecks_ = watchdog_->cleanChecks();
     const double fraction = watchdog_->simulatedFraction();
     if (settings_.substeps == 0 && checkedCount_ > 0 && fraction < kShortened) {
-      heldCount_ = int(std::min(std::ceil(checkedCount_ / fraction), double(1 << 30)));
-      heldFrames_ = kHeldFrames;
+      held_.hold(checkedCount_ / fraction);
       return;
     }
   }
-  if (heldFrames_ > 0 && --heldFrames_ == 0) heldCount_ = 0;
+  held_.endFrame();
 }
 
 void GpuSolver::step() { step(substepPlan()); }
@@ -200,7 +197,8 @@ void GpuSolver::reset() {
   dragActive_ = pickPending_ = buttonDown_ = false;
   watchdog_->forget();
   energyPending_ = false;
-  heldCount_ = heldFrames_ = checkedCount_ = frameCount_ = 0;
+  held_.clear();
+  checkedCount_ = frameCount_ = 0;
   seenChecks_ = watchdog_->cleanChecks();
 }
 
@@ -212,10 +210,7 @@ StepPolicy GpuSolver::policy() const {
 
 double GpuSolver::stableDt() const { return StepPolicy(settings_, stabilityScale()).stableDt(stiffening()); }
 
-int GpuSolver::substepsPerFrame() const {
-  const int planned = policy().substepsPerFrame(stiffening());
-  return settings_.substeps > 0 ? planned : std::max(planned, heldCount_);
-}
+int GpuSolver::substepsPerFrame() const { return policy().substepsPerFrame(stiffening(), held_); }
 
 double GpuSolver::maxStretch() const { return watchdog_->measuredStretch(); }
 

@@ -197,9 +197,10 @@ class GpuSolver {
   // A substep ran since the last reset, setState or addStabilizationEnergy: G's energy density
   // lacks the stabilisation's share, and pong_ and STRAIN's F are still that substep's strain state.
   mutable bool energyPending_ = false;
-  // The held count (sim::kHeldFrames): the count a shortened frame needed and the frames it still
-  // holds; the clocked count of the frame whose check is in flight; the clean checks already seen.
-  int heldCount_ = 0, heldFrames_ = 0, checkedCount_ = 0, frameCount_ = 0;
+  // The count a shortened frame needed (sim::kHeldFrames); the clocked count of the last frame and
+  // of the frame whose check is in flight; the clean checks already seen.
+  HeldSubsteps held_;
+  int checkedCount_ = 0, frameCount_ = 0;
   std::size_t seenChecks_ = 0;
 };
 
