@@ -2,8 +2,12 @@
 // the stabilisation passes). From the stiffening STRAIN measured (core::guardStiffening) it computes
 // the stable step of sim::stableDtAt (src/sim/core/step_policy.cpp; same names, same formulas, in
 // float), then this substep's
-//   dt = min(planDt, stableDt(stiffening), frameTime - elapsed)
+//   dt = min(planDt, the last substep's dt, stableDt(stiffening), frameTime - elapsed)
 // for FORCE, advances the elapsed time and clears the stiffening for the next substep's STRAIN.
+// Within a frame the step only shortens, as the CPU's re-split only splits finer: a step that
+// lengthened again as the state swung back followed it through each fast oscillation and pumped
+// energy into it (the folded corotated block of REPORT section 4 ended at |det F - 1| 1.5 after 5 s;
+// GpuSolverTest.ClockNeverLengthensAStepWithinTheFrame).
 #include "../common/layout.glsl"
 #include "../common/substep_clock.glsl"
 
@@ -32,7 +36,7 @@ float stableDt(float stiffening) {
 
 void main() {
   float stiffening = max(1.0, uintBitsToFloat(clockStiffeningBits));  // 0 bits: nothing measured
-  float dt = min(planDt, stableDt(stiffening));
+  float dt = min(min(planDt, clockDt), stableDt(stiffening));  // clockDt: beginFrame's planDt, then the last substep's
   // The plan's count of substeps of at most planDt never overruns the frame; the clamp only guards
   // the float sum of elapsed (a relative slack, so a full-length substep is never clipped by rounding).
   float left = frameTime - clockElapsed;

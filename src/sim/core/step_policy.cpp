@@ -87,14 +87,9 @@ double resplitDt(double dt, double left, double stable) {
   return stable < dt ? left / std::ceil(left / stable) : dt;
 }
 
-void HeldSubsteps::hold(double count) {
-  count_ = static_cast<int>(std::min(std::ceil(count), kMaxCount));
-  frames_ = kHeldFrames;
-}
+void HeldSubsteps::hold(double count) { count_ = static_cast<int>(std::min(std::ceil(count), kMaxCount)); }
 
-void HeldSubsteps::endFrame() {
-  if (frames_ > 0 && --frames_ == 0) count_ = 0;
-}
+void HeldSubsteps::endFrame() { count_ = static_cast<int>(count_ * kHeldDecay); }
 
 SubstepPlan planSubsteps(const Settings& s, int required, int maxSubsteps) {
   SubstepPlan plan;

@@ -51,10 +51,14 @@ int substepsPerFrameAt(const Settings& settings, const StabilityScale& scale, do
 // which cannot re-plan, simulating less than real time).
 inline constexpr double kInFrameSpectralSafety = 1.0;
 // A frame whose guard shortened its step (the CPU's re-split, the GPU's substep clock) holds that
-// step for the next kHeldFrames frames: their plans count at least what a whole frame at it needs.
-// A step that sprang back to the plan's at every frame start followed the state through each fast
-// oscillation and pumped energy into it (REPORT section 4's blocks; docs/DESIGN.md section 2).
-inline constexpr int kHeldFrames = 30;
+// frame's mean step: the next frame counts at least what a whole frame at it needs, and each frame
+// that shortens nothing lets that count relax by kHeldDecay towards the plan's. A step that sprang
+// back to the plan's at every frame start followed the state through each fast oscillation and
+// pumped energy into it (REPORT section 4's blocks; docs/DESIGN.md section 2). Measured on those
+// blocks, both backends: relaxing by 0.5 a frame left a folded corotated block at |det F - 1| 0.13
+// after 5 s, 0.8 to 1 (no relaxing) brought every one to rest; 0.9 costs the liver's scripted drag
+// 1 % more substeps than no hold, where a count held for 30 frames cost 13 %.
+inline constexpr double kHeldDecay = 0.9;
 double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double stiffening);
 
 // The in-frame guard's inputs for one frame, in the units stableDt uses: the GPU's substep clock
@@ -96,18 +100,18 @@ struct SubstepPlan {
 // simulates count * dt < settings.dt (slow motion) and stays as stable as the uncapped frame.
 SubstepPlan planSubsteps(const Settings& settings, int required, int maxSubsteps);
 
-// The count a frame whose guard shortened its step held for the next kHeldFrames frames (both
+// The count a frame whose guard shortened its step holds, relaxing by kHeldDecay a frame (both
 // runners own one: the CPU renews it after a re-split, the GPU after a clean check of a frame its
 // clock shortened; StepPolicy's counts take it into account under the automatic rule).
 class HeldSubsteps {
  public:
-  void hold(double count);  // the next kHeldFrames frames count at least ceil(count) (capped like a plan)
-  void endFrame();          // a frame that renewed nothing: one frame fewer
-  void clear() { *this = HeldSubsteps{}; }
+  void hold(double count);  // the next frame counts at least ceil(count) (capped like a plan)
+  void endFrame();          // a frame that renewed nothing: the count relaxes by kHeldDecay (to 0)
+  void clear() { count_ = 0; }
   int count() const { return count_; }  // 0 when nothing is held
 
  private:
-  int count_ = 0, frames_ = 0;
+  int count_ = 0;
 };
 
 // The policy of one solver's settings and discretisation, the object both runners ask for the plan

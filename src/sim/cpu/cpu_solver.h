@@ -60,8 +60,8 @@ class CpuSolver {
   // substep whose strain pass measured a stretch that needs a shorter step (sim::inFrameStableDt), up to
   // kReplanBudget x plan.count substeps and never past plan.cap when the plan has one (a frame past
   // the budget simulates less time); otherwise the frame's time stays plan.count * plan.dt.
-  // substepsRun() says how many ran. A frame that re-split holds its mean step for the next
-  // sim::kHeldFrames frames: their plans count at least what covers the frame's planned time at it,
+  // substepsRun() says how many ran. A frame that re-split holds its mean step (relaxing by
+  // sim::kHeldDecay a frame): the next plans count at least what covers the frame's planned time at it,
   // substepsRun() when the frame ran it all, as the GPU's substep clock holds a shortened frame's
   // count over its simulated fraction (substepsPerFrame() and substepPlan() include it;
   // CpuSolver.ReSplitStepIsHeldAcrossFrames).
@@ -177,7 +177,7 @@ class CpuSolver {
   bool dragActive_ = false;
   std::size_t restarts_ = 0;
   int substepsRun_ = 0;               // substeps of the last step(plan)
-  HeldSubsteps held_;                 // the last re-split frame's count at its mean step (sim::kHeldFrames)
+  HeldSubsteps held_;                 // the last re-split frame's count at its mean step (sim::kHeldDecay)
   Vec3 dragOffset_{0.0};             // dragCentroid() - x_p when the point was grabbed
   std::optional<std::uint32_t> picked_;  // setPickRay's grab
   std::optional<std::uint32_t> shown_;   // the searched vertex it grabbed (picked_ itself unless mapped)

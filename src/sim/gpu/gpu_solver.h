@@ -69,7 +69,7 @@ class GpuSolver {
   // body that stiffens within the frame runs shorter substeps (the frame then simulates less than
   // its time) instead of an unstable one. Manual counts run plan.dt as planned, as on the CPU.
   // When a clean check shows that the clock shortened a frame's substeps (lastSimulatedFraction()
-  // below 1), the next sim::kHeldFrames frames plan at least that frame's count over its fraction,
+  // below 1), the next frames plan at least that frame's count over its fraction (relaxing by sim::kHeldDecay a frame),
   // as the CPU solver holds a re-split's step (GpuSolver.ShortenedFrameIsHeldAcrossFrames).
   void step();
   void step(const Settings& settings);  // setSettings(settings) then step()
@@ -197,7 +197,7 @@ class GpuSolver {
   // A substep ran since the last reset, setState or addStabilizationEnergy: G's energy density
   // lacks the stabilisation's share, and pong_ and STRAIN's F are still that substep's strain state.
   mutable bool energyPending_ = false;
-  // The count a shortened frame needed (sim::kHeldFrames); the clocked count of the last frame and
+  // The count a shortened frame needed (sim::kHeldDecay); the clocked count of the last frame and
   // of the frame whose check is in flight; the clean checks already seen.
   HeldSubsteps held_;
   int checkedCount_ = 0, frameCount_ = 0;

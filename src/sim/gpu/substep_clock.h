@@ -6,8 +6,9 @@
 // stiffening of every point (core::guardStiffening: r_i times the stretchStiffening of its own
 // stretch) into the clock buffer, and clock.comp (one invocation, after STRAIN and the
 // stabilisation passes) turns it into that substep's
-//   dt = min(plan.dt, sim::inFrameStableDt at that stiffening, frame time left),
-// which FORCE reads instead of its dt uniform; it clears the stiffening for the next substep. The
+//   dt = min(plan.dt, the frame's last substep dt, sim::inFrameStableDt at that stiffening, frame time left),
+// which FORCE reads instead of its dt uniform; it clears the stiffening for the next substep. Within
+// a frame the step never lengthens again, as the CPU's re-split never splits coarser. The
 // frame still runs plan.count substeps: when they had to be shorter it simulates less than its time
 // (slow motion for that frame) but takes no unstable step, and the next plan follows the stretch.
 #include "gl/handles.h"

@@ -458,3 +458,33 @@ TEST_F(GpuSolverTest, ShortenedFrameIsHeldAcrossFrames) {
   constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.020 at 5 s
   EXPECT_LT(worst, kRecovered);
 }
+
+TEST_F(GpuSolverTest, ClockNeverLengthensAStepWithinTheFrame) {
+  // REPORT section 4's corotated block (no volume term) folded in half (the half beyond the centre
+  // mirrored through it) and released. The clock shortens its substeps as the fold springs open;
+  // when a step could lengthen again within the frame as the state swung back, it followed every
+  // fast oscillation and pumped energy into it: |det F - 1| up to 1.47 after 5 s (85 of 216 points
+  // above 0.1), where the CPU's re-split, which only ever splits finer, came to rest.
+  constexpr double kSide = 0.25, kCentre = 0.5 * kSide;
+  Settings s;
+  s.material = {1e5, 0.3, 1000.0, 2.0, 0.0};
+  s.material.model = mfem::sim::MaterialModel::Corotated;
+  s.gravity = glm::dvec3(0.0);
+  GpuSolver solver(mfem::mesh::generateBeam(6, 6, 6, kSide, kSide, kSide), s);
+  std::vector<glm::dvec3> x = solver.readPositions();
+  for (glm::dvec3& p : x)
+    if (p.x > kCentre) p.x = 2.0 * kCentre - p.x;
+  solver.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  double shortest = 1.0;
+  for (int frame = 0; frame < 300; ++frame) {
+    solver.step();
+    shortest = std::min(shortest, solver.lastSimulatedFraction());
+  }
+  EXPECT_LT(shortest, 0.5) << "the clock should have shortened frames, or the case tests nothing";
+  const std::vector<glm::dvec3> end = solver.readPositions();
+  double worst = 0.0;
+  for (std::uint32_t i = 0; i < solver.size(); ++i)
+    worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(solver.pointData(), end, i)) - 1.0));
+  constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.019 at 5 s
+  EXPECT_LT(worst, kRecovered);
+}
