@@ -1,12 +1,16 @@
-// Experiment 4: extreme cases for the meshless CPU solver, each run frame by frame (1/60 s, automatic
-// substeps) under every material model with k_v = 0 and k_v = E: finite or not, the largest
-// |det F - 1| over all points and frames, and the time after the disturbance until every point's
-// |det F - 1| is back below kRecovered.
+// Experiment 4: extreme cases for the meshless solvers (the CPU reference and the GPU path), each run
+// frame by frame (1/60 s, automatic substeps) under every material model with k_v = 0 and k_v = E:
+// finite or not, the largest |det F - 1| over all points and frames, and the time after the
+// disturbance until every point's |det F - 1| is back below kRecovered.
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
 #include "bench/report_table.h"
+#include "gl/headless_context.h"
 #include "mesh/generate_beam.h"
 #include "mesh/load_mesh.h"
+#include "mesh/mesh_stats.h"
+#include "sim/cpu/cpu_solver.h"
+#include "sim/gpu/gpu_solver.h"
 #include "sim/scene.h"
 #include "sim/core/point_response.h"
 
@@ -14,6 +18,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace mfem::bench::report {
@@ -33,9 +38,55 @@ struct Variant {
   }
 };
 
+// Either solver behind the calls the cases make. The GPU path's positions are read back after every
+// frame (a bench, not the viewer's frame loop) for the det F and folded-tet meters.
+class Body {
+ public:
+  Body(bool onGpu, const mesh::TetMesh& m, const sim::Settings& s) {
+    if (onGpu) {
+      gpu_ = std::make_unique<sim::gpu::GpuSolver>(m, s);
+      x_ = gpu_->readPositions();
+    } else {
+      cpu_ = std::make_unique<sim::cpu::CpuSolver>(m, s, 0);
+    }
+  }
+  bool onGpu() const { return gpu_ != nullptr; }
+  // One frame; the substeps it ran (the GPU runs its plan's count, shortened by its clock).
+  int step() {
+    if (cpu_) {
+      cpu_->step();
+      return cpu_->substepsRun();
+    }
+    const sim::SubstepPlan plan = gpu_->substepPlan();
+    gpu_->step(plan);
+    x_ = gpu_->readPositions();
+    return plan.count;
+  }
+  int planned() const { return cpu_ ? cpu_->substepsPerFrame() : gpu_->substepsPerFrame(); }
+  const sim::core::PointData& pointData() const { return cpu_ ? cpu_->pointData() : gpu_->pointData(); }
+  const sim::Settings& settings() const { return cpu_ ? cpu_->settings() : gpu_->settings(); }
+  const std::vector<sim::core::Vec3>& position() const { return cpu_ ? cpu_->position() : x_; }
+  std::size_t invertedTets() const { return mesh::invertedTets(pointData().tets, position()); }
+  void setState(const std::vector<sim::core::Vec3>& x, const std::vector<sim::core::Vec3>& v) {
+    if (cpu_) return cpu_->setState(x, v);
+    gpu_->setState(x, v);
+    x_ = x;
+  }
+  void setDrag(std::uint32_t p, const sim::core::Vec3& target, bool active) {
+    if (cpu_) cpu_->setDrag(p, target, active);
+    else gpu_->setDrag(p, target, active);
+  }
+
+ private:
+  std::unique_ptr<sim::cpu::CpuSolver> cpu_;
+  std::unique_ptr<sim::gpu::GpuSolver> gpu_;
+  std::vector<sim::core::Vec3> x_;  // the GPU's positions after the last frame
+};
+
 struct Outcome {
   std::string name, setup;
   Variant variant;
+  bool gpu = false;
   bool finite = true;
   double maxDev = 0, finalDev = 0, recoveryS = std::numeric_limits<double>::quiet_NaN();
   bool timed = true;  // false: no disturbance to recover from (recovery not applicable)
@@ -52,8 +103,8 @@ struct Outcome {
 // same body without the disturbance: a body that sags under gravity has det F != 1 at rest) or I
 // when there is none; infinity when any F is not finite. `unrecovered` and `inverted` (optional)
 // get the number of points with a deviation >= kRecovered and with det F_i < 0.
-double maxDetDeviation(const sim::cpu::CpuSolver& s, std::size_t* unrecovered = nullptr,
-                       std::size_t* inverted = nullptr, const sim::cpu::CpuSolver* reference = nullptr) {
+double maxDetDeviation(const Body& s, std::size_t* unrecovered = nullptr, std::size_t* inverted = nullptr,
+                       const Body* reference = nullptr) {
   const auto& d = s.pointData();
   const auto& x = s.position();
   double worst = 0.0;
@@ -71,21 +122,22 @@ double maxDetDeviation(const sim::cpu::CpuSolver& s, std::size_t* unrecovered = 
 // Runs `frames` frames; beforeFrame(f) may disturb the solver; recovery is timed from releaseFrame
 // (< 0: not timed). reference (optional): the undisturbed run, stepped alongside, whose det F the
 // deviation is measured from.
-Outcome simulate(sim::cpu::CpuSolver& solver, int frames, int releaseFrame,
-                 const std::function<void(int)>& beforeFrame, sim::cpu::CpuSolver* reference = nullptr) {
+Outcome simulate(Body& solver, int frames, int releaseFrame, const std::function<void(int)>& beforeFrame,
+                 Body* reference = nullptr) {
   Outcome o;
+  o.gpu = solver.onGpu();
   o.timed = releaseFrame >= 0;
-  o.substeps = solver.substepsPerFrame();
+  o.substeps = solver.planned();
   o.points = solver.pointData().size();
   o.tets = solver.pointData().tets.size();
   const auto t0 = std::chrono::steady_clock::now();
   o.maxDev = maxDetDeviation(solver, nullptr, nullptr, reference);
   for (int f = 0; f < frames; ++f) {
     if (beforeFrame) beforeFrame(f);
-    solver.step();
+    const int ran = solver.step();
     if (reference) reference->step();
-    o.substepsRun += solver.substepsRun();
-    o.maxSubstepsRun = std::max(o.maxSubstepsRun, solver.substepsRun());
+    o.substepsRun += ran;
+    o.maxSubstepsRun = std::max(o.maxSubstepsRun, ran);
     o.simS = (f + 1) * solver.settings().dt;
     o.unrecovered = o.inverted = 0;
     o.finalDev = maxDetDeviation(solver, &o.unrecovered, &o.inverted, reference);
@@ -121,14 +173,14 @@ std::string blockText() {
          modulus(m.E) + ", nu = " + num(m.nu) + ", damping " + num(m.damping) + "/s";
 }
 
-Outcome dropCase(int frames, const Variant& v) {
+Outcome dropCase(bool onGpu, int frames, const Variant& v) {
   mesh::TetMesh m = block();
   for (auto& p : m.position) p.y += 1e-3;  // resting just above the floor
   sim::Settings s = blockSettings();
   s.gravity = {0.0, -9.81, 0.0};
   s.floor = sim::Floor{0.0, 0.5};
   v.apply(s);
-  sim::cpu::CpuSolver solver(m, s, 0);
+  Body solver(onGpu, m, s);
   solver.setState(solver.position(), std::vector<sim::core::Vec3>(m.position.size(), {0.0, -10.0, 0.0}));
   Outcome o = simulate(solver, frames, 0, nullptr);
   o.name = "drop onto the floor at 10 m/s";
@@ -137,12 +189,12 @@ Outcome dropCase(int frames, const Variant& v) {
 }
 
 // Start from a deformed state x0 = deform(X) at rest and release it.
-Outcome releaseCase(const std::string& name, const std::string& setup, const Variant& v, int frames,
+Outcome releaseCase(bool onGpu, const std::string& name, const std::string& setup, const Variant& v, int frames,
                     const std::function<sim::core::Vec3(sim::core::Vec3)>& deform) {
   const mesh::TetMesh m = block();
   sim::Settings s = blockSettings();
   v.apply(s);
-  sim::cpu::CpuSolver solver(m, s, 0);
+  Body solver(onGpu, m, s);
   std::vector<sim::core::Vec3> x = solver.position();
   for (auto& p : x) p = deform(p);
   solver.setState(x, std::vector<sim::core::Vec3>(x.size(), sim::core::Vec3(0.0)));
@@ -152,11 +204,11 @@ Outcome releaseCase(const std::string& name, const std::string& setup, const Var
   return o;
 }
 
-Outcome dragCase(const Beam& beam, int frames, int holdFrames, const Variant& v) {
+Outcome dragCase(bool onGpu, const Beam& beam, int frames, int holdFrames, const Variant& v) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
   s.drag = true;
   v.apply(s);
-  sim::cpu::CpuSolver solver(beam.mesh, s, 0);
+  Body solver(onGpu, beam.mesh, s);
   const sim::core::Vec3 target = beam.mesh.position[beam.tip] + sim::core::Vec3(0.0, 0.0, 2.0 * kBeamLength);
   Outcome o = simulate(solver, frames, holdFrames,
                        [&](int f) { solver.setDrag(beam.tip, target, f < holdFrames); });
@@ -172,13 +224,13 @@ Outcome dragCase(const Beam& beam, int frames, int holdFrames, const Variant& v)
 
 // The liver scene as shipped (defaults, c = material.stabilization), its lowest point grabbed and the
 // target put 10 cm down and 10 cm sideways (0.43 of the body's diagonal) in one frame, held, released.
-Outcome liverDragCase(int frames, int holdFrames, double stabilization, const Variant& v) {
+Outcome liverDragCase(bool onGpu, int frames, int holdFrames, double stabilization, const Variant& v) {
   const sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
   sim::Settings s = scene.settings;
   s.material.stabilization = stabilization;
   v.apply(s);  // the model and k_v are the variant's, whatever liver.json ships
   const mesh::TetMesh mesh = mesh::loadMesh(scene.mesh);
-  sim::cpu::CpuSolver solver(mesh, s, 0), undisturbed(mesh, s, 0);  // the liver sags: det F != 1 at rest
+  Body solver(onGpu, mesh, s), undisturbed(onGpu, mesh, s);  // the liver sags: det F != 1 at rest
   const auto& X = solver.pointData().restPosition;
   const std::uint32_t p = std::uint32_t(std::min_element(X.begin(), X.end(), [](auto& a, auto& b) { return a.y < b.y; }) - X.begin());
   const sim::core::Vec3 target = X[p] + sim::core::Vec3(0.1, -0.1, 0.0);
@@ -191,12 +243,12 @@ Outcome liverDragCase(int frames, int holdFrames, double stabilization, const Va
   return o;
 }
 
-Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu, int frames, const Variant& v) {
+Outcome stiffCase(bool onGpu, const Beam& beam, const std::string& name, double E, double nu, int frames, const Variant& v) {
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
   s.material.E = E;
   s.material.nu = nu;
   v.apply(s);
-  sim::cpu::CpuSolver solver(beam.mesh, s, 0);
+  Body solver(onGpu, beam.mesh, s);
   Outcome o = simulate(solver, frames, -1, nullptr);
   o.name = name;
   o.setup = beam.name + " cantilever under gravity, E = " + num(E, 2) + ", nu = " + num(nu) + ", damping " +
@@ -207,6 +259,8 @@ Outcome stiffCase(const Beam& beam, const std::string& name, double E, double nu
 }
 
 std::string kvName(const Variant& v) { return v.kvIsE ? "E" : "0"; }
+
+std::string backendName(const Outcome& o) { return o.gpu ? "gpu" : "cpu"; }
 
 // A summary cell: the recovery time, or what is left inverted / folded.
 std::string outcomeText(const Outcome& o) {
@@ -229,7 +283,8 @@ Table table(const std::vector<Outcome>& cases) {
            {"max_folded_tets", "folded render tets (worst frame / end)", Align::Right}, {"final_folded_tets", ""},
            {"recovery_s", "recovery (s)", Align::Right}, {"substeps_per_frame", "substeps / frame (start / most)", Align::Right},
            {"max_substeps_run", ""}, {"substeps_run", ""}, {"ms_per_substep", "ms / substep", Align::Right},
-           {"simulated_s", "simulated (s)", Align::Right}, {"wall_s", "wall (s)", Align::Right}, {"", "note"}});
+           {"simulated_s", "simulated (s)", Align::Right}, {"wall_s", "wall (s)", Align::Right}, {"", "note"},
+           {"backend"}});
   for (const auto& o : cases) {
     const std::string folded = std::to_string(o.maxFoldedTets) + " / " + std::to_string(o.foldedTets) + " of " +
                                std::to_string(o.tets);
@@ -238,13 +293,16 @@ Table table(const std::vector<Outcome>& cases) {
            o.inverted, {std::to_string(o.maxFoldedTets), folded}, o.foldedTets, {num(o.recoveryS), recoveryCell(o)},
            {std::to_string(o.substeps), std::to_string(o.substeps) + " / " + std::to_string(o.maxSubstepsRun)},
            o.maxSubstepsRun, double(o.substepsRun), rounded(o.msPerSubstep(), 3), {num(o.simS), fixed(o.simS, 2)},
-           {num(o.wallS), fixed(o.wallS, 1)}, {"", o.note}});
+           {num(o.wallS), fixed(o.wallS, 1)}, {"", o.note}, backendName(o)});
   }
   return t;
 }
 
-// One row per case, one column per (model, k_v): the recovery time, or what is left inverted / folded.
-std::string summary(const std::vector<Outcome>& cases, const std::vector<Variant>& variants) {
+// One row per case of one backend, one column per (model, k_v): the recovery time, or what is left
+// inverted / folded.
+std::string summary(const std::vector<Outcome>& all, const std::vector<Variant>& variants, bool gpu) {
+  std::vector<Outcome> cases;
+  std::copy_if(all.begin(), all.end(), std::back_inserter(cases), [gpu](const Outcome& o) { return o.gpu == gpu; });
   std::vector<Column> columns = {{"", "case"}};
   for (const auto& v : variants) columns.push_back({"", std::string(modelName(v.model)) + ", k_v = " + kvName(v)});
   Table t(columns);
@@ -276,7 +334,7 @@ std::string extremeCases(const Context& ctx) {
   std::vector<Outcome> cases;
   auto add = [&](Outcome o, const Variant& v) {
     o.variant = v;
-    progress(ctx, "exp4 " + o.name + " [" + modelName(v.model) + ", kv = " + kvName(v) + "]: " + (o.finite ? "finite" : "NOT finite") +
+    progress(ctx, "exp4 " + o.name + " [" + backendName(o) + ", " + modelName(v.model) + ", kv = " + kvName(v) + "]: " + (o.finite ? "finite" : "NOT finite") +
                       ", " + std::to_string(o.inverted) + " inverted at the end, recovery " + recoveryCell(o) + ", " +
                       fixed(o.wallS, 1) + " s");
     cases.push_back(std::move(o));
@@ -284,40 +342,48 @@ std::string extremeCases(const Context& ctx) {
   const std::string blockSetup = blockText() + ", no gravity, ";
   const auto squeeze = [c](sim::core::Vec3 p) { return sim::core::Vec3(p.x, c + 0.1 * (p.y - c), p.z); };
   const auto fold = [c](sim::core::Vec3 p) { return p.x > c ? sim::core::Vec3(2 * c - p.x, p.y, p.z) : p; };
-  for (const Variant& v : variants) {
-    // --quick (CI) runs the cheap block cases for every variant and the beams and the liver at k_v = 0 only.
-    const bool full = !ctx.quick || !v.kvIsE;
-    if (full) add(dragCase(beam, dragFrames, ctx.quick ? 10 : 30, v), v);
-    // The liver runs 4 s after the release: the models with a J term stretch more under the drag than StVK
-    // and swing longer, and 2 s leaves their cap-edge points above |det F - 1| = kRecovered.
-    const int liverFrames = ctx.quick ? 40 : 300, liverHold = ctx.quick ? 20 : 60;
-    if (full) add(liverDragCase(liverFrames, liverHold, sim::Material{}.stabilization, v), v);
-    if (v.model == sim::MaterialModel::StVK && !v.kvIsE)  // the paper's formulation as the control
-      add(liverDragCase(liverFrames, liverHold, 0.0, v), v);
-    add(dropCase(frames, v), v);
-    add(releaseCase("block compressed to 10% of its volume", blockSetup + "y squeezed x0.1 about the centre, released", v,
-                    frames, squeeze), v);
-    add(releaseCase("region initially inverted", blockSetup + "half x > 0.125 folded onto the other (det F = -1)", v, frames,
-                    fold), v);
-    if (full) add(stiffCase(beam, "nu = 0.499", kBeamE, 0.499, stiffFrames, v), v);
-    if (full) add(stiffCase(beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames, v), v);
-  }
+  gl::HeadlessContext context;  // the GPU path's solver needs a current GL 4.5 context
+  for (const bool gpu : {false, true})
+    for (const Variant& v : variants) {
+      // --quick (CI) runs the cheap block cases for every variant and the beams and the liver at k_v = 0
+      // only, on the CPU; on the GPU path the block cases only.
+      const bool full = (!ctx.quick || !v.kvIsE) && !(ctx.quick && gpu);
+      if (full) add(dragCase(gpu, beam, dragFrames, ctx.quick ? 10 : 30, v), v);
+      // The liver runs 4 s after the release: the models with a J term stretch more under the drag than StVK
+      // and swing longer, and 2 s leaves their cap-edge points above |det F - 1| = kRecovered.
+      const int liverFrames = ctx.quick ? 40 : 300, liverHold = ctx.quick ? 20 : 60;
+      if (full) add(liverDragCase(gpu, liverFrames, liverHold, sim::Material{}.stabilization, v), v);
+      if (full && v.model == sim::MaterialModel::StVK && !v.kvIsE)  // the paper's formulation as the control
+        add(liverDragCase(gpu, liverFrames, liverHold, 0.0, v), v);
+      add(dropCase(gpu, frames, v), v);
+      add(releaseCase(gpu, "block compressed to 10% of its volume", blockSetup + "y squeezed x0.1 about the centre, released",
+                      v, frames, squeeze), v);
+      add(releaseCase(gpu, "region initially inverted", blockSetup + "half x > 0.125 folded onto the other (det F = -1)", v,
+                      frames, fold), v);
+      if (full) add(stiffCase(gpu, beam, "nu = 0.499", kBeamE, 0.499, stiffFrames, v), v);
+      if (full) add(stiffCase(gpu, beam, "E = 1e10 Pa", 1e10, kBeamNu, stiffFrames, v), v);
+    }
   const Table t = table(cases);
   t.writeCsv(ctx.outdir / "extreme_cases.csv");
   std::ostringstream md;
   md << "## 4. Extreme cases\n\n"
-     << "Meshless CPU solver (normal kernel, h = 2 x mean edge, frame 1/60 s, automatic substeps with the CPU's in-frame "
-        "re-planning), every case under each material model (`material.model`) with the volume term k_v = 0 and k_v = E "
+     << "Meshless solvers, the CPU reference and the GPU path (normal kernel, h = 2 x mean edge, frame 1/60 s, automatic "
+        "substeps with the CPU's in-frame re-split and the GPU's substep clock), every case under each material model (`material.model`) with the volume term k_v = 0 and k_v = E "
         "(the case's own E). det F is the MLS deformation gradient of every point, evaluated after every frame; 'recovery' is the "
         "time from the release (t = 0 unless said) after which every point keeps |det F - 1| < " << num(kRecovered)
      << " to the end of the run ('not within the run' when the last frame still has points outside); for the liver, which "
         "sags under gravity, |det F - det F'| with F' the same point's in an undisturbed run beside it. 'substeps / frame' is the "
-        "plan at the start and the most any frame ran; ms / substep is the wall time over all substeps run (all threads). "
+        "plan at the start and the most any frame ran (the GPU path runs its plan's count, its clock shortening the substeps "
+        "where the state stiffens within the frame); ms / substep is the wall time over all substeps run (all threads; on "
+        "the GPU path including the positions read back after every frame for the meters). "
         "The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
      << " s because their substep counts are in the thousands per frame."
-     << (ctx.quick ? " --quick: the beam, liver and stiff cases at k_v = 0 only." : "") << "\n\n"
-     << "Recovery time per case and variant (or what is left inverted / folded at the end):\n\n"
-     << summary(cases, variants) << "\n"
+     << (ctx.quick ? " --quick: the beam, liver and stiff cases at k_v = 0 only, and on the GPU path the block cases only." : "")
+     << "\n\n"
+     << "Recovery time per case and variant (or what is left inverted / folded at the end), CPU reference:\n\n"
+     << summary(cases, variants, false) << "\n"
+     << "GPU path:\n\n"
+     << summary(cases, variants, true) << "\n"
      << t.markdown() << "\nData: `extreme_cases.csv`.\n\n";
   return md.str();
 }

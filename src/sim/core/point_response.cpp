@@ -126,6 +126,12 @@ void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, c
                             std::vector<Mat3>& G, std::vector<Vec3>& tetForce, std::vector<Vec3>& shellPrediction,
                             ThreadPool* pool) {
   shellPredictions(data, u, shellPrediction, pool);
+  addPredictedStabilizationForces(data, u, F, k, G, tetForce, shellPrediction, pool);
+}
+
+void addPredictedStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
+                                     Real k, std::vector<Mat3>& G, std::vector<Vec3>& tetForce,
+                                     const std::vector<Vec3>& shellPrediction, ThreadPool* pool) {
   forEach(pool, data.size(), [&](std::size_t begin, std::size_t end) {
     for (auto p = std::uint32_t(begin); p < end; ++p) {
       const StabilizationResponse r = stabilizationForces(data, u, F, p, k);

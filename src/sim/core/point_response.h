@@ -89,6 +89,11 @@ StabilizationResponse stabilizationForces(const PointData& data, const std::vect
 void addStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F, Real k,
                             std::vector<Mat3>& G, std::vector<Vec3>& tetForce, std::vector<Vec3>& shellPrediction,
                             ThreadPool* pool);
+// addStabilizationForces with the shell predictions already made (shellPrediction: #entries, from
+// shellPredictionsAt in the caller's own sweep over the points; the CPU solver's strain pass).
+void addPredictedStabilizationForces(const PointData& data, const std::vector<Vec3>& u, const std::vector<Mat3>& F,
+                                     Real k, std::vector<Mat3>& G, std::vector<Vec3>& tetForce,
+                                     const std::vector<Vec3>& shellPrediction, ThreadPool* pool);
 
 // Internal elastic forces at positions x (#N, world m): f = -dE/dx of sum_i V_i psi(F_i) plus the
 // tet stabilisation when material.stabilization > 0, N, #N.

@@ -113,16 +113,21 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
 
 namespace {
 
-// b_r = sum_e W_e B_e (u_q - u_i)^T, the fit's right-hand side.
-ShellCoefficients shellMoments(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
-  const Vec3 ui = u[d.shellPoints[r]];
+// b_r = sum_e W_e B_e (u_q - u_i)^T, the fit's right-hand side; u(q) is point q's displacement.
+template <class Displacement>
+ShellCoefficients shellMoments(const PointData& d, const Displacement& u, std::uint32_t r) {
+  const Vec3 ui = u(d.shellPoints[r]);
   ShellCoefficients b{};
   for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
     const auto B = shellBasis(Vec3(d.shellBasis[e]));
-    const Vec3 wu = d.shellBasis[e].w * (u[d.shellStencil[e]] - ui);
+    const Vec3 wu = d.shellBasis[e].w * (u(d.shellStencil[e]) - ui);
     for (int m = 0; m < kShellBasis; ++m) b[m] += B[m] * wu;
   }
   return b;
+}
+
+ShellCoefficients shellMoments(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
+  return shellMoments(d, [&u](std::uint32_t q) { return u[q]; }, r);
 }
 
 ShellCoefficients times(const std::array<Real, 100>& rows, const ShellCoefficients& b) {
@@ -132,6 +137,14 @@ ShellCoefficients times(const std::array<Real, 100>& rows, const ShellCoefficien
   return c;
 }
 
+// P_r = M_r b_r + u_i e_0.
+template <class Displacement>
+ShellCoefficients forceCoefficients(const PointData& d, const Displacement& u, std::uint32_t r) {
+  ShellCoefficients P = times(d.shellForceMatrix[r], shellMoments(d, u, r));
+  P[0] += u(d.shellPoints[r]);
+  return P;
+}
+
 }  // namespace
 
 ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
@@ -139,9 +152,7 @@ ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::
 }
 
 ShellCoefficients shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
-  ShellCoefficients P = times(d.shellForceMatrix[r], shellMoments(d, u, r));
-  P[0] += u[d.shellPoints[r]];
-  return P;
+  return forceCoefficients(d, [&u](std::uint32_t q) { return u[q]; }, r);
 }
 
 Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r, Real k) {
@@ -157,19 +168,34 @@ Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r
   return 0.5 * k * sum;
 }
 
+namespace {
+
+// z_e = B_e^T P_r for the entries of shell point r.
+template <class Displacement>
+void predictEntries(const PointData& d, const Displacement& u, std::uint32_t r, std::vector<Vec3>& z) {
+  const ShellCoefficients P = forceCoefficients(d, u, r);
+  for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
+    const auto B = shellBasis(Vec3(d.shellBasis[e]));
+    Vec3 prediction(0.0);
+    for (int m = 0; m < kShellBasis; ++m) prediction += B[m] * P[m];
+    z[e] = prediction;
+  }
+}
+
+}  // namespace
+
 void shellPredictions(const PointData& d, const std::vector<Vec3>& u, std::vector<Vec3>& z, ThreadPool* pool) {
   z.resize(d.shellStencil.size());
+  const auto displacement = [&u](std::uint32_t q) { return u[q]; };
   forEach(pool, d.shellPoints.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto r = std::uint32_t(begin); r < end; ++r) {
-      const ShellCoefficients P = shellForceCoefficients(d, u, r);
-      for (std::uint32_t e = d.shellOffset[r]; e < d.shellOffset[r + 1]; ++e) {
-        const auto B = shellBasis(Vec3(d.shellBasis[e]));
-        Vec3 prediction(0.0);
-        for (int m = 0; m < kShellBasis; ++m) prediction += B[m] * P[m];
-        z[e] = prediction;
-      }
-    }
+    for (auto r = std::uint32_t(begin); r < end; ++r) predictEntries(d, displacement, r, z);
   });
+}
+
+void shellPredictionsAt(const PointData& d, const std::vector<Vec3>& x, std::size_t begin, std::size_t end,
+                        std::vector<Vec3>& z) {
+  const auto displacement = [&](std::uint32_t q) { return x[q] - d.restPosition[q]; };
+  for (auto r = std::uint32_t(begin); r < end; ++r) predictEntries(d, displacement, r, z);
 }
 
 Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<Vec3>& z, std::uint32_t q, Real k) {

@@ -62,6 +62,11 @@ ShellCoefficients shellForceCoefficients(const PointData& d, const std::vector<V
 Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r, Real k);
 // z_e = B_e^T P_r of every stencil entry into z (resized to #entries), m. pool: optional.
 void shellPredictions(const PointData& d, const std::vector<Vec3>& u, std::vector<Vec3>& z, ThreadPool* pool);
+// The same for shell points [begin, end) only, from the positions x (#N; u = x - X taken as it is
+// read), into z (already #entries): what a sweep over the points can run beside its own work before
+// every u is written (the CPU solver's strain pass).
+void shellPredictionsAt(const PointData& d, const std::vector<Vec3>& x, std::size_t begin, std::size_t end,
+                        std::vector<Vec3>& z);
 // f_q from the entries' predictions z (shellPredictions), N.
 Vec3 shellForce(const PointData& d, const std::vector<Vec3>& u, const std::vector<Vec3>& z, std::uint32_t q, Real k);
 

@@ -2,6 +2,7 @@
 
 #include "mesh/mesh_stats.h"
 #include "sim/core/point_response.h"
+#include "sim/core/shell_penalty.h"
 #include "sim/cpu/state_watchdog.h"
 #include "sim/core/thread_pool.h"
 
@@ -242,7 +243,12 @@ void CpuSolver::substep(double dt) {
 }
 
 void CpuSolver::strainPass(const std::vector<Vec3>& x) {
-  pool_->parallelFor(data_.size(), [&](std::size_t begin, std::size_t end) {
+  const Real k = stabilizationModulus(settings_.material, data_);
+  // The shell penalty's fits read only positions, so each chunk of the sweep runs its share of them
+  // (shell points in proportion to its points) and the stabilisation needs no sweep of its own for them.
+  const std::size_t n = data_.size(), shells = k > 0.0 ? data_.shellPoints.size() : 0;
+  shellPrediction_.resize(data_.shellStencil.size());
+  pool_->parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (auto i = std::uint32_t(begin); i < end; ++i) {
       const PointResponse r = pointResponse(data_, x, i, settings_.material);
       forceMatrix_[i] = r.forceMatrix;
@@ -256,13 +262,14 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       gradient_[i] = r.F;
       displacement_[i] = x[i] - data_.restPosition[i];
     }
+    if (shells) shellPredictionsAt(data_, x, shells * begin / n, shells * end / n, shellPrediction_);
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
   guardStiffening_ = guardStiffening(rows_, pointStiffening_);
   planStiffening_.reset();  // gathered when the next plan asks
   shownEnergyCurrent_ = false;
-  if (const Real k = stabilizationModulus(settings_.material, data_); k > 0.0)
-    addStabilizationForces(data_, displacement_, gradient_, k, forceMatrix_, tetForce_, shellPrediction_, pool_.get());
+  if (k > 0.0)
+    addPredictedStabilizationForces(data_, displacement_, gradient_, k, forceMatrix_, tetForce_, shellPrediction_, pool_.get());
 }
 
 const std::vector<double>& CpuSolver::strainEnergyDensity() const {
