@@ -375,7 +375,9 @@ std::string extremeCases(const Context& ctx) {
         "sags under gravity, |det F - det F'| with F' the same point's in an undisturbed run beside it. 'substeps / frame' is the "
         "plan at the start and the most any frame ran (the GPU path runs its plan's count, its clock shortening the substeps "
         "where the state stiffens within the frame); ms / substep is the wall time over all substeps run (all threads; on "
-        "the GPU path including the positions read back after every frame for the meters). "
+        "the GPU path including the positions read back after every frame for the meters). On the GPU path times are "
+        "frames x 1/60 s: a frame its clock shortened simulates less than that (slow motion), so its recovery is in "
+        "the frames a user watches. "
         "The stiff cantilevers run only " << fixed(stiffFrames / 60.0, 2)
      << " s because their substep counts are in the thousands per frame."
      << (ctx.quick ? " --quick: the beam, liver and stiff cases at k_v = 0 only, and on the GPU path the block cases only." : "")
