@@ -55,10 +55,11 @@ inline constexpr double kInFrameSpectralSafety = 1.0;
 // that shortens nothing lets that count relax by kHeldDecay towards the plan's. A step that sprang
 // back to the plan's at every frame start followed the state through each fast oscillation and
 // pumped energy into it (REPORT section 4's blocks; docs/DESIGN.md section 2). Measured on those
-// blocks, both backends: relaxing by 0.5 a frame left a folded corotated block at |det F - 1| 0.13
-// after 5 s, 0.8 to 1 (no relaxing) brought every one to rest; 0.9 costs the liver's scripted drag
-// 1 % more substeps than no hold, where a count held for 30 frames cost 13 %.
-inline constexpr double kHeldDecay = 0.9;
+// blocks, both backends, |det F - 1| after 5 s: relaxing by 0.5 a frame left the folded corotated
+// one at 0.13 (CPU), 0.9 the squeezed neo-Hookean one at 0.067 (GPU path, it recovered at 4.9 s),
+// 0.95 and 0.97 brought every one to 0.034 or below, as a count held for 30 frames did. 0.95 costs
+// the liver's scripted drag about 1 % more substeps than no hold, where the 30-frame hold cost 13 %.
+inline constexpr double kHeldDecay = 0.95;
 double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double stiffening);
 
 // The in-frame guard's inputs for one frame, in the units stableDt uses: the GPU's substep clock
