@@ -17,6 +17,7 @@
 // column shows how much of it the bound's slack R takes, against the state's own spectrum.
 #include "app/paths.h"
 #include "bench/frame_cost.h"
+#include "bench/either_solver.h"
 #include "bench/registry.h"
 #include "bench/render_timing.h"
 #include "bench/report_common.h"
@@ -40,46 +41,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Either solver behind the few calls the bench needs.
-struct Body {
-  std::unique_ptr<sim::cpu::CpuSolver> cpu;
-  std::unique_ptr<sim::gpu::GpuSolver> gpu;
-  Body(bool onGpu, const mesh::TetMesh& m, const sim::Settings& s) {
-    if (onGpu) gpu = std::make_unique<sim::gpu::GpuSolver>(m, s);
-    else cpu = std::make_unique<sim::cpu::CpuSolver>(m, s, 0, true);
-  }
-  // One frame; returns the substeps it ran.
-  int step() {
-    if (cpu) {
-      cpu->step();
-      return cpu->substepsRun();
-    }
-    const sim::SubstepPlan plan = gpu->substepPlan();
-    gpu->step(plan);
-    glFinish();
-    return plan.count;
-  }
-  int planned() const { return cpu ? cpu->substepsPerFrame() : gpu->substepsPerFrame(); }
-  const sim::core::PointData& data() const { return cpu ? cpu->pointData() : gpu->pointData(); }
-  void drag(std::uint32_t p, const glm::dvec3& target) {
-    if (cpu) cpu->setDrag(p, target, true);
-    else gpu->setDrag(p, target, true);
-  }
-  // No watchdog event and a finite state (the GPU's last check waited for).
-  bool stable() {
-    if (cpu) {
-      if (cpu->watchdogEvents() > 0) return false;
-      for (const glm::dvec3& x : cpu->position())
-        if (!std::isfinite(x.x + x.y + x.z)) return false;
-      return true;
-    }
-    gpu->settleWatchdog();
-    if (gpu->watchdogEvents() > 0) return false;
-    for (const glm::dvec3& x : gpu->readPositions())
-      if (!std::isfinite(x.x + x.y + x.z)) return false;
-    return true;
-  }
-};
 
 struct Phase {
   int most = 0;
@@ -109,13 +70,13 @@ std::uint32_t dragPoint(const sim::core::PointData& d, const sim::Settings& s) {
 // drag (the free point farthest from the clamp pulled up by 15 % of the body's diagonal). `frame`
 // is called before each frame with whether it is a drag frame.
 template <class Frame>
-void runScript(Body& body, const mesh::TetMesh& m, const sim::Settings& s, int frames, Frame frame) {
+void runScript(EitherSolver& body, const mesh::TetMesh& m, const sim::Settings& s, int frames, Frame frame) {
   const mesh::Box box = mesh::boundingBox(m.position);
   for (int f = 0; f < frames; ++f) frame(false);
-  const std::uint32_t p = dragPoint(body.data(), s);
+  const std::uint32_t p = dragPoint(body.pointData(), s);
   const glm::dvec3 target = m.position[p] + glm::dvec3(0.0, 0.15 * glm::length(box.max - box.min), 0.0);
   for (int f = 0; f < frames / 2; ++f) {
-    body.drag(p, target);
+    body.setDrag(p, target, true);
     frame(true);
   }
 }
@@ -127,7 +88,7 @@ bool stableAt(bool onGpu, const mesh::TetMesh& m, sim::Settings s, int substeps,
   s.material.damping = 0.0;
   s.drag = true;
   s.substeps = substeps;
-  Body b(onGpu, m, s);
+  EitherSolver b(onGpu, m, s, true);
   runScript(b, m, s, frames, [&](bool) { b.step(); });
   return b.stable();
 }
@@ -164,13 +125,13 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
       sim::Settings s = scene.settings;
       s.substeps = 0;
       s.drag = true;
-      Body body(onGpu, m, s);
+      EitherSolver body(onGpu, m, s, true);
       Phase motion, drag;
       long substeps = 0;
       int frame = 0, stateMost = 0;
       double stateRise = NAN, sampling = 0.0;  // sampling: seconds spent on the state's spectrum
       // The solver's own cached rest estimate (the same Lanczos, so a state at rest gives exactly 1).
-      const sim::StabilityScale scale = onGpu ? sim::StabilityScale{} : body.cpu->stabilityScale();
+      const sim::StabilityScale scale = onGpu ? sim::StabilityScale{} : body.cpu()->stabilityScale();
       const Clock::time_point t0 = Clock::now();
       runScript(body, m, s, frames, [&](bool dragging) {
         Phase& phase = dragging ? drag : motion;
@@ -179,7 +140,7 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
         substeps += body.step();
         if (!onGpu && ++frame % 5 == 0) {
           const Clock::time_point ts = Clock::now();
-          const double rise = sim::core::estimateSpectrum(body.data(), s.material, body.cpu->position()).omegaSquared /
+          const double rise = sim::core::estimateSpectrum(body.pointData(), s.material, body.cpu()->position()).omegaSquared /
                               scale.restOmegaSquared;
           if (std::isfinite(rise)) {  // a blown-up state has no spectrum (and the rule would throw)
             stateRise = std::isnan(stateRise) ? rise : std::max(stateRise, rise);

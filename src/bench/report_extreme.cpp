@@ -2,15 +2,13 @@
 // frame by frame (1/60 s, automatic substeps) under every material model with k_v = 0 and k_v = E:
 // finite or not, the largest |det F - 1| over all points and frames, and the time after the
 // disturbance until every point's |det F - 1| is back below kRecovered.
+#include "bench/either_solver.h"
 #include "bench/report_experiments.h"
 #include "bench/report_runs.h"
 #include "bench/report_table.h"
 #include "gl/headless_context.h"
 #include "mesh/generate_beam.h"
 #include "mesh/load_mesh.h"
-#include "mesh/mesh_stats.h"
-#include "sim/cpu/cpu_solver.h"
-#include "sim/gpu/gpu_solver.h"
 #include "sim/scene.h"
 #include "sim/core/point_response.h"
 
@@ -18,7 +16,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <sstream>
 
 namespace mfem::bench::report {
@@ -38,50 +35,6 @@ struct Variant {
   }
 };
 
-// Either solver behind the calls the cases make. The GPU path's positions are read back after every
-// frame (a bench, not the viewer's frame loop) for the det F and folded-tet meters.
-class Body {
- public:
-  Body(bool onGpu, const mesh::TetMesh& m, const sim::Settings& s) {
-    if (onGpu) {
-      gpu_ = std::make_unique<sim::gpu::GpuSolver>(m, s);
-      x_ = gpu_->readPositions();
-    } else {
-      cpu_ = std::make_unique<sim::cpu::CpuSolver>(m, s, 0);
-    }
-  }
-  bool onGpu() const { return gpu_ != nullptr; }
-  // One frame; the substeps it ran (the GPU runs its plan's count, shortened by its clock).
-  int step() {
-    if (cpu_) {
-      cpu_->step();
-      return cpu_->substepsRun();
-    }
-    const sim::SubstepPlan plan = gpu_->substepPlan();
-    gpu_->step(plan);
-    x_ = gpu_->readPositions();
-    return plan.count;
-  }
-  int planned() const { return cpu_ ? cpu_->substepsPerFrame() : gpu_->substepsPerFrame(); }
-  const sim::core::PointData& pointData() const { return cpu_ ? cpu_->pointData() : gpu_->pointData(); }
-  const sim::Settings& settings() const { return cpu_ ? cpu_->settings() : gpu_->settings(); }
-  const std::vector<sim::core::Vec3>& position() const { return cpu_ ? cpu_->position() : x_; }
-  std::size_t invertedTets() const { return mesh::invertedTets(pointData().tets, position()); }
-  void setState(const std::vector<sim::core::Vec3>& x, const std::vector<sim::core::Vec3>& v) {
-    if (cpu_) return cpu_->setState(x, v);
-    gpu_->setState(x, v);
-    x_ = x;
-  }
-  void setDrag(std::uint32_t p, const sim::core::Vec3& target, bool active) {
-    if (cpu_) cpu_->setDrag(p, target, active);
-    else gpu_->setDrag(p, target, active);
-  }
-
- private:
-  std::unique_ptr<sim::cpu::CpuSolver> cpu_;
-  std::unique_ptr<sim::gpu::GpuSolver> gpu_;
-  std::vector<sim::core::Vec3> x_;  // the GPU's positions after the last frame
-};
 
 struct Outcome {
   std::string name, setup;
@@ -103,8 +56,8 @@ struct Outcome {
 // same body without the disturbance: a body that sags under gravity has det F != 1 at rest) or I
 // when there is none; infinity when any F is not finite. `unrecovered` and `inverted` (optional)
 // get the number of points with a deviation >= kRecovered and with det F_i < 0.
-double maxDetDeviation(const Body& s, std::size_t* unrecovered = nullptr, std::size_t* inverted = nullptr,
-                       const Body* reference = nullptr) {
+double maxDetDeviation(const EitherSolver& s, std::size_t* unrecovered = nullptr, std::size_t* inverted = nullptr,
+                       const EitherSolver* reference = nullptr) {
   const auto& d = s.pointData();
   const auto& x = s.position();
   double worst = 0.0;
@@ -122,8 +75,8 @@ double maxDetDeviation(const Body& s, std::size_t* unrecovered = nullptr, std::s
 // Runs `frames` frames; beforeFrame(f) may disturb the solver; recovery is timed from releaseFrame
 // (< 0: not timed). reference (optional): the undisturbed run, stepped alongside, whose det F the
 // deviation is measured from.
-Outcome simulate(Body& solver, int frames, int releaseFrame, const std::function<void(int)>& beforeFrame,
-                 Body* reference = nullptr) {
+Outcome simulate(EitherSolver& solver, int frames, int releaseFrame, const std::function<void(int)>& beforeFrame,
+                 EitherSolver* reference = nullptr) {
   Outcome o;
   o.gpu = solver.onGpu();
   o.timed = releaseFrame >= 0;
@@ -180,7 +133,7 @@ Outcome dropCase(bool onGpu, int frames, const Variant& v) {
   s.gravity = {0.0, -9.81, 0.0};
   s.floor = sim::Floor{0.0, 0.5};
   v.apply(s);
-  Body solver(onGpu, m, s);
+  EitherSolver solver(onGpu, m, s);
   solver.setState(solver.position(), std::vector<sim::core::Vec3>(m.position.size(), {0.0, -10.0, 0.0}));
   Outcome o = simulate(solver, frames, 0, nullptr);
   o.name = "drop onto the floor at 10 m/s";
@@ -194,7 +147,7 @@ Outcome releaseCase(bool onGpu, const std::string& name, const std::string& setu
   const mesh::TetMesh m = block();
   sim::Settings s = blockSettings();
   v.apply(s);
-  Body solver(onGpu, m, s);
+  EitherSolver solver(onGpu, m, s);
   std::vector<sim::core::Vec3> x = solver.position();
   for (auto& p : x) p = deform(p);
   solver.setState(x, std::vector<sim::core::Vec3>(x.size(), sim::core::Vec3(0.0)));
@@ -208,7 +161,7 @@ Outcome dragCase(bool onGpu, const Beam& beam, int frames, int holdFrames, const
   sim::Settings s = beamSettings(beam, sim::Kernel::Normal, 2.0, 2.0);
   s.drag = true;
   v.apply(s);
-  Body solver(onGpu, beam.mesh, s);
+  EitherSolver solver(onGpu, beam.mesh, s);
   const sim::core::Vec3 target = beam.mesh.position[beam.tip] + sim::core::Vec3(0.0, 0.0, 2.0 * kBeamLength);
   Outcome o = simulate(solver, frames, holdFrames,
                        [&](int f) { solver.setDrag(beam.tip, target, f < holdFrames); });
@@ -230,7 +183,7 @@ Outcome liverDragCase(bool onGpu, int frames, int holdFrames, double stabilizati
   s.material.stabilization = stabilization;
   v.apply(s);  // the model and k_v are the variant's, whatever liver.json ships
   const mesh::TetMesh mesh = mesh::loadMesh(scene.mesh);
-  Body solver(onGpu, mesh, s), undisturbed(onGpu, mesh, s);  // the liver sags: det F != 1 at rest
+  EitherSolver solver(onGpu, mesh, s), undisturbed(onGpu, mesh, s);  // the liver sags: det F != 1 at rest
   const auto& X = solver.pointData().restPosition;
   const std::uint32_t p = std::uint32_t(std::min_element(X.begin(), X.end(), [](auto& a, auto& b) { return a.y < b.y; }) - X.begin());
   const sim::core::Vec3 target = X[p] + sim::core::Vec3(0.1, -0.1, 0.0);
@@ -248,7 +201,7 @@ Outcome stiffCase(bool onGpu, const Beam& beam, const std::string& name, double 
   s.material.E = E;
   s.material.nu = nu;
   v.apply(s);
-  Body solver(onGpu, beam.mesh, s);
+  EitherSolver solver(onGpu, beam.mesh, s);
   Outcome o = simulate(solver, frames, -1, nullptr);
   o.name = name;
   o.setup = beam.name + " cantilever under gravity, E = " + num(E, 2) + ", nu = " + num(nu) + ", damping " +
