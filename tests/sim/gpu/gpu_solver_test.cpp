@@ -455,7 +455,7 @@ TEST_F(GpuSolverTest, ShortenedFrameIsHeldAcrossFrames) {
   double worst = 0.0;
   for (std::uint32_t i = 0; i < solver.size(); ++i)
     worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(solver.pointData(), end, i)) - 1.0));
-  constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.020 at 5 s
+  constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.025 at 5 s
   EXPECT_LT(worst, kRecovered);
 }
 
@@ -485,6 +485,6 @@ TEST_F(GpuSolverTest, ClockNeverLengthensAStepWithinTheFrame) {
   double worst = 0.0;
   for (std::uint32_t i = 0; i < solver.size(); ++i)
     worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(solver.pointData(), end, i)) - 1.0));
-  constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.019 at 5 s
+  constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.018 at 5 s
   EXPECT_LT(worst, kRecovered);
 }
