@@ -41,7 +41,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-
 struct Phase {
   int most = 0;
   double mean = 0.0;

@@ -35,7 +35,6 @@ struct Variant {
   }
 };
 
-
 struct Outcome {
   std::string name, setup;
   Variant variant;

@@ -126,8 +126,13 @@ ShellCoefficients shellMoments(const PointData& d, const Displacement& u, std::u
   return b;
 }
 
+// The displacement accessor of a stored u (#N).
+auto indexed(const std::vector<Vec3>& u) {
+  return [&u](std::uint32_t q) { return u[q]; };
+}
+
 ShellCoefficients shellMoments(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
-  return shellMoments(d, [&u](std::uint32_t q) { return u[q]; }, r);
+  return shellMoments(d, indexed(u), r);
 }
 
 ShellCoefficients times(const std::array<Real, 100>& rows, const ShellCoefficients& b) {
@@ -152,7 +157,7 @@ ShellCoefficients shellFit(const PointData& d, const std::vector<Vec3>& u, std::
 }
 
 ShellCoefficients shellForceCoefficients(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r) {
-  return forceCoefficients(d, [&u](std::uint32_t q) { return u[q]; }, r);
+  return forceCoefficients(d, indexed(u), r);
 }
 
 Real shellEnergy(const PointData& d, const std::vector<Vec3>& u, std::uint32_t r, Real k) {
@@ -186,9 +191,8 @@ void predictEntries(const PointData& d, const Displacement& u, std::uint32_t r, 
 
 void shellPredictions(const PointData& d, const std::vector<Vec3>& u, std::vector<Vec3>& z, ThreadPool* pool) {
   z.resize(d.shellStencil.size());
-  const auto displacement = [&u](std::uint32_t q) { return u[q]; };
   forEach(pool, d.shellPoints.size(), [&](std::size_t begin, std::size_t end) {
-    for (auto r = std::uint32_t(begin); r < end; ++r) predictEntries(d, displacement, r, z);
+    for (auto r = std::uint32_t(begin); r < end; ++r) predictEntries(d, indexed(u), r, z);
   });
 }
 

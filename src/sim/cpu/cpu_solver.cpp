@@ -41,6 +41,7 @@ void CpuSolver::rebuild() {
   gradient_.assign(n, Mat3(1.0));
   displacement_.assign(n, Vec3(0.0));
   tetForce_.assign(n, Vec3(0.0));
+  shellPrediction_.assign(data_.shellStencil.size(), Vec3(0.0));
   dragWeight_.assign(n, 0.0);
   dragActive_ = false;
   markFixed();
@@ -247,7 +248,6 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
   // The shell penalty's fits read only positions, so each chunk of the sweep runs its share of them
   // (shell points in proportion to its points) and the stabilisation needs no sweep of its own for them.
   const std::size_t n = data_.size(), shells = k > 0.0 ? data_.shellPoints.size() : 0;
-  shellPrediction_.resize(data_.shellStencil.size());
   pool_->parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (auto i = std::uint32_t(begin); i < end; ++i) {
       const PointResponse r = pointResponse(data_, x, i, settings_.material);

@@ -11,6 +11,7 @@
 #include "sim/core/point_response.h"
 #include "sim/scene.h"
 
+#include <memory>
 #include <string>
 
 using mfem::sim::Settings;
@@ -431,32 +432,50 @@ TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
   }
 }
 
+namespace {
+
+// REPORT section 4's block (25 cm, 216 points, E = 100 kPa, nu = 0.3, damping 2/s, no gravity) under
+// `model`, deform applied to each rest position, released at rest.
+template <class Deform>
+std::unique_ptr<GpuSolver> releasedBlock(mfem::sim::MaterialModel model, double side, Deform deform) {
+  Settings s;
+  s.material = {1e5, 0.3, 1000.0, 2.0, 0.0};
+  s.material.model = model;
+  s.gravity = glm::dvec3(0.0);
+  auto solver = std::make_unique<GpuSolver>(mfem::mesh::generateBeam(6, 6, 6, side, side, side), s);
+  std::vector<glm::dvec3> x = solver->readPositions();
+  for (glm::dvec3& p : x) deform(p);
+  solver->setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  return solver;
+}
+
+// max_i |det F_i - 1| at the solver's current positions.
+double worstVolumeChange(const GpuSolver& solver) {
+  const std::vector<glm::dvec3> x = solver.readPositions();
+  double worst = 0.0;
+  for (std::uint32_t i = 0; i < solver.size(); ++i)
+    worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(solver.pointData(), x, i)) - 1.0));
+  return worst;
+}
+
+}  // namespace
+
 TEST_F(GpuSolverTest, ShortenedFrameIsHeldAcrossFrames) {
   // CpuSolver.ReSplitStepIsHeldAcrossFrames on the GPU path: the neo-Hookean block (REPORT section 4)
   // squeezed to a tenth of its height and released. The substep clock shortens the first frames'
   // substeps as it springs open; with every frame starting again at the plan's step it still had
   // |det F - 1| up to 1.3 at 5 s (105 of 216 points above 0.1). Held, it comes to rest.
   constexpr double kSide = 0.25, kCentre = 0.5 * kSide;
-  Settings s;
-  s.material = {1e5, 0.3, 1000.0, 2.0, 0.0};
-  s.material.model = mfem::sim::MaterialModel::NeoHookean;
-  s.gravity = glm::dvec3(0.0);
-  GpuSolver solver(mfem::mesh::generateBeam(6, 6, 6, kSide, kSide, kSide), s);
-  std::vector<glm::dvec3> x = solver.readPositions();
-  for (glm::dvec3& p : x) p.y = kCentre + 0.1 * (p.y - kCentre);
-  solver.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  const auto solver = releasedBlock(mfem::sim::MaterialModel::NeoHookean, kSide,
+                                    [](glm::dvec3& p) { p.y = kCentre + 0.1 * (p.y - kCentre); });
   bool held = false;
   for (int frame = 0; frame < 300; ++frame) {
-    solver.step();
-    held = held || solver.substepsPerFrame() > solver.policy().substepsPerFrame(solver.stiffening());
+    solver->step();
+    held = held || solver->substepsPerFrame() > solver->policy().substepsPerFrame(solver->stiffening());
   }
   EXPECT_TRUE(held) << "the clock should have shortened a frame and the plan held its count";
-  const std::vector<glm::dvec3> end = solver.readPositions();
-  double worst = 0.0;
-  for (std::uint32_t i = 0; i < solver.size(); ++i)
-    worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(solver.pointData(), end, i)) - 1.0));
   constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.025 at 5 s
-  EXPECT_LT(worst, kRecovered);
+  EXPECT_LT(worstVolumeChange(*solver), kRecovered);
 }
 
 TEST_F(GpuSolverTest, ClockNeverLengthensAStepWithinTheFrame) {
@@ -466,25 +485,15 @@ TEST_F(GpuSolverTest, ClockNeverLengthensAStepWithinTheFrame) {
   // fast oscillation and pumped energy into it: |det F - 1| up to 1.47 after 5 s (85 of 216 points
   // above 0.1), where the CPU's re-split, which only ever splits finer, came to rest.
   constexpr double kSide = 0.25, kCentre = 0.5 * kSide;
-  Settings s;
-  s.material = {1e5, 0.3, 1000.0, 2.0, 0.0};
-  s.material.model = mfem::sim::MaterialModel::Corotated;
-  s.gravity = glm::dvec3(0.0);
-  GpuSolver solver(mfem::mesh::generateBeam(6, 6, 6, kSide, kSide, kSide), s);
-  std::vector<glm::dvec3> x = solver.readPositions();
-  for (glm::dvec3& p : x)
+  const auto solver = releasedBlock(mfem::sim::MaterialModel::Corotated, kSide, [](glm::dvec3& p) {
     if (p.x > kCentre) p.x = 2.0 * kCentre - p.x;
-  solver.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  });
   double shortest = 1.0;
   for (int frame = 0; frame < 300; ++frame) {
-    solver.step();
-    shortest = std::min(shortest, solver.lastSimulatedFraction());
+    solver->step();
+    shortest = std::min(shortest, solver->lastSimulatedFraction());
   }
   EXPECT_LT(shortest, 0.5) << "the clock should have shortened frames, or the case tests nothing";
-  const std::vector<glm::dvec3> end = solver.readPositions();
-  double worst = 0.0;
-  for (std::uint32_t i = 0; i < solver.size(); ++i)
-    worst = std::max(worst, std::abs(glm::determinant(mfem::sim::core::deformationGradient(solver.pointData(), end, i)) - 1.0));
   constexpr double kRecovered = 0.1;  // REPORT section 4's criterion; measured 0.018 at 5 s
-  EXPECT_LT(worst, kRecovered);
+  EXPECT_LT(worstVolumeChange(*solver), kRecovered);
 }
