@@ -126,13 +126,15 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
   const std::filesystem::path input = dir / (job + ".inp"), wall = dir / (job + ".wall");
   const std::filesystem::path fresh = dir / (job + ".inp.new");
   writeInput(mesh, settings, fixed, fresh, element);
-  // A solve of the same input (byte for byte) whose result is there is read, not run again.
-  if (sameBytes(fresh, input) && std::filesystem::exists(wall)) {
+  // A solve of the same input (byte for byte) whose result is there is read, not run again; a
+  // cache without its .dat (a checkout of docs/report/calculix keeps only inputs, logs and walls) runs.
+  const std::filesystem::path result = dir / (job + ".dat");
+  if (sameBytes(fresh, input) && std::filesystem::exists(wall) && std::filesystem::exists(result)) {
     std::filesystem::remove(fresh);
     CalculixResult r;
     std::ifstream(wall) >> r.wallS;
     r.log = input.string() + ": reused";
-    r.displacement = readDisplacements(dir / (job + ".dat"), mesh.position.size());
+    r.displacement = readDisplacements(result, mesh.position.size());
     return r;
   }
   std::filesystem::rename(fresh, input);
@@ -149,7 +151,7 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
     if (!line.empty()) last = line;
   r.log = input.string() + ": " + last;
   if (rc != 0) throw std::runtime_error(input.string() + ": ccx failed (exit " + std::to_string(rc) + "): " + last);
-  r.displacement = readDisplacements(dir / (job + ".dat"), mesh.position.size());
+  r.displacement = readDisplacements(result, mesh.position.size());
   std::ofstream(wall) << r.wallS << '\n';
   return r;
 }
