@@ -111,7 +111,10 @@ class CpuSoakBody final : public SoakBody {
   double restDiagonal() const override { return solver_.pointData().restDiagonal; }
   const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) override { solver_.setDrag(point, target, active); }
-  void step() override { solver_.step(); }
+  int step(int frameCap) override {
+    solver_.step(solver_.substepPlan(frameCap));
+    return solver_.substepsRun();
+  }
   void readState(std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& v) override {
     x = solver_.position();
     v = solver_.velocity();
@@ -178,9 +181,10 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
       body.setDrag(dragPoint, target, --dragFrames > 0);
     }
     keepSubstepsValid(body, o, r);
-    r.substeps += body.substepsPerFrame();
-    r.maxSubstepsRun = std::max(r.maxSubstepsRun, body.substepsPerFrame());
-    body.step();
+    const int planned = o.frameCap > 0 ? std::min(body.substepsPerFrame(), o.frameCap) : body.substepsPerFrame();
+    r.substeps += planned;
+    r.maxSubstepsRun = std::max(r.maxSubstepsRun, planned);
+    r.maxSubstepsExecuted = std::max(r.maxSubstepsExecuted, body.step(o.frameCap));
     r.frames = frame + 1;
     body.readState(x, v);
     const double d = maxDisplacement(x, v, rest);
@@ -237,7 +241,7 @@ std::string describe(const SoakResult& r) {
   s << r.frames << " frames, " << r.substeps << " substeps, " << r.settingsChanges << " slider changes ("
     << r.precomputes << " precomputes, " << r.rejectedChanges << " rejected over the substep budget or below the CFL count, "
     << r.manualBelowCfl << " manual counts overtaken by the CFL count), at most " << r.maxSubstepsRun
-    << " substeps per frame, " << r.drags
+    << " substeps planned in a frame (" << r.maxSubstepsExecuted << " run), " << r.drags
     << " drags, max displacement " << r.maxDisplacement << " m (diagonal " << r.diagonal << " m), max speed "
     << r.maxSpeedRatio << " x the runaway limit, max stretch " << r.maxStretch << ", folded render tets "
     << (r.invertedTetsMeasured ? std::to_string(r.maxInvertedTets) + " in the worst frame, " + std::to_string(r.finalInvertedTets) +

@@ -56,6 +56,9 @@ struct SoakOptions {
   // false (strict): the first runaway frame ends the soak as a failure.
   bool watchdog = true;
   int statusEvery = 0;            // > 0 and trace set: one status line every statusEvery frames
+  // > 0: every frame's substep cap, as the viewer's (--max-substeps, 500 by default): past it a frame
+  // runs in slow motion (sim::planSubsteps) and the CPU's in-frame re-plan keeps to it. 0: none.
+  int frameCap = 0;
 };
 
 struct SoakResult {
@@ -64,7 +67,8 @@ struct SoakResult {
   int settingsChanges = 0;        // accepted slider changes
   int rejectedChanges = 0;        // over maxSubstepsPerFrame, or a manual count below the CFL count
   int manualBelowCfl = 0;         // manual counts switched back to automatic (see above)
-  int maxSubstepsRun = 0;         // most substeps any frame ran
+  int maxSubstepsRun = 0;         // most substeps any frame planned (the total above counts the same)
+  int maxSubstepsExecuted = 0;    // most substeps any frame ran (the CPU's in-frame re-splits included)
   int precomputes = 0;            // kernel/support changes (re-run the precompute)
   int drags = 0;                  // drags started
   double maxDisplacement = 0.0;   // m, over all frames and points
@@ -99,7 +103,9 @@ class SoakBody {
   virtual double restDiagonal() const = 0;               // m (sim::runawaySpeedLimit's D)
   virtual const std::vector<glm::dvec3>& restPosition() const = 0;
   virtual void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) = 0;
-  virtual void step() = 0;  // one frame, the watchdog's check included where the backend has it inside
+  // One frame under a substep cap (<= 0: none), the watchdog's check included where the backend has
+  // it inside; returns the substeps it ran (the CPU's in-frame re-splits included).
+  virtual int step(int frameCap) = 0;
   // The frame's state before the watchdog acts (GPU: a readback, which a test may make).
   virtual void readState(std::vector<glm::dvec3>& position, std::vector<glm::dvec3>& velocity) = 0;
   // Lets the watchdog act on the frame just run: the cause when it restored, "" when clean.

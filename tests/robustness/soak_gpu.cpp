@@ -18,7 +18,11 @@ class GpuSoakBody final : public SoakBody {
   double restDiagonal() const override { return solver_.pointData().restDiagonal; }
   const std::vector<glm::dvec3>& restPosition() const override { return solver_.pointData().restPosition; }
   void setDrag(std::uint32_t point, const glm::dvec3& target, bool active) override { solver_.setDrag(point, target, active); }
-  void step() override { solver_.step(); }
+  int step(int frameCap) override {
+    const sim::SubstepPlan plan = solver_.substepPlan(frameCap);
+    solver_.step(plan);
+    return plan.count;  // the substep clock runs exactly the plan's count
+  }
   void readState(std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& v) override {
     x = solver_.readPositions();
     v = solver_.readVelocities();

@@ -1,5 +1,7 @@
-// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--max-kv-over-e R] [--min-kv-over-e R] [--threads T] [--trace] [--status-every N]
+// meshless-soak [--frames N] [--seed S] [--max-substeps N] [--frame-cap N] [--max-kv-over-e R] [--min-kv-over-e R] [--threads T] [--trace] [--status-every N]
 //               [--strict] [--backend cpu|gpu] [--cfl-safety C] [--save-restore FILE.json] [SCENE.json]
+// --max-substeps is the slider budget (a change needing more is rejected); --frame-cap N caps every
+// frame's substeps as the viewer's --max-substeps does (500 there; default here: no cap).
 // --save-restore writes the scene with the settings of the first watchdog restore (when there is one),
 // so that the case can be replayed in the viewer or with meshless-fem --headless.
 // --backend gpu runs the GPU solver in a headless EGL context (when built with it).
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
       if (a == "--frames" && hasValue) o.frames = std::stoi(argv[++i]);
       else if (a == "--seed" && hasValue) o.seed = std::stoull(argv[++i]);
       else if (a == "--max-substeps" && hasValue) o.maxSubstepsPerFrame = std::stoi(argv[++i]);
+      else if (a == "--frame-cap" && hasValue) o.frameCap = std::stoi(argv[++i]);
       else if (a == "--max-kv-over-e" && hasValue) o.maxKvOverE = std::stod(argv[++i]);
       else if (a == "--min-kv-over-e" && hasValue) o.minKvOverE = std::stod(argv[++i]);
       else if (a == "--trace") o.trace = &std::cerr;
@@ -72,7 +75,8 @@ int main(int argc, char** argv) {
       mfem::sim::saveScene(saveRestore, restored, true);
       std::cout << "the first restore's settings: " << saveRestore << '\n';
     }
-    std::cout << scene << " (" << backend << ") seed " << o.seed << ": " << mfem::test::describe(r) << " [" << seconds << " s]\n";
+    std::cout << scene << " (" << backend << (o.frameCap > 0 ? ", frame cap " + std::to_string(o.frameCap) : std::string())
+              << ") seed " << o.seed << ": " << mfem::test::describe(r) << " [" << seconds << " s]\n";
     return r.ok() ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "meshless-soak: " << e.what() << '\n';

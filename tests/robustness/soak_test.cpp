@@ -68,6 +68,28 @@ TEST(Soak, NeverRunsBelowTheCflCount) {
   EXPECT_FALSE(runSoak(mesh::loadMesh(scene.mesh), s, o).ok()) << "the repair above must have mattered";
 }
 
+TEST(Soak, FrameCapBindsEveryFrame) {
+  // The viewer's cap (--max-substeps) binds the plan and the CPU's in-frame re-plan alike: past it
+  // the frame runs in slow motion. kv at its maximum plans hundreds of substeps a frame.
+  const sim::Scene scene = liverScene();
+  if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
+  sim::Settings s = scene.settings;
+  s.material.kv = 1e7;
+  SoakOptions o;
+  o.frames = 20;
+  o.maxSubstepsPerFrame = 1000;  // no start-up shortening of the frame dt
+  o.frameCap = 12;
+  const SoakResult capped = runSoak(mesh::loadMesh(scene.mesh), s, o);
+  EXPECT_TRUE(capped.ok()) << describe(capped);
+  EXPECT_EQ(capped.watchdogRestores, 0) << describe(capped);
+  EXPECT_LE(capped.maxSubstepsExecuted, o.frameCap) << describe(capped);
+  EXPECT_EQ(capped.maxSubstepsRun, o.frameCap) << describe(capped);
+  o.frames = 1;
+  o.frameCap = 0;
+  const SoakResult free = runSoak(mesh::loadMesh(scene.mesh), s, o);
+  EXPECT_GT(free.maxSubstepsExecuted, 12) << "the cap must have mattered: " << describe(free);
+}
+
 TEST(Soak, DetectsARunawayStateAndTheWatchdogRestoresIt) {
   // A manual substep count far below the CFL estimate must blow up: strict mode fails at the first
   // runaway frame, and with the watchdog (as in the viewer) every frame ends finite, restored.

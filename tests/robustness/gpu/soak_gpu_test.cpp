@@ -70,7 +70,7 @@ TEST_F(SoakGpu, StiffnessJumpOfADraggedLiverStaysBelowTheRunawayLimit) {
   for (int frame = 0; frame < 60; ++frame) {  // pulled 0.65 diagonals sideways and down
     target += diagonal * glm::dvec3(0.01, -0.004, 0.0);
     body->setDrag(point, target, true);
-    body->step();
+    body->step(0);
   }
   ASSERT_GT(body->maxStretch(), 1.5) << "the drag must stretch the liver before the jump";
   body->setSettings(stiff);
@@ -78,7 +78,7 @@ TEST_F(SoakGpu, StiffnessJumpOfADraggedLiverStaysBelowTheRunawayLimit) {
   double worst = 0.0;
   for (int frame = 0; frame < 110; ++frame) {
     body->setDrag(point, target, true);
-    body->step();
+    body->step(0);
     ASSERT_EQ(body->watchdog(), "") << "stiff frame " << frame;
     body->readState(x, v);
     for (const glm::dvec3& w : v) worst = std::max(worst, glm::length(w));
