@@ -181,7 +181,7 @@ SoakResult runSoak(SoakBody& body, const SoakOptions& o) {
       body.setDrag(dragPoint, target, --dragFrames > 0);
     }
     keepSubstepsValid(body, o, r);
-    const int planned = o.frameCap > 0 ? std::min(body.substepsPerFrame(), o.frameCap) : body.substepsPerFrame();
+    const int planned = sim::planSubsteps(body.settings(), body.substepsPerFrame(), o.frameCap).count;
     r.substeps += planned;
     r.maxSubstepsRun = std::max(r.maxSubstepsRun, planned);
     r.maxSubstepsExecuted = std::max(r.maxSubstepsExecuted, body.step(o.frameCap));
