@@ -57,31 +57,32 @@ TEST(ShellPenalty, TakesOverExactlyWhereTheBodyIsOneTetThick) {
     }
   }
   // The beam is four points across: only tets at its edges span it, and only points whose every tet
-  // does (at most its corners) carry the penalty; all of them lie on the boundary. Each of those
-  // tets also has a corner that is no shell point, so every tet keeps the tet term: a tet leaves it
-  // only when all four corners carry the penalty.
+  // does (at most its corners) carry the penalty; all of them lie on the boundary. Every tet that
+  // spans the beam leaves the tet term, also one with a corner that is no shell point (that corner
+  // keeps the term on its other tets), and every other tet keeps it.
   const auto mesh = mfem::test::beamMesh();
   CpuSolver beam(mesh, freeSettings(0.4));
   const PointData& d = beam.pointData();
   const auto boundary = mfem::mesh::boundaryVertices(mfem::mesh::boundaryFaces(mesh), mesh.position.size());
   EXPECT_GT(d.shellPoints.size(), 0u);
   EXPECT_LT(d.shellPoints.size(), d.size() / 4);
-  EXPECT_EQ(d.shellTets, 0u);
+  EXPECT_GT(d.shellTets, 0u);
+  EXPECT_LT(d.shellTets, d.tets.size() / 5);  // 60 of 450
   std::vector<bool> penalised(d.size(), false);
   for (std::uint32_t i : d.shellPoints) {
     penalised[i] = true;
     EXPECT_TRUE(boundary[i]) << i;
-    for (std::uint32_t e = d.pointTetOffset[i]; e < d.pointTetOffset[i + 1]; ++e) {
-      const glm::uvec4 c = d.tets[d.pointTets[e] / 4];
-      EXPECT_TRUE(boundary[c[0]] && boundary[c[1]] && boundary[c[2]] && boundary[c[3]])
-          << "point " << i << " has a tet that does not span the beam";
-    }
+    for (std::uint32_t e = d.pointTetOffset[i]; e < d.pointTetOffset[i + 1]; ++e)
+      EXPECT_EQ(d.tetVolume[d.pointTets[e] / 4], 0.0) << "point " << i << " keeps a tet-term tet";
   }
+  std::size_t mixed = 0;  // shell tets with a corner that is no shell point
   for (std::size_t t = 0; t < d.tets.size(); ++t) {
     const glm::uvec4 c = d.tets[t];
-    const bool all = penalised[c[0]] && penalised[c[1]] && penalised[c[2]] && penalised[c[3]];
-    EXPECT_EQ(d.tetVolume[t] == 0.0, all) << "tet " << t;
+    const bool across = boundary[c[0]] && boundary[c[1]] && boundary[c[2]] && boundary[c[3]];
+    EXPECT_EQ(d.tetVolume[t] == 0.0, across) << "tet " << t;
+    mixed += across && !(penalised[c[0]] && penalised[c[1]] && penalised[c[2]] && penalised[c[3]]);
   }
+  EXPECT_GT(mixed, 0u) << "the beam's edge tets each have a corner that is no shell point";
 }
 
 TEST(ShellPenalty, AffineFieldAndRigidMotionFeelNothing) {

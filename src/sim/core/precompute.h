@@ -71,10 +71,10 @@ struct PointData {
   std::vector<std::uint32_t> tetPairOffset;  // #N + 1
   std::vector<std::uint32_t> tetPairs;       // #tet pairs
   std::vector<glm::dvec4> tetPairA, tetPairC;  // #tet pairs each
-  // Shell tets have every corner on the body's boundary (one tet across the thickness). The points
-  // all of whose tets are shell tets carry the shell penalty (shell_penalty.h; docs/DESIGN.md
-  // section 2, Thin bodies), and a tet whose corners all carry it has no tet term: tetVolume is 0 for
-  // it as for a degenerate tet, and the tet pairs leave it out. Per shell point r = 0 .. #S - 1, a
+  // Shell tets, those with every corner on the body's boundary (one tet across the thickness),
+  // carry no tet term: tetVolume is 0 for them as for a degenerate tet, and the tet pairs leave
+  // them out. The points all of whose tets are shell tets carry the shell penalty instead
+  // (shell_penalty.h; docs/DESIGN.md section 2, Thin bodies): per shell point r = 0 .. #S - 1, a
   // ridge-regularised quadratic fit over its stencil {i} U N(i) and a penalty on what the fit
   // cannot follow.
   std::vector<std::uint32_t> shellPoints;   // #S: the point i of shell point r, ascending
@@ -88,7 +88,7 @@ struct PointData {
   // for every stencil entry e (of r) that is q, sorted by e.
   std::vector<std::uint32_t> shellGatherOffset;  // #N + 1
   std::vector<glm::uvec2> shellGather;           // #entries
-  std::size_t shellTets = 0;                     // tets left to the shell penalty (every corner a shell point)
+  std::size_t shellTets = 0;                     // tets left to the shell penalty
 
   // The tet stabilisation's strength relative to material.stabilization (stabilizationModulus): 1,
   // or below 1 for points coarser than the mesh the user loaded (coarsenedStabilizationScale).

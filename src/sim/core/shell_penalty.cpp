@@ -36,25 +36,22 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
   std::vector<std::uint8_t> kept(n, 0), shell(n, 0);
   d.shellTets = 0;
   // shell: the point has a shell tet; kept: it has a tet that is not one. Shell points: shell && !kept.
+  // Every shell tet leaves the tet term (tetVolume 0), also one with a corner that is no shell point:
+  // that corner keeps the term on its other tets. (From 331f1e1 to 2ae1954 such a tet kept its term,
+  // after a dragged liver whose E jumped 2.6e5-fold ran away without it; with the held step and the
+  // substep clock since, that replay stays below the runaway limit on both backends either way, and
+  // the term on those tets locked the thin limbs: docs/DESIGN.md section 2, Thin bodies.)
   for (std::size_t t = 0; t < d.tets.size(); ++t) {
     if (!(d.tetVolume[t] > 0.0)) continue;
     const glm::uvec4 c = d.tets[t];
     const bool across = boundary[c[0]] && boundary[c[1]] && boundary[c[2]] && boundary[c[3]];
     for (int a = 0; a < 4; ++a) (across ? shell : kept)[c[a]] = 1;
-  }
-  // The tet term leaves a tet only when every corner carries the penalty. A shell tet with a corner
-  // that is no shell point keeps it: the penalty does not hold what the tet term held there (left
-  // out, with or without the penalty on that corner, a dragged liver whose E jumps 2.6e5-fold ran
-  // away in 6 of 6 drags, against 1 of 6 with the tet term kept; docs/DESIGN.md section 2, Thin
-  // bodies; SoakGpu.StiffnessJumpOfADraggedLiverStaysBelowTheRunawayLimit).
-  const auto penalised = [&](std::uint32_t i) { return shell[i] && !kept[i]; };
-  for (std::size_t t = 0; t < d.tets.size(); ++t) {
-    const glm::uvec4 c = d.tets[t];
-    if (d.tetVolume[t] > 0.0 && penalised(c[0]) && penalised(c[1]) && penalised(c[2]) && penalised(c[3])) {
+    if (across) {
       d.tetVolume[t] = 0.0;
       ++d.shellTets;
     }
   }
+  const auto penalised = [&](std::uint32_t i) { return shell[i] && !kept[i]; };
   d.shellPoints.clear();
   d.shellOffset.assign(1, 0);
   d.shellStencil.clear();

@@ -3,11 +3,11 @@
 // Thin bodies). The tet term pins the MLS gradient to the render tets' linear fields; where a tet
 // spans the body from surface to surface (every corner on the boundary), its linear field cannot
 // follow bending across the thickness, and the tet term locks thin parts (-20 % to -37 % on the
-// thin native meshes, DESIGN section 2). So each shell point (a point all of whose tets are shell
-// tets) carries instead a penalty on what a quadratic fit over its stencil cannot follow, which
-// bending does not feel and the zero-energy modes of nodal integration do, and a tet whose four
-// corners are all shell points carries no tet term (PointData::tetVolume 0). A shell tet with a
-// corner that is no shell point keeps its tet term: that corner's penalty-free modes need it.
+// thin native meshes, DESIGN section 2). So those shell tets carry no tet term (PointData::tetVolume
+// 0), and each shell point (a point all of whose tets are shell tets) carries instead a penalty on
+// what a quadratic fit over its stencil cannot follow, which bending does not feel and the
+// zero-energy modes of nodal integration do. A corner of a shell tet that is no shell point keeps
+// the tet term on its other tets.
 //
 // For shell point r at point i, with stencil entries e = (q, y_e = (X_q - X_i) / h_i) for i and its
 // neighbours with |y_e| < kShellStencilRadius, weights
@@ -49,9 +49,8 @@ using ShellCoefficients = std::array<Vec3, kShellBasis>;  // row m = the coeffic
 
 std::array<Real, kShellBasis> shellBasis(const Vec3& y);
 
-// Finds the shell points (`boundary`: #N flags of mesh::boundaryVertices), leaves the tets whose
-// corners are all shell points out of the tet term (d.tetVolume = 0) and fills d's shell arrays.
-// After tetShapeData, before the tet pairs are built. A stencil whose fit is singular in its linear
+// Marks the shell tets of d's tets (d.tetVolume = 0; `boundary`: #N flags of mesh::boundaryVertices)
+// and fills d's shell arrays. After tetShapeData, before the tet pairs are built. A stencil whose fit is singular in its linear
 // part (fewer than four points off a plane) gets a pseudo-inverse.
 void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary);
 

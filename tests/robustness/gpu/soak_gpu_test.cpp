@@ -49,10 +49,10 @@ TEST_F(SoakGpu, StiffnessJumpOfADraggedLiverStaysBelowTheRunawayLimit) {
   // The case behind the 20,000-frame soak's restore at frame 14,983 (seed 1, REPORT section 8): the
   // soft liver (E 13 kPa) dragged far from rest, then E raised 2.6e5-fold (the slider's top) with
   // the drag held, at the soak's other settings of that moment (spiky kernel, support 2.45,
-  // neo-Hookean, nu 0.12). The snap sends the body at about c_p (1 km/s). When the shell tets with a
-  // corner that is no shell point lost their tet term (the first rule of core::buildShellPenalty),
-  // the motion grew within 110 frames to 8,949 m/s here (and past the runaway limit in the soak);
-  // with the term kept it stays near 1 km/s (docs/DESIGN.md section 2, Thin bodies).
+  // neo-Hookean, nu 0.12). The snap sends the body at about c_p (1 km/s). At commit 331f1e1, with
+  // every shell tet out of the tet term (core::buildShellPenalty), the motion grew within 110 frames
+  // to 8,949 m/s here (and past the runaway limit in the soak); since the held step and the substep
+  // clock (docs/DESIGN.md sections 2-3) it stays near 1 km/s under the same rule.
   const sim::Scene scene = sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes/liver.json");
   if (!std::filesystem::exists(scene.mesh)) GTEST_SKIP() << scene.mesh << " not generated yet";
   sim::Settings soft = scene.settings;
