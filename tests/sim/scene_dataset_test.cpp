@@ -45,7 +45,8 @@ TEST(SceneDataset, SpxDropLandsWithoutFolding) {
   // The drop as shipped (corotated): 4 s through the fall, the impact at about 9 m/s and the rebound.
   // About 42 render tets fold in the impact (t = 1 s) and nearly all unfold again: how many are left
   // at 4 s depends on the trajectory, not on stability (fixed 6 or 9 substeps a frame leave 1, 12 or
-  // 20 leave 25-26 of 12,936). StVK is the control that shows the meter can fail here: its stress
+  // 20 leave 25-26 of 12,936; since every shell tet left the tet term the automatic plan leaves 26, and
+  // 2 at 15 s: docs/DESIGN.md section 2, Mixed shell tets). StVK is the control that shows the meter can fail here: its stress
   // softens under the impact's compression and a quarter of the tets fold (3,883 of 12,936 at 2 s).
   MFEM_REQUIRE_SHARED("spx/spx.vtk", spx);
   const Scene scene = loadScene(mfem::test::projectDataDir() / "scenes" / "spx-drop.json");
