@@ -40,7 +40,9 @@ void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary) 
   // that corner keeps the term on its other tets. (From 331f1e1 to 2ae1954 such a tet kept its term,
   // after a dragged liver whose E jumped 2.6e5-fold ran away without it; with the held step and the
   // substep clock since, that replay stays below the runaway limit on both backends either way, and
-  // the term on those tets locked the thin limbs: docs/DESIGN.md section 2, Thin bodies.)
+  // the term on those tets locked the thin limbs. The price: spx-drop keeps 2 of 12,936 render tets
+  // folded after its impact, where the kept term came back to 0: docs/DESIGN.md section 2, Mixed
+  // shell tets.)
   for (std::size_t t = 0; t < d.tets.size(); ++t) {
     if (!(d.tetVolume[t] > 0.0)) continue;
     const glm::uvec4 c = d.tets[t];

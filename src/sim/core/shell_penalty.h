@@ -50,8 +50,8 @@ using ShellCoefficients = std::array<Vec3, kShellBasis>;  // row m = the coeffic
 std::array<Real, kShellBasis> shellBasis(const Vec3& y);
 
 // Marks the shell tets of d's tets (d.tetVolume = 0; `boundary`: #N flags of mesh::boundaryVertices)
-// and fills d's shell arrays. After tetShapeData, before the tet pairs are built. A stencil whose fit is singular in its linear
-// part (fewer than four points off a plane) gets a pseudo-inverse.
+// and fills d's shell arrays. After tetShapeData, before the tet pairs are built. A stencil whose
+// fit is singular in its linear part (fewer than four points off a plane) gets a pseudo-inverse.
 void buildShellPenalty(PointData& d, const std::vector<std::uint8_t>& boundary);
 
 // c_r (the fit of u - u_i) and P_r (what the forces need) of shell point r; u = x - X, #N.
