@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <sys/wait.h>  // WIFEXITED, WEXITSTATUS
+
 namespace mfem::bench {
 namespace {
 
@@ -150,7 +152,10 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
   while (std::getline(logIn, line))
     if (!line.empty()) last = line;
   r.log = input.string() + ": " + last;
-  if (rc != 0) throw std::runtime_error(input.string() + ": ccx failed (exit " + std::to_string(rc) + "): " + last);
+  // std::system returns the wait status: the exit code is its high byte where the shell exited normally.
+  if (rc != 0)
+    throw std::runtime_error(input.string() + ": ccx failed (exit " + std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) +
+                             "): " + last);
   r.displacement = readDisplacements(result, mesh.position.size());
   std::ofstream(wall) << r.wallS << '\n';
   return r;

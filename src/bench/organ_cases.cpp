@@ -13,6 +13,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace mfem::bench::report {
 namespace {
@@ -115,7 +116,7 @@ std::string cacheKey(const Context& ctx, const OrganCase& c) {
   std::ostringstream k;
   k.precision(17);
   const sim::Material& m = c.settings.material;
-  k << "v3 " << (ctx.quick ? "quick " : "") << c.mesh.position.size() << ' ' << c.mesh.tets.size() << ' ' << m.E << ' ' << m.nu << ' ' << m.density
+  k << "v4 " << (ctx.quick ? "quick " : "") << kMaxReferencePoints << ' ' << c.mesh.position.size() << ' ' << c.mesh.tets.size() << ' ' << m.E << ' ' << m.nu << ' ' << m.density
     << ' ' << c.settings.gravity.x << ' ' << c.settings.gravity.y << ' ' << c.settings.gravity.z;
   for (const sim::Box& b : c.settings.fixed) k << ' ' << b.min.x << ' ' << b.min.y << ' ' << b.min.z << ' ' << b.max.x << ' ' << b.max.y << ' ' << b.max.z;
   return k.str();
@@ -132,7 +133,7 @@ std::optional<OrganReference> readCache(const std::filesystem::path& file, const
   r.points.resize(levels);
   r.maxU.resize(levels);
   for (std::size_t i = 0; i < levels; ++i) in >> r.points[i] >> r.maxU[i];
-  in >> r.change >> r.wallS >> n;
+  in >> r.change >> r.wallS >> r.failedPoints >> r.failedLoad >> n;
   r.vertex.resize(n);
   r.displacement.resize(n);
   for (std::size_t i = 0; i < n; ++i) in >> r.vertex[i] >> r.displacement[i].x >> r.displacement[i].y >> r.displacement[i].z;
@@ -145,7 +146,7 @@ void writeCache(const std::filesystem::path& file, const std::string& key, const
   out.precision(17);
   out << key << '\n' << r.points.size() << '\n';
   for (std::size_t i = 0; i < r.points.size(); ++i) out << r.points[i] << ' ' << r.maxU[i] << '\n';
-  out << r.change << ' ' << r.wallS << ' ' << r.vertex.size() << '\n';
+  out << r.change << ' ' << r.wallS << ' ' << r.failedPoints << ' ' << r.failedLoad << ' ' << r.vertex.size() << '\n';
   for (std::size_t i = 0; i < r.vertex.size(); ++i) {
     const glm::dvec3& u = r.displacement[i];
     out << r.vertex[i] << ' ' << u.x << ' ' << u.y << ' ' << u.z << '\n';
@@ -160,10 +161,43 @@ struct Level {
   std::size_t points = 0;
 };
 
-Level solveLevel(const Context& ctx, const OrganCase& c, std::size_t target) {
+// The share of the load a stopped NLGEOM solve reached: the total time of the last increment its .sta
+// file lists (CalculiX's step runs from 0 to 1), 0 when there is none.
+double reachedLoad(const std::filesystem::path& sta) {
+  std::ifstream in(sta);
+  std::string line;
+  double reached = 0.0;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    int step = 0, increment = 0;
+    std::string attempt;
+    int iterations = 0;
+    double total = 0.0;
+    if (row >> step >> increment >> attempt >> iterations >> total) reached = total;
+  }
+  return reached;
+}
+
+// What a refinement ccx could not finish leaves: its vertex count and the share of the load it reached.
+struct Failure {
+  std::size_t points = 0;
+  double load = 0.0;
+};
+
+Level solveLevel(const Context& ctx, const OrganCase& c, std::size_t target, Failure* failure = nullptr) {
   const mesh::TetMesh fine = target == 0 ? c.mesh : mesh::remesh(c.mesh, target, c.source);
-  const CalculixResult res = calculixStatic(fine, c.settings, fixedFlags(fine, c.settings), ctx.outdir / "calculix",
-                                            slug(c.name) + "_" + std::to_string(fine.position.size()));
+  const std::string job = slug(c.name) + "_" + std::to_string(fine.position.size());
+  CalculixResult res;
+  try {
+    res = calculixStatic(fine, c.settings, fixedFlags(fine, c.settings), ctx.outdir / "calculix", job);
+  } catch (const std::runtime_error& e) {
+    if (!failure) throw;
+    failure->points = fine.position.size();
+    failure->load = reachedLoad(ctx.outdir / "calculix" / (job + ".sta"));
+    progress(ctx, "exp6 " + c.name + " reference: the refinement to " + std::to_string(failure->points) +
+                      " points stopped at " + fixed(100 * failure->load, 1) + " % of the load (" + e.what() + ")");
+    return Level{};
+  }
   const mesh::Box b = mesh::boundingBox(c.mesh.position);
   const std::vector<std::uint32_t> match = mesh::matchVertices(c.mesh.position, fine.position, 1e-9 * glm::length(b.max - b.min));
   // Every level is compared on the native surface vertices (the ones every refinement keeps).
@@ -211,7 +245,13 @@ OrganReference organReference(const Context& ctx, const OrganCase& c) {
   // coarse surface's first refinement far more than asked).
   while (!ctx.quick && 2 * last.points <= kMaxReferencePoints) {
     target = 2 * last.points;
-    Level next = solveLevel(ctx, c, target);
+    Failure failure;
+    Level next = solveLevel(ctx, c, target, &failure);
+    if (failure.points) {
+      r.failedPoints = failure.points;
+      r.failedLoad = failure.load;
+      break;
+    }
     r.points.push_back(next.points);
     r.maxU.push_back(next.maxU);
     r.wallS += next.wallS;

@@ -37,13 +37,18 @@ struct OrganReference {
   std::vector<double> maxU;                   // its max |u| over the shared vertices, m
   double change = 0.0;                        // |last - previous| / last of maxU
   double wallS = 0.0;                         // ccx time, all refinements
+  std::size_t failedPoints = 0;               // the refinement ccx could not finish (0: none), not in points
+  double failedLoad = 0.0;                    // the share of the load it reached before it stopped
 };
 
 // Solves c's own mesh, then refinements of its surface (mesh::remesh) to 2x, 4x, ... its vertex
 // count (at most kMaxReferencePoints) with CalculiX until max |u| changes less than
-// kConvergedChange between the last two; cached in ctx.outdir/calculix/<case>.ref (keyed by the case's settings and
-// vertex count). ctx.quick: the native mesh's solve alone. Without ccx: solved = false.
-inline constexpr std::size_t kMaxReferencePoints = 8000;  // ccx: minutes per solve at this size
+// kConvergedChange between the last two; cached in ctx.outdir/calculix/<case>.ref (keyed by the case's settings,
+// vertex count and kMaxReferencePoints). A refinement whose NLGEOM solve ccx cannot finish (its increments
+// cut back below the minimum) ends the refinement: the reference stays the last finished level, and
+// failedPoints / failedLoad say where it stopped. ctx.quick: the native mesh's solve alone. Without ccx:
+// solved = false.
+inline constexpr std::size_t kMaxReferencePoints = 32000;  // ccx: up to ~30 min and 4 GB per solve at this size
 OrganReference organReference(const Context& ctx, const OrganCase& c);
 
 // Max |u| and sqrt(sum |u - ref|^2 / sum |ref|^2) over the reference's vertices; u: #native. The

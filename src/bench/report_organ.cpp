@@ -178,6 +178,9 @@ std::string caseList(const std::vector<OrganCase>& cases, const std::vector<Orga
     std::string levels;
     for (std::size_t k = 0; k < refs[i].points.size(); ++k)
       levels += (k ? ", " : "") + std::to_string(refs[i].points[k]) + ": " + fixed(1e3 * refs[i].maxU[k], 3);
+    if (refs[i].failedPoints)
+      levels += ", " + std::to_string(refs[i].failedPoints) + ": NLGEOM stopped at " + fixed(100 * refs[i].failedLoad, 1) +
+                " % of the load";
     md << "| " << c.name << " | `" << c.source << "` | " << c.mesh.position.size() << " | " << c.load << " | "
        << materialText(c.settings.material) << " | " << levels << " | "
        << (refs[i].points.size() > 1 ? fixed(100 * refs[i].change, 2) + " %" : "-") << " |\n";
