@@ -48,7 +48,7 @@ struct OrganReference {
 // cut back below the minimum) ends the refinement: the reference stays the last finished level, and
 // failedPoints / failedLoad say where it stopped. ctx.quick: the native mesh's solve alone. Without ccx:
 // solved = false.
-inline constexpr std::size_t kMaxReferencePoints = 32000;  // ccx: up to ~30 min and 4 GB per solve at this size
+inline constexpr std::size_t kMaxReferencePoints = 24000;  // ccx: up to ~15 min and 2 GB per solve at this size
 OrganReference organReference(const Context& ctx, const OrganCase& c);
 
 // Max |u| and sqrt(sum |u - ref|^2 / sum |ref|^2) over the reference's vertices; u: #native. The
