@@ -139,8 +139,17 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
     r.displacement = readDisplacements(result, mesh.position.size());
     return r;
   }
+  // The same input that ccx could not finish before fails again without a run (its message kept).
+  const std::filesystem::path failed = dir / (job + ".failed");
+  if (sameBytes(fresh, input) && std::filesystem::exists(failed)) {
+    std::filesystem::remove(fresh);
+    std::ifstream in(failed);
+    const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    throw std::runtime_error(message + " (recorded in " + failed.string() + ")");
+  }
   std::filesystem::rename(fresh, input);
   std::filesystem::remove(wall);
+  std::filesystem::remove(failed);
   const std::filesystem::path log = dir / (job + ".log");
   const std::string command = "cd '" + dir.string() + "' && ccx -i '" + job + "' > '" + log.string() + "' 2>&1";
   const auto start = std::chrono::steady_clock::now();
@@ -153,9 +162,12 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
     if (!line.empty()) last = line;
   r.log = input.string() + ": " + last;
   // std::system returns the wait status: the exit code is its high byte where the shell exited normally.
-  if (rc != 0)
-    throw std::runtime_error(input.string() + ": ccx failed (exit " + std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) +
-                             "): " + last);
+  if (rc != 0) {
+    const std::string message = input.string() + ": ccx failed (exit " +
+                                std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) + "): " + last;
+    std::ofstream(failed) << message;
+    throw std::runtime_error(message);
+  }
   r.displacement = readDisplacements(result, mesh.position.size());
   std::ofstream(wall) << r.wallS << '\n';
   return r;

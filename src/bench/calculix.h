@@ -31,7 +31,8 @@ bool calculixAvailable();
 // points with fixed[i] != 0 clamped), runs ccx there and reads the last displacement block of its
 // .dat. A solve whose workDir/<job>.inp already holds the same input and finished (<job>.wall
 // written) is read back instead of run again. Throws std::runtime_error naming the file on a failed
-// run or an unreadable result.
+// run or an unreadable result; a failed run leaves <job>.failed with that message, and the same
+// input then fails again with it, without a run (a stalled NLGEOM solve can take ccx half an hour).
 CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& settings,
                               const std::vector<std::uint8_t>& fixed, const std::filesystem::path& workDir,
                               const std::string& job, Element element = Element::C3D10);

@@ -242,7 +242,7 @@ OrganReference organReference(const Context& ctx, const OrganCase& c) {
   r.change = 1.0;
   // --quick (CI): the native mesh's C3D10 alone (for the liver close to its refinements: report section 6).
   // Each refinement asks for twice the points the last one had (TetGen's quality bound may give a
-  // coarse surface's first refinement far more than asked).
+  // coarse surface's first refinement far more than asked). One that ccx cannot finish ends it.
   while (!ctx.quick && 2 * last.points <= kMaxReferencePoints) {
     target = 2 * last.points;
     Failure failure;

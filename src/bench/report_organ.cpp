@@ -224,7 +224,7 @@ std::string organStatics(const Context& ctx) {
         "model a scene ships), under its own weight (g = " << acceleration(cases.front().settings.gravity) << " for the "
         "liver scene; the others along their stated axis). Reference: CalculiX C3D10 NLGEOM on the native mesh, then on "
         "TetGen refinements of its surface (2x, 4x, ... its points, at most " << kMaxReferencePoints << "; a void the mesh's tets leave stays empty) until max |u| "
-        "moves less than " << num(100 * kConvergedChange) << " %"
+        "moves less than " << num(100 * kConvergedChange) << " % (a refinement whose NLGEOM solve ccx cannot finish ends it: the last finished level is the reference)"
      << (ctx.quick ? " (--quick: the native mesh's C3D10 alone)" : "") << "; every error is over the native surface vertices "
         "the refinements keep. Meshless: the CPU reference run to rest (damping 30 1/s) at the defaults (c = " << defaults
      << ", h = 2) and in the paper's formulation (c = 0). Linear tets on the same mesh: CalculiX C3D4 NLGEOM and the "
