@@ -1,5 +1,7 @@
 #include "bench/calculix.h"
 
+#include "mesh/file_bytes.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -131,7 +133,8 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
   // A solve of the same input (byte for byte) whose result is there is read, not run again; a
   // cache without its .dat (a checkout of docs/report/calculix keeps only inputs, logs and walls) runs.
   const std::filesystem::path result = dir / (job + ".dat");
-  if (sameBytes(fresh, input) && std::filesystem::exists(wall) && std::filesystem::exists(result)) {
+  const bool sameInput = sameBytes(fresh, input);
+  if (sameInput && std::filesystem::exists(wall) && std::filesystem::exists(result)) {
     std::filesystem::remove(fresh);
     CalculixResult r;
     std::ifstream(wall) >> r.wallS;
@@ -141,11 +144,9 @@ CalculixResult calculixStatic(const mesh::TetMesh& mesh, const sim::Settings& se
   }
   // The same input that ccx could not finish before fails again without a run (its message kept).
   const std::filesystem::path failed = dir / (job + ".failed");
-  if (sameBytes(fresh, input) && std::filesystem::exists(failed)) {
+  if (sameInput && std::filesystem::exists(failed)) {
     std::filesystem::remove(fresh);
-    std::ifstream in(failed);
-    const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    throw std::runtime_error(message + " (recorded in " + failed.string() + ")");
+    throw std::runtime_error(mesh::readFileBytes(failed) + " (recorded in " + failed.string() + ")");
   }
   std::filesystem::rename(fresh, input);
   std::filesystem::remove(wall);

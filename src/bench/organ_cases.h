@@ -48,7 +48,9 @@ struct OrganReference {
 // cut back below the minimum) ends the refinement: the reference stays the last finished level, and
 // failedPoints / failedLoad say where it stopped. ctx.quick: the native mesh's solve alone. Without ccx:
 // solved = false.
-inline constexpr std::size_t kMaxReferencePoints = 24000;  // ccx: up to ~25 min and 2 GB per solve at this size (25,887 points: over 10 min and 3.5 GB before its first increment)
+// ccx here: up to ~25 min and 2 GB per solve at this size (25,887 points: over 10 min and 3.5 GB
+// before its first increment).
+inline constexpr std::size_t kMaxReferencePoints = 24000;
 OrganReference organReference(const Context& ctx, const OrganCase& c);
 
 // Max |u| and sqrt(sum |u - ref|^2 / sum |ref|^2) over the reference's vertices; u: #native. The
