@@ -11,13 +11,19 @@
 namespace mfem::sim::core {
 
 Mat3 deformationGradient(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i) {
+  // F = I + sum_j mlsGradientTerm(u_i, u_j, d_ij), summed column by column in the same order: the
+  // columns stay in registers (with the Mat3 sum, inlined, GCC kept them on the stack: 2x slower).
   const Vec3 ui = x[i] - d.restPosition[i];
-  Mat3 F(1.0);
+  Vec3 c0(1.0, 0.0, 0.0), c1(0.0, 1.0, 0.0), c2(0.0, 0.0, 1.0);
   for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e) {
     const std::uint32_t j = d.neighbours[e];
-    F += mlsGradientTerm(ui, x[j] - d.restPosition[j], d.dij[e]);
+    const Vec3 du = (x[j] - d.restPosition[j]) - ui;
+    const Vec3& dij = d.dij[e];
+    c0 += du * dij.x;
+    c1 += du * dij.y;
+    c2 += du * dij.z;
   }
-  return F;
+  return Mat3(c0, c1, c2);
 }
 
 PointResponse pointResponse(const PointData& data, const std::vector<Vec3>& x, std::uint32_t i,
