@@ -33,10 +33,16 @@ void shellBasis(vec3 y, out float B[10]) {
   B[9] = y.z * y.x;
 }
 
+#ifdef MFEM_SHELL_FIT_IN_STRAIN
+// u_q = x_q - X_q of the read set (point_response.glsl's displacement, included first): the fit runs
+// inside STRAIN, whose records are being written; the same floats as the record's u.
+vec3 shellDisplacement(int q) { return displacement(q); }
+#else
 // u_q = x_q - X_q from STRAIN's record (the w components of F's three columns).
 vec3 shellDisplacement(int q) {
   return vec3(texelFetch(gradients, 3 * q).w, texelFetch(gradients, 3 * q + 1).w, texelFetch(gradients, 3 * q + 2).w);
 }
+#endif
 
 // sum_e W_e B_e (u_q - u_i)^T over shell point r's stencil (ui: u of its point, the stencil's first entry).
 void shellMoments(int r, vec3 ui, out vec3 b[10]) {
@@ -112,6 +118,25 @@ vec3 shellForceSum(int q, vec3 uq) {
   }
   return sum;
 }
+
+#ifdef MFEM_SHELL_PREDICTION_WRITER
+layout(std430, binding = MFEM_SSBO_SHELL_PREDICTION) writeonly buffer ShellPrediction { vec4 shellPrediction[]; };
+
+// Shell point r's fit, then each stencil entry's prediction z_e = B_e^T P_r as (z_e m, 0)
+// (core::shellPredictions): pass SHELL_FIT, or STRAIN when the fit runs there.
+void writeShellPredictions(int r) {
+  float P[30];
+  shellForceCoefficients(r, P);
+  int end = int(texelFetch(shellOffset, r + 1).x);
+  for (int e = int(texelFetch(shellOffset, r).x); e < end; ++e) {
+    float B[10];
+    shellBasis(texelFetch(shellStencil, e).xyz, B);
+    vec3 z = vec3(0.0);
+    for (int m = 0; m < 10; ++m) z += B[m] * vec3(P[3 * m], P[3 * m + 1], P[3 * m + 2]);
+    shellPrediction[e] = vec4(z, 0.0);
+  }
+}
+#endif
 
 // The shell point r whose own stencil (first entry) is q, from q's gather list; -1 when q is none.
 int shellPointOf(int q) {

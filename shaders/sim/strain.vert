@@ -9,12 +9,19 @@
 //      u_i = x_i - X_i in their w components (column c's w = u_i[c]), captured interleaved into the
 //      second buffer (after gl_NextBuffer), for passes STABILIZE and TET: one record per point
 //      holds all they read of it.
+//      MFEM_SHELL_FIT_IN_STRAIN (stabilised, a body with few shell points, Stabilization): a shell
+//      point also runs pass SHELL_FIT's fit from the read set's positions and writes its stencil's
+//      predictions (writeShellPredictions), so that no dispatch of its own runs.
 //      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
 //      r_i stretchStiffening(equivalentStretch(F)) (core::guardStiffening; float bits: non-negative
 //      floats order like their bits) into the substep clock, for clock.comp.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
 #include "../common/substep_clock.glsl"
+#ifdef MFEM_SHELL_FIT_IN_STRAIN
+#define MFEM_SHELL_PREDICTION_WRITER
+#include "../common/shell_penalty.glsl"
+#endif
 
 #ifndef MFEM_MATERIAL_MODEL
 #define MFEM_MATERIAL_MODEL 0
@@ -57,5 +64,9 @@ void main() {
   gradient0 = vec4(F[0], u.x);
   gradient1 = vec4(F[1], u.y);
   gradient2 = vec4(F[2], u.z);
+#endif
+#ifdef MFEM_SHELL_FIT_IN_STRAIN
+  int shell = shellPointOf(i);
+  if (shell >= 0) writeShellPredictions(shell);
 #endif
 }

@@ -69,10 +69,19 @@ void GpuSolver::rebuild() {
 
 void GpuSolver::updateStabilization() {
   const bool on = core::stabilizationModulus(settings_.material, data_) > 0.0;
-  if (on && !stabilization_) stabilization_ = std::make_unique<Stabilization>(data_, G_);
+  if (on && !stabilization_) stabilization_ = std::make_unique<Stabilization>(data_, G_, shellFit_);
   if (!on) stabilization_.reset();
   const MaterialModel model = settings_.material.model;
-  if (!strain_ || strain_->stabilized() != on || strain_->model() != model) strain_ = std::make_unique<StrainPass>(on, model);
+  const bool fit = stabilization_ && stabilization_->shellFitInStrain();
+  if (!strain_ || strain_->stabilized() != on || strain_->model() != model || strain_->shellFit() != fit)
+    strain_ = std::make_unique<StrainPass>(on, model, fit);
+}
+
+void GpuSolver::setShellFit(ShellFit fit) {
+  shellFit_ = fit;
+  stabilization_.reset();
+  energyPending_ = false;  // the new passes hold no STRAIN records yet
+  updateStabilization();
 }
 
 void GpuSolver::rebuildForcePass() { force_ = std::make_unique<ForcePass>(settings_, anyFixed(fixed_)); }
@@ -163,6 +172,7 @@ void GpuSolver::substep(double dt) {
 void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
   const GLsizei n = GLsizei(size());
   if (stabilization_) {
+    if (strain_->shellFit()) stabilization_->bindShellFit();
     strain_->run(ping_, static_, stabilization_->strainCapture(), n, settings_.material, clock);
     stabilization_->run(core::stabilizationModulus(settings_.material, data_));
   } else {

@@ -164,6 +164,10 @@ class GpuSolver {
   void setState(const std::vector<glm::dvec3>& position, const std::vector<glm::dvec3>& velocity);
   // Test hook: fills G and the write set with NaN, so a test can check that a pass wrote everything.
   void poisonOutputs() const;
+  // Test hook: where the shell penalty's fits run (stabilization.h; default Auto). Rebuilds the
+  // stabilisation's passes; the state is kept.
+  void setShellFit(ShellFit fit);
+  bool shellFitInStrain() const { return stabilization_ && stabilization_->shellFitInStrain(); }
 
  private:
   void rebuild();
@@ -186,6 +190,7 @@ class GpuSolver {
   ForceMatrices G_;
   std::unique_ptr<StrainPass> strain_;
   std::unique_ptr<Stabilization> stabilization_;  // only while core::stabilizationModulus > 0
+  ShellFit shellFit_ = ShellFit::Auto;
   std::unique_ptr<ForcePass> force_;
   std::unique_ptr<Picker> picker_;
   std::unique_ptr<Watchdog> watchdog_;

@@ -85,11 +85,12 @@ std::vector<gl::Define> variantDefines(const Settings& settings, bool anyFixed) 
 
 namespace {
 
-gl::Program buildStrainProgram(bool stabilized, MaterialModel model) {
+gl::Program buildStrainProgram(bool stabilized, MaterialModel model, bool shellFit) {
   std::vector<gl::Define> defines{{"MFEM_MATERIAL_MODEL", std::to_string(glslId(model))}};
   if (!stabilized)
     return gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, defines, {"g0", "g1", "g2"}, GL_INTERLEAVED_ATTRIBS);
   defines.push_back({"MFEM_STABILIZE"});
+  if (shellFit) defines.push_back({"MFEM_SHELL_FIT_IN_STRAIN"});
   return gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, defines,
                           {"g0", "g1", "g2", "gl_NextBuffer", "gradient0", "gradient1", "gradient2"},
                           GL_INTERLEAVED_ATTRIBS);
@@ -97,10 +98,11 @@ gl::Program buildStrainProgram(bool stabilized, MaterialModel model) {
 
 }  // namespace
 
-StrainPass::StrainPass(bool stabilized, MaterialModel model)
+StrainPass::StrainPass(bool stabilized, MaterialModel model, bool shellFit)
     : stabilized_(stabilized),
       model_(model),
-      program_(buildStrainProgram(stabilized, model)),
+      shellFit_(stabilized && shellFit),
+      program_(buildStrainProgram(stabilized, model, shellFit_)),
       lambda_(program_.uniform("lambda")),
       mu_(program_.uniform("mu")),
       kv_(program_.uniform("kv")),

@@ -56,8 +56,12 @@ class StrainPass {
   // stabilized: the MFEM_STABILIZE variant, which also captures F_i (3 x vec4 per point) into the
   // capture object's binding 1. model: the stress model, compiled in as MFEM_MATERIAL_MODEL = int(model)
   // (elasticity.glsl's kModel*). Throws gl::ShaderError.
-  explicit StrainPass(bool stabilized = false, MaterialModel model = MaterialModel::StVK);
+  // shellFit (stabilised only): the MFEM_SHELL_FIT_IN_STRAIN variant, which also runs pass SHELL_FIT's
+  // fits and writes their predictions (the caller binds the shell data and the prediction SSBO,
+  // Stabilization::bindShellFit).
+  explicit StrainPass(bool stabilized = false, MaterialModel model = MaterialModel::StVK, bool shellFit = false);
   bool stabilized() const { return stabilized_; }
+  bool shellFit() const { return shellFit_; }
   MaterialModel model() const { return model_; }
   // G (and F) from the positions of `read`; writes every texel of capture's binding 0 (a
   // ForceMatrices layout) and, stabilised, of binding 1. clock: the substep clock's buffer
@@ -68,6 +72,7 @@ class StrainPass {
  private:
   bool stabilized_;
   MaterialModel model_;
+  bool shellFit_;
   gl::Program program_;
   GLint lambda_ = -1, mu_ = -1, kv_ = -1, clocked_ = -1;
 };

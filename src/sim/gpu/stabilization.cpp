@@ -8,7 +8,7 @@
 
 namespace mfem::sim::gpu {
 
-Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& out)
+Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& out, ShellFit fit)
     : tets_(uploadTetData(data)),
       points_(GLsizei(data.size())),
       tetCount_(GLsizei(data.tets.size())),
@@ -17,6 +17,9 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
       tetDifference_(makeVec4TextureBuffer(3 * std::max<std::size_t>(data.tets.size(), 1), "stabilization.tetDifference")),
       tetForce_(makeVec4TextureBuffer(data.size(), "stabilization.tetForce")),
       shellPoints_(GLsizei(data.shellPoints.size())),
+      fitInStrain_(shellPoints_ > 0 && (fit == ShellFit::InStrain ||
+                                        (fit == ShellFit::Auto &&
+                                         kShellFitInStrainShare * data.shellPoints.size() <= data.size()))),
       shellPrediction_(makeVec4TextureBuffer(std::max<std::size_t>(data.shellStencil.size(), 1), "stabilization.shellPrediction")),
       strainCapture_(gl::TransformFeedback::create()),
       tetCapture_(gl::TransformFeedback::create()),
@@ -49,6 +52,11 @@ void Stabilization::bindShell() const {
   glBindTextureUnit(layout::kUnitShellPrediction, shellPrediction_.view.id());
 }
 
+void Stabilization::bindShellFit() const {
+  bindShell();
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboShellPrediction, shellPrediction_.buffer.id());
+}
+
 void Stabilization::run(double k) const {
   glProgramUniform1f(stabilizePass_.id(), stiffness_, float(k));
   glBindTextureUnit(layout::kUnitForceMatrix, strainForceMatrices_.view.id());
@@ -58,13 +66,13 @@ void Stabilization::run(double k) const {
   glBindTextureUnit(layout::kUnitTetPairData, tets_.pairData.view.id());
   glBindTextureUnit(layout::kUnitTetForce, 0);  // h is being captured
   bindShell();
-  if (shellPoints_ > 0) {
+  if (shellPoints_ > 0 && !fitInStrain_) {
     glUseProgram(shellPass_.id());
     glUniform1i(shellCount_, shellPoints_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboShellPrediction, shellPrediction_.buffer.id());
     glDispatchCompute(GLuint((shellPoints_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // STABILIZE reads the predictions as texels
   }
+  if (shellPoints_ > 0) glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // STABILIZE reads the predictions as texels
   runCapture(stabilizePass_, noAttributes_, stabilizeCapture_, points_);
   glBindTextureUnit(layout::kUnitForceMatrix, 0);  // FORCE binds G' there
 }

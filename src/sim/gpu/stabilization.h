@@ -5,7 +5,9 @@
 // core::stabilizationModulus(material, data) > 0 a substep is
 //   STRAIN    (G -> strainForceMatrices, F -> gradient; capture strainCapture())
 //   SHELL_FIT a compute pass, one invocation per shell point r (only when the body has any,
-//             core/shell_penalty.h): its fit, then each stencil entry's prediction z_e -> shellPrediction
+//             core/shell_penalty.h): its fit, then each stencil entry's prediction z_e -> shellPrediction;
+//             on a body with few shell points (ShellFit::Auto: at most 1 in kShellFitInStrainShare
+//             of its points) the same fits run inside STRAIN instead, and no dispatch runs
 //   STABILIZE one vertex per point, over its tet pairs: G' = G + k/4 sum_{t at p} VD_t -> the
 //             solver's ForceMatrices, and the tet force h_p = -k sum_{t at p} VD_t g_{t,p} plus the
 //             shell force (over p's shell gather list) -> tetForce
@@ -23,13 +25,25 @@
 
 namespace mfem::sim::gpu {
 
+// Where the shell penalty's fits run: Auto chooses InStrain when the body's shell points are at most
+// 1 / kShellFitInStrainShare of its points, else Pass (SHELL_FIT). On llvmpipe a dispatch costs about
+// 0.1 ms a substep whatever its size (the liver's 8 shell points: 0.95 -> 0.85 ms a stabilised
+// substep without it), while fits inside STRAIN run on the vertex stage's one thread (the raptor's
+// 2,104 shell points: 12 % slower that way); on a GPU a warp of 32 then carries about one fit.
+enum class ShellFit { Auto, Pass, InStrain };
+inline constexpr std::size_t kShellFitInStrainShare = 32;
+
 class Stabilization {
  public:
   // Uploads data's tets (uploadTetData) and makes the buffers for #N = data.size() points and #T
   // tets. `out` is where STABILIZE writes G' (the solver's force matrices, which FORCE, the renderer
   // and the readbacks read); it must outlive this object. Throws gl::ShaderError, or
   // std::invalid_argument when 4 #T exceeds GL_MAX_TEXTURE_BUFFER_SIZE.
-  Stabilization(const core::PointData& data, const ForceMatrices& out);
+  Stabilization(const core::PointData& data, const ForceMatrices& out, ShellFit fit = ShellFit::Auto);
+  // Whether STRAIN runs the shell fits (its MFEM_SHELL_FIT_IN_STRAIN variant); false without shell points.
+  bool shellFitInStrain() const { return fitInStrain_; }
+  // Binds what that STRAIN variant reads and writes (the shell data, the prediction SSBO).
+  void bindShellFit() const;
 
   // STRAIN's capture while stabilised: binding 0 = G (3 #N texels), binding 1 = F (3 #N texels).
   const gl::TransformFeedback& strainCapture() const { return strainCapture_; }
@@ -57,6 +71,7 @@ class Stabilization {
   TextureBuffer tetDifference_;        // VD_t, 3 #T texels (columns, w 0)
   TextureBuffer tetForce_;             // h_p, #N texels
   GLsizei shellPoints_ = 0;
+  bool fitInStrain_ = false;
   TextureBuffer shellPrediction_;      // (z_e, 0), #entries texels (core::shellPredictions), also SHELL_FIT's SSBO
   gl::TransformFeedback strainCapture_, tetCapture_, stabilizeCapture_;
   gl::VertexArray noAttributes_;       // TET and STABILIZE read everything through texture buffers

@@ -1,11 +1,14 @@
 // Each pass of one substep against the double-precision CPU reference, and the variant prologue.
 #include "sim/gpu/passes.h"
 
+#include "datasets.h"
 #include "gl_fixture.h"
 #include "gpu_test_support.h"
+#include "mesh/load_mesh.h"
 #include "sim/cpu/cpu_solver.h"
 #include "sim/core/point_response.h"
 #include "sim/gpu/gpu_solver.h"
+#include "sim/scene.h"
 
 #include <cmath>
 #include <random>
@@ -196,10 +199,13 @@ TEST_F(Passes, StabilizedSubstepMatchesCpu) {
   expectSameSubstep(gpu, cpuSolver);
 }
 
-TEST_F(Passes, ShellPenaltyMatchesCpuOnAOneTetThickPlate) {
+class ShellFitPlacement : public Passes, public ::testing::WithParamInterface<mfem::sim::gpu::ShellFit> {};
+
+TEST_P(ShellFitPlacement, ShellPenaltyMatchesCpuOnAOneTetThickPlate) {
   // Every tet of a one-cell-thick plate spans it, so its stabilisation is the shell penalty alone
-  // (SHELL_FIT, then STABILIZE's gather): the stabilisation's share of one substep's velocity change
-  // from rest (c = 0.7 less c = 0) and the energy density with the penalty's share, GPU against CPU.
+  // (the fits in SHELL_FIT or inside STRAIN, then STABILIZE's gather): the stabilisation's share of
+  // one substep's velocity change from rest (c = 0.7 less c = 0) and the energy density with the
+  // penalty's share, GPU against CPU.
   mfem::sim::Settings settings = mfem::test::cantileverSettings();
   settings.fixed.clear();
   settings.gravity = glm::dvec3(0.0);
@@ -210,7 +216,11 @@ TEST_F(Passes, ShellPenaltyMatchesCpuOnAOneTetThickPlate) {
     settings.material.stabilization = c;
     cpu::CpuSolver cpuSolver(mesh, settings);
     GpuSolver gpu(mesh, settings);
+    gpu.setShellFit(GetParam());
     ASSERT_EQ(gpu.pointData().shellPoints.size(), gpu.size());
+    if (c > 0.0) {
+      ASSERT_EQ(gpu.shellFitInStrain(), GetParam() == mfem::sim::gpu::ShellFit::InStrain);
+    }
     const std::vector<glm::dvec3> x = mfem::test::deformedLattice(gpu.pointData(), 0.01, 3, 1.0);
     const std::vector<glm::dvec3> still(x.size(), glm::dvec3(0.0));
     cpuSolver.setState(x, still);
@@ -243,6 +253,42 @@ TEST_F(Passes, ShellPenaltyMatchesCpuOnAOneTetThickPlate) {
     psiWorst = std::max(psiWorst, std::abs(psiGpu[i] - psiCpu[i]));
   }
   EXPECT_LT(psiWorst, kRelativeTolerance * psiScale) << "max |psi_gpu - psi_cpu| = " << psiWorst;
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, ShellFitPlacement,
+                         ::testing::Values(mfem::sim::gpu::ShellFit::Pass, mfem::sim::gpu::ShellFit::InStrain),
+                         [](const auto& info) {
+                           return info.param == mfem::sim::gpu::ShellFit::Pass ? "Pass" : "InStrain";
+                         });
+
+TEST_F(Passes, FewShellPointsFitInsideStrain) {
+  // ShellFit::Auto: the shipped liver (8 shell points of 1,207) fits inside STRAIN, the plate (all
+  // of them) in SHELL_FIT; and the liver's substep is the same both ways within float32 noise.
+  const auto scene = mfem::sim::loadScene(mfem::test::projectDataDir() / "scenes" / "liver.json");
+  GpuSolver inStrain(mfem::mesh::loadMesh(scene.mesh), scene.settings);
+  ASSERT_GT(inStrain.pointData().shellPoints.size(), 0u);
+  EXPECT_TRUE(inStrain.shellFitInStrain());
+  GpuSolver pass(mfem::mesh::loadMesh(scene.mesh), scene.settings);
+  pass.setShellFit(mfem::sim::gpu::ShellFit::Pass);
+  EXPECT_FALSE(pass.shellFitInStrain());
+  mfem::sim::Settings plate = mfem::test::cantileverSettings();
+  plate.material.stabilization = 0.7;
+  EXPECT_FALSE(GpuSolver(mfem::test::latticeMesh({7, 6, 2}, {0.6, 0.5, 0.08}), plate).shellFitInStrain());
+  const std::vector<glm::dvec3> x = deformed(inStrain.pointData().restPosition);
+  const std::vector<glm::dvec3> still(x.size(), glm::dvec3(0.0));
+  inStrain.setState(x, still);
+  pass.setState(x, still);
+  const double dt = inStrain.stableDt();
+  inStrain.substep(dt);
+  pass.substep(dt);
+  const std::vector<glm::dvec3> a = inStrain.readVelocities(), b = pass.readVelocities();
+  double scale = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    scale = std::max(scale, glm::length(b[i]));
+    worst = std::max(worst, glm::length(a[i] - b[i]));
+  }
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT(worst, 1e-5 * scale) << "max |dv_strain - dv_pass| = " << worst << " of " << scale;
 }
 
 TEST_F(Passes, AskingForTheEnergyLeavesTheMotionAlone) {
