@@ -48,8 +48,8 @@
 // Shader storage bindings (compute passes; the clock also STRAIN and FORCE).
 #define MFEM_SSBO_PICK 0    // the pick record (pick_record.glsl)
 #define MFEM_SSBO_STATUS 1  // the watchdog's status words (status_block.glsl)
-// The substep clock (clock.comp): SubstepClock {uint stiffeningBits, float dt, elapsed, fraction}, also
-// written by STRAIN (vertex-shader atomics) and read by FORCE.
+// The substep clock (substep_clock.glsl): SubstepClock {uint stiffeningBits[2]; float dt[2], elapsed[2],
+// fraction}, written by STRAIN (vertex-shader atomics) and FORCE (its vertex 0), read by FORCE.
 #define MFEM_SSBO_CLOCK 2
 // The watchdog's per-point stiffening (watchdog.comp writes, row_stiffening.comp gathers), #N floats.
 #define MFEM_SSBO_POINT_STIFFENING 3

@@ -5,7 +5,8 @@
 // out: x_p, v_p of the write set after one leap-frog kick-drift substep of dt:
 //      f_p = G_p d_p + sum_{(k, d_kp) in R(p)} G_k d_kp, a = f/m + g - c v (+ drag),
 //      v += dt a, x += dt v; then fixed points (x = X, v = 0), floor and sphere contacts.
-//      dt is the substep clock's (clock.comp) when `clocked`, else the uniform.
+//      dt is the substep clock's (substep_clock.glsl's clockStep, from the stiffening STRAIN measured)
+//      when `clocked`, else the uniform; vertex 0 then also advances the clock (clockAdvance).
 // Variants (prologue): MFEM_FIXED, MFEM_DRAG, MFEM_FLOOR, MFEM_SPHERE, MFEM_KERNEL_*, and
 // MFEM_STABILIZE, where G is pass STABILIZE's G' and f_p also gets its tet force h_p.
 #include "../common/layout.glsl"
@@ -59,6 +60,11 @@ mat3 fetchForceMatrix(int k) {
 
 void main() {
   int p = gl_VertexID;
+  float h = dt;
+  if (clocked) {
+    h = clockStep();
+    if (p == 0) clockAdvance(h);  // before a fixed point's early return
+  }
   vec4 restMass = texelFetch(restPositionMass, p);
 #ifdef MFEM_DRAG
   PickRecord record = fetchPickRecord(pick);
@@ -98,7 +104,6 @@ void main() {
     a += weight * dragStiffness * (target + record.offset - record.centre);
   }
 #endif
-  float h = clocked ? clockDt : dt;
   v += h * a;
   vec3 x = position.xyz + h * v;
 #ifdef MFEM_FLOOR

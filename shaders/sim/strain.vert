@@ -14,7 +14,7 @@
 //      predictions (writeShellPredictions), so that no dispatch of its own runs.
 //      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
 //      r_i stretchStiffening(equivalentStretch(F)) (core::guardStiffening; float bits: non-negative
-//      floats order like their bits) into the substep clock, for clock.comp.
+//      floats order like their bits) into the substep clock's slot, for FORCE's clockStep.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
 #include "../common/substep_clock.glsl"
@@ -57,7 +57,7 @@ void main() {
     // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening
     float s = texelFetch(stiffnessRows, i).z * stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, r.stretch);
     uint bits = floatBitsToUint(s);
-    if (bits > clockStiffeningBits) atomicMax(clockStiffeningBits, bits);  // the word only grows: most skip the atomic
+    if (bits > clockStiffeningBits[clockSlot]) atomicMax(clockStiffeningBits[clockSlot], bits);  // the word only grows: most skip the atomic
   }
 #ifdef MFEM_STABILIZE
   vec3 u = position.xyz - texelFetch(restPositionMass, i).xyz;  // as displacement(i) reads it

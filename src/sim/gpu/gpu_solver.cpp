@@ -148,7 +148,7 @@ void GpuSolver::step(const SubstepPlan& plan) {
   const StepPolicy rule = policy();
   const bool clocked = rule.automatic();  // manual counts are never re-planned
   clock_->beginFrame(plan, rule.guard());
-  for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? &clock_->buffer() : nullptr);
+  for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? clock_.get() : nullptr);
   frameCount_ = clocked ? plan.count : 0;
   if (watchdog_->check(ping_, static_, &clock_->buffer())) checkedCount_ = frameCount_;
 }
@@ -169,7 +169,7 @@ void GpuSolver::substep(double dt) {
   runSubstep(dt, nullptr);
 }
 
-void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
+void GpuSolver::runSubstep(double dt, const SubstepClock* clock) {
   const GLsizei n = GLsizei(size());
   if (stabilization_) {
     if (strain_->shellFit()) stabilization_->bindShellFit();
@@ -178,9 +178,10 @@ void GpuSolver::runSubstep(double dt, const gl::Buffer* clock) {
   } else {
     strain_->run(ping_, static_, G_.capture, n, settings_.material, clock);
   }
-  if (clock) clock_->tick();
+  if (clock) clock->beforeForce();
   force_->run(ping_, pong_, static_, G_, stabilization_ ? &stabilization_->tetForce() : nullptr, dragInput(), n, dt,
               settings_, clock);
+  if (clock) clock->afterForce();
   std::swap(ping_, pong_);
   energyPending_ = stabilization_ != nullptr;
 }

@@ -173,7 +173,7 @@ class GpuSolver {
   void rebuild();
   void rebuildForcePass();
   void updateStabilization();  // makes or drops stabilization_ and picks STRAIN's variant to match
-  void runSubstep(double dt, const gl::Buffer* clock);  // substep(); clock: dt is the clock's instead
+  void runSubstep(double dt, const SubstepClock* clock);  // substep(); clock: dt is the clock's instead
   void addStabilizationEnergy() const;  // Stabilization::addEnergy once after a substep, if stabilised
   void updateHeldCount();               // after poll: a new clean check of a shortened frame holds its count
   float deriveSpeedLimit() const;

@@ -106,13 +106,17 @@ StrainPass::StrainPass(bool stabilized, MaterialModel model, bool shellFit)
       lambda_(program_.uniform("lambda")),
       mu_(program_.uniform("mu")),
       kv_(program_.uniform("kv")),
-      clocked_(program_.uniform("clocked")) {}
+      clocked_(program_.uniform("clocked")),
+      clockSlot_(program_.uniform("clockSlot")) {}
 
 void StrainPass::run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture,
-                     GLsizei count, const Material& material, const gl::Buffer* clock) const {
+                     GLsizei count, const Material& material, const SubstepClock* clock) const {
   glProgramUniform1f(program_.id(), lambda_, float(lameLambda(material)));
   glProgramUniform1i(program_.id(), clocked_, clock ? 1 : 0);
-  if (clock) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->id());
+  if (clock) {
+    glProgramUniform1i(program_.id(), clockSlot_, clock->slot());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->buffer().id());
+  }
   glProgramUniform1f(program_.id(), mu_, float(lameMu(material)));
   glProgramUniform1f(program_.id(), kv_, float(material.kv));
   glBindTextureUnit(layout::kUnitPosition, read.positionView.id());
@@ -184,11 +188,14 @@ void ForcePass::setUniforms(const DragInput& drag, double dt, const Settings& s)
 
 void ForcePass::run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
                     const gl::Texture* tetForce, const DragInput& drag, GLsizei count, double dt,
-                    const Settings& settings, const gl::Buffer* clock) const {
+                    const Settings& settings, const SubstepClock* clock) const {
   if (drag.active && centroid_) updateDragCentroid(read, data, drag);
   setUniforms(drag, dt, settings);
   glProgramUniform1i(program_.id(), clocked_, clock ? 1 : 0);
-  if (clock) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->id());
+  if (clock) {
+    clock->setRule(program_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->buffer().id());
+  }
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());
   glBindTextureUnit(layout::kUnitReverse, data.reverse.view.id());
   glBindTextureUnit(layout::kUnitReverseOffset, data.reverseOffset.view.id());

@@ -6,6 +6,7 @@
 #include "gl/handles.h"
 #include "gl/shader.h"
 #include "sim/gpu/static_data.h"
+#include "sim/gpu/substep_clock.h"
 #include "sim/core/settings.h"
 
 #include <cstddef>
@@ -64,17 +65,17 @@ class StrainPass {
   bool shellFit() const { return shellFit_; }
   MaterialModel model() const { return model_; }
   // G (and F) from the positions of `read`; writes every texel of capture's binding 0 (a
-  // ForceMatrices layout) and, stabilised, of binding 1. clock: the substep clock's buffer
-  // (substep_clock.h), which it then also gives the largest stretch; null when the clock is off.
+  // ForceMatrices layout) and, stabilised, of binding 1. clock: the substep clock (substep_clock.h),
+  // whose slot then also gets the guard's stiffening; null when the clock is off.
   void run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture, GLsizei count,
-           const Material& material, const gl::Buffer* clock = nullptr) const;
+           const Material& material, const SubstepClock* clock = nullptr) const;
 
  private:
   bool stabilized_;
   MaterialModel model_;
   bool shellFit_;
   gl::Program program_;
-  GLint lambda_ = -1, mu_ = -1, kv_ = -1, clocked_ = -1;
+  GLint lambda_ = -1, mu_ = -1, kv_ = -1, clocked_ = -1, clockSlot_ = -1;
 };
 
 // The drag input of FORCE: the pick record (a texture-buffer view of Picker's record) and the ray.
@@ -91,10 +92,11 @@ class ForcePass {
   // One kick-drift substep of dt seconds from `read` into every element of `write`. While a drag
   // is active it first dispatches drag_centroid.comp (same variant) on `read`. tetForce: the tet
   // forces h_p (RGBA32F, #N) of pass STABILIZE, required by the MFEM_STABILIZE variant, else null.
-  // clock: the substep clock's buffer (substep_clock.h), whose dt then replaces `dt`; null: `dt`.
+  // clock: the substep clock (substep_clock.h), whose step then replaces `dt` and which vertex 0
+  // advances; null: `dt`.
   void run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
            const gl::Texture* tetForce, const DragInput& drag, GLsizei count, double dt,
-           const Settings& settings, const gl::Buffer* clock = nullptr) const;
+           const Settings& settings, const SubstepClock* clock = nullptr) const;
 
  private:
   void setUniforms(const DragInput& drag, double dt, const Settings& settings) const;

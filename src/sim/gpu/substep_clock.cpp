@@ -11,12 +11,13 @@ namespace mfem::sim::gpu {
 namespace {
 
 struct ClockWords {  // the buffer's layout (substep_clock.glsl)
-  std::uint32_t stiffeningBits = 0;
-  float dt = 0.0f;
-  float elapsed = 0.0f;
+  std::uint32_t stiffeningBits[2] = {0, 0};
+  float dt[2] = {0.0f, 0.0f};
+  float elapsed[2] = {0.0f, 0.0f};
   float fraction = 1.0f;
+  float padding = 0.0f;
 };
-static_assert(sizeof(ClockWords) == 16 && SubstepClock::kFractionOffset == offsetof(ClockWords, fraction));
+static_assert(sizeof(ClockWords) == 32 && SubstepClock::kFractionOffset == offsetof(ClockWords, fraction));
 
 void requireVertexStorageBlocks() {
   GLint blocks = 0;
@@ -28,43 +29,52 @@ void requireVertexStorageBlocks() {
 
 }  // namespace
 
-SubstepClock::SubstepClock()
-    : program_((requireVertexStorageBlocks(), gl::buildProgram({{GL_COMPUTE_SHADER, "sim/clock.comp"}}))),
-      buffer_(sizeof(ClockWords), nullptr),
-      uniforms_{program_.uniform("planDt"),           program_.uniform("frameTime"),
-                program_.uniform("geometric"),
-                program_.uniform("restOmegaSquared"), program_.uniform("dragOmegaSquared"),
-                program_.uniform("damping"),          program_.uniform("spectralSafety"),
-                program_.uniform("cflSafety"),        program_.uniform("minSpacing"),
-                program_.uniform("pWaveSpeed")} {
+SubstepClock::SubstepClock() : buffer_((requireVertexStorageBlocks(), sizeof(ClockWords)), nullptr) {
   buffer_.label("substepClock");
 }
 
 void SubstepClock::beginFrame(const SubstepPlan& plan, const InFrameGuard& g) const {
-  const ClockWords words{0, float(plan.dt), 0.0f, 1.0f};
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // after the last frame's clock.comp writes
+  ClockWords words;
+  words.dt[0] = words.dt[1] = float(plan.dt);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // after the last frame's FORCE writes
   glNamedBufferSubData(buffer_.id(), 0, sizeof(words), &words);
-  const GLuint p = program_.id();
-  const Uniforms& u = uniforms_;
-  const auto set = [&](GLint location, double value) { glProgramUniform1f(p, location, float(value)); };
-  set(u.planDt, plan.dt);
-  set(u.frameTime, plan.count * plan.dt);
-  glProgramUniform1i(p, u.geometric, g.geometric ? 1 : 0);
-  set(u.restOmegaSquared, g.restOmegaSquared);
-  set(u.dragOmegaSquared, g.dragOmegaSquared);
-  set(u.damping, g.damping);
-  set(u.spectralSafety, g.spectralSafety);
-  set(u.cflSafety, g.cflSafety);
-  set(u.minSpacing, g.minSpacing);
-  set(u.pWaveSpeed, g.pWaveSpeed);
+  slot_ = 0;
+  planDt_ = plan.dt;
+  frameTime_ = plan.count * plan.dt;
+  guard_ = g;
 }
 
-void SubstepClock::tick() const {
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // STRAIN's atomics
-  glUseProgram(program_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, buffer_.id());
-  glDispatchCompute(1, 1, 1);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // FORCE reads the dt, the next STRAIN the cleared stiffening
+void SubstepClock::setRule(const gl::Program& program) const {
+  Uniforms& u = uniforms_;
+  const GLuint p = program.id();
+  if (p != program_) {
+    program_ = p;
+    u = {program.uniform("clockSlot"),           program.uniform("clockPlanDt"),
+         program.uniform("clockFrameTime"),      program.uniform("clockGeometric"),
+         program.uniform("clockRestOmegaSquared"), program.uniform("clockDragOmegaSquared"),
+         program.uniform("clockDamping"),        program.uniform("clockSpectralSafety"),
+         program.uniform("clockCflSafety"),      program.uniform("clockMinSpacing"),
+         program.uniform("clockPWaveSpeed")};
+  }
+  const auto set = [&](GLint location, double value) { glProgramUniform1f(p, location, float(value)); };
+  glProgramUniform1i(p, u.slot, slot_);
+  set(u.planDt, planDt_);
+  set(u.frameTime, frameTime_);
+  glProgramUniform1i(p, u.geometric, guard_.geometric ? 1 : 0);
+  set(u.restOmegaSquared, guard_.restOmegaSquared);
+  set(u.dragOmegaSquared, guard_.dragOmegaSquared);
+  set(u.damping, guard_.damping);
+  set(u.spectralSafety, guard_.spectralSafety);
+  set(u.cflSafety, guard_.cflSafety);
+  set(u.minSpacing, guard_.minSpacing);
+  set(u.pWaveSpeed, guard_.pWaveSpeed);
+}
+
+void SubstepClock::beforeForce() const { glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT); }
+
+void SubstepClock::afterForce() const {
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // the next STRAIN's atomics on the cleared slot
+  slot_ ^= 1;
 }
 
 }  // namespace mfem::sim::gpu

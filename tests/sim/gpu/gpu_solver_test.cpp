@@ -409,7 +409,7 @@ TEST_F(GpuSolverTest, SwitchingTheMaterialModelKeepsTheStateAndMatchesCpu) {
 
 TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
   // One clocked substep of an over-long plan from an affinely stretched state (stretch exactly 1.5):
-  // clock.comp's dt, read back as the frame's simulated fraction, is sim::inFrameStableDt of the
+  // the clock's dt (FORCE's clockStep), read back as the frame's simulated fraction, is sim::inFrameStableDt of the
   // model's stiffening at that stretch (every point stretched alike: the guard's largest share, 1,
   // times it).
   for (mfem::sim::MaterialModel m : kModels) {
