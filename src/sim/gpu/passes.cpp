@@ -145,7 +145,8 @@ ForcePass::ForcePass(const Settings& settings, bool anyFixed)
       floorY_(program_.uniform("floorY")),
       floorFriction_(program_.uniform("floorFriction")),
       sphereCenter_(program_.uniform("sphereCenter")),
-      sphereRadius_(program_.uniform("sphereRadius")) {
+      sphereRadius_(program_.uniform("sphereRadius")),
+      clockUniforms_(SubstepClock::RuleUniforms::of(program_)) {
   if (settings.drag)
     centroid_ = gl::buildProgram({{GL_COMPUTE_SHADER, "sim/drag_centroid.comp"}}, variantDefines(settings, anyFixed));
 }
@@ -193,7 +194,7 @@ void ForcePass::run(const PointState& read, const PointState& write, const Stati
   setUniforms(drag, dt, settings);
   glProgramUniform1i(program_.id(), clocked_, clock ? 1 : 0);
   if (clock) {
-    clock->setRule(program_);
+    clock->setRule(program_, clockUniforms_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->buffer().id());
   }
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());

@@ -105,6 +105,7 @@ class ForcePass {
   gl::Program centroid_;  // drag_centroid.comp, only in the MFEM_DRAG variant
   GLint dt_, clocked_, gravity_, damping_, dragActive_, dragOrigin_, dragDirection_, dragStiffness_;
   GLint floorY_, floorFriction_, sphereCenter_, sphereRadius_;
+  SubstepClock::RuleUniforms clockUniforms_;
 };
 
 }  // namespace mfem::sim::gpu

@@ -8,6 +8,17 @@
 
 namespace mfem::sim::gpu {
 
+namespace {
+
+// STRAIN's shell-fit variant writes two storage blocks (the clock's and the predictions).
+GLint vertexStorageBlocks() {
+  GLint blocks = 0;
+  glGetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &blocks);
+  return blocks;
+}
+
+}  // namespace
+
 Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& out, ShellFit fit)
     : tets_(uploadTetData(data)),
       points_(GLsizei(data.size())),
@@ -18,7 +29,7 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
       tetForce_(makeVec4TextureBuffer(data.size(), "stabilization.tetForce")),
       shellPoints_(GLsizei(data.shellPoints.size())),
       fitInStrain_(shellPoints_ > 0 && (fit == ShellFit::InStrain ||
-                                        (fit == ShellFit::Auto &&
+                                        (fit == ShellFit::Auto && vertexStorageBlocks() >= 2 &&
                                          kShellFitInStrainShare * data.shellPoints.size() <= data.size()))),
       shellPrediction_(makeVec4TextureBuffer(std::max<std::size_t>(data.shellStencil.size(), 1), "stabilization.shellPrediction")),
       strainCapture_(gl::TransformFeedback::create()),

@@ -26,7 +26,8 @@
 namespace mfem::sim::gpu {
 
 // Where the shell penalty's fits run: Auto chooses InStrain when the body's shell points are at most
-// 1 / kShellFitInStrainShare of its points, else Pass (SHELL_FIT). On llvmpipe a dispatch costs about
+// 1 / kShellFitInStrainShare of its points (and vertex shaders have the two storage blocks that
+// variant writes), else Pass (SHELL_FIT). On llvmpipe a dispatch costs about
 // 0.1 ms a substep whatever its size (the liver's 8 shell points: 0.95 -> 0.85 ms a stabilised
 // substep without it), while fits inside STRAIN run on the vertex stage's one thread (the raptor's
 // 2,104 shell points: 12 % slower that way); on a GPU a warp of 32 then carries about one fit.

@@ -44,18 +44,17 @@ void SubstepClock::beginFrame(const SubstepPlan& plan, const InFrameGuard& g) co
   guard_ = g;
 }
 
-void SubstepClock::setRule(const gl::Program& program) const {
-  Uniforms& u = uniforms_;
+SubstepClock::RuleUniforms SubstepClock::RuleUniforms::of(const gl::Program& program) {
+  return {program.uniform("clockSlot"),           program.uniform("clockPlanDt"),
+          program.uniform("clockFrameTime"),      program.uniform("clockGeometric"),
+          program.uniform("clockRestOmegaSquared"), program.uniform("clockDragOmegaSquared"),
+          program.uniform("clockDamping"),        program.uniform("clockSpectralSafety"),
+          program.uniform("clockCflSafety"),      program.uniform("clockMinSpacing"),
+          program.uniform("clockPWaveSpeed")};
+}
+
+void SubstepClock::setRule(const gl::Program& program, const RuleUniforms& u) const {
   const GLuint p = program.id();
-  if (p != program_) {
-    program_ = p;
-    u = {program.uniform("clockSlot"),           program.uniform("clockPlanDt"),
-         program.uniform("clockFrameTime"),      program.uniform("clockGeometric"),
-         program.uniform("clockRestOmegaSquared"), program.uniform("clockDragOmegaSquared"),
-         program.uniform("clockDamping"),        program.uniform("clockSpectralSafety"),
-         program.uniform("clockCflSafety"),      program.uniform("clockMinSpacing"),
-         program.uniform("clockPWaveSpeed")};
-  }
   const auto set = [&](GLint location, double value) { glProgramUniform1f(p, location, float(value)); };
   glProgramUniform1i(p, u.slot, slot_);
   set(u.planDt, planDt_);

@@ -33,8 +33,15 @@ class SubstepClock {
   void beginFrame(const SubstepPlan& plan, const InFrameGuard& guard) const;
   // The slot this substep's STRAIN and FORCE use (clockSlot, 0 at the frame start).
   int slot() const { return slot_; }
-  // FORCE's clock uniforms (substep_clock.glsl): the slot and the rule's scalars, on `program`.
-  void setRule(const gl::Program& program) const;
+  // FORCE's clock uniforms (substep_clock.glsl), their locations in one program, looked up when the
+  // program is built (ForcePass), so a rebuilt program never gets another's locations.
+  struct RuleUniforms {
+    GLint slot = -1, planDt = -1, frameTime = -1, geometric = -1, restOmegaSquared = -1, dragOmegaSquared = -1,
+          damping = -1, spectralSafety = -1, cflSafety = -1, minSpacing = -1, pWaveSpeed = -1;
+    static RuleUniforms of(const gl::Program& program);
+  };
+  // Sets them on `program`: the slot and the rule's scalars.
+  void setRule(const gl::Program& program, const RuleUniforms& u) const;
   // Between STRAIN (and the stabilisation) and FORCE: orders STRAIN's atomics before FORCE's reads.
   void beforeForce() const;
   // After FORCE: orders its vertex 0's writes before the next STRAIN and moves to the other slot.
@@ -50,12 +57,6 @@ class SubstepClock {
   mutable int slot_ = 0;
   mutable double planDt_ = 0.0, frameTime_ = 0.0;
   mutable InFrameGuard guard_{};
-  struct Uniforms {  // FORCE's locations, looked up again when its program changes
-    GLint slot, planDt, frameTime, geometric, restOmegaSquared, dragOmegaSquared, damping, spectralSafety, cflSafety,
-        minSpacing, pWaveSpeed;
-  };
-  mutable GLuint program_ = 0;
-  mutable Uniforms uniforms_{};
 };
 
 }  // namespace mfem::sim::gpu
