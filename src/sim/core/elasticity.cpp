@@ -48,10 +48,6 @@ Real kernelNormalisation(Kernel kernel, Real h) {
   return 1.0 / (integral * h * h * h);
 }
 
-Mat3 mlsGradientTerm(const Vec3& xi, const Vec3& xj, const Vec3& dij) {
-  return glm::outerProduct(xj - xi, dij);
-}
-
 Mat3 greenStrain(const Mat3& F) { return 0.5 * (glm::transpose(F) * F - Mat3(1.0)); }
 
 Mat3 hookeStress(const Mat3& E, Real lambda, Real mu) {

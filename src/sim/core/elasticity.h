@@ -24,9 +24,6 @@ Real dragWeight(Kernel kernel, Real r, Real h);
 // 1/m^3. Only the kernel-density volume estimate needs it.
 Real kernelNormalisation(Kernel kernel, Real h);
 
-// One pair's term of the MLS gradient: (x_j - x_i) d_ij^T (Eq. 9 with the d_ij form of docs/DESIGN.md);
-// deformationGradient (point_response.h) sums it over the displacements u_j - u_i.
-Mat3 mlsGradientTerm(const Vec3& xi, const Vec3& xj, const Vec3& dij);
 
 // Green-St Venant strain E = 1/2 (F^T F - I), Eq. 2 with the textbook 1/2.
 Mat3 greenStrain(const Mat3& F);

@@ -11,8 +11,9 @@
 namespace mfem::sim::core {
 
 Mat3 deformationGradient(const PointData& d, const std::vector<Vec3>& x, std::uint32_t i) {
-  // F = I + sum_j mlsGradientTerm(u_i, u_j, d_ij), summed column by column in the same order: the
-  // columns stay in registers (with the Mat3 sum, inlined, GCC kept them on the stack: 2x slower).
+  // F = I + sum_j (u_j - u_i) d_ij^T (Eq. 9 in the d_ij form; the GLSL twin's mlsGradientTerm),
+  // summed column by column: the columns stay in registers (a 3 x 3 sum went through memory at every
+  // pair, 1.4x slower out of line and 2.9x inlined; docs/DESIGN.md section 2, Gather form).
   const Vec3 ui = x[i] - d.restPosition[i];
   Vec3 c0(1.0, 0.0, 0.0), c1(0.0, 1.0, 0.0), c2(0.0, 0.0, 1.0);
   for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e) {

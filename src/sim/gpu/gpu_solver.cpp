@@ -147,7 +147,8 @@ void GpuSolver::step(const SubstepPlan& plan) {
   if (!(plan.dt > 0.0)) throw std::invalid_argument("GpuSolver::step: plan.dt must be > 0");
   const StepPolicy rule = policy();
   const bool clocked = rule.automatic();  // manual counts are never re-planned
-  clock_->beginFrame(plan, rule.guard());
+  clock_->beginFrame(plan);
+  if (clocked) force_->setClockRule(plan, rule.guard());
   for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? clock_.get() : nullptr);
   frameCount_ = clocked ? plan.count : 0;
   if (watchdog_->check(ping_, static_, &clock_->buffer())) checkedCount_ = frameCount_;

@@ -194,7 +194,7 @@ void ForcePass::run(const PointState& read, const PointState& write, const Stati
   setUniforms(drag, dt, settings);
   glProgramUniform1i(program_.id(), clocked_, clock ? 1 : 0);
   if (clock) {
-    clock->setRule(program_, clockUniforms_);
+    glProgramUniform1i(program_.id(), clockUniforms_.slot, clock->slot());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboClock, clock->buffer().id());
   }
   glBindTextureUnit(layout::kUnitForceMatrix, G.storage.view.id());

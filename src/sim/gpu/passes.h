@@ -97,6 +97,10 @@ class ForcePass {
   void run(const PointState& read, const PointState& write, const StaticData& data, const ForceMatrices& G,
            const gl::Texture* tetForce, const DragInput& drag, GLsizei count, double dt,
            const Settings& settings, const SubstepClock* clock = nullptr) const;
+  // The clock's rule for a frame of `plan` (once per frame, before its clocked substeps).
+  void setClockRule(const SubstepPlan& plan, const InFrameGuard& guard) const {
+    SubstepClock::setRule(program_, clockUniforms_, plan, guard);
+  }
 
  private:
   void setUniforms(const DragInput& drag, double dt, const Settings& settings) const;

@@ -76,11 +76,10 @@ void Stabilization::run(double k) const {
   glBindTextureUnit(layout::kUnitTetPairs, tets_.pairs.view.id());
   glBindTextureUnit(layout::kUnitTetPairData, tets_.pairData.view.id());
   glBindTextureUnit(layout::kUnitTetForce, 0);  // h is being captured
-  bindShell();
+  bindShellFit();  // the shell data STABILIZE reads; the SSBO for SHELL_FIT
   if (shellPoints_ > 0 && !fitInStrain_) {
     glUseProgram(shellPass_.id());
     glUniform1i(shellCount_, shellPoints_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, layout::kSsboShellPrediction, shellPrediction_.buffer.id());
     glDispatchCompute(GLuint((shellPoints_ + layout::kComputeGroup - 1) / layout::kComputeGroup), 1, 1);
   }
   if (shellPoints_ > 0) glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // STABILIZE reads the predictions as texels

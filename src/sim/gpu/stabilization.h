@@ -43,7 +43,7 @@ class Stabilization {
   Stabilization(const core::PointData& data, const ForceMatrices& out, ShellFit fit = ShellFit::Auto);
   // Whether STRAIN runs the shell fits (its MFEM_SHELL_FIT_IN_STRAIN variant); false without shell points.
   bool shellFitInStrain() const { return fitInStrain_; }
-  // Binds what that STRAIN variant reads and writes (the shell data, the prediction SSBO).
+  // Binds the shell data and the prediction SSBO (what SHELL_FIT or that STRAIN variant reads and writes).
   void bindShellFit() const;
 
   // STRAIN's capture while stabilised: binding 0 = G (3 #N texels), binding 1 = F (3 #N texels).

@@ -33,15 +33,12 @@ SubstepClock::SubstepClock() : buffer_((requireVertexStorageBlocks(), sizeof(Clo
   buffer_.label("substepClock");
 }
 
-void SubstepClock::beginFrame(const SubstepPlan& plan, const InFrameGuard& g) const {
+void SubstepClock::beginFrame(const SubstepPlan& plan) const {
   ClockWords words;
   words.dt[0] = words.dt[1] = float(plan.dt);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // after the last frame's FORCE writes
   glNamedBufferSubData(buffer_.id(), 0, sizeof(words), &words);
   slot_ = 0;
-  planDt_ = plan.dt;
-  frameTime_ = plan.count * plan.dt;
-  guard_ = g;
 }
 
 SubstepClock::RuleUniforms SubstepClock::RuleUniforms::of(const gl::Program& program) {
@@ -53,20 +50,20 @@ SubstepClock::RuleUniforms SubstepClock::RuleUniforms::of(const gl::Program& pro
           program.uniform("clockPWaveSpeed")};
 }
 
-void SubstepClock::setRule(const gl::Program& program, const RuleUniforms& u) const {
+void SubstepClock::setRule(const gl::Program& program, const RuleUniforms& u, const SubstepPlan& plan,
+                           const InFrameGuard& g) {
   const GLuint p = program.id();
   const auto set = [&](GLint location, double value) { glProgramUniform1f(p, location, float(value)); };
-  glProgramUniform1i(p, u.slot, slot_);
-  set(u.planDt, planDt_);
-  set(u.frameTime, frameTime_);
-  glProgramUniform1i(p, u.geometric, guard_.geometric ? 1 : 0);
-  set(u.restOmegaSquared, guard_.restOmegaSquared);
-  set(u.dragOmegaSquared, guard_.dragOmegaSquared);
-  set(u.damping, guard_.damping);
-  set(u.spectralSafety, guard_.spectralSafety);
-  set(u.cflSafety, guard_.cflSafety);
-  set(u.minSpacing, guard_.minSpacing);
-  set(u.pWaveSpeed, guard_.pWaveSpeed);
+  set(u.planDt, plan.dt);
+  set(u.frameTime, plan.count * plan.dt);
+  glProgramUniform1i(p, u.geometric, g.geometric ? 1 : 0);
+  set(u.restOmegaSquared, g.restOmegaSquared);
+  set(u.dragOmegaSquared, g.dragOmegaSquared);
+  set(u.damping, g.damping);
+  set(u.spectralSafety, g.spectralSafety);
+  set(u.cflSafety, g.cflSafety);
+  set(u.minSpacing, g.minSpacing);
+  set(u.pWaveSpeed, g.pWaveSpeed);
 }
 
 void SubstepClock::beforeForce() const { glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT); }

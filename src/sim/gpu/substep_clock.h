@@ -26,11 +26,10 @@ class SubstepClock {
   // Throws std::runtime_error when vertex shaders have no storage blocks (STRAIN and FORCE use one).
   SubstepClock();
 
-  // Starts a frame of plan.count substeps of at most plan.dt under the step policy's guard
-  // (StepPolicy::guard): writes (glNamedBufferSubData) slot 0 = {stiffening 0, dt plan.dt, elapsed 0},
-  // fraction 1, and keeps the guard's scalars for setRule. Called for every frame; FORCE only reads
-  // the clock when told to (ForcePass::run).
-  void beginFrame(const SubstepPlan& plan, const InFrameGuard& guard) const;
+  // Starts a frame of plan.count substeps of at most plan.dt: writes (glNamedBufferSubData) slot 0 =
+  // {stiffening 0, dt plan.dt, elapsed 0} and fraction 1. Called for every frame; FORCE only reads
+  // the clock when told to (ForcePass::run), with the frame's rule set once (ForcePass::setClockRule).
+  void beginFrame(const SubstepPlan& plan) const;
   // The slot this substep's STRAIN and FORCE use (clockSlot, 0 at the frame start).
   int slot() const { return slot_; }
   // FORCE's clock uniforms (substep_clock.glsl), their locations in one program, looked up when the
@@ -40,8 +39,10 @@ class SubstepClock {
           damping = -1, spectralSafety = -1, cflSafety = -1, minSpacing = -1, pWaveSpeed = -1;
     static RuleUniforms of(const gl::Program& program);
   };
-  // Sets them on `program`: the slot and the rule's scalars.
-  void setRule(const gl::Program& program, const RuleUniforms& u) const;
+  // Sets the frame's rule on `program` (the plan's dt and frame time, the step policy's guard,
+  // StepPolicy::guard); the slot is set per substep.
+  static void setRule(const gl::Program& program, const RuleUniforms& u, const SubstepPlan& plan,
+                      const InFrameGuard& guard);
   // Between STRAIN (and the stabilisation) and FORCE: orders STRAIN's atomics before FORCE's reads.
   void beforeForce() const;
   // After FORCE: orders its vertex 0's writes before the next STRAIN and moves to the other slot.
@@ -55,8 +56,6 @@ class SubstepClock {
  private:
   gl::Buffer buffer_;
   mutable int slot_ = 0;
-  mutable double planDt_ = 0.0, frameTime_ = 0.0;
-  mutable InFrameGuard guard_{};
 };
 
 }  // namespace mfem::sim::gpu
