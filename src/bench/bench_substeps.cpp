@@ -3,11 +3,13 @@
 // (docs/DESIGN.md section 2, Substeps and stability), per shipped scene and backend:
 //   automatic: the shipped scene for N frames (its own motion: sag, fall, bend), then N / 2 frames of
 //              a scripted drag (the free point farthest from the clamp pulled 15 % of the body's
-//              diagonal up): the largest and mean plan per frame in each phase, ms per substep
-//              (CPU: substeps run, re-splits included) and ms per frame (glFinish per frame on the GPU);
+//              diagonal up): the largest and mean count of substeps a frame ran in each phase (CPU:
+//              its in-frame re-splits included; GPU: the plan's count, which its clock never exceeds),
+//              ms per substep and ms per frame (glFinish per frame on the GPU);
 //   limit:     the smallest fixed count that stays stable undamped (damping 0) through the same
 //              script (N frames of motion, N / 2 of the drag): no watchdog event and a finite state,
-//              found by bisection between 1 and the largest automatic plan;
+//              found by bisection between 1 and the largest automatic count (above it, doubling
+//              first, when that count is not stable fixed: the automatic run then leans on its guard);
 //   HAPT:      the volume draw of the rest mesh at PIXELS^2 (default 1024), ms, for the frame's total;
 //   state:     CPU only, every 5th frame of the automatic run: the state's own omega_max^2 (Lanczos
 //              about the current positions, core::estimateSpectrum) over the rest one, and the count
@@ -134,9 +136,10 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
       const Clock::time_point t0 = Clock::now();
       runScript(body, m, s, frames, [&](bool dragging) {
         Phase& phase = dragging ? drag : motion;
-        phase.most = std::max(phase.most, body.planned());
-        phase.mean += body.planned() / double(dragging ? frames / 2 : frames);
-        substeps += body.step();
+        const int ran = body.step();
+        phase.most = std::max(phase.most, ran);
+        phase.mean += ran / double(dragging ? frames / 2 : frames);
+        substeps += ran;
         if (!onGpu && ++frame % 5 == 0) {
           const Clock::time_point ts = Clock::now();
           const double rise = sim::core::estimateSpectrum(body.pointData(), s.material, body.cpu()->position()).omegaSquared /
@@ -151,14 +154,19 @@ SubstepTable substepRows(const std::vector<std::string>& scenes,
       const double ms = 1e3 * (std::chrono::duration<double>(Clock::now() - t0).count() - sampling);
       const int most = std::max(motion.most, drag.most);
       int lo = 0, hi = most;  // lo unstable (0: none tried), hi stable
-      const bool autoStable = stableAt(onGpu, m, scene.settings, hi, frames);
+      bool autoStable = stableAt(onGpu, m, scene.settings, hi, frames);
+      while (!autoStable && hi < 64 * most) {  // the limit lies above the automatic count
+        lo = hi;
+        hi *= 2;
+        autoStable = stableAt(onGpu, m, scene.settings, hi, frames);
+      }
       while (autoStable && hi - lo > 1) {
         const int mid = (lo + hi) / 2;
         (stableAt(onGpu, m, scene.settings, mid, frames) ? hi : lo) = mid;
       }
       SubstepRow r{name, backend, motion.most, drag.most, motion.mean, drag.mean, autoStable ? hi : 0,
                    ms / double(substeps), ms / (frames + frames / 2), hapt, stateRise, stateMost};
-      const std::string limit = autoStable ? std::to_string(hi) : "> " + std::to_string(most);
+      const std::string limit = autoStable ? std::to_string(hi) : "> " + std::to_string(hi);
       const std::string state = onGpu ? "-" : report::fixed(stateRise, 3);
       const std::string atState = onGpu ? "-"
                                   : std::to_string(stateMost) +
