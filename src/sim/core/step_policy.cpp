@@ -59,8 +59,9 @@ double inFrameStiffeningLimit(const Settings& s, const StabilityScale& scale, do
     const double r = s.cflSafety * scale.minSpacing / (pWaveSpeed(s.material) * dt);
     return r * r;
   }
-  // dt = (sqrt(c^2 + 4 w2) - c) / w2 at the limit  <=>  w2 = (4 - 2 c dt) / dt^2
-  const double omega2 = (4.0 - 2.0 * s.material.damping * dt) / (dt * dt) - (s.drag ? s.dragStiffness : 0.0);
+  // dt = S (sqrt(c^2 + 4 w2) - c) / w2  <=>  w2 = (4 - 2 c d) / d^2, d = dt / S, S = kInFrameSpectralSafety
+  const double d = dt / kInFrameSpectralSafety;
+  const double omega2 = (4.0 - 2.0 * s.material.damping * d) / (d * d) - (s.drag ? s.dragStiffness : 0.0);
   if (!(scale.restOmegaSquared > 0.0)) return std::numeric_limits<double>::infinity();
   return std::max(0.0, omega2) / scale.restOmegaSquared;
 }

@@ -149,6 +149,11 @@ class StepPolicy {
   // (the guard's stiffening: core::guardStiffening).
   double inFrameStableDt(double guardStiffening) const { return sim::inFrameStableDt(settings_, scale_, guardStiffening); }
   double inFrameStiffeningLimit(double dt) const { return sim::inFrameStiffeningLimit(settings_, scale_, dt); }
+  // Whether the in-frame guard may take the rows' gather (core::rowStiffening) in a frame of `plan`
+  // where its per-point bound would shorten the step: not in a frame past its cap, which already runs
+  // in slow motion, so the guard keeps the per-point bound there (docs/DESIGN.md section 2: a 42x
+  // stretched soft liver released under the viewer's cap gained 2 kJ in one frame at the rows).
+  static bool gathersRows(const SubstepPlan& plan) { return !(plan.cap > 0 && plan.required > plan.cap); }
   double resplit(double dt, double left, double guardStiffening) const {
     return resplitDt(dt, left, sim::inFrameStableDt(settings_, scale_, guardStiffening));
   }

@@ -156,9 +156,11 @@ void CpuSolver::step(const SubstepPlan& plan) {
     ++substepsRun_;
     if (!replan || !std::isfinite(guardStiffening_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
     const StepPolicy rule = policy();
-    // The per-point bound first (no gather); only where it would shorten the step, the rows it bounds.
+    // The per-point bound first (no gather); only where it would shorten the step, the rows it bounds,
+    // unless the frame is capped (StepPolicy::gathersRows).
     double guard = guardStiffening_;
-    if (rule.inFrameStableDt(guard) < dt) guard = rowStiffening(data_, rows_, guardPointStiffening_, pool_.get());
+    if (rule.gathersRows(plan) && rule.inFrameStableDt(guard) < dt)
+      guard = rowStiffening(data_, rows_, guardPointStiffening_, pool_.get());
     dt = rule.resplit(dt, left, guard);
   }
   if (replan && dt < plan.dt) {  // re-split: the next frames plan the frame's mean step

@@ -150,7 +150,8 @@ void GpuSolver::step(const SubstepPlan& plan) {
   clock_->beginFrame(plan);
   if (clocked) {
     force_->setClockRule(plan, rule.guard());
-    strain_->setClockRule(*clock_, rule.inFrameStiffeningLimit(plan.dt));
+    strain_->setClockRule(*clock_, StepPolicy::gathersRows(plan) ? rule.inFrameStiffeningLimit(plan.dt)
+                                                                 : std::numeric_limits<double>::infinity());
   }
   for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? clock_.get() : nullptr);
   frameCount_ = clocked ? plan.count : 0;
