@@ -13,11 +13,8 @@
 //      point also runs pass SHELL_FIT's fit from the read set's positions and writes its stencil's
 //      predictions (writeShellPredictions), so that no dispatch of its own runs.
 //      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
-//      r_i stretchStiffening(clockGuardStretch(equivalentStretch(F), its last STRAIN's))
-//      (core::guardStiffening; float bits: non-negative floats order like their bits) into the
-//      substep clock's slot, keeps its stretch and own stiffening in the clock's per-point record,
-//      and, above clockRowsAbove, asks for the rows' gather (row_stiffening.comp's MFEM_GUARD_ROWS
-//      variant, an indirect dispatch of 0 groups otherwise), for FORCE's clockStep.
+//      r_i stretchStiffening(equivalentStretch(F)) (core::guardStiffening; float bits: non-negative
+//      floats order like their bits) into the substep clock's slot, for FORCE's clockStep.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
 #include "../common/substep_clock.glsl"
@@ -57,15 +54,10 @@ void main() {
   g1 = vec4(r.forceMatrix[1], r.vonMises);
   g2 = vec4(r.forceMatrix[2], r.detF);
   if (clocked && r.stretch >= 0.0 && !isinf(r.stretch)) {  // a non-finite state is the watchdog's
-    // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening at the
-    // stretch one more substep would reach (clockGuardStretch), kept for the rows' gather
-    float grown = clockGuardStretch(r.stretch, clockGuardPoint[i].x);
-    float own = stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, grown);
-    clockGuardPoint[i] = vec2(r.stretch, own);
-    float s = texelFetch(stiffnessRows, i).z * own;
+    // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening
+    float s = texelFetch(stiffnessRows, i).z * stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, r.stretch);
     uint bits = floatBitsToUint(s);
     if (bits > clockStiffeningBits[clockSlot]) atomicMax(clockStiffeningBits[clockSlot], bits);  // the word only grows: most skip the atomic
-    if (s > clockRowsAbove) clockRowsDispatch[3 * clockSlot] = clockRowsGroups;  // the step would shorten: gather the rows
   }
 #ifdef MFEM_STABILIZE
   vec3 u = position.xyz - texelFetch(restPositionMass, i).xyz;  // as displacement(i) reads it

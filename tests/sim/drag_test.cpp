@@ -173,7 +173,7 @@ TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
   const SoftLiver body = softLiver();
   CpuSolver adaptive(body.mesh, body.settings, 0);
   const SubstepPlan plan = adaptive.substepPlan();
-  EXPECT_LT(hardPull(adaptive, plan), 100.0);  // m/s; measured 10.1 (12 substeps)
+  EXPECT_LT(hardPull(adaptive, plan), 100.0);  // m/s; measured 8.3 (32 substeps)
   EXPECT_GT(adaptive.substepsRun(), plan.count);
   Settings fixedCount = body.settings;
   fixedCount.substeps = plan.count;  // the same plan, not re-planned (manual counts never are)
@@ -183,24 +183,24 @@ TEST(Drag, HardPullOnASoftBodyRePlansWithinTheFrame) {
 }
 
 TEST(Drag, InFrameRePlanKeepsToTheFrameCap) {
-  // The same hard pull under a cap two substeps above the plan: the re-plan stops at the cap (the
+  // The same hard pull under a cap a few substeps above the plan: the re-plan stops at the cap (the
   // frame simulates less time, slow motion) and the shorter substeps it ran stay finite.
   const SoftLiver body = softLiver();
   CpuSolver solver(body.mesh, body.settings, 0);
   const int uncapped = solver.substepPlan().count;
-  const SubstepPlan plan = solver.substepPlan(uncapped + 2);
+  const SubstepPlan plan = solver.substepPlan(uncapped + 5);
   ASSERT_EQ(plan.count, uncapped);
-  EXPECT_EQ(plan.cap, uncapped + 2);
+  EXPECT_EQ(plan.cap, uncapped + 5);
   EXPECT_LT(hardPull(solver, plan), 100.0);  // m/s
-  EXPECT_EQ(solver.substepsRun(), plan.cap);  // uncapped it runs 12 (the test above)
+  EXPECT_EQ(solver.substepsRun(), plan.cap);  // uncapped it runs 32 (the test above)
 }
 
-
 TEST(Drag, HardPullHeldAndReleasedStaysBelowTheRunawayLimit) {
-  // The same pull held for 60 frames and released for 60 under the automatic rule: the in-frame guard
-  // (the rows' bound at each point's stretch one more substep on, sim::guardStretch) keeps every
-  // frame finite and far below the watchdog's runaway speed. The rows' bound at the substep's start
-  // alone ran the first frame in 12 substeps to 33 m/s and went non-finite in the second.
+  // The same pull held for 60 frames and released for 60 under the automatic rule: the in-frame
+  // guard keeps every frame finite and far below the watchdog's runaway speed (measured: 8.3 m/s in
+  // the first frame, 20-36 substeps a frame). A guard at the plan's row measure of the substep's
+  // start ran the first frame in 12 substeps to 33 m/s and went non-finite in the second
+  // (docs/DESIGN.md section 2).
   const SoftLiver body = softLiver();
   CpuSolver solver(body.mesh, body.settings, 0);
   const Vec3 target = solver.position()[400] + Vec3(0.05, 0.0, 0.0);
@@ -212,5 +212,5 @@ TEST(Drag, HardPullHeldAndReleasedStaysBelowTheRunawayLimit) {
     for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, double(glm::length(v)));
     ASSERT_TRUE(std::isfinite(fastest)) << "frame " << frame;
   }
-  EXPECT_LT(fastest, 0.1 * limit) << "m/s (the limit " << limit << "); measured 10.1, in the first frame";
+  EXPECT_LT(fastest, 0.1 * limit) << "m/s (the limit " << limit << ")";
 }

@@ -163,9 +163,7 @@ TEST_P(MaterialModels, StretchedBodyRecoilsWithoutBlowingUp) {
     solver.step();
     for (const Vec3& p : solver.position()) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z)) << "frame " << frame;
   }
-  // A blow-up passes any bound within a frame or two; the violent recoil itself peaks at a stretch
-  // of 22-25 somewhere in these 20 frames (neo-Hookean, measured with either in-frame guard).
-  constexpr double kMaxStretch = 50.0;
+  constexpr double kMaxStretch = 20.0;  // a blow-up passes any bound within a frame or two
   EXPECT_LT(solver.maxStretch(), kMaxStretch);
   // Undamped, a stable run keeps its energy; the rule's measured runs gain at most 2.2x (in the first
   // frame's violent recoil), a per-point bound with F's own J alone 27x and growing.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -51,19 +50,6 @@ double inFrameStableDt(const Settings& s, const StabilityScale& scale, double st
   Settings limit = s;
   limit.spectralSafety = kInFrameSpectralSafety;
   return stableDtAt(limit, scale, stiffening);
-}
-
-double inFrameStiffeningLimit(const Settings& s, const StabilityScale& scale, double dt) {
-  if (!(dt > 0.0)) return std::numeric_limits<double>::infinity();
-  if (s.substepRule == SubstepRule::Geometric) {
-    const double r = s.cflSafety * scale.minSpacing / (pWaveSpeed(s.material) * dt);
-    return r * r;
-  }
-  // dt = S (sqrt(c^2 + 4 w2) - c) / w2  <=>  w2 = (4 - 2 c d) / d^2, d = dt / S, S = kInFrameSpectralSafety
-  const double d = dt / kInFrameSpectralSafety;
-  const double omega2 = (4.0 - 2.0 * s.material.damping * d) / (d * d) - (s.drag ? s.dragStiffness : 0.0);
-  if (!(scale.restOmegaSquared > 0.0)) return std::numeric_limits<double>::infinity();
-  return std::max(0.0, omega2) / scale.restOmegaSquared;
 }
 
 namespace {

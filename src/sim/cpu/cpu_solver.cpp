@@ -37,9 +37,7 @@ void CpuSolver::rebuild() {
   vonMises_.assign(n, 0.0);
   detF_.assign(n, 1.0);
   stretch_.assign(n, 1.0);
-  previousStretch_.assign(n, 1.0);
   pointStiffening_.assign(n, 1.0);
-  guardPointStiffening_.assign(n, 1.0);
   gradient_.assign(n, Mat3(1.0));
   displacement_.assign(n, Vec3(0.0));
   tetForce_.assign(n, Vec3(0.0));
@@ -86,9 +84,7 @@ void CpuSolver::reset() {
   std::fill(vonMises_.begin(), vonMises_.end(), 0.0);
   std::fill(detF_.begin(), detF_.end(), 1.0);
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
-  std::fill(previousStretch_.begin(), previousStretch_.end(), 1.0);
   std::fill(pointStiffening_.begin(), pointStiffening_.end(), 1.0);
-  std::fill(guardPointStiffening_.begin(), guardPointStiffening_.end(), 1.0);
   maxStretch_ = 1.0;
   guardStiffening_ = 1.0;
   planStiffening_ = 1.0;
@@ -155,13 +151,7 @@ void CpuSolver::step(const SubstepPlan& plan) {
     left -= h;
     ++substepsRun_;
     if (!replan || !std::isfinite(guardStiffening_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
-    const StepPolicy rule = policy();
-    // The per-point bound first (no gather); only where it would shorten the step, the rows it bounds,
-    // unless the frame is capped (StepPolicy::gathersRows).
-    double guard = guardStiffening_;
-    if (rule.gathersRows(plan) && rule.inFrameStableDt(guard) < dt)
-      guard = rowStiffening(data_, rows_, guardPointStiffening_, pool_.get());
-    dt = rule.resplit(dt, left, guard);
+    dt = policy().resplit(dt, left, guardStiffening_);
   }
   if (replan && dt < plan.dt) {  // re-split: the next frames plan the frame's mean step
     const double planned = plan.count * plan.dt, simulated = planned - left;
@@ -265,22 +255,17 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       energyDensity_[i] = r.energyDensity;
       vonMises_[i] = r.vonMises;
       detF_[i] = r.detF;
-      previousStretch_[i] = stretch_[i];
       stretch_[i] = r.stretch;
       // A non-finite stretch makes the state's stiffening non-finite: the rule then refuses to count.
-      if (std::isfinite(r.stretch)) {
-        pointStiffening_[i] = stretchStiffening(settings_.material, r.stretch);
-        guardPointStiffening_[i] = stretchStiffening(settings_.material, guardStretch(r.stretch, previousStretch_[i]));
-      } else {
-        pointStiffening_[i] = guardPointStiffening_[i] = std::numeric_limits<Real>::infinity();
-      }
+      pointStiffening_[i] = std::isfinite(r.stretch) ? stretchStiffening(settings_.material, r.stretch)
+                                                     : std::numeric_limits<Real>::infinity();
       gradient_[i] = r.F;
       displacement_[i] = x[i] - data_.restPosition[i];
     }
     if (shells) shellPredictionsAt(data_, x, shells * begin / n, shells * end / n, shellPrediction_);
   });
   maxStretch_ = *std::max_element(stretch_.begin(), stretch_.end());
-  guardStiffening_ = guardStiffening(rows_, guardPointStiffening_);
+  guardStiffening_ = guardStiffening(rows_, pointStiffening_);
   planStiffening_.reset();  // gathered when the next plan asks
   shownEnergyCurrent_ = false;
   if (k > 0.0)

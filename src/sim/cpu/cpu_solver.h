@@ -158,7 +158,6 @@ class CpuSolver {
   std::vector<Mat3> forceMatrix_;    // G_i of the current substep
   std::vector<double> energyDensity_, vonMises_, detF_;  // per point, the last strain pass's
   std::vector<Real> stretch_;        // per point, largest principal stretch of F (last strain pass)
-  std::vector<Real> previousStretch_;  // per point, stretch_ of the strain pass before the last
   std::vector<Mat3> gradient_;       // per point, F of the last strain pass
   std::vector<Vec3> displacement_;   // per point, u = x - X of the last strain pass (the tet term's input)
   mutable std::vector<double> shownEnergy_;  // energyDensity_ plus the stabilisation's share
@@ -168,8 +167,7 @@ class CpuSolver {
   Real maxStretch_ = 1.0;
   std::vector<Real> pointStiffening_;  // per point, stretchStiffening of stretch_ (last strain pass)
   StiffnessRows rows_;                 // of the precompute and the fixed set (markFixed)
-  std::vector<Real> guardPointStiffening_;  // per point, stretchStiffening of sim::guardStretch (last strain pass)
-  Real guardStiffening_ = 1.0;         // core::guardStiffening of guardPointStiffening_
+  Real guardStiffening_ = 1.0;         // core::guardStiffening of the last strain pass
   mutable std::optional<double> planStiffening_;  // stiffening(), once gathered
   std::vector<std::uint8_t> fixed_;
   std::vector<Real> dragWeight_;     // per point, 0 = not dragged

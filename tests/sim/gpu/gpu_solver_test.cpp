@@ -9,8 +9,6 @@
 #include "mesh/generate_beam.h"
 #include "mesh/load_mesh.h"
 #include "sim/core/point_response.h"
-#include "sim/core/stiffness_rows.h"
-#include "sim/core/step_policy.h"
 #include "sim/scene.h"
 
 #include <memory>
@@ -432,40 +430,6 @@ TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
     constexpr double kFloat = 1e-4;  // the float twin of the same closed form, at a float stretch
     EXPECT_NEAR(gpu.lastSimulatedFraction() * plan.dt, expected, kFloat * expected) << "model " << int(m);
   }
-}
-
-TEST_F(GpuSolverTest, SubstepClockTakesTheRowsWhereThePerPointBoundWouldShortenTheStep) {
-  // Half the beam stretched by 1.5 along its axis, the other half at rest: the guard's per-point bound
-  // (core::guardStiffening) is the stretched points' s(1.5), the rows' gather (core::rowStiffening of
-  // the same s) is lower, since the rest half dilutes each row across the interface. The clocked
-  // substep of an over-long plan must take the rows' step (row_stiffening.comp's MFEM_GUARD_ROWS
-  // dispatch, sized by STRAIN), not the per-point bound's. After setState no growth is counted
-  // (SubstepClock::forgetStretch), so both are of the state's own stretch.
-  Settings settings;
-  settings.material.E = 1.0e6;
-  settings.material.damping = 0.0;
-  settings.gravity = glm::dvec3(0.0);
-  GpuSolver gpu(mfem::test::beamMesh(), settings);
-  const mfem::sim::core::PointData& data = gpu.pointData();
-  std::vector<glm::dvec3> x = data.restPosition;
-  double mid = 0.0;
-  for (const glm::dvec3& p : x) mid += p.x / double(x.size());
-  for (glm::dvec3& p : x) if (p.x > mid) p.x = mid + 1.5 * (p.x - mid);
-  gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
-  std::vector<double> s(x.size());
-  for (std::uint32_t i = 0; i < x.size(); ++i)
-    s[i] = mfem::sim::stretchStiffening(settings.material,
-                                        mfem::sim::core::pointResponse(data, x, i, settings.material).stretch);
-  const mfem::sim::core::StiffnessRows rows = mfem::sim::core::stiffnessRows(data, mfem::sim::core::fixedPoints(data, settings));
-  const double rowR = mfem::sim::core::rowStiffening(data, rows, s), pointR = mfem::sim::core::guardStiffening(rows, s);
-  ASSERT_LT(rowR, 0.9 * pointR) << "the case must tell the rows from the per-point bound";
-  const double expected = mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), rowR);
-  const mfem::sim::SubstepPlan plan{1, 4.0 * expected, 1};
-  gpu.step(plan);
-  gpu.settleWatchdog();
-  constexpr double kFloat = 1e-3;  // the float gather of the same sums, at float stretches
-  EXPECT_NEAR(gpu.lastSimulatedFraction() * plan.dt, expected, kFloat * expected)
-      << "per-point bound's step " << mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), pointR);
 }
 
 namespace {
