@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 
 using namespace mfem::sim;
@@ -155,14 +156,27 @@ SoftLiver softLiver() {
   return {mfem::mesh::loadMesh(scene.mesh), s};
 }
 
-// Point 400 (low on the front of the right lobe) pulled 5 cm from rest for one frame of `plan`:
-// the fastest point's speed afterwards, m/s.
-double hardPull(CpuSolver& solver, const SubstepPlan& plan) {
-  solver.setDrag(400, solver.position()[400] + Vec3(0.05, 0.0, 0.0), true);
-  solver.step(plan);
+// The hard pull's target: point 400 (low on the front of the right lobe) 5 cm from rest along x.
+constexpr std::uint32_t kPulledPoint = 400;
+Vec3 hardPullTarget(const CpuSolver& solver) { return solver.position()[kPulledPoint] + Vec3(0.05, 0.0, 0.0); }
+
+// The fastest point's speed, m/s; not finite when any point's velocity is not (std::max alone would
+// skip a NaN).
+double fastestSpeed(const CpuSolver& solver) {
   double fastest = 0.0;
-  for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, glm::length(v));
+  for (const Vec3& v : solver.velocity()) {
+    const double speed = glm::length(v);
+    if (!std::isfinite(speed)) return speed;
+    fastest = std::max(fastest, speed);
+  }
   return fastest;
+}
+
+// The hard pull for one frame of `plan`: the fastest point's speed afterwards, m/s.
+double hardPull(CpuSolver& solver, const SubstepPlan& plan) {
+  solver.setDrag(kPulledPoint, hardPullTarget(solver), true);
+  solver.step(plan);
+  return fastestSpeed(solver);
 }
 
 }  // namespace
@@ -203,14 +217,15 @@ TEST(Drag, HardPullHeldAndReleasedStaysBelowTheRunawayLimit) {
   // (docs/DESIGN.md section 2).
   const SoftLiver body = softLiver();
   CpuSolver solver(body.mesh, body.settings, 0);
-  const Vec3 target = solver.position()[400] + Vec3(0.05, 0.0, 0.0);
+  const Vec3 target = hardPullTarget(solver);
   const double limit = mfem::sim::runawaySpeedLimit(body.settings, solver.pointData().restDiagonal);
   double fastest = 0.0;
   for (int frame = 0; frame < 120; ++frame) {
-    solver.setDrag(400, target, frame < 60);
+    solver.setDrag(kPulledPoint, target, frame < 60);
     solver.step(solver.substepPlan());
-    for (const Vec3& v : solver.velocity()) fastest = std::max(fastest, double(glm::length(v)));
-    ASSERT_TRUE(std::isfinite(fastest)) << "frame " << frame;
+    const double speed = fastestSpeed(solver);
+    ASSERT_TRUE(std::isfinite(speed)) << "frame " << frame;
+    fastest = std::max(fastest, speed);
   }
   EXPECT_LT(fastest, 0.1 * limit) << "m/s (the limit " << limit << ")";
 }

@@ -24,7 +24,6 @@ Real dragWeight(Kernel kernel, Real r, Real h);
 // 1/m^3. Only the kernel-density volume estimate needs it.
 Real kernelNormalisation(Kernel kernel, Real h);
 
-
 // Green-St Venant strain E = 1/2 (F^T F - I), Eq. 2 with the textbook 1/2.
 Mat3 greenStrain(const Mat3& F);
 // St Venant-Kirchhoff second Piola-Kirchhoff stress S = lambda tr(E) I + 2 mu E (tensor form,

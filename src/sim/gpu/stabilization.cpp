@@ -8,17 +8,6 @@
 
 namespace mfem::sim::gpu {
 
-namespace {
-
-// STRAIN's shell-fit variant writes two storage blocks (the clock's and the predictions).
-GLint vertexStorageBlocks() {
-  GLint blocks = 0;
-  glGetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &blocks);
-  return blocks;
-}
-
-}  // namespace
-
 Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& out, ShellFit fit)
     : tets_(uploadTetData(data)),
       points_(GLsizei(data.size())),
@@ -29,7 +18,8 @@ Stabilization::Stabilization(const core::PointData& data, const ForceMatrices& o
       tetForce_(makeVec4TextureBuffer(data.size(), "stabilization.tetForce")),
       shellPoints_(GLsizei(data.shellPoints.size())),
       fitInStrain_(shellPoints_ > 0 && (fit == ShellFit::InStrain ||
-                                        (fit == ShellFit::Auto && vertexStorageBlocks() >= 2 &&
+                                        (fit == ShellFit::Auto &&  // that STRAIN variant writes 2 storage blocks: the clock's, the predictions
+                                         gl::getInteger(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS) >= 2 &&
                                          kShellFitInStrainShare * data.shellPoints.size() <= data.size()))),
       shellPrediction_(makeVec4TextureBuffer(std::max<std::size_t>(data.shellStencil.size(), 1), "stabilization.shellPrediction")),
       strainCapture_(gl::TransformFeedback::create()),

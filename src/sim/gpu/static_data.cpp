@@ -50,12 +50,6 @@ std::vector<glm::vec4> stiffnessRowTexels(const core::PointData& data, const std
   return r;
 }
 
-GLint maxTextureBufferTexels() {
-  GLint maxTexels = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  return maxTexels;
-}
-
 }  // namespace
 
 StaticData uploadStaticData(const core::PointData& data, const std::vector<std::uint8_t>& fixed) {
@@ -63,7 +57,7 @@ StaticData uploadStaticData(const core::PointData& data, const std::vector<std::
   if (fixed.size() != n)
     throw std::invalid_argument("uploadStaticData: " + std::to_string(fixed.size()) + " fixed flags for " +
                                 std::to_string(n) + " points");
-  const GLint maxTexels = maxTextureBufferTexels();
+  const GLint maxTexels = gl::getInteger(GL_MAX_TEXTURE_BUFFER_SIZE);
   if (data.neighbours.size() > std::size_t(maxTexels) || 3 * n > std::size_t(maxTexels))
     throw std::invalid_argument("uploadStaticData: " + std::to_string(data.neighbours.size()) +
                                 " pairs exceed GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(maxTexels));
@@ -93,7 +87,7 @@ StaticData uploadStaticData(const core::PointData& data, const std::vector<std::
 
 TetData uploadTetData(const core::PointData& data) {
   const std::size_t tets = data.tets.size();
-  const GLint maxTexels = maxTextureBufferTexels();
+  const GLint maxTexels = gl::getInteger(GL_MAX_TEXTURE_BUFFER_SIZE);
   if (4 * tets > std::size_t(maxTexels))
     throw std::invalid_argument("uploadTetData: 4 x " + std::to_string(tets) + " tets exceed GL_MAX_TEXTURE_BUFFER_SIZE " +
                                 std::to_string(maxTexels));

@@ -20,8 +20,7 @@ struct ClockWords {  // the buffer's layout (substep_clock.glsl)
 static_assert(sizeof(ClockWords) == 32 && SubstepClock::kFractionOffset == offsetof(ClockWords, fraction));
 
 void requireVertexStorageBlocks() {
-  GLint blocks = 0;
-  glGetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &blocks);
+  const GLint blocks = gl::getInteger(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS);
   if (blocks < 1)
     throw std::runtime_error("GPU solver: the substep clock needs shader storage blocks in vertex shaders "
                              "(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS is " + std::to_string(blocks) + ")");
