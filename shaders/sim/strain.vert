@@ -14,7 +14,10 @@
 //      predictions (writeShellPredictions), so that no dispatch of its own runs.
 //      clocked (the automatic substep rule): also atomicMax-es the point's guard stiffening
 //      r_i stretchStiffening(equivalentStretch(F)) (core::guardStiffening; float bits: non-negative
-//      floats order like their bits) into the substep clock's slot, for FORCE's clockStep.
+//      floats order like their bits) into the substep clock's slot, keeps its stretch and its
+//      stiffening at clockGuardStretch (one more substep on) in the clock's per-point record, and,
+//      above clockRowsAbove, asks for the rows' rise (row_stiffening.comp's MFEM_GUARD_ROWS variant,
+//      an indirect dispatch of 0 groups otherwise), for FORCE's clockStep.
 #include "../common/layout.glsl"
 #include "../common/point_response.glsl"
 #include "../common/substep_clock.glsl"
@@ -30,7 +33,7 @@
 layout(location = MFEM_LOC_POSITION) in vec4 position;
 
 layout(binding = MFEM_UNIT_SELF_VECTOR_VOLUME) uniform samplerBuffer selfVectorVolume;  // (d_i, V_i)
-layout(binding = MFEM_UNIT_STIFFNESS_ROWS) uniform samplerBuffer stiffnessRows;  // (weight, scale, guard r_i, 0)
+layout(binding = MFEM_UNIT_STIFFNESS_ROWS) uniform samplerBuffer stiffnessRows;  // (weight, scale, guard r_i, rest)
 
 uniform float lambda;  // Lamé lambda, Pa
 uniform float mu;      // Lamé mu, Pa
@@ -54,10 +57,14 @@ void main() {
   g1 = vec4(r.forceMatrix[1], r.vonMises);
   g2 = vec4(r.forceMatrix[2], r.detF);
   if (clocked && r.stretch >= 0.0 && !isinf(r.stretch)) {  // a non-finite state is the watchdog's
-    // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening
+    // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening; the
+    // rows' rise takes its stiffening at the stretch one more substep would reach (clockGuardStretch)
+    float grown = clockGuardStretch(r.stretch, clockGuardPoint[i].x);
+    clockGuardPoint[i] = vec2(r.stretch, stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, grown));
     float s = texelFetch(stiffnessRows, i).z * stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, r.stretch);
     uint bits = floatBitsToUint(s);
     if (bits > clockStiffeningBits[clockSlot]) atomicMax(clockStiffeningBits[clockSlot], bits);  // the word only grows: most skip the atomic
+    if (s > clockRowsAbove) clockRowsDispatch[3 * clockSlot] = clockRowsGroups;  // the step would shorten: gather the rows
   }
 #ifdef MFEM_STABILIZE
   vec3 u = position.xyz - texelFetch(restPositionMass, i).xyz;  // as displacement(i) reads it

@@ -139,3 +139,29 @@ TEST(Settings, CappedPlanKeepsTheStableSubstepAndRunsSlowMotion) {
   constexpr double kRounding = 1e-12;  // count * dt against the fraction of the frame dt
   EXPECT_NEAR(plan.count * plan.dt, plan.simulatedFraction() * s.dt, kRounding * s.dt);
 }
+
+TEST(Settings, InFrameGuardGathersTheRowsOnlyWhereTheFrameKeepsRealTime) {
+  // A frame past its cap already runs in slow motion: its guard keeps the per-point bound
+  // (StepPolicy::gathersRows; docs/DESIGN.md section 2). Without a cap, or below it, the rows.
+  Settings s;
+  EXPECT_TRUE(StepPolicy::gathersRows(planSubsteps(s, 241, 0)));
+  EXPECT_TRUE(StepPolicy::gathersRows(planSubsteps(s, 241, 241)));
+  EXPECT_FALSE(StepPolicy::gathersRows(planSubsteps(s, 242, 241)));
+}
+
+TEST(Settings, InFrameStiffeningLimitInvertsTheInFrameStep) {
+  // The stiffening at which sim::inFrameStableDt equals dt, with and without damping and drag, so
+  // that the GPU's STRAIN asks for the rows exactly where the CPU's re-split would gather them.
+  Settings s;
+  const StabilityScale scale{1e-3, 4.0e6};
+  for (double damping : {0.0, 2.0, 40.0})
+    for (bool drag : {false, true}) {
+      s.material.damping = damping;
+      s.drag = drag;
+      for (double stiffening : {1.0, 2.5, 40.0}) {
+        const double dt = inFrameStableDt(s, scale, stiffening);
+        EXPECT_NEAR(inFrameStiffeningLimit(s, scale, dt), stiffening, 1e-9 * stiffening)
+            << "damping " << damping << " drag " << drag;
+      }
+    }
+}

@@ -4,6 +4,7 @@
 // a blown-up point non-finite; and the CPU solver's rule through them.
 #include "sim/core/stiffness_rows.h"
 
+#include "sim/core/rest_spectrum.h"
 #include "sim/core/step_policy.h"
 #include "sim/cpu/cpu_solver.h"
 #include "lattice.h"
@@ -91,4 +92,59 @@ TEST(StiffnessRows, TheCpuSolversPlanCountsWithTheRowStiffening) {
   EXPECT_LE(solver.substepsPerFrame(), substepsPerFrame(solver.settings(), solver.stabilityScale(), solver.maxStretch()));
   solver.reset();
   EXPECT_EQ(solver.stiffening(), 1.0);
+}
+
+TEST(StiffnessRows, RiseIsOneAtRestAndGrowsByGammaTimesAUniformStiffening) {
+  const Beam b;
+  const std::size_t n = b.data.size();
+  constexpr double kGamma = 2.5;
+  EXPECT_NEAR(rowRiseStiffening(b.data, b.rows, std::vector<Real>(n, 1.0), kGamma), 1.0, 1e-12);
+  // Every row scales by s, so the largest increase is the largest row's: (s - 1) of max g(1).
+  EXPECT_NEAR(rowRiseStiffening(b.data, b.rows, std::vector<Real>(n, 3.0), kGamma), 1.0 + kGamma * 2.0, 1e-12);
+  std::vector<Real> s(n, 1.0);
+  s[n / 2] = std::numeric_limits<Real>::infinity();
+  EXPECT_TRUE(std::isinf(rowRiseStiffening(b.data, b.rows, s, kGamma)));
+}
+
+TEST(StiffnessRows, RiseBoundsTheSpectrumOfALocallyStiffenedBody) {
+  // Weyl's inequality with Gershgorin's rows on the increase: the free beam (c = 0) with its points'
+  // moduli scaled by s_i (V_i s_i in the energy, the masses kept) has omega_max^2 at most
+  // omega_rest^2 rowRiseStiffening(s) at gamma = StepPolicy::rowRiseScale. Stiffened near one end
+  // (the part of the spectrum a thin limb holds), in the middle, and at one point.
+  Beam b;
+  b.settings.fixed.clear();
+  b.settings.material.stabilization = 0.0;
+  b.settings.material.kv = 0.2 * b.settings.material.E;
+  b.fixed.assign(b.data.size(), 0);
+  b.rows = stiffnessRows(b.data, b.fixed);
+  const std::size_t n = b.data.size();
+  const double rest = estimateRestSpectrum(b.data, b.settings.material).omegaSquared;
+  StabilityScale scale;
+  scale.restOmegaSquared = rest;
+  const double gamma = rowRiseScale(b.settings, scale, b.rows.largest);
+  ASSERT_TRUE(std::isfinite(gamma));
+  EXPECT_GT(gamma, 1.0) << "Gershgorin's rows bound the rest spectrum from above";
+  double zMax = 0.0;
+  for (const glm::dvec3& p : b.data.restPosition) zMax = std::max(zMax, p.z);
+  const auto stiffened = [&](auto inside, double factor) {
+    std::vector<Real> s(n, 1.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (inside(b.data.restPosition[i], i)) s[i] = factor;
+    return s;
+  };
+  const std::vector<std::vector<Real>> cases = {
+      stiffened([&](const glm::dvec3& p, std::size_t) { return p.z > 0.8 * zMax; }, 4.0),
+      stiffened([&](const glm::dvec3& p, std::size_t) { return std::abs(p.z - 0.5 * zMax) < 0.1 * zMax; }, 2.0),
+      stiffened([&](const glm::dvec3&, std::size_t i) { return i == n / 3; }, 30.0)};
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    PointData scaled = b.data;
+    for (std::size_t i = 0; i < n; ++i) scaled.volume[i] *= cases[c][i];
+    const double actual = estimateRestSpectrum(scaled, b.settings.material).ritz;  // a lower bound of it
+    const double bound = rest * rowRiseStiffening(b.data, b.rows, cases[c], gamma);
+    EXPECT_GT(actual, rest * 1.001) << "case " << c << ": the stiffening must raise the spectrum to test the bound";
+    EXPECT_LE(actual, bound) << "case " << c;
+    if (c == 2) {  // why the guard does not take the plan's ratio: a local rise it does not bound
+      EXPECT_LT(rest * rowStiffening(b.data, b.rows, cases[c]), actual);
+    }
+  }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,26 @@ double inFrameStableDt(const Settings& s, const StabilityScale& scale, double st
   Settings limit = s;
   limit.spectralSafety = kInFrameSpectralSafety;
   return stableDtAt(limit, scale, stiffening);
+}
+
+double inFrameStiffeningLimit(const Settings& s, const StabilityScale& scale, double dt) {
+  if (!(dt > 0.0)) return std::numeric_limits<double>::infinity();
+  if (s.substepRule == SubstepRule::Geometric) {
+    const double r = s.cflSafety * scale.minSpacing / (pWaveSpeed(s.material) * dt);
+    return r * r;
+  }
+  // dt = S (sqrt(c^2 + 4 w2) - c) / w2  <=>  w2 = (4 - 2 c d) / d^2, d = dt / S, S = kInFrameSpectralSafety
+  const double d = dt / kInFrameSpectralSafety;
+  const double omega2 = (4.0 - 2.0 * s.material.damping * d) / (d * d) - (s.drag ? s.dragStiffness : 0.0);
+  if (!(scale.restOmegaSquared > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, omega2) / scale.restOmegaSquared;
+}
+
+double rowRiseScale(const Settings& s, const StabilityScale& scale, double largestRow) {
+  const double gamma = pWaveModulus(s.material) * largestRow / scale.restOmegaSquared;
+  if (s.substepRule == SubstepRule::Geometric || !(scale.restOmegaSquared > 0.0) || !(gamma > 0.0))
+    return std::numeric_limits<double>::infinity();
+  return gamma;
 }
 
 namespace {

@@ -61,6 +61,22 @@ inline constexpr double kInFrameSpectralSafety = 1.0;
 // the liver's scripted drag about 1 % more substeps than no hold, where the 30-frame hold cost 13 %.
 inline constexpr double kHeldDecay = 0.95;
 double inFrameStableDt(const Settings& settings, const StabilityScale& scale, double stiffening);
+// The stiffening above which inFrameStableDt is shorter than dt (the inverse of it; infinite where
+// nothing oscillates): the GPU's STRAIN asks for the rows' gather only above it.
+double inFrameStiffeningLimit(const Settings& settings, const StabilityScale& scale, double dt);
+// gamma of core::rowRiseStiffening: M0 max_p g_p(1) / omega_rest^2 (M0 = pWaveModulus, largestRow =
+// StiffnessRows::largest), how far Gershgorin's rows overestimate the rest spectrum (the liver scene
+// 2.5, the raptor 43). Infinite under the geometric rule or where nothing oscillates: the guard
+// then keeps its per-point bound.
+double rowRiseScale(const Settings& settings, const StabilityScale& scale, double largestRow);
+// The stretch the in-frame guard's rows' rise (core::rowRiseStiffening) takes for a point whose
+// last two strain passes measured `previous` and then `stretch`: the stretch one more substep at
+// that rate would reach, stretch + max(0, stretch - previous), so that the rows bound the stiffness
+// over the substep they let run, not only at its start (under a hard pull on a soft body,
+// Drag.HardPullOnASoftBodyRePlansWithinTheFrame, rows at the substep's start let the stretch outrun
+// them: 12 substeps, 33 m/s, non-finite in the next frame; docs/DESIGN.md section 2). The GPU's
+// STRAIN has the float twin (substep_clock.glsl, clockGuardStretch).
+inline double guardStretch(double stretch, double previous) { return stretch + std::max(0.0, stretch - previous); }
 
 // The in-frame guard's inputs for one frame, in the units stableDt uses: the GPU's substep clock
 // (sim/gpu/substep_clock.h) uploads exactly these, so its float twin of inFrameStableDt evaluates
@@ -136,8 +152,16 @@ class StepPolicy {
   }
   // The CPU runner's guard: the substep for the rest (`left` s) of the frame after a measurement
   // (the guard's stiffening: core::guardStiffening).
+  double inFrameStableDt(double guardStiffening) const { return sim::inFrameStableDt(settings_, scale_, guardStiffening); }
+  double inFrameStiffeningLimit(double dt) const { return sim::inFrameStiffeningLimit(settings_, scale_, dt); }
+  double rowRiseScale(double largestRow) const { return sim::rowRiseScale(settings_, scale_, largestRow); }
+  // Whether the in-frame guard may take the rows' rise (core::rowRiseStiffening) in a frame of `plan`
+  // where its per-point bound would shorten the step: not in a frame past its cap, which already runs
+  // in slow motion, so the guard keeps the per-point bound there (docs/DESIGN.md section 2: a 42x
+  // stretched soft liver released under the viewer's cap gained 2 kJ in one frame at the rows' ratio).
+  static bool gathersRows(const SubstepPlan& plan) { return !(plan.cap > 0 && plan.required > plan.cap); }
   double resplit(double dt, double left, double guardStiffening) const {
-    return resplitDt(dt, left, inFrameStableDt(settings_, scale_, guardStiffening));
+    return resplitDt(dt, left, sim::inFrameStableDt(settings_, scale_, guardStiffening));
   }
   // The GPU runner's guard: the same rule's scalars, which its substep clock evaluates in float.
   InFrameGuard guard() const { return inFrameGuard(settings_, scale_); }

@@ -20,6 +20,25 @@ Real rowSum(const PointData& d, const StiffnessRows& rows, const std::vector<Rea
   return g;
 }
 
+// max_p over the free points of g_p(s) / max_q g_q(1), less g_p(1) / max_q g_q(1) where `rise`.
+double largestRow(const PointData& d, const StiffnessRows& rows, const std::vector<Real>& s, bool rise,
+                  ThreadPool* pool) {
+  Real largest = 0.0;
+  std::mutex m;
+  const auto body = [&](std::size_t begin, std::size_t end) {
+    Real local = 0.0;
+    for (auto p = std::uint32_t(begin); p < end; ++p) {
+      if (!std::isfinite(s[p])) local = std::numeric_limits<Real>::infinity();  // a blown-up point
+      else if (rows.scale[p] > 0.0)
+        local = std::max(local, rows.scale[p] * rowSum(d, rows, s, p) - (rise ? rows.rest[p] : 0.0));
+    }
+    const std::lock_guard lock(m);
+    largest = std::max(largest, local);
+  };
+  forEach(pool, d.size(), body);
+  return largest;
+}
+
 }  // namespace
 
 StiffnessRows stiffnessRows(const PointData& d, const std::vector<std::uint8_t>& fixed) {
@@ -41,7 +60,10 @@ StiffnessRows stiffnessRows(const PointData& d, const std::vector<std::uint8_t>&
   }
   rows.scale.assign(n, 0.0);
   rows.guard.assign(n, 0.0);
+  rows.rest.assign(n, 0.0);
+  rows.largest = largest;
   if (!(largest > 0.0)) return rows;
+  for (std::uint32_t p = 0; p < n; ++p) rows.rest[p] = g[p] / largest;
   for (std::uint32_t p = 0; p < n; ++p)
     if (g[p] > 0.0) rows.scale[p] = 1.0 / (d.mass[p] * largest);
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -53,19 +75,12 @@ StiffnessRows stiffnessRows(const PointData& d, const std::vector<std::uint8_t>&
 }
 
 double rowStiffening(const PointData& d, const StiffnessRows& rows, const std::vector<Real>& s, ThreadPool* pool) {
-  Real largest = 0.0;
-  std::mutex m;
-  const auto body = [&](std::size_t begin, std::size_t end) {
-    Real local = 0.0;
-    for (auto p = std::uint32_t(begin); p < end; ++p) {
-      if (!std::isfinite(s[p])) local = std::numeric_limits<Real>::infinity();  // a blown-up point
-      else if (rows.scale[p] > 0.0) local = std::max(local, rows.scale[p] * rowSum(d, rows, s, p));
-    }
-    const std::lock_guard lock(m);
-    largest = std::max(largest, local);
-  };
-  forEach(pool, d.size(), body);
-  return largest;
+  return largestRow(d, rows, s, false, pool);
+}
+
+double rowRiseStiffening(const PointData& d, const StiffnessRows& rows, const std::vector<Real>& s, double gamma,
+                         ThreadPool* pool) {
+  return 1.0 + gamma * largestRow(d, rows, s, true, pool);
 }
 
 double guardStiffening(const StiffnessRows& rows, const std::vector<Real>& s) {

@@ -37,7 +37,9 @@ void CpuSolver::rebuild() {
   vonMises_.assign(n, 0.0);
   detF_.assign(n, 1.0);
   stretch_.assign(n, 1.0);
+  previousStretch_.assign(n, 1.0);
   pointStiffening_.assign(n, 1.0);
+  guardPointStiffening_.assign(n, 1.0);
   gradient_.assign(n, Mat3(1.0));
   displacement_.assign(n, Vec3(0.0));
   tetForce_.assign(n, Vec3(0.0));
@@ -84,7 +86,9 @@ void CpuSolver::reset() {
   std::fill(vonMises_.begin(), vonMises_.end(), 0.0);
   std::fill(detF_.begin(), detF_.end(), 1.0);
   std::fill(stretch_.begin(), stretch_.end(), 1.0);
+  std::fill(previousStretch_.begin(), previousStretch_.end(), 1.0);
   std::fill(pointStiffening_.begin(), pointStiffening_.end(), 1.0);
+  std::fill(guardPointStiffening_.begin(), guardPointStiffening_.end(), 1.0);
   maxStretch_ = 1.0;
   guardStiffening_ = 1.0;
   planStiffening_ = 1.0;
@@ -102,6 +106,10 @@ void CpuSolver::setState(std::vector<Vec3> position, std::vector<Vec3> velocity)
   position_ = std::move(position);
   velocity_ = std::move(velocity);
   strainPass(position_);
+  // A state that did not come from the last substep: the guard counts no growth of its stretch
+  // (sim::guardStretch), as the GPU's SubstepClock::forgetStretch.
+  previousStretch_ = stretch_;
+  guardPointStiffening_ = pointStiffening_;
 }
 
 const std::vector<double>& CpuSolver::scalar(PointScalar which) const {
@@ -151,7 +159,14 @@ void CpuSolver::step(const SubstepPlan& plan) {
     left -= h;
     ++substepsRun_;
     if (!replan || !std::isfinite(guardStiffening_) || left <= 0.0) continue;  // a blown-up state: the watchdog's
-    dt = policy().resplit(dt, left, guardStiffening_);
+    const StepPolicy rule = policy();
+    // The per-point bound first (no gather); only where it would shorten the step, the rows' rise at
+    // the stretch one more substep on, if lower, unless the frame is capped (StepPolicy::gathersRows).
+    double guard = guardStiffening_;
+    const double gamma = rule.rowRiseScale(rows_.largest);
+    if (rule.gathersRows(plan) && std::isfinite(gamma) && rule.inFrameStableDt(guard) < dt)
+      guard = std::min(guard, rowRiseStiffening(data_, rows_, guardPointStiffening_, gamma, pool_.get()));
+    dt = rule.resplit(dt, left, guard);
   }
   if (replan && dt < plan.dt) {  // re-split: the next frames plan the frame's mean step
     const double planned = plan.count * plan.dt, simulated = planned - left;
@@ -255,10 +270,15 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       energyDensity_[i] = r.energyDensity;
       vonMises_[i] = r.vonMises;
       detF_[i] = r.detF;
+      previousStretch_[i] = stretch_[i];
       stretch_[i] = r.stretch;
       // A non-finite stretch makes the state's stiffening non-finite: the rule then refuses to count.
-      pointStiffening_[i] = std::isfinite(r.stretch) ? stretchStiffening(settings_.material, r.stretch)
-                                                     : std::numeric_limits<Real>::infinity();
+      if (std::isfinite(r.stretch)) {
+        pointStiffening_[i] = stretchStiffening(settings_.material, r.stretch);
+        guardPointStiffening_[i] = stretchStiffening(settings_.material, guardStretch(r.stretch, previousStretch_[i]));
+      } else {
+        pointStiffening_[i] = guardPointStiffening_[i] = std::numeric_limits<Real>::infinity();
+      }
       gradient_[i] = r.F;
       displacement_[i] = x[i] - data_.restPosition[i];
     }

@@ -91,7 +91,9 @@ class CpuSolver {
   double maxStretch() const { return maxStretch_; }
   // The state's stiffening for the plan (core::rowStiffening of the last strain pass's per-point
   // stretchStiffening; 1 at rest, at most stretchStiffening(maxStretch())), gathered on first use
-  // after each strain pass; the in-frame re-split uses core::guardStiffening, its per-point bound.
+  // after each strain pass; the in-frame re-split uses core::guardStiffening, its per-point bound,
+  // and where that would shorten the step the lower core::rowRiseStiffening at each point's stretch
+  // one more substep on (sim::guardStretch).
   double stiffening() const;
 
   // Drag `point` (and its neighbours, kernel-weighted) toward `target` (world, m) with
@@ -158,6 +160,7 @@ class CpuSolver {
   std::vector<Mat3> forceMatrix_;    // G_i of the current substep
   std::vector<double> energyDensity_, vonMises_, detF_;  // per point, the last strain pass's
   std::vector<Real> stretch_;        // per point, largest principal stretch of F (last strain pass)
+  std::vector<Real> previousStretch_;  // per point, stretch_ of the strain pass before the last
   std::vector<Mat3> gradient_;       // per point, F of the last strain pass
   std::vector<Vec3> displacement_;   // per point, u = x - X of the last strain pass (the tet term's input)
   mutable std::vector<double> shownEnergy_;  // energyDensity_ plus the stabilisation's share
@@ -167,7 +170,8 @@ class CpuSolver {
   Real maxStretch_ = 1.0;
   std::vector<Real> pointStiffening_;  // per point, stretchStiffening of stretch_ (last strain pass)
   StiffnessRows rows_;                 // of the precompute and the fixed set (markFixed)
-  Real guardStiffening_ = 1.0;         // core::guardStiffening of the last strain pass
+  std::vector<Real> guardPointStiffening_;  // per point, stretchStiffening of sim::guardStretch (last strain pass)
+  Real guardStiffening_ = 1.0;         // core::guardStiffening of pointStiffening_
   mutable std::optional<double> planStiffening_;  // stiffening(), once gathered
   std::vector<std::uint8_t> fixed_;
   std::vector<Real> dragWeight_;     // per point, 0 = not dragged

@@ -59,7 +59,7 @@ void GpuSolver::rebuild() {
     picker_ = std::make_unique<Picker>();
     watchdog_ = std::make_unique<Watchdog>(n, data_.tets.size(), deriveSpeedLimit());
     watchdog_->setMaterial(stiffeningMaterial(settings_.material));
-    clock_ = std::make_unique<SubstepClock>();
+    clock_ = std::make_unique<SubstepClock>(n);
     reset();
   }
   stabilization_.reset();  // its tet data belong to the old precompute
@@ -134,7 +134,7 @@ void GpuSolver::updateHeldCount() {
 void GpuSolver::step() { step(substepPlan()); }
 
 void GpuSolver::step(const SubstepPlan& plan) {
-  watchdog_->poll(ping_, static_.rest);
+  if (watchdog_->poll(ping_, static_.rest)) clock_->forgetStretch();  // a restore
   updateHeldCount();
   if (pickPending_) {
     const float radius = float(kPickRadius * data_.meanEdge);
@@ -148,16 +148,22 @@ void GpuSolver::step(const SubstepPlan& plan) {
   const StepPolicy rule = policy();
   const bool clocked = rule.automatic();  // manual counts are never re-planned
   clock_->beginFrame(plan);
-  if (clocked) force_->setClockRule(plan, rule.guard());
+  if (clocked) {
+    force_->setClockRule(plan, rule.guard());
+    strain_->setClockRule(*clock_,
+                          StepPolicy::gathersRows(plan) ? rule.inFrameStiffeningLimit(plan.dt)
+                                                        : std::numeric_limits<double>::infinity(),
+                          rule.rowRiseScale(static_.largestRow));
+  }
   for (int s = 0; s < plan.count; ++s) runSubstep(plan.dt, clocked ? clock_.get() : nullptr);
   frameCount_ = clocked ? plan.count : 0;
   if (watchdog_->check(ping_, static_, &clock_->buffer())) checkedCount_ = frameCount_;
 }
 
 void GpuSolver::settleWatchdog() {
-  watchdog_->poll(ping_, static_.rest, true);  // the check in flight may be of an older state
+  if (watchdog_->poll(ping_, static_.rest, true)) clock_->forgetStretch();  // the check in flight may be of an older state
   if (watchdog_->check(ping_, static_, &clock_->buffer())) checkedCount_ = frameCount_;  // the clock still holds the last frame's
-  watchdog_->poll(ping_, static_.rest, true);
+  if (watchdog_->poll(ping_, static_.rest, true)) clock_->forgetStretch();
 }
 
 void GpuSolver::step(const Settings& settings) {
@@ -179,7 +185,10 @@ void GpuSolver::runSubstep(double dt, const SubstepClock* clock) {
   } else {
     strain_->run(ping_, static_, G_.capture, n, settings_.material, clock);
   }
-  if (clock) clock->beforeForce();
+  if (clock) {
+    clock->gatherRows(static_);
+    clock->beforeForce();
+  }
   force_->run(ping_, pong_, static_, G_, stabilization_ ? &stabilization_->tetForce() : nullptr, dragInput(), n, dt,
               settings_, clock);
   if (clock) clock->afterForce();
@@ -208,6 +217,7 @@ void GpuSolver::reset() {
   // toward a target up to half a diagonal away.
   dragActive_ = pickPending_ = buttonDown_ = false;
   watchdog_->forget();
+  clock_->forgetStretch();
   energyPending_ = false;
   held_.clear();
   checkedCount_ = frameCount_ = 0;
@@ -319,6 +329,7 @@ void GpuSolver::setState(const std::vector<glm::dvec3>& position, const std::vec
   const std::vector<glm::vec4> x = toVec4(position), v = toVec4(velocity);
   glNamedBufferSubData(ping_.position.id(), 0, GLsizeiptr(x.size() * sizeof(glm::vec4)), x.data());
   glNamedBufferSubData(ping_.velocity.id(), 0, GLsizeiptr(v.size() * sizeof(glm::vec4)), v.data());
+  clock_->forgetStretch();
   energyPending_ = false;  // pong_ no longer holds the last strain state's positions
 }
 

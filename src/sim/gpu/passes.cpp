@@ -107,7 +107,8 @@ StrainPass::StrainPass(bool stabilized, MaterialModel model, bool shellFit)
       mu_(program_.uniform("mu")),
       kv_(program_.uniform("kv")),
       clocked_(program_.uniform("clocked")),
-      clockSlot_(program_.uniform("clockSlot")) {}
+      clockSlot_(program_.uniform("clockSlot")),
+      clockUniforms_(SubstepClock::StrainUniforms::of(program_)) {}
 
 void StrainPass::run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture,
                      GLsizei count, const Material& material, const SubstepClock* clock) const {

@@ -69,6 +69,12 @@ class StrainPass {
   // whose slot then also gets the guard's stiffening; null when the clock is off.
   void run(const PointState& read, const StaticData& data, const gl::TransformFeedback& capture, GLsizei count,
            const Material& material, const SubstepClock* clock = nullptr) const;
+  // The clock's rule for a frame (once per frame, before its clocked substeps): the per-point
+  // stiffening above which STRAIN asks for the rows' rise (StepPolicy::inFrameStiffeningLimit) and
+  // the rise's scale (StepPolicy::rowRiseScale).
+  void setClockRule(const SubstepClock& clock, double rowsAbove, double riseScale) const {
+    clock.setStrainRule(program_, clockUniforms_, rowsAbove, riseScale);
+  }
 
  private:
   bool stabilized_;
@@ -76,6 +82,7 @@ class StrainPass {
   bool shellFit_;
   gl::Program program_;
   GLint lambda_ = -1, mu_ = -1, kv_ = -1, clocked_ = -1, clockSlot_ = -1;
+  SubstepClock::StrainUniforms clockUniforms_;
 };
 
 // The drag input of FORCE: the pick record (a texture-buffer view of Picker's record) and the ray.

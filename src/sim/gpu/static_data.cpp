@@ -43,10 +43,14 @@ std::vector<glm::vec4> supportFixedTexels(const core::PointData& data, const std
   return c;
 }
 
-std::vector<glm::vec4> stiffnessRowTexels(const core::PointData& data, const std::vector<std::uint8_t>& fixed) {
+// (weight, scale, guard, rest) per point; largestRow gets StiffnessRows::largest.
+std::vector<glm::vec4> stiffnessRowTexels(const core::PointData& data, const std::vector<std::uint8_t>& fixed,
+                                          double& largestRow) {
   const core::StiffnessRows rows = core::stiffnessRows(data, fixed);
   std::vector<glm::vec4> r(data.size());
-  for (std::size_t i = 0; i < data.size(); ++i) r[i] = glm::vec4(float(rows.weight[i]), float(rows.scale[i]), float(rows.guard[i]), 0.0f);
+  for (std::size_t i = 0; i < data.size(); ++i)
+    r[i] = glm::vec4(float(rows.weight[i]), float(rows.scale[i]), float(rows.guard[i]), float(rows.rest[i]));
+  largestRow = rows.largest;
   return r;
 }
 
@@ -74,7 +78,7 @@ StaticData uploadStaticData(const core::PointData& data, const std::vector<std::
   s.selfVectorVolume = makeTextureBuffer(a, GL_RGBA32F, "static.selfVectorVolume");
   s.restPositionMass = makeTextureBuffer(restPositionMassTexels(data), GL_RGBA32F, "static.restPositionMass");
   s.supportFixed = makeTextureBuffer(supportFixedTexels(data, fixed), GL_RGBA32F, "static.supportFixed");
-  s.stiffnessRows = makeTextureBuffer(stiffnessRowTexels(data, fixed), GL_RGBA32F, "static.stiffnessRows");
+  s.stiffnessRows = makeTextureBuffer(stiffnessRowTexels(data, fixed, s.largestRow), GL_RGBA32F, "static.stiffnessRows");
   s.tetCorners = makeTextureBuffer(data.tets, GL_RGBA32UI, "static.tetCorners");
   s.rest = gl::Buffer(GLsizeiptr(rest.size() * sizeof(glm::vec4)), rest.data());
   s.rest.label("static.rest");
@@ -142,7 +146,7 @@ void updateMassAndFixed(StaticData& gpu, const core::PointData& data, const std:
   const std::vector<glm::vec4> b = restPositionMassTexels(data), c = supportFixedTexels(data, fixed);
   glNamedBufferSubData(gpu.restPositionMass.buffer.id(), 0, GLsizeiptr(b.size() * sizeof(glm::vec4)), b.data());
   glNamedBufferSubData(gpu.supportFixed.buffer.id(), 0, GLsizeiptr(c.size() * sizeof(glm::vec4)), c.data());
-  const std::vector<glm::vec4> r = stiffnessRowTexels(data, fixed);
+  const std::vector<glm::vec4> r = stiffnessRowTexels(data, fixed, gpu.largestRow);
   glNamedBufferSubData(gpu.stiffnessRows.buffer.id(), 0, GLsizeiptr(r.size() * sizeof(glm::vec4)), r.data());
 }
 

@@ -44,6 +44,7 @@ struct StaticData {
       stiffnessRows, tetCorners;
   gl::Buffer rest;
   std::size_t bytes = 0;  // total GPU storage of the above
+  double largestRow = 0.0;  // core::StiffnessRows::largest of the stiffness rows uploaded (host side)
 };
 
 struct TetData {

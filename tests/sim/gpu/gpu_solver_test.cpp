@@ -9,8 +9,11 @@
 #include "mesh/generate_beam.h"
 #include "mesh/load_mesh.h"
 #include "sim/core/point_response.h"
+#include "sim/core/stiffness_rows.h"
+#include "sim/core/step_policy.h"
 #include "sim/scene.h"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -430,6 +433,41 @@ TEST_F(GpuSolverTest, SubstepClockUsesEachModelsStiffening) {
     constexpr double kFloat = 1e-4;  // the float twin of the same closed form, at a float stretch
     EXPECT_NEAR(gpu.lastSimulatedFraction() * plan.dt, expected, kFloat * expected) << "model " << int(m);
   }
+}
+
+TEST_F(GpuSolverTest, SubstepClockTakesTheRowsRiseWhereThePerPointBoundWouldShortenTheStep) {
+  // One point of the shipped liver (its scene's settings, no gravity, undamped) pulled a mean edge
+  // off its place: its own F and its neighbours' stretch, so the guard's per-point bound
+  // (core::guardStiffening) is about the pulled point's s, while the rows' rise
+  // (core::rowRiseStiffening at StepPolicy::rowRiseScale) is lower, since each row sums some 50
+  // neighbourhoods and only a few of them stiffened. The clocked substep of an over-long plan must
+  // take the rise's step (row_stiffening.comp's MFEM_GUARD_ROWS dispatch, sized by STRAIN), not the
+  // per-point bound's. After setState no growth is counted (SubstepClock::forgetStretch), so both
+  // are of the state's own stretch.
+  const auto scene = mfem::sim::loadScene(std::filesystem::path(MFEM_DATA_DIR) / "scenes" / "liver.json");
+  Settings settings = scene.settings;
+  settings.material.damping = 0.0;
+  settings.gravity = glm::dvec3(0.0);
+  GpuSolver gpu(mfem::mesh::loadMesh(scene.mesh), settings);
+  const mfem::sim::core::PointData& data = gpu.pointData();
+  std::vector<glm::dvec3> x = data.restPosition;
+  x[388].x += data.meanEdge;  // measured: per-point bound 35.4, rise 3.0
+  gpu.setState(x, std::vector<glm::dvec3>(x.size(), glm::dvec3(0.0)));
+  std::vector<double> s(x.size());
+  for (std::uint32_t i = 0; i < x.size(); ++i)
+    s[i] = mfem::sim::stretchStiffening(settings.material,
+                                        mfem::sim::core::pointResponse(data, x, i, settings.material).stretch);
+  const mfem::sim::core::StiffnessRows rows = mfem::sim::core::stiffnessRows(data, mfem::sim::core::fixedPoints(data, settings));
+  const double gamma = mfem::sim::rowRiseScale(settings, gpu.stabilityScale(), rows.largest);
+  const double riseR = mfem::sim::core::rowRiseStiffening(data, rows, s, gamma), pointR = mfem::sim::core::guardStiffening(rows, s);
+  ASSERT_LT(riseR, 0.9 * pointR) << "the case must tell the rows' rise from the per-point bound";
+  const double expected = mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), riseR);
+  const mfem::sim::SubstepPlan plan{1, 4.0 * expected, 1};
+  gpu.step(plan);
+  gpu.settleWatchdog();
+  constexpr double kFloat = 1e-3;  // the float gather of the same sums, at float stretches
+  EXPECT_NEAR(gpu.lastSimulatedFraction() * plan.dt, expected, kFloat * expected)
+      << "per-point bound's step " << mfem::sim::inFrameStableDt(settings, gpu.stabilityScale(), pointR);
 }
 
 namespace {

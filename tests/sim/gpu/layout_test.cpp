@@ -1,6 +1,7 @@
 // shaders/common/layout.glsl and src/sim/gpu/layout.h define the same numbers; and the linked
 // programs really use them (attribute locations and sampler units queried from GL).
 #include "sim/gpu/layout.h"
+#include "sim/gpu/substep_clock.h"
 
 #include "gl/shader.h"
 #include "gl_fixture.h"
@@ -139,4 +140,37 @@ TEST_F(LayoutGl, LinkedProgramsUseTheLocationsAndUnits) {
                          {"neighbours", layout::kUnitNeighbours},
                          {"neighbourOffset", layout::kUnitNeighbourOffset},
                          {"restPositionMass", layout::kUnitRestPositionMass}});
+}
+
+TEST_F(LayoutGl, SubstepClockBlockHasTheOffsetsItsCppTwinWrites) {
+  // SubstepClock writes the header from C++ (beginFrame), clears the per-point records at
+  // kGuardPointOffset and dispatches from kRowsDispatchOffset: the linked std430 block must agree, in
+  // every program that declares it (STRAIN and FORCE write it, the rows' gather reads it).
+  const mfem::gl::Program rows =
+      mfem::gl::buildProgram({{GL_COMPUTE_SHADER, "sim/row_stiffening.comp"}}, {{"MFEM_GUARD_ROWS"}});
+  expectUnits(rows, {{"selfVectorVolume", layout::kUnitSelfVectorVolume},
+                     {"reverseNeighbours", layout::kUnitReverse},
+                     {"reverseOffset", layout::kUnitReverseOffset},
+                     {"stiffnessRows", layout::kUnitStiffnessRows}});
+  const mfem::gl::Program strain = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/strain.vert"}}, {},
+                                                          {"g0", "g1", "g2"}, GL_INTERLEAVED_ATTRIBS);
+  const mfem::gl::Program force = mfem::gl::buildProgram({{GL_VERTEX_SHADER, "sim/force.vert"}}, {},
+                                                         {"outPosition", "outVelocity"});
+  using Clock = mfem::sim::gpu::SubstepClock;
+  const std::map<std::string, GLint> offsets = {{"clockStiffeningBits[0]", 0},
+                                                {"clockDt[0]", 8},
+                                                {"clockElapsed[0]", 16},
+                                                {"clockFraction", GLint(Clock::kFractionOffset)},
+                                                {"clockRowsBits[0]", 32},
+                                                {"clockRowsDispatch[0]", GLint(Clock::kRowsDispatchOffset)},
+                                                {"clockGuardPoint[0]", GLint(Clock::kGuardPointOffset)}};
+  for (const mfem::gl::Program* p : {&rows, &strain, &force})
+    for (const auto& [name, offset] : offsets) {
+      const GLuint index = glGetProgramResourceIndex(p->id(), GL_BUFFER_VARIABLE, name.c_str());
+      ASSERT_NE(index, GL_INVALID_INDEX) << name;
+      const GLenum property = GL_OFFSET;
+      GLint value = -1;
+      glGetProgramResourceiv(p->id(), GL_BUFFER_VARIABLE, index, 1, &property, 1, nullptr, &value);
+      EXPECT_EQ(value, offset) << name;
+    }
 }
