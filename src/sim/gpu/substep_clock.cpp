@@ -51,8 +51,8 @@ SubstepClock::SubstepClock(std::size_t points)
 }
 
 void SubstepClock::forgetStretch() const {
-  // The largest float as the last stretch: clockGuardStretch then adds no growth, as the CPU solver's
-  // next strain pass after setState compares with the state's own stretch.
+  // The largest float as the last stretch: the next STRAIN's clockGuardStretch then adds no growth,
+  // as the CPU solver's guard counts none after setState.
   const float record[2] = {std::numeric_limits<float>::max(), 1.0f};
   glClearNamedBufferSubData(buffer_.id(), GL_RG32F, kGuardPointOffset, GLsizeiptr(points_ * 2 * sizeof(float)), GL_RG,
                             GL_FLOAT, record);
