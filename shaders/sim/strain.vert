@@ -59,9 +59,10 @@ void main() {
   if (clocked && r.stretch >= 0.0 && !isinf(r.stretch)) {  // a non-finite state is the watchdog's
     // core::guardStiffening: this point's share r_i of the spectrum times its own stiffening; the
     // rows' rise takes its stiffening at the stretch one more substep would reach (clockGuardStretch)
-    float grown = clockGuardStretch(r.stretch, clockGuardPoint[i].x);
-    clockGuardPoint[i] = vec2(r.stretch, stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, grown));
-    float s = texelFetch(stiffnessRows, i).z * stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, r.stretch);
+    float own = stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, r.stretch);
+    float grown = clockGuardStretch(r.stretch, clockGuardPoint[i].x);  // most points do not grow
+    clockGuardPoint[i] = vec2(r.stretch, grown > r.stretch ? stretchStiffening(MFEM_MATERIAL_MODEL, lambda, mu, kv, grown) : own);
+    float s = texelFetch(stiffnessRows, i).z * own;
     uint bits = floatBitsToUint(s);
     if (bits > clockStiffeningBits[clockSlot]) atomicMax(clockStiffeningBits[clockSlot], bits);  // the word only grows: most skip the atomic
     if (s > clockRowsAbove) clockRowsDispatch[3 * clockSlot] = clockRowsGroups;  // the step would shorten: gather the rows

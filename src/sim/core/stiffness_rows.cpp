@@ -63,9 +63,10 @@ StiffnessRows stiffnessRows(const PointData& d, const std::vector<std::uint8_t>&
   rows.rest.assign(n, 0.0);
   rows.largest = largest;
   if (!(largest > 0.0)) return rows;
-  for (std::uint32_t p = 0; p < n; ++p) rows.rest[p] = g[p] / largest;
-  for (std::uint32_t p = 0; p < n; ++p)
+  for (std::uint32_t p = 0; p < n; ++p) {
+    rows.rest[p] = g[p] / largest;
     if (g[p] > 0.0) rows.scale[p] = 1.0 / (d.mass[p] * largest);
+  }
   for (std::uint32_t i = 0; i < n; ++i) {
     Real r = g[i];
     for (std::uint32_t e = d.neighbourOffset[i]; e < d.neighbourOffset[i + 1]; ++e) r = std::max(r, g[d.neighbours[e]]);

@@ -275,7 +275,8 @@ void CpuSolver::strainPass(const std::vector<Vec3>& x) {
       // A non-finite stretch makes the state's stiffening non-finite: the rule then refuses to count.
       if (std::isfinite(r.stretch)) {
         pointStiffening_[i] = stretchStiffening(settings_.material, r.stretch);
-        guardPointStiffening_[i] = stretchStiffening(settings_.material, guardStretch(r.stretch, previousStretch_[i]));
+        const Real grown = guardStretch(r.stretch, previousStretch_[i]);  // most points do not grow
+        guardPointStiffening_[i] = grown > r.stretch ? stretchStiffening(settings_.material, grown) : pointStiffening_[i];
       } else {
         pointStiffening_[i] = guardPointStiffening_[i] = std::numeric_limits<Real>::infinity();
       }
